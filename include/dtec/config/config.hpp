@@ -1,0 +1,132 @@
+#pragma once
+/// Configuration: one struct per component, each holding the paper's
+/// defaults (Table II, Section IV-A) and the decisions of SPEC/docs where the
+/// paper is silent. Loaded strictly from TOML (unknown keys, wrong types and
+/// out-of-range values are InputErrors naming file, line and key) and written
+/// back, fully resolved, next to every run's outputs.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dtec {
+
+/// How the hfQoE horizon (eqs. 9–11) is taken.
+enum class FairnessHorizon { kRun, kWindow, kRound };
+/// How σ² of eq. 5 is read: total noise power, or a PSD scaled by B_k.
+enum class NoiseMode { kTotal, kPsd };
+
+/// The physical system: Table II and Section IV-A.
+struct SystemConfig {
+  int users = 4;                        ///< K
+  int frames_per_gop = 16;              ///< F, frames per slot (GoP)
+  int tile_rows = 4;                    ///< I
+  int tile_cols = 4;                    ///< J  (N = I·J)
+  int slots_per_round = 100;            ///< ΔT, slots per DT-update round
+  double deadline_s = 0.150;            ///< T_th
+  double tx_power_w = 1.0;              ///< P_k
+  double bandwidth_max_hz = 10e6;       ///< B_max
+  double cpu_max_hz = 15e9;             ///< f_max
+  std::array<double, 3> cycles_per_bit = {800, 900, 1000};  ///< c_1, c_2, c_3
+  std::array<double, 2> resolution_sd_range = {0.125, 0.25};  ///< r_{k,1} ∈ [lo, hi]
+  std::array<double, 2> resolution_hd_range = {0.25, 0.5};    ///< r_{k,2} ∈ [lo, hi]
+  double resolution_uhd = 1.0;          ///< r_{k,3}
+  double tile_bits_max = 12441600;      ///< b_max (4K tile, bits)
+  double tile_bits_th = 460800;         ///< b_th (SD tile, bits)
+  double qoe_th = 9.8645;               ///< QoE_{k,th}
+  double hfqoe_th = 0.97;               ///< hfQoE_th
+  double psnr_epsilon = 1.0;            ///< ε_1
+  double compression_ratio = 300;       ///< ω
+  double penalty_qoe = 2.0;             ///< ϖ_1
+  double penalty_hfqoe = 2.0;           ///< ϖ_2
+  double path_loss_exponent = 4.0;      ///< α
+  double noise_dbm = -174;              ///< σ² (dBm, or dBm/Hz in psd mode)
+  NoiseMode noise_mode = NoiseMode::kTotal;
+  double interference_w = 0.0;          ///< I_k
+  /// Calibration of eq. 7's workload (docs/model.md): cycles actually spent
+  /// per cycle of Σ g_{k,a} c_a. Table II as printed gives ~330 s per GoP.
+  double render_workload_scale = 2.4e-4;
+  std::array<double, 2> bs_position_m = {0, 0};
+  std::vector<std::array<double, 2>> user_positions_m = {{23, 1}, {20, 0}, {10, 5}, {15, 5}};
+  FairnessHorizon hfqoe_horizon = FairnessHorizon::kRun;
+  int hfqoe_window_slots = 1000;        ///< only for hfqoe_horizon = "window"
+
+  int tiles() const { return tile_rows * tile_cols; }  ///< N
+};
+
+/// Gaze data and tiling (SPEC section 3).
+struct GazeConfig {
+  std::string source = "synthetic";     ///< synthetic | dataset | cache
+  std::string dataset_dir;              ///< Xu et al. layout (Gaze_txt_files/pNNN/*.txt)
+  std::string cache_file;               ///< file written by `dtec gaze build`
+  double fov_lon_deg = 100;             ///< FoV width, centred on the head direction
+  double fov_lat_deg = 100;             ///< FoV height
+  std::string neighbourhood = "chebyshev";  ///< chebyshev | manhattan
+  int neighbourhood_radius = 1;         ///< tiles at distance ≤ radius of a gaze tile get level 2
+  int synthetic_viewers = 45;           ///< pool size of the in-memory synthetic data set
+  int synthetic_videos = 208;
+  double synthetic_frame_rate_hz = 30;
+  std::array<double, 2> synthetic_video_duration_s = {20, 70};
+};
+
+/// The physical world's drift (SPEC section 4; docs/model.md). Biases are
+/// fractions: real rate = (1 − ρ_R)·R_k (eq. 5), real CPU = (1 − ρ_f)·f_k.
+struct WorldConfig {
+  double rate_bias_mean = 0.05;          ///< initial regime mean of ρ_R
+  double rate_bias_noise_std = 0.01;     ///< stationary std of the slow OU noise
+  double rate_bias_reversion = 0.01;     ///< OU mean-reversion per slot
+  double rate_regime_rate_per_slot = 2e-4;   ///< per-user regime changes per slot
+  std::array<double, 2> rate_regime_range = {0.0, 0.12};  ///< new regime mean ~ U[lo, hi]
+  double cpu_bias_mean = 0.05;           ///< initial regime mean of ρ_f
+  double cpu_bias_noise_std = 0.01;
+  double cpu_bias_reversion = 0.01;
+  double cpu_regime_rate_per_slot = 2e-4;    ///< server-wide background-load changes per slot
+  std::array<double, 2> cpu_regime_range = {0.0, 0.12};
+  double bias_max = 0.9;                 ///< cap on either fraction
+};
+
+/// The digital twins (SPEC section 4).
+struct TwinConfig {
+  std::string attention_prediction = "perfect";  ///< perfect | lag
+  int attention_lag_slots = 1;           ///< for "lag": the twin sees N_{k,a}(t − lag)
+  std::string bias_estimator = "previous_round";  ///< previous_round | none
+  double channel_gain_estimate = 1.0;    ///< twin's h_k: E[h] = 1 for Rayleigh power gain
+};
+
+/// Baseline policies (SPEC section 5).
+struct BaselineConfig {
+  double twok_resolution = 4.0 / 9.0;    ///< 2560·1440 / (3840·2160)
+  double adaptive_margin = 0.10;         ///< avg: twin latency ≤ (1 − margin)·T_th
+};
+
+/// The whole configuration of a run.
+struct Config {
+  SystemConfig system;
+  GazeConfig gaze;
+  WorldConfig world;
+  TwinConfig twin;
+  BaselineConfig baseline;
+  std::string source_name = "<defaults>";  ///< file it came from (for messages)
+};
+
+/// The paper's defaults.
+Config default_config();
+
+/// Loads and validates a TOML file; keys it omits keep the defaults.
+/// Throws InputError naming file, line and key.
+Config load_config(const std::string& path);
+
+/// Same, from text; `name` is used in messages.
+Config parse_config(std::string_view text, std::string_view name);
+
+/// Cross-field checks (positions per user, ranges ordered, ...).
+void validate(const Config& config);
+
+/// The fully resolved configuration as TOML (re-loadable, round-trips).
+std::string to_toml(const Config& config);
+
+std::string_view to_string(FairnessHorizon h);
+std::string_view to_string(NoiseMode m);
+
+}  // namespace dtec

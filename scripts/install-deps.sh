@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Installs the Debian packages dtec needs to build, test and benchmark.
+# Idempotent: packages already present are left alone and nothing is
+# downloaded when everything is installed. Debian packages only (apt-get).
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev        # linear algebra (nn, model)
+  libtomlplusplus-dev  # configuration files
+  nlohmann-json3-dev   # JSON in and out
+  libcli11-dev         # command line
+  libfmt-dev libspdlog-dev  # formatting and logging
+  libgtest-dev libgmock-dev # tests
+  libbenchmark-dev     # benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing missing Debian packages: ${missing[*]}"
+if ! command -v apt-get >/dev/null 2>&1; then
+  echo "install-deps: apt-get not found; install these packages by hand: ${missing[*]}" >&2
+  exit 1
+fi
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then
+    sudo_cmd=(sudo)
+  else
+    echo "install-deps: not root and no sudo; install these packages by hand: ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+export DEBIAN_FRONTEND=noninteractive
+if ! "${sudo_cmd[@]}" apt-get install -y --no-install-recommends "${missing[@]}"; then
+  echo "install-deps: first install attempt failed; refreshing package lists" >&2
+  "${sudo_cmd[@]}" apt-get update
+  if ! "${sudo_cmd[@]}" apt-get install -y --no-install-recommends "${missing[@]}"; then
+    echo "install-deps: could not install: ${missing[*]} (see apt-get output above)" >&2
+    exit 1
+  fi
+fi
+echo "install-deps: done"

@@ -1,0 +1,42 @@
+#include "dtec/cli/cli.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "dtec/util/error.hpp"
+
+namespace dtec::cli {
+
+int run_cli(int argc, char** argv) {
+  CLI::App app{"dtec: digital-twin-empowered edge computing for immersive VR (FPER-CDDPG)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "dtec 0.1.0");
+  add_eval_command(app);
+  add_simulate_commands(app);
+  add_gaze_commands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Includes errors thrown by the command callbacks as CLI::RuntimeError.
+    if (e.get_exit_code() == kExitOk) return kExitOk;
+    std::fprintf(stderr, "dtec: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "dtec: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dtec: internal error: %s\n", e.what());
+    return kExitInternal;
+  }
+  return kExitOk;
+}
+
+}  // namespace dtec::cli

@@ -1,0 +1,88 @@
+#include "dtec/config/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include "dtec/util/error.hpp"
+
+namespace dtec {
+namespace {
+
+TEST(Config, DefaultsAreThePapers) {
+  const Config c = default_config();
+  EXPECT_EQ(c.system.users, 4);
+  EXPECT_EQ(c.system.frames_per_gop, 16);
+  EXPECT_EQ(c.system.tiles(), 16);
+  EXPECT_DOUBLE_EQ(c.system.deadline_s, 0.150);
+  EXPECT_DOUBLE_EQ(c.system.bandwidth_max_hz, 10e6);
+  EXPECT_DOUBLE_EQ(c.system.cpu_max_hz, 15e9);
+  EXPECT_DOUBLE_EQ(c.system.tile_bits_max, 12441600);
+  EXPECT_DOUBLE_EQ(c.system.tile_bits_th, 460800);
+  EXPECT_DOUBLE_EQ(c.system.compression_ratio, 300);
+}
+
+TEST(Config, ResolvedTomlRoundTrips) {
+  Config c = default_config();
+  c.system.users = 2;
+  c.system.deadline_s = 0.123456789;
+  c.gaze.source = "cache";
+  c.gaze.cache_file = "a \"quoted\" path";
+  c.system.hfqoe_horizon = FairnessHorizon::kWindow;
+  const std::string text = to_toml(c);
+  const Config back = parse_config(text, "roundtrip.toml");
+  EXPECT_EQ(to_toml(back), text);
+  EXPECT_EQ(back.system.users, 2);
+  EXPECT_EQ(back.gaze.cache_file, "a \"quoted\" path");
+  EXPECT_EQ(back.system.hfqoe_horizon, FairnessHorizon::kWindow);
+}
+
+TEST(Config, PaperFileLoads) {
+  const Config c = load_config(std::string(DTEC_SOURCE_DIR) + "/configs/paper.toml");
+  EXPECT_EQ(to_toml(c), to_toml(default_config()));
+}
+
+struct BadCase {
+  const char* text;
+  const char* message_part;
+};
+
+class ConfigBad : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(ConfigBad, IsRejectedWithFileLineAndKey) {
+  try {
+    parse_config(GetParam().text, "bad.toml");
+    FAIL() << "accepted: " << GetParam().text;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(GetParam().message_part), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.toml"), std::string::npos) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ConfigBad,
+    ::testing::Values(
+        BadCase{"[system]\nusers = 0\n", "bad.toml:2: system.users: expected an integer in [1"},
+        BadCase{"[system]\nusers = 2.5\n", "system.users: expected an integer"},
+        BadCase{"[system]\nuserz = 4\n", "bad.toml:2: unknown key 'system.userz'"},
+        BadCase{"[sytem]\nusers = 4\n", "unknown section or key 'sytem'"},
+        BadCase{"[system]\ndeadline_s = -1\n", "system.deadline_s: expected a number in (0, inf]"},
+        BadCase{"[system]\ndeadline_s = nan\n", "system.deadline_s"},
+        BadCase{"[system]\ndeadline_s = inf\n", "system.deadline_s"},
+        BadCase{"[system]\ndeadline_s = \"fast\"\n", "system.deadline_s: expected a number"},
+        BadCase{"[system]\ncycles_per_bit = [800, 900]\n", "expected an array of 3 numbers"},
+        BadCase{"[system]\nhfqoe_horizon = \"forever\"\n", "one of \"run\", \"window\", \"round\""},
+        BadCase{"[system]\nusers = 5\n", "user_positions_m has 4 entries but system.users = 5"},
+        BadCase{"[system]\nresolution_sd_range = [0.3, 0.2]\n", "lo <= hi"},
+        BadCase{"[system]\nusers = \n", "invalid TOML"},
+        BadCase{"system = 3\n", "[system] must be a table"},
+        BadCase{"[gaze]\nsource = \"cache\"\n", "gaze.cache_file: required"},
+        BadCase{"[world]\nbias_max = 1.0\n", "world.bias_max"},
+        BadCase{"[system]\nuser_positions_m = [[1, 2], [3]]\n", "[x, y] pairs"}));
+
+TEST(Config, MissingFileIsInputError) {
+  EXPECT_THROW(load_config("/nonexistent/dtec.toml"), InputError);
+  EXPECT_THROW(load_config("/tmp"), InputError);
+}
+
+}  // namespace
+}  // namespace dtec
