@@ -45,7 +45,8 @@ public:
 
   /// Uniform integer in [0, n), n > 0 (Lemire's multiply-shift; bias < 2^-64·n).
   std::uint64_t uniform_index(std::uint64_t n) {
-    return static_cast<std::uint64_t>((static_cast<unsigned __int128>(next_u64()) * n) >> 64);
+    __extension__ using u128 = unsigned __int128;  // GCC/Clang extension; -Wpedantic-clean
+    return static_cast<std::uint64_t>((static_cast<u128>(next_u64()) * n) >> 64);
   }
 
   /// Standard normal by Box–Muller; no cached second variate, so the stream
