@@ -294,6 +294,8 @@ void describe_gaze(V& v, S& c) {
   v.field("neighbourhood", c.neighbourhood, "chebyshev | manhattan (level-2 tiles)",
           Choices{"chebyshev", "manhattan"});
   v.field("neighbourhood_radius", c.neighbourhood_radius, "level-2 radius (tiles)", Range{0, 64});
+  v.field("synthetic_seed", c.synthetic_seed,
+          "seed of the synthetic data set (the run seed only picks its files)", Range{0, 9.007e15});
   v.field("synthetic_viewers", c.synthetic_viewers, "viewers of the synthetic data set",
           Range{1, 100000});
   v.field("synthetic_videos", c.synthetic_videos, "videos of the synthetic data set",

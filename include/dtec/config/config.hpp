@@ -46,7 +46,7 @@ struct SystemConfig {
   double interference_w = 0.0;          ///< I_k
   /// Calibration of eq. 7's workload (docs/model.md): cycles actually spent
   /// per cycle of Σ g_{k,a} c_a. Table II as printed gives ~330 s per GoP.
-  double render_workload_scale = 2.4e-4;
+  double render_workload_scale = 2.65e-4;
   std::array<double, 2> bs_position_m = {0, 0};
   std::vector<std::array<double, 2>> user_positions_m = {{23, 1}, {20, 0}, {10, 5}, {15, 5}};
   FairnessHorizon hfqoe_horizon = FairnessHorizon::kRun;
@@ -64,6 +64,7 @@ struct GazeConfig {
   double fov_lat_deg = 100;             ///< FoV height
   std::string neighbourhood = "chebyshev";  ///< chebyshev | manhattan
   int neighbourhood_radius = 1;         ///< tiles at distance ≤ radius of a gaze tile get level 2
+  std::uint64_t synthetic_seed = 2018;  ///< seed of the synthetic data set (fixed, like a real one)
   int synthetic_viewers = 45;           ///< pool size of the in-memory synthetic data set
   int synthetic_videos = 208;
   double synthetic_frame_rate_hz = 30;
@@ -77,12 +78,12 @@ struct WorldConfig {
   double rate_bias_noise_std = 0.01;     ///< stationary std of the slow OU noise
   double rate_bias_reversion = 0.01;     ///< OU mean-reversion per slot
   double rate_regime_rate_per_slot = 2e-4;   ///< per-user regime changes per slot
-  std::array<double, 2> rate_regime_range = {0.0, 0.12};  ///< new regime mean ~ U[lo, hi]
+  std::array<double, 2> rate_regime_range = {0.0, 0.10};  ///< new regime mean ~ U[lo, hi]
   double cpu_bias_mean = 0.05;           ///< initial regime mean of ρ_f
   double cpu_bias_noise_std = 0.01;
   double cpu_bias_reversion = 0.01;
   double cpu_regime_rate_per_slot = 2e-4;    ///< server-wide background-load changes per slot
-  std::array<double, 2> cpu_regime_range = {0.0, 0.12};
+  std::array<double, 2> cpu_regime_range = {0.0, 0.10};
   double bias_max = 0.9;                 ///< cap on either fraction
 };
 

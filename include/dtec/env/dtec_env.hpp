@@ -1,0 +1,100 @@
+#pragma once
+/// The RL environment of Section III (a small Gymnasium-like API): state
+/// (eq. 12) normalised to O(1), actor output → allocation mapping that keeps
+/// Σ B_k ≤ B_max and Σ f_k ≤ f_max by construction, and the reward (eq. 13)
+/// observed in the twin. Each step executes the same allocation in the twin
+/// (for learning) and in the physical world (the measured outcome).
+/// Rounds end by truncation (bootstrap through them), never termination.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "dtec/config/config.hpp"
+#include "dtec/gaze/gaze.hpp"
+#include "dtec/model/fairness.hpp"
+#include "dtec/model/system.hpp"
+#include "dtec/twin/digital_twin.hpp"
+#include "dtec/world/physical_world.hpp"
+
+namespace dtec::env {
+
+/// Everything measured in one step.
+struct StepInfo {
+  int slot = 0;               ///< the slot just executed
+  int round = 0;              ///< its DT-update round
+  const model::SlotOutcome* physical = nullptr;
+  const model::SlotOutcome* twin = nullptr;
+  double physical_reward = 0;  ///< eq. (13) with physical QoE and hfQoE
+  double twin_reward = 0;      ///< eq. (13) in the twin: the learning signal
+  double physical_hfqoe = 1;
+  double twin_hfqoe = 1;
+  double desync_s = 0;         ///< mean over users of |T_k twin − T_k physical| (finite ones)
+  int infinite_latencies = 0;  ///< physical users with T_k = +∞
+};
+
+struct StepResult {
+  std::span<const float> state;  ///< normalised S(t+1)
+  double reward = 0;             ///< the twin's reward (Algorithm 1, line 8)
+  bool terminated = false;       ///< never: the system runs on
+  bool truncated = false;        ///< true at the end of a DT-update round
+  const StepInfo* info = nullptr;
+};
+
+class DtecEnv {
+public:
+  /// `trace` holds the true attention data of every slot the run may reach.
+  DtecEnv(const Config& config, std::shared_ptr<const gaze::AttentionTrace> trace);
+
+  /// Starts a run at slot 0 with streams for `seed`; returns S(0).
+  std::span<const float> reset(std::uint64_t seed);
+
+  /// One slot with a normalised actor output in [−1, 1]^(4K) (values
+  /// outside are clamped; NaN is a bug and throws std::invalid_argument).
+  StepResult step(std::span<const float> action);
+
+  /// One slot with an allocation chosen directly (baselines).
+  StepResult step_allocation(const model::Allocation& allocation);
+
+  /// Actor output → allocation: per user (r_{k,1}, r_{k,2}, bandwidth
+  /// weight, CPU weight); r in its range, shares normalised over users.
+  void map_action(std::span<const float> action, model::Allocation& out) const;
+
+  int state_dim() const { return state_dim_; }
+  int action_dim() const { return 4 * params_.users(); }
+  int slot() const { return slot_; }    ///< the slot the next step executes
+  int round() const { return slot_ / params_.config.slots_per_round; }
+  int total_slots() const { return world_.slots_available(); }
+  std::span<const float> observation() const { return state_; }
+  const model::SystemParams& params() const { return params_; }
+  const twin::DigitalTwin& twin() const { return twin_; }
+  /// The physical truth of the slot about to execute: for the oracle and
+  /// for tests only; a deployable policy sees the twin.
+  const world::PhysicalWorld& world() const { return world_; }
+  const model::HorizonFairness& physical_fairness() const { return physical_fairness_; }
+  const model::HorizonFairness& twin_fairness() const { return twin_fairness_; }
+
+private:
+  void advance();
+  void write_state();
+
+  Config config_;
+  model::SystemParams params_;
+  world::PhysicalWorld world_;
+  twin::DigitalTwin twin_;
+  model::HorizonFairness physical_fairness_, twin_fairness_;
+  int slot_ = 0;
+  int state_dim_ = 0;
+  // Preallocated: step() allocates nothing.
+  model::Allocation allocation_;
+  model::SlotOutcome physical_, twin_outcome_;
+  std::vector<double> qoe_scratch_;
+  std::vector<float> state_;
+  std::vector<gaze::TileCounts> previous_tiles_;
+  StepInfo info_;
+  // Normalisation scales.
+  double qoe_scale_ = 1;
+  std::vector<double> rate_scale_;
+};
+
+}  // namespace dtec::env

@@ -1,0 +1,65 @@
+#pragma once
+/// The digital twins (SPEC section 4): the users' DTs D_k = {N_{k,a}, QoE_k}
+/// and the DTEC D_e = {R_k, f_k, hfQoE} with its bias estimates. What the
+/// twin cannot know: the current slot's fading gain and the current true
+/// biases. It predicts with a gain estimate (E[h] = 1 by default) and the
+/// biases it estimated from the previous round's physical feedback.
+#include <vector>
+
+#include "dtec/config/config.hpp"
+#include "dtec/gaze/tile_counts.hpp"
+#include "dtec/model/fairness.hpp"
+#include "dtec/model/system.hpp"
+#include "dtec/world/physical_world.hpp"
+
+namespace dtec::twin {
+
+class DigitalTwin {
+public:
+  DigitalTwin(const model::SystemParams& params, const TwinConfig& config);
+
+  /// Start of a run: no feedback yet, so the bias estimates are 0.
+  void reset();
+
+  /// Algorithm 1, lines 1–2, at the start of round `round`: the users' DTs
+  /// receive the round's attention data (perfect, or lagged) and the DTEC
+  /// re-estimates ΔR_k, Δf_k from the previous round's feedback.
+  void begin_round(int round, const world::PhysicalWorld& world);
+
+  /// The twin's N_{k,a}(t) for slot `slot` of the current round.
+  const gaze::TileCounts& tiles(int slot, int user) const;
+
+  /// Executes an allocation in the twin for slot `slot`.
+  void predict(int slot, const model::Allocation& allocation, model::SlotOutcome& out) const;
+
+  /// Records the physical feedback of one executed slot.
+  void record_feedback(const world::Feedback& feedback);
+
+  double rate_bias_estimate(int user) const { return rate_bias_[static_cast<std::size_t>(user)]; }
+  double cpu_bias_estimate(int user) const { return cpu_bias_[static_cast<std::size_t>(user)]; }
+  double channel_gain_estimate() const { return config_.channel_gain_estimate; }
+  /// Effective rate R_k − ΔR_k and CPU f_k − Δf_k the twin expects.
+  double expected_rate_bps(int user, double bandwidth_hz) const;
+  double expected_cpu_hz(int user, double cpu_hz) const;
+
+  /// Full state, for checkpoints.
+  struct State {
+    int round_first_slot;
+    std::vector<gaze::TileCounts> round_tiles;
+    std::vector<double> rate_bias, cpu_bias, rate_sum, cpu_sum;
+    int feedback_count;
+  };
+  State state() const;
+  void set_state(const State& s);
+
+private:
+  const model::SystemParams& params_;
+  TwinConfig config_;
+  int round_first_slot_ = 0;
+  std::vector<gaze::TileCounts> round_tiles_;  ///< [slot in round · K + user]
+  std::vector<double> rate_bias_, cpu_bias_;   ///< ρ̂_R,k, ρ̂_f,k
+  std::vector<double> rate_sum_, cpu_sum_;     ///< this round's feedback
+  int feedback_count_ = 0;
+};
+
+}  // namespace dtec::twin

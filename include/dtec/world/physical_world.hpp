@@ -1,0 +1,85 @@
+#pragma once
+/// The physical world: the ground truth the twins drift away from (SPEC
+/// section 4). True attention data, a fresh Rayleigh power gain every slot,
+/// and true biases that drift: the real rate is (1 − ρ_R,k)·R_k (eq. 5) and
+/// the real CPU (1 − ρ_f,k)·f_k. Drift model: docs/model.md.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "dtec/config/config.hpp"
+#include "dtec/gaze/gaze.hpp"
+#include "dtec/model/system.hpp"
+#include "dtec/util/rng.hpp"
+
+namespace dtec::world {
+
+/// What the physical system reports back after executing a slot.
+struct Feedback {
+  std::vector<double> channel_gain;        ///< CSI measured after the slot, h_k(t)
+  std::vector<double> rate_bias_fraction;  ///< 1 − achieved rate / R_k(h_k(t))
+  std::vector<double> cpu_bias_fraction;   ///< 1 − achieved CPU / f_k
+};
+
+/// Drift state of the biases (exposed for checkpoints and tests).
+struct DriftState {
+  std::vector<double> rate_level;   ///< OU state of ρ_R,k
+  std::vector<double> rate_regime;  ///< regime mean of ρ_R,k
+  std::vector<double> cpu_level;    ///< OU state of ρ_f,k
+  double cpu_regime = 0;            ///< server-wide background load (regime mean of ρ_f)
+};
+
+class PhysicalWorld {
+public:
+  /// `trace` holds the true N_{k,a} of every slot the run may reach.
+  PhysicalWorld(const model::SystemParams& params, const WorldConfig& config,
+                std::shared_ptr<const gaze::AttentionTrace> trace, std::uint64_t seed);
+
+  /// Back to slot 0 with fresh streams for `seed`.
+  void reset(std::uint64_t seed);
+
+  /// Advances to slot `slot` (must be the next one): draws h_k(t) and moves
+  /// the biases one step.
+  void begin_slot(int slot);
+
+  /// Executes an allocation with the true tiles, gains and biases; also
+  /// fills the feedback the DTEC receives.
+  void execute(const model::Allocation& allocation, model::SlotOutcome& out);
+
+  int slot() const { return slot_; }
+  int slots_available() const { return trace_->slots; }
+  const gaze::TileCounts& tiles(int user) const { return trace_->at(slot_, user); }
+  /// Attention data of any slot, for the users' DT update.
+  const gaze::TileCounts& attention_data(int slot, int user) const {
+    return trace_->at(slot, user);
+  }
+  double channel_gain(int user) const { return gain_[static_cast<std::size_t>(user)]; }
+  double rate_bias_fraction(int user) const;
+  double cpu_bias_fraction(int user) const;
+  const Feedback& feedback() const { return feedback_; }
+  const DriftState& drift() const { return drift_; }
+
+  /// Full state, for checkpoints.
+  struct State {
+    int slot;
+    std::vector<double> gain;
+    DriftState drift;
+    Rng::State fading, rate_drift, cpu_drift;
+  };
+  State state() const;
+  void set_state(const State& s);
+
+private:
+  void step_drift();
+
+  const model::SystemParams& params_;
+  WorldConfig config_;
+  std::shared_ptr<const gaze::AttentionTrace> trace_;
+  Rng fading_, rate_drift_, cpu_drift_;
+  int slot_ = -1;
+  std::vector<double> gain_;
+  DriftState drift_;
+  Feedback feedback_;
+};
+
+}  // namespace dtec::world

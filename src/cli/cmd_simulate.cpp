@@ -1,0 +1,91 @@
+// `dtec simulate` / `dtec run`: the continual loop with a policy, writing
+// metrics.csv, summary.json and the resolved config.toml.
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <unistd.h>
+
+#include "dtec/baseline/policy.hpp"
+#include "dtec/cli/cli.hpp"
+#include "dtec/config/config.hpp"
+#include "dtec/experiment/simulation.hpp"
+#include "dtec/util/error.hpp"
+
+namespace dtec::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string config;
+  std::string algorithm;
+  int rounds = 0;
+  std::uint64_t seed = 1;
+  std::string out;
+  bool force = false;
+};
+
+void run_simulate(const SimulateArgs& a) {
+  const Config config = load_config(a.config);
+  auto policy = baseline::make_baseline(a.algorithm, config);
+  if (!policy) {
+    throw InputError(fmt::format("--algorithm: unknown algorithm '{}' (expected one of: {})",
+                                 a.algorithm, baseline::kBaselineNames));
+  }
+  experiment::RunOptions options;
+  options.algorithm = a.algorithm;
+  options.rounds = a.rounds;
+  options.seed = a.seed;
+  options.out_dir = a.out.empty() ? fmt::format("out/{}-seed{}", a.algorithm, a.seed) : a.out;
+  options.force = a.force;
+  options.progress = ::isatty(STDERR_FILENO) != 0;
+  experiment::prepare_output_dir(options.out_dir, options.force);
+
+  const long long slots = static_cast<long long>(a.rounds) * config.system.slots_per_round;
+  if (slots > 2'000'000'000LL) throw InputError("--rounds: too many slots for one run");
+  auto trace = experiment::make_attention_trace(config, static_cast<int>(slots), a.seed);
+  env::DtecEnv env(config, trace);
+  const experiment::RunResult result = experiment::simulate(config, options, *policy, env);
+  experiment::write_outputs(config, options, result);
+
+  const auto summary = experiment::summary_json(config, options, result);
+  const auto& all = summary["all_rounds"];
+  std::printf(
+      "%s, %d rounds, seed %llu: reward %.3f, latency %.1f ms, delivery rate %.4f, QoE %.3f, "
+      "hfQoE %.4f, desync %.2f ms (%.1f s)\n",
+      a.algorithm.c_str(), a.rounds, static_cast<unsigned long long>(a.seed),
+      all["reward"].get<double>(), all["latency_ms"].get<double>(),
+      all["delivery_rate"].get<double>(), all["qoe"].get<double>(), all["hfqoe"].get<double>(),
+      all["desync_ms"].get<double>(), result.wall_s);
+  std::printf("outputs: %s/{metrics.csv,summary.json,config.toml}\n",
+              options.out_dir.string().c_str());
+}
+
+void add_common(CLI::App* cmd, const std::shared_ptr<SimulateArgs>& a) {
+  cmd->add_option("--config", a->config, "configuration file (TOML)")->required();
+  cmd->add_option("--rounds", a->rounds, "DT-update rounds to run")
+      ->required()
+      ->check(CLI::Range(1, 100000000));
+  cmd->add_option("--seed", a->seed, "run seed (default 1)");
+  cmd->add_option("--out", a->out, "output directory (default out/ALGORITHM-seedS)");
+  cmd->add_flag("--force", a->force, "overwrite the results of a finished run in --out");
+}
+
+}  // namespace
+
+void add_simulate_commands(CLI::App& app) {
+  auto sim_args = std::make_shared<SimulateArgs>();
+  auto* sim = app.add_subcommand(
+      "simulate", "Run the continual loop with a baseline policy (alias of `run`)");
+  add_common(sim, sim_args);
+  sim->add_option("--policy", sim_args->algorithm, "avg2k | avg")->required();
+  sim->callback([sim_args] { run_simulate(*sim_args); });
+
+  auto run_args = std::make_shared<SimulateArgs>();
+  auto* run = app.add_subcommand("run", "Run the continual loop of Algorithm 1 with an algorithm");
+  add_common(run, run_args);
+  run->add_option("--algorithm", run_args->algorithm, "avg2k | avg")->required();
+  run->callback([run_args] { run_simulate(*run_args); });
+}
+
+}  // namespace dtec::cli

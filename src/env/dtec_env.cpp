@@ -1,0 +1,204 @@
+#include "dtec/env/dtec_env.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "dtec/model/equations.hpp"
+
+namespace dtec::env {
+namespace {
+
+constexpr int kFeaturesPerUser = 14;
+constexpr double kLatencyClip = 10.0;  ///< latencies enter the state as T/T_th, at most this
+constexpr double kShareFloor = 1e-3;   ///< keeps every share positive and 0/0 impossible
+// Shares are scaled by this so that rounding can never push Σ over the budget.
+constexpr double kBudgetSafety = 1.0 - 1e-12;
+
+float clip_latency(double t_over_th) {
+  if (!(t_over_th < kLatencyClip)) return static_cast<float>(kLatencyClip);  // also +∞
+  return static_cast<float>(t_over_th);
+}
+
+}  // namespace
+
+DtecEnv::DtecEnv(const Config& config, std::shared_ptr<const gaze::AttentionTrace> trace)
+    : config_(config),
+      params_(config.system),
+      world_(params_, config.world, std::move(trace), 0),
+      twin_(params_, config.twin),
+      physical_fairness_(config.system.users, config.system.hfqoe_horizon,
+                         config.system.hfqoe_window_slots),
+      twin_fairness_(config.system.users, config.system.hfqoe_horizon,
+                     config.system.hfqoe_window_slots),
+      allocation_(config.system.users),
+      physical_(config.system.users),
+      twin_outcome_(config.system.users) {
+  const int users = params_.users();
+  state_dim_ = kFeaturesPerUser * users + 1;
+  state_.assign(static_cast<std::size_t>(state_dim_), 0.0f);
+  qoe_scratch_.assign(static_cast<std::size_t>(users), 0.0);
+  previous_tiles_.assign(static_cast<std::size_t>(users), {0, 0, 0});
+  const SystemConfig& s = params_.config;
+  // Largest QoE a user can have: every tile at level 3 and full resolution.
+  qoe_scale_ = model::psnr_db(true, s.psnr_epsilon) * model::kLevels *
+               std::log(model::tile_bits(s.resolution_uhd, s.tile_bits_max) / s.tile_bits_th);
+  for (int k = 0; k < users; ++k) {
+    rate_scale_.push_back(model::user_rate_bps(params_, k, s.bandwidth_max_hz, 1.0));
+  }
+}
+
+std::span<const float> DtecEnv::reset(std::uint64_t seed) {
+  world_.reset(seed);
+  twin_.reset();
+  physical_fairness_.reset();
+  twin_fairness_.reset();
+  slot_ = 0;
+  for (auto& u : twin_outcome_.users) u = model::UserOutcome{};
+  for (auto& u : physical_.users) u = model::UserOutcome{};
+  for (double& b : allocation_.bandwidth_hz) b = 0;
+  for (double& f : allocation_.cpu_hz) f = 0;
+  world_.begin_slot(0);
+  twin_.begin_round(0, world_);
+  for (int k = 0; k < params_.users(); ++k) previous_tiles_[k] = twin_.tiles(0, k);
+  write_state();
+  return state_;
+}
+
+void DtecEnv::map_action(std::span<const float> action, model::Allocation& out) const {
+  const int users = params_.users();
+  if (static_cast<int>(action.size()) != action_dim()) {
+    throw std::invalid_argument("DtecEnv::map_action: action has " + std::to_string(action.size()) +
+                                " values, expected " + std::to_string(action_dim()));
+  }
+  auto unit = [&](int i) {
+    const float x = action[static_cast<std::size_t>(i)];
+    if (std::isnan(x)) {
+      throw std::invalid_argument("DtecEnv::map_action: NaN in actor output at index " +
+                                  std::to_string(i));
+    }
+    return (std::clamp(static_cast<double>(x), -1.0, 1.0) + 1.0) / 2.0;  // ±∞ clamp safely
+  };
+  double bw_total = 0, cpu_total = 0;
+  for (int k = 0; k < users; ++k) {
+    auto& r = out.resolution[k];
+    for (int a = 0; a < 2; ++a) {
+      const double lo = params_.resolution_lo(a), hi = params_.resolution_hi(a);
+      r[a] = lo + unit(4 * k + a) * (hi - lo);
+    }
+    r[2] = params_.config.resolution_uhd;
+    out.bandwidth_hz[k] = unit(4 * k + 2) + kShareFloor;
+    out.cpu_hz[k] = unit(4 * k + 3) + kShareFloor;
+    bw_total += out.bandwidth_hz[k];
+    cpu_total += out.cpu_hz[k];
+  }
+  const double bw_unit = kBudgetSafety * params_.config.bandwidth_max_hz / bw_total;
+  const double cpu_unit = kBudgetSafety * params_.config.cpu_max_hz / cpu_total;
+  for (int k = 0; k < users; ++k) {
+    out.bandwidth_hz[k] *= bw_unit;
+    out.cpu_hz[k] *= cpu_unit;
+  }
+}
+
+StepResult DtecEnv::step(std::span<const float> action) {
+  map_action(action, allocation_);
+  return step_allocation(allocation_);
+}
+
+StepResult DtecEnv::step_allocation(const model::Allocation& a) {
+  if (slot_ >= world_.slots_available()) {
+    throw std::out_of_range("DtecEnv::step: the attention trace has no slot " +
+                            std::to_string(slot_));
+  }
+  if (&a != &allocation_) allocation_ = a;  // keeps the last allocation for the state
+  const int users = params_.users();
+  const SystemConfig& s = params_.config;
+
+  // Execute in the DT environment (learning signal) and in the physical world.
+  twin_.predict(slot_, a, twin_outcome_);
+  world_.execute(a, physical_);
+  twin_.record_feedback(world_.feedback());
+
+  for (int k = 0; k < users; ++k) qoe_scratch_[k] = twin_outcome_.users[k].qoe;
+  const double twin_hf = twin_fairness_.update(qoe_scratch_);
+  for (int k = 0; k < users; ++k) qoe_scratch_[k] = physical_.users[k].qoe;
+  const double phys_hf = physical_fairness_.update(qoe_scratch_);
+
+  info_.slot = slot_;
+  info_.round = round();
+  info_.physical = &physical_;
+  info_.twin = &twin_outcome_;
+  info_.twin_hfqoe = twin_hf;
+  info_.physical_hfqoe = phys_hf;
+  info_.twin_reward = model::reward(twin_outcome_.qoe_sum, twin_outcome_.qoe_penalties,
+                                    model::hfqoe_penalty(twin_hf, s.hfqoe_th), s.penalty_qoe,
+                                    s.penalty_hfqoe);
+  info_.physical_reward = model::reward(physical_.qoe_sum, physical_.qoe_penalties,
+                                        model::hfqoe_penalty(phys_hf, s.hfqoe_th), s.penalty_qoe,
+                                        s.penalty_hfqoe);
+  double desync = 0;
+  int finite = 0;
+  info_.infinite_latencies = 0;
+  for (int k = 0; k < users; ++k) {
+    const double tp = physical_.users[k].t_total_s, tt = twin_outcome_.users[k].t_total_s;
+    if (!std::isfinite(tp)) ++info_.infinite_latencies;
+    if (std::isfinite(tp) && std::isfinite(tt)) {
+      desync += std::abs(tt - tp);
+      ++finite;
+    }
+  }
+  info_.desync_s = finite > 0 ? desync / finite : 0.0;
+
+  for (int k = 0; k < users; ++k) previous_tiles_[k] = twin_.tiles(slot_, k);
+  advance();
+
+  StepResult r;
+  r.state = state_;
+  r.reward = info_.twin_reward;
+  r.truncated = slot_ % s.slots_per_round == 0;
+  r.info = &info_;
+  return r;
+}
+
+void DtecEnv::advance() {
+  ++slot_;
+  if (slot_ >= world_.slots_available()) return;  // the run is over; no next state to draw
+  world_.begin_slot(slot_);
+  if (slot_ % params_.config.slots_per_round == 0) {
+    // Algorithm 1, lines 1–2: DT update at the start of every round.
+    twin_.begin_round(round(), world_);
+    physical_fairness_.begin_round();
+    twin_fairness_.begin_round();
+  }
+  write_state();
+}
+
+void DtecEnv::write_state() {
+  // Eq. (12): D_k(t−1), D_k(t), D_e(t) and the latencies, per user, from the
+  // twin (the last slot's values where the current ones are not known yet).
+  const int users = params_.users();
+  const SystemConfig& s = params_.config;
+  const double n = s.tiles();
+  float* x = state_.data();
+  for (int k = 0; k < users; ++k) {
+    const auto& prev = previous_tiles_[k];
+    const auto& now = twin_.tiles(slot_, k);
+    const auto& last = twin_outcome_.users[k];
+    for (int a = 0; a < 3; ++a) *x++ = static_cast<float>(prev[a] / n);
+    *x++ = static_cast<float>(last.qoe / qoe_scale_);
+    for (int a = 0; a < 3; ++a) *x++ = static_cast<float>(now[a] / n);
+    const double effective_rate =
+        (1.0 - twin_.rate_bias_estimate(k)) * last.rate_bps;  // R_k − ΔR_k of the last slot
+    *x++ = static_cast<float>(effective_rate / rate_scale_[k]);
+    *x++ = static_cast<float>(allocation_.cpu_hz[k] / s.cpu_max_hz);
+    *x++ = static_cast<float>(twin_.rate_bias_estimate(k));
+    *x++ = static_cast<float>(twin_.cpu_bias_estimate(k));
+    *x++ = clip_latency(last.t_download_s / s.deadline_s);
+    *x++ = clip_latency(last.t_render_s / s.deadline_s);
+    *x++ = clip_latency(last.t_total_s / s.deadline_s);
+  }
+  *x++ = static_cast<float>(twin_fairness_.value());
+}
+
+}  // namespace dtec::env

@@ -1,0 +1,125 @@
+#include "dtec/world/physical_world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace dtec::world {
+namespace {
+
+/// One step of an Ornstein–Uhlenbeck process discretised per slot, with
+/// stationary standard deviation `stationary_std` around `mean`.
+double ou_step(double x, double mean, double reversion, double stationary_std, Rng& rng) {
+  const double keep = 1.0 - reversion;
+  const double innovation = stationary_std * std::sqrt(1.0 - keep * keep);
+  return mean + keep * (x - mean) + innovation * rng.normal();
+}
+
+}  // namespace
+
+PhysicalWorld::PhysicalWorld(const model::SystemParams& params, const WorldConfig& config,
+                             std::shared_ptr<const gaze::AttentionTrace> trace, std::uint64_t seed)
+    : params_(params), config_(config), trace_(std::move(trace)) {
+  if (!trace_ || trace_->users != params_.users()) {
+    throw std::invalid_argument("PhysicalWorld: attention trace has " +
+                                std::to_string(trace_ ? trace_->users : 0) + " users, system has " +
+                                std::to_string(params_.users()));
+  }
+  const auto k = static_cast<std::size_t>(params_.users());
+  gain_.assign(k, 1.0);
+  feedback_.channel_gain.assign(k, 1.0);
+  feedback_.rate_bias_fraction.assign(k, 0.0);
+  feedback_.cpu_bias_fraction.assign(k, 0.0);
+  reset(seed);
+}
+
+void PhysicalWorld::reset(std::uint64_t seed) {
+  fading_ = make_rng(seed, RngStream::kFading);
+  rate_drift_ = make_rng(seed, RngStream::kRateDrift);
+  cpu_drift_ = make_rng(seed, RngStream::kCpuDrift);
+  const auto k = static_cast<std::size_t>(params_.users());
+  drift_.rate_level.assign(k, config_.rate_bias_mean);
+  drift_.rate_regime.assign(k, config_.rate_bias_mean);
+  drift_.cpu_level.assign(k, config_.cpu_bias_mean);
+  drift_.cpu_regime = config_.cpu_bias_mean;
+  slot_ = -1;
+}
+
+void PhysicalWorld::step_drift() {
+  const int users = params_.users();
+  // Regime changes first: a rate-bias shift per user (e.g. a new obstacle),
+  // and a server-wide background CPU load.
+  for (int k = 0; k < users; ++k) {
+    if (rate_drift_.bernoulli(config_.rate_regime_rate_per_slot)) {
+      drift_.rate_regime[k] =
+          rate_drift_.uniform(config_.rate_regime_range[0], config_.rate_regime_range[1]);
+    }
+    drift_.rate_level[k] = ou_step(drift_.rate_level[k], drift_.rate_regime[k],
+                                   config_.rate_bias_reversion, config_.rate_bias_noise_std,
+                                   rate_drift_);
+  }
+  if (cpu_drift_.bernoulli(config_.cpu_regime_rate_per_slot)) {
+    drift_.cpu_regime = cpu_drift_.uniform(config_.cpu_regime_range[0], config_.cpu_regime_range[1]);
+  }
+  for (int k = 0; k < users; ++k) {
+    drift_.cpu_level[k] = ou_step(drift_.cpu_level[k], drift_.cpu_regime,
+                                  config_.cpu_bias_reversion, config_.cpu_bias_noise_std,
+                                  cpu_drift_);
+  }
+}
+
+void PhysicalWorld::begin_slot(int slot) {
+  if (slot != slot_ + 1) {
+    throw std::logic_error("PhysicalWorld::begin_slot: slots must advance one at a time");
+  }
+  if (slot >= trace_->slots) {
+    throw std::out_of_range("PhysicalWorld::begin_slot: slot " + std::to_string(slot) +
+                            " is past the attention trace (" + std::to_string(trace_->slots) +
+                            " slots)");
+  }
+  slot_ = slot;
+  for (double& h : gain_) h = fading_.exponential();  // Rayleigh fading: unit-mean power gain
+  step_drift();
+}
+
+double PhysicalWorld::rate_bias_fraction(int user) const {
+  return std::clamp(drift_.rate_level[static_cast<std::size_t>(user)], 0.0, config_.bias_max);
+}
+
+double PhysicalWorld::cpu_bias_fraction(int user) const {
+  return std::clamp(drift_.cpu_level[static_cast<std::size_t>(user)], 0.0, config_.bias_max);
+}
+
+void PhysicalWorld::execute(const model::Allocation& a, model::SlotOutcome& out) {
+  const int users = params_.users();
+  for (int k = 0; k < users; ++k) {
+    const double h = gain_[k];
+    const double rate = model::user_rate_bps(params_, k, a.bandwidth_hz[k], h);
+    const double rho_r = rate_bias_fraction(k), rho_f = cpu_bias_fraction(k);
+    out.users[k] = model::evaluate_user(params_, k, tiles(k), a.resolution[k], a.bandwidth_hz[k],
+                                        a.cpu_hz[k], h, rho_r * rate, rho_f * a.cpu_hz[k]);
+    feedback_.channel_gain[k] = h;
+    feedback_.rate_bias_fraction[k] = rho_r;
+    feedback_.cpu_bias_fraction[k] = rho_f;
+  }
+  model::summarise(params_, out);
+}
+
+PhysicalWorld::State PhysicalWorld::state() const {
+  return State{slot_, gain_, drift_, fading_.state(), rate_drift_.state(), cpu_drift_.state()};
+}
+
+void PhysicalWorld::set_state(const State& s) {
+  if (s.gain.size() != gain_.size() || s.drift.rate_level.size() != gain_.size()) {
+    throw std::invalid_argument("PhysicalWorld::set_state: wrong number of users");
+  }
+  slot_ = s.slot;
+  gain_ = s.gain;
+  drift_ = s.drift;
+  fading_.set_state(s.fading);
+  rate_drift_.set_state(s.rate_drift);
+  cpu_drift_.set_state(s.cpu_drift);
+}
+
+}  // namespace dtec::world
