@@ -20,7 +20,7 @@ struct SimulateArgs {
   std::string config;
   std::string algorithm;
   int rounds = 0;
-  std::uint64_t seed = 1;
+  std::int64_t seed = 1;
   std::string out;
   bool force = false;
 };
@@ -35,7 +35,7 @@ void run_simulate(const SimulateArgs& a) {
   experiment::RunOptions options;
   options.algorithm = a.algorithm;
   options.rounds = a.rounds;
-  options.seed = a.seed;
+  options.seed = static_cast<std::uint64_t>(a.seed);
   options.out_dir = a.out.empty() ? fmt::format("out/{}-seed{}", a.algorithm, a.seed) : a.out;
   options.force = a.force;
   options.progress = ::isatty(STDERR_FILENO) != 0;
@@ -66,7 +66,8 @@ void add_common(CLI::App* cmd, const std::shared_ptr<SimulateArgs>& a) {
   cmd->add_option("--rounds", a->rounds, "DT-update rounds to run")
       ->required()
       ->check(CLI::Range(1, 100000000));
-  cmd->add_option("--seed", a->seed, "run seed (default 1)");
+  cmd->add_option("--seed", a->seed, "run seed, a non-negative integer (default 1)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", a->out, "output directory (default out/ALGORITHM-seedS)");
   cmd->add_flag("--force", a->force, "overwrite the results of a finished run in --out");
 }

@@ -1,0 +1,107 @@
+#include "dtec/experiment/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "../support/trace_fixture.hpp"
+#include "dtec/util/error.hpp"
+
+namespace dtec::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("dtec-test-" + name + "-" +
+                                                  std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+RunResult run_policy(const Config& c, const std::string& name, int rounds, std::uint64_t seed) {
+  auto trace = make_attention_trace(c, rounds * c.system.slots_per_round, seed);
+  env::DtecEnv env(c, trace);
+  auto policy = baseline::make_baseline(name, c);
+  RunOptions o;
+  o.algorithm = name;
+  o.rounds = rounds;
+  o.seed = seed;
+  return simulate(c, o, *policy, env);
+}
+
+TEST(Simulation, DeterministicForASeed) {
+  const Config c = default_config();
+  const auto a = run_policy(c, "avg", 5, 3);
+  const auto b = run_policy(c, "avg", 5, 3);
+  const auto other = run_policy(c, "avg", 5, 4);
+  EXPECT_EQ(metrics_csv(a.rounds), metrics_csv(b.rounds));
+  EXPECT_NE(metrics_csv(a.rounds), metrics_csv(other.rounds));
+  ASSERT_EQ(a.rounds.size(), 5u);
+}
+
+TEST(Simulation, TwoKBaselineDeliversAndMatchesThePapersLevel) {
+  // SPEC: the 2K baseline's reward "fluctuates around 53" (Fig. 4 text),
+  // with delivery ≥ 0.99 under the default calibration.
+  const Config c = default_config();
+  const auto r = run_policy(c, "avg2k", 20, 1);
+  double reward = 0, delivery = 0;
+  for (const auto& m : r.rounds) {
+    reward += m.reward / 20;
+    delivery += m.delivery_rate / 20;
+    EXPECT_LE(m.hfqoe, 1.0);
+  }
+  EXPECT_GT(reward, 50.0);
+  EXPECT_LT(reward, 56.0);
+  EXPECT_GE(delivery, 0.99);
+}
+
+TEST(Simulation, MetricsCsvHasTheDocumentedColumns) {
+  const Config c = default_config();
+  const auto r = run_policy(c, "avg2k", 2, 1);
+  const std::string csv = metrics_csv(r.rounds);
+  EXPECT_EQ(csv.rfind("round,reward,latency_ms,delivery_rate,qoe,hfqoe,twin_reward,desync_ms,", 0),
+            0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+}
+
+TEST(Simulation, OutputsAreWrittenAndAFinishedRunIsNotOverwritten) {
+  const Config c = default_config();
+  const fs::path dir = temp_dir("outputs");
+  prepare_output_dir(dir, false);
+  RunOptions o;
+  o.algorithm = "avg2k";
+  o.rounds = 2;
+  o.seed = 1;
+  o.out_dir = dir;
+  write_outputs(c, o, run_policy(c, "avg2k", 2, 1));
+  EXPECT_TRUE(fs::exists(dir / "metrics.csv"));
+  EXPECT_TRUE(fs::exists(dir / "summary.json"));
+  const Config back = load_config((dir / "config.toml").string());
+  EXPECT_EQ(to_toml(back), to_toml(c));
+  EXPECT_THROW(prepare_output_dir(dir, false), InputError);
+  EXPECT_NO_THROW(prepare_output_dir(dir, true));
+  std::ofstream(dir / "file") << "x";
+  EXPECT_THROW(prepare_output_dir(dir / "file", false), InputError);
+  fs::remove_all(dir);
+}
+
+TEST(Simulation, CacheMustMatchTheConfiguration) {
+  Config c = default_config();
+  const fs::path dir = temp_dir("cache");
+  fs::create_directories(dir);
+  auto trace = make_attention_trace(c, 300, 1);
+  gaze::save_trace(dir / "t.bin", *trace);
+  c.gaze.source = "cache";
+  c.gaze.cache_file = (dir / "t.bin").string();
+  EXPECT_EQ(make_attention_trace(c, 300, 1)->counts, trace->counts);
+  EXPECT_THROW(make_attention_trace(c, 301, 1), InputError);  // too short
+  Config other = c;
+  other.system.frames_per_gop = 8;  // tiled differently
+  EXPECT_THROW(make_attention_trace(other, 300, 1), InputError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace dtec::experiment

@@ -1,0 +1,89 @@
+#include "dtec/twin/digital_twin.hpp"
+
+#include <gtest/gtest.h>
+
+#include "../support/trace_fixture.hpp"
+
+namespace dtec::twin {
+namespace {
+
+TEST(Twin, PerfectAndLaggedAttention) {
+  Config c = default_config();
+  c.system.slots_per_round = 10;
+  const model::SystemParams p(c.system);
+  world::PhysicalWorld w(p, c.world, test::table3_trace(4, 100), 1);
+  DigitalTwin perfect(p, c.twin);
+  c.twin.attention_prediction = "lag";
+  c.twin.attention_lag_slots = 3;
+  DigitalTwin lagged(p, c.twin);
+  perfect.begin_round(2, w);
+  lagged.begin_round(2, w);
+  for (int t = 20; t < 30; ++t) {
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(perfect.tiles(t, k), w.attention_data(t, k));
+      EXPECT_EQ(lagged.tiles(t, k), w.attention_data(t - 3, k));
+    }
+  }
+  EXPECT_THROW(perfect.tiles(30, 0), std::out_of_range);
+}
+
+TEST(Twin, BiasEstimateIsThePreviousRoundsMeanFeedback) {
+  Config c = default_config();
+  c.system.slots_per_round = 10;
+  const model::SystemParams p(c.system);
+  world::PhysicalWorld w(p, c.world, test::table3_trace(4, 100), 1);
+  DigitalTwin twin(p, c.twin);
+  twin.begin_round(0, w);
+  EXPECT_EQ(twin.rate_bias_estimate(0), 0.0);  // no feedback yet
+  model::Allocation a(4);
+  for (int k = 0; k < 4; ++k) {
+    a.resolution[k] = {0.2, 0.4, 1};
+    a.bandwidth_hz[k] = 2.5e6;
+    a.cpu_hz[k] = 3.75e9;
+  }
+  model::SlotOutcome out(4);
+  double rate_sum = 0, cpu_sum = 0;
+  for (int t = 0; t < 10; ++t) {
+    w.begin_slot(t);
+    w.execute(a, out);
+    twin.record_feedback(w.feedback());
+    rate_sum += w.rate_bias_fraction(1);
+    cpu_sum += w.cpu_bias_fraction(1);
+  }
+  twin.begin_round(1, w);
+  EXPECT_NEAR(twin.rate_bias_estimate(1), rate_sum / 10, 1e-15);
+  EXPECT_NEAR(twin.cpu_bias_estimate(1), cpu_sum / 10, 1e-15);
+
+  c.twin.bias_estimator = "none";
+  DigitalTwin blind(p, c.twin);
+  blind.record_feedback(w.feedback());
+  blind.begin_round(1, w);
+  EXPECT_EQ(blind.rate_bias_estimate(1), 0.0);
+}
+
+TEST(Twin, PredictsWithTheGainEstimateAndItsBiases) {
+  Config c = default_config();
+  c.system.slots_per_round = 10;
+  c.twin.channel_gain_estimate = 0.8;
+  const model::SystemParams p(c.system);
+  world::PhysicalWorld w(p, c.world, test::table3_trace(4, 100), 1);
+  DigitalTwin twin(p, c.twin);
+  twin.begin_round(0, w);
+  model::Allocation a(4);
+  for (int k = 0; k < 4; ++k) {
+    a.resolution[k] = {0.25, 0.5, 1};
+    a.bandwidth_hz[k] = 2e6 + k * 1e5;
+    a.cpu_hz[k] = 3e9 + k * 1e8;
+  }
+  model::SlotOutcome out(4);
+  twin.predict(3, a, out);
+  for (int k = 0; k < 4; ++k) {
+    const auto e = model::evaluate_user(p, k, w.attention_data(3, k), a.resolution[k],
+                                        a.bandwidth_hz[k], a.cpu_hz[k], 0.8, 0, 0);
+    EXPECT_DOUBLE_EQ(out.users[k].t_total_s, e.t_total_s);
+    EXPECT_DOUBLE_EQ(twin.expected_rate_bps(k, a.bandwidth_hz[k]), e.rate_bps);
+  }
+}
+
+}  // namespace
+}  // namespace dtec::twin
