@@ -1,0 +1,196 @@
+#include "dtec/replay/replay_buffer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "binary_io.hpp"
+#include "dtec/replay/priority.hpp"
+
+namespace dtec::replay {
+
+namespace {
+constexpr std::array<char, 8> kMagic = {'d', 't', 'e', 'c', 'R', 'P', 'L', 'Y'};
+constexpr std::uint32_t kLayoutVersion = 1;
+
+const ReplayConfig& validated(const ReplayConfig& config) {
+  config.validate();
+  return config;
+}
+}  // namespace
+
+ReplayBuffer::ReplayBuffer(const ReplayConfig& config, std::size_t state_dim,
+                           std::size_t action_dim)
+    : config_(validated(config)), store_(config.capacity, state_dim, action_dim) {
+  if (prioritized()) {
+    sum_ = SumTree(config.capacity);
+    min_ = MinTree(config.capacity);
+  }
+}
+
+void ReplayBuffer::set_priority(std::size_t slot, double priority) {
+  const double leaf = sampling_weight(priority, config_.beta1);
+  sum_.set(slot, leaf);
+  min_.set(slot, leaf);
+  max_priority_ = std::max(max_priority_, priority);
+}
+
+std::size_t ReplayBuffer::add(std::span<const float> state, std::span<const float> action,
+                              float reward, std::span<const float> next_state, bool terminated) {
+  const std::size_t slot = store_.write(state, action, reward, next_state, terminated);
+  // The max priority makes every new transition likely to be replayed at
+  // least once before its TD error is known (Schaul et al.).
+  if (prioritized()) set_priority(slot, max_priority_);
+  return slot;
+}
+
+double ReplayBuffer::sampling_weight_at(std::size_t slot) const {
+  if (slot >= size()) throw std::out_of_range("ReplayBuffer::sampling_weight_at: slot not stored");
+  return prioritized() ? sum_.get(slot) : 1.0;
+}
+
+void ReplayBuffer::sample(std::size_t batch_size, Rng& rng, SampleBatch& out) {
+  const std::size_t n = size();
+  if (n == 0) throw std::logic_error("ReplayBuffer::sample: the buffer is empty");
+  if (batch_size == 0) throw std::invalid_argument("ReplayBuffer::sample: batch_size must be >= 1");
+  const std::size_t s_dim = store_.state_dim();
+  const std::size_t a_dim = store_.action_dim();
+  if (out.batch_size != batch_size || out.state_dim != s_dim || out.action_dim != a_dim)
+    out.resize(batch_size, s_dim, a_dim);
+  const double beta2 = current_beta2();
+  ++sample_calls_;
+
+  if (!prioritized()) {
+    for (std::size_t b = 0; b < batch_size; ++b) {
+      out.indices[b] = static_cast<std::uint32_t>(rng.uniform_index(n));
+      out.weights[b] = 1.0f;
+    }
+  } else {
+    const double total = sum_.total();
+    const double m = static_cast<double>(n);
+    // The largest weight belongs to the smallest P(m); dividing by it keeps
+    // every weight in (0, 1] so that it only ever scales updates down.
+    const double max_weight = importance_weight(min_.min() / total, m, beta2);
+    const double segment = total / static_cast<double>(batch_size);
+    for (std::size_t b = 0; b < batch_size; ++b) {
+      const double u = config_.stratified
+                           ? (static_cast<double>(b) + rng.uniform01()) * segment
+                           : rng.uniform01() * total;
+      const std::size_t slot = sum_.find_prefix(u);
+      out.indices[b] = static_cast<std::uint32_t>(slot);
+      out.weights[b] =
+          static_cast<float>(importance_weight(sum_.get(slot) / total, m, beta2) / max_weight);
+    }
+  }
+
+  for (std::size_t b = 0; b < batch_size; ++b) {
+    const std::size_t slot = out.indices[b];
+    const auto state = store_.state(slot);
+    const auto action = store_.action(slot);
+    const auto next_state = store_.next_state(slot);
+    std::copy(state.begin(), state.end(), out.states.begin() + static_cast<std::ptrdiff_t>(b * s_dim));
+    std::copy(action.begin(), action.end(),
+              out.actions.begin() + static_cast<std::ptrdiff_t>(b * a_dim));
+    std::copy(next_state.begin(), next_state.end(),
+              out.next_states.begin() + static_cast<std::ptrdiff_t>(b * s_dim));
+    out.rewards[b] = store_.reward(slot);
+    out.terminated[b] = store_.terminated(slot);
+    // Counted for every kind (branch-free, and n(m) is informative); only
+    // kFreshness reads it. Once per appearance: a slot drawn twice counts 2.
+    store_.count_replay(slot);
+  }
+}
+
+void ReplayBuffer::update_priorities(std::span<const std::uint32_t> indices,
+                                     std::span<const float> td_errors) {
+  if (indices.size() != td_errors.size())
+    throw std::invalid_argument("ReplayBuffer::update_priorities: " +
+                                std::to_string(indices.size()) + " indices but " +
+                                std::to_string(td_errors.size()) + " TD errors");
+  // Check everything before changing anything, so a bad entry leaves the
+  // priorities as they were. Done for every kind so the same input fails the
+  // same way whichever replay is configured.
+  const std::size_t n = size();
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    if (indices[k] >= n)
+      throw std::out_of_range("ReplayBuffer::update_priorities: indices[" + std::to_string(k) +
+                              "] = " + std::to_string(indices[k]) + " is not a stored slot (size " +
+                              std::to_string(n) + ")");
+    if (!std::isfinite(td_errors[k]))
+      throw std::domain_error("ReplayBuffer::update_priorities: td_errors[" + std::to_string(k) +
+                              "] (slot " + std::to_string(indices[k]) + ") is " +
+                              std::to_string(td_errors[k]) +
+                              "; the critic has diverged");
+  }
+  if (!prioritized()) return;
+  if (config_.kind == ReplayKind::kFreshness) {
+    for (std::size_t k = 0; k < indices.size(); ++k)
+      set_priority(indices[k], freshness_priority(td_errors[k], store_.replay_count(indices[k]),
+                                                  config_.mu, config_.epsilon3));
+  } else {
+    for (std::size_t k = 0; k < indices.size(); ++k)
+      set_priority(indices[k], per_priority(td_errors[k], config_.epsilon2));
+  }
+}
+
+void ReplayBuffer::save(std::ostream& os) const {
+  binary::write_array(os, std::span<const char>(kMagic));
+  binary::write<std::uint32_t>(os, kLayoutVersion);
+  binary::write<std::uint8_t>(os, static_cast<std::uint8_t>(config_.kind));
+  binary::write<double>(os, config_.beta1);
+  binary::write<double>(os, max_priority_);
+  binary::write<std::uint64_t>(os, sample_calls_);
+  store_.save(os);
+  if (prioritized()) binary::write_array(os, sum_.leaves().first(size()));
+}
+
+void ReplayBuffer::load(std::istream& is) {
+  // Load into a fresh buffer and move it in: all or nothing.
+  ReplayBuffer fresh(config_, store_.state_dim(), store_.action_dim());
+  fresh.load_into_empty(is);
+  *this = std::move(fresh);
+}
+
+void ReplayBuffer::load_into_empty(std::istream& is) {
+  std::array<char, 8> magic{};
+  binary::read_array(is, std::span<char>(magic), "header");
+  if (magic != kMagic) throw std::runtime_error("replay checkpoint: not a replay buffer section");
+  const auto version = binary::read<std::uint32_t>(is, "header");
+  if (version != kLayoutVersion)
+    throw std::runtime_error("replay checkpoint: layout version " + std::to_string(version) +
+                             ", expected " + std::to_string(kLayoutVersion));
+  const auto kind = binary::read<std::uint8_t>(is, "header");
+  if (kind != static_cast<std::uint8_t>(config_.kind))
+    throw std::runtime_error("replay checkpoint: written by replay kind " + std::to_string(kind) +
+                             ", this buffer is " + std::string(to_string(config_.kind)));
+  // The leaves hold p^β1: with another β1 they would be wrong.
+  const auto beta1 = binary::read<double>(is, "header");
+  if (beta1 != config_.beta1)
+    throw std::runtime_error("replay checkpoint: written with beta1 = " + std::to_string(beta1) +
+                             ", this buffer has " + std::to_string(config_.beta1));
+  max_priority_ = binary::read<double>(is, "header");
+  if (!(max_priority_ > 0.0) || !std::isfinite(max_priority_))
+    throw std::runtime_error("replay checkpoint: max priority is not finite and positive");
+  sample_calls_ = binary::read<std::uint64_t>(is, "header");
+  store_.load(is);
+  if (!prioritized()) return;
+
+  const std::size_t n = size();
+  std::vector<double> leaves(capacity(), 0.0);
+  binary::read_array(is, std::span<double>(leaves).first(n), "priorities");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(leaves[i] > 0.0) || !std::isfinite(leaves[i]))
+      throw std::runtime_error("replay checkpoint: priority of slot " + std::to_string(i) +
+                               " is not finite and positive");
+  sum_.assign(leaves);
+  // Unused slots must not win the minimum.
+  std::fill(leaves.begin() + static_cast<std::ptrdiff_t>(n), leaves.end(),
+            std::numeric_limits<double>::infinity());
+  min_.assign(leaves);
+}
+
+}  // namespace dtec::replay
