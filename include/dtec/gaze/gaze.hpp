@@ -8,9 +8,11 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dtec/config/config.hpp"
+#include "dtec/gaze/tile_counts.hpp"
 
 namespace dtec::gaze {
 
@@ -24,12 +26,21 @@ struct GazeSample {
   double gaze_y = 0.5;     ///< column 7
 };
 
-/// Reads one gaze file. Other columns are ignored. A malformed line throws
-/// InputError "FILE:LINE: what was expected".
+/// Reads one gaze file (rules in docs/gaze.md). Other columns are ignored;
+/// only trailing empty lines are skipped. A malformed line throws
+/// InputError "FILE:LINE: what was expected, got what"; a missing, empty or
+/// directory path throws InputError naming the file.
 std::vector<GazeSample> read_gaze_file(const std::filesystem::path& path);
 
-/// Writes one gaze file in the same format, atomically.
-void write_gaze_file(const std::filesystem::path& path, std::span<const GazeSample> samples);
+/// Same, from text already in memory; `name` is used in messages.
+std::vector<GazeSample> parse_gaze_text(std::string_view text, std::string_view name);
+
+/// Writes one gaze file in the same format, atomically: 8 columns
+/// (timestamp = frame / frame_rate_hz in s, frame, 0, head x, head y, 0,
+/// gaze x, gaze y), doubles in shortest round-trip form so that reading the
+/// file back gives the same samples bit for bit.
+void write_gaze_file(const std::filesystem::path& path, std::span<const GazeSample> samples,
+                     double frame_rate_hz = 30.0);
 
 /// One (viewer, video) file of a data set.
 struct GazeFileRef {
@@ -44,12 +55,16 @@ struct GazeFileRef {
 std::vector<GazeFileRef> list_dataset(const std::filesystem::path& dir);
 
 /// Synthetic viewing behaviour of one (viewer, video): fixations, saccades
-/// and smooth pursuit, with behaviour parameters that change between videos.
-/// Deterministic in (seed, viewer, video).
+/// and smooth pursuit, with behaviour parameters that change between videos
+/// and a personal bias per viewer (model in docs/gaze.md). `viewer` and
+/// `video` are 1-based (viewer 1 is folder p001). Deterministic in
+/// (seed, viewer, video).
 std::vector<GazeSample> synthesize_video(const GazeConfig& config, std::uint64_t seed, int viewer,
                                          int video);
 
-/// Writes `viewers` × `videos` synthetic files under `dir/Gaze_txt_files/`.
+/// Writes `viewers` × `videos` synthetic files under `dir/Gaze_txt_files/`:
+/// `pNNN/vNNN.txt`, zero-padded to at least 3 digits (wider when the count
+/// needs it) so that list_dataset's order is (viewer, video) order.
 void write_synthetic_dataset(const std::filesystem::path& dir, const GazeConfig& config,
                              int viewers, int videos, std::uint64_t seed);
 
@@ -65,10 +80,14 @@ struct TilingParams {
   int neighbourhood_radius = 1;
   bool operator==(const TilingParams&) const = default;
 };
+
+/// The tiling of a run: I, J, F from `config.system`, FoV and neighbourhood
+/// from `config.gaze`. Throws InputError for an unknown neighbourhood.
 TilingParams tiling_params(const Config& config);
 
-/// N_{k,1}, N_{k,2}, N_{k,3} of one user and slot; they sum to N = I·J.
-using TileCounts = std::array<std::uint16_t, 3>;
+/// Throws InputError unless the tiling is usable (I, J, F ≥ 1, I·J ≤ 65535,
+/// FoV in (0°, 360°] × (0°, 180°], radius ≥ 0).
+void validate_tiling(const TilingParams& p);
 
 /// Index (row·J + col) of the FoV tile holding the gaze point; the FoV is
 /// centred on the head direction, longitude wraps, gaze outside the FoV is
@@ -91,14 +110,18 @@ struct AttentionTrace {
   }
 };
 
-/// Long traces from a data set: per user, files chosen uniformly at random
-/// (with replacement) and concatenated until `slots` GoPs are filled.
+/// Long traces from a data set: per user (0..K−1 in order, one
+/// kGazeAssembly stream of `seed`), files chosen uniformly at random (with
+/// replacement) and concatenated until `slots` GoPs of F frames are filled;
+/// a GoP may span two files, the rest of the last file is dropped. Each file
+/// is parsed at most once.
 AttentionTrace build_trace(std::span<const GazeFileRef> files, const TilingParams& p, int users,
                            int slots, std::uint64_t seed);
 
 /// The same from the in-memory synthetic data set of `config.gaze`
 /// (synthetic_viewers × synthetic_videos, synthesised with `data_seed`):
-/// identical to write_synthetic_dataset + list_dataset + build_trace.
+/// identical to write_synthetic_dataset + list_dataset + build_trace, but
+/// only the videos drawn are synthesised (each once).
 AttentionTrace build_synthetic_trace(const Config& config, int users, int slots,
                                      std::uint64_t data_seed, std::uint64_t assembly_seed);
 
