@@ -10,6 +10,7 @@
 #include "dtec/baseline/policy.hpp"
 #include "dtec/cli/cli.hpp"
 #include "dtec/config/config.hpp"
+#include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/simulation.hpp"
 #include "dtec/util/error.hpp"
 
@@ -27,11 +28,7 @@ struct SimulateArgs {
 
 void run_simulate(const SimulateArgs& a) {
   const Config config = load_config(a.config);
-  auto policy = baseline::make_baseline(a.algorithm, config);
-  if (!policy) {
-    throw InputError(fmt::format("--algorithm: unknown algorithm '{}' (expected one of: {})",
-                                 a.algorithm, baseline::kBaselineNames));
-  }
+  auto policy = experiment::make_policy(a.algorithm, config);
   experiment::RunOptions options;
   options.algorithm = a.algorithm;
   options.rounds = a.rounds;
@@ -79,13 +76,15 @@ void add_simulate_commands(CLI::App& app) {
   auto* sim = app.add_subcommand(
       "simulate", "Run the continual loop with a baseline policy (alias of `run`)");
   add_common(sim, sim_args);
-  sim->add_option("--policy", sim_args->algorithm, "avg2k | avg")->required();
+  sim->add_option("--policy", sim_args->algorithm, "policy name (see --help of run)")->required();
   sim->callback([sim_args] { run_simulate(*sim_args); });
 
   auto run_args = std::make_shared<SimulateArgs>();
   auto* run = app.add_subcommand("run", "Run the continual loop of Algorithm 1 with an algorithm");
   add_common(run, run_args);
-  run->add_option("--algorithm", run_args->algorithm, "avg2k | avg")->required();
+  run->add_option("--algorithm", run_args->algorithm,
+                  "one of: " + std::string(experiment::policy_names()))
+      ->required();
   run->callback([run_args] { run_simulate(*run_args); });
 }
 
