@@ -304,6 +304,18 @@ void describe_gaze(V& v, S& c) {
           Range{1, 1000});
   v.field("synthetic_video_duration_s", c.synthetic_video_duration_s,
           "synthetic video length range (s)", Range{0.1, 1e6});
+  v.field("synthetic_fixation_mean_s", c.synthetic_fixation_mean_s,
+          "range of a video's mean fixation duration (s)", Range{0.01, 10});
+  v.field("synthetic_explore_prob", c.synthetic_explore_prob,
+          "range of a video's probability that a saccade explores a new region", kUnit);
+  v.field("synthetic_pursuit_prob", c.synthetic_pursuit_prob,
+          "range of a video's probability of smooth pursuit after a fixation", kUnit);
+  v.field("synthetic_gaze_spread_deg", c.synthetic_gaze_spread_deg,
+          "range of a video's std of the gaze-in-head offset (deg)", Range{0, 90});
+  v.field("synthetic_head_speed_dps", c.synthetic_head_speed_dps,
+          "range of a video's head drift speed std (deg/s)", Range{0, 360});
+  v.field("synthetic_head_turn_rate_hz", c.synthetic_head_turn_rate_hz,
+          "range of a video's rate of large head turns (1/s)", Range{0, 10});
 }
 
 template <class V, class S>
@@ -425,6 +437,14 @@ void validate(const Config& c) {
         "world.cpu_regime_range: expected lo <= hi");
   check(c.gaze.synthetic_video_duration_s[0] <= c.gaze.synthetic_video_duration_s[1], c,
         "gaze.synthetic_video_duration_s: expected lo <= hi");
+  for (const auto& [name, r] : {std::pair{"synthetic_fixation_mean_s", c.gaze.synthetic_fixation_mean_s},
+                                 std::pair{"synthetic_explore_prob", c.gaze.synthetic_explore_prob},
+                                 std::pair{"synthetic_pursuit_prob", c.gaze.synthetic_pursuit_prob},
+                                 std::pair{"synthetic_gaze_spread_deg", c.gaze.synthetic_gaze_spread_deg},
+                                 std::pair{"synthetic_head_speed_dps", c.gaze.synthetic_head_speed_dps},
+                                 std::pair{"synthetic_head_turn_rate_hz", c.gaze.synthetic_head_turn_rate_hz}}) {
+    check(r[0] <= r[1], c, fmt::format("gaze.{}: expected lo <= hi", name));
+  }
   check(c.gaze.source != "dataset" || !c.gaze.dataset_dir.empty(), c,
         "gaze.dataset_dir: required when gaze.source = \"dataset\"");
   check(c.gaze.source != "cache" || !c.gaze.cache_file.empty(), c,

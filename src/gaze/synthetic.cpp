@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -16,17 +17,9 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 
-/// Ranges the behaviour of a video is drawn from. A video's content sets
-/// how people watch it, so these are shared by every viewer of the video;
-/// the spread between videos is what makes a concatenated trace
-/// non-stationary.
-struct VideoRanges {
-  double fixation_mean_s[2] = {0.25, 0.50};    ///< mean fixation duration
-  double explore_prob[2] = {0.30, 0.75};       ///< a saccade goes to a new region (else corrective)
-  double pursuit_prob[2] = {0.05, 0.35};       ///< a fixation is followed by smooth pursuit
-  double spread_deg[2] = {8, 20};              ///< std of gaze-in-head offset (longitude)
-  double head_speed_dps[2] = {3, 20};          ///< std of the head's drift velocity
-  double head_turn_rate_hz[2] = {0.02, 0.15};  ///< rate of large head turns
+/// Spread of the head's latitude centre and of a video's salient region
+/// (the behaviour ranges themselves are configuration: GazeConfig).
+struct VideoShape {
   double head_lat_std_deg[2] = {4, 12};        ///< std of head latitude around its centre
   double head_lat_centre_std_deg = 4;          ///< head latitude centre ~ N(0, this)
   double content_bias_std_deg = 3;             ///< salient region off the head centre ~ N(0, this)
@@ -88,16 +81,20 @@ std::uint64_t stream_of(std::uint64_t kind, std::uint64_t a, std::uint64_t b) {
   return x;
 }
 
-VideoBehaviour video_behaviour(std::uint64_t seed, int video) {
-  const VideoRanges r;
+double draw(Rng& rng, const std::array<double, 2>& range) {
+  return rng.uniform(range[0], range[1]);
+}
+
+VideoBehaviour video_behaviour(const GazeConfig& c, std::uint64_t seed, int video) {
+  const VideoShape r;
   Rng rng(seed, stream_of(1, static_cast<std::uint64_t>(video), 0));
   VideoBehaviour b{};
-  b.fixation_mean_s = draw(rng, r.fixation_mean_s);
-  b.explore_prob = draw(rng, r.explore_prob);
-  b.pursuit_prob = draw(rng, r.pursuit_prob);
-  b.spread_deg = draw(rng, r.spread_deg);
-  b.head_speed_dps = draw(rng, r.head_speed_dps);
-  b.head_turn_rate_hz = draw(rng, r.head_turn_rate_hz);
+  b.fixation_mean_s = draw(rng, c.synthetic_fixation_mean_s);
+  b.explore_prob = draw(rng, c.synthetic_explore_prob);
+  b.pursuit_prob = draw(rng, c.synthetic_pursuit_prob);
+  b.spread_deg = draw(rng, c.synthetic_gaze_spread_deg);
+  b.head_speed_dps = draw(rng, c.synthetic_head_speed_dps);
+  b.head_turn_rate_hz = draw(rng, c.synthetic_head_turn_rate_hz);
   b.head_lat_centre_deg = r.head_lat_centre_std_deg * rng.normal();
   b.head_lat_std_deg = draw(rng, r.head_lat_std_deg);
   b.bias_lon_deg = r.content_bias_std_deg * rng.normal();
@@ -336,7 +333,7 @@ std::vector<GazeSample> synthesize_video(const GazeConfig& config, std::uint64_t
   const double duration =
       rng.uniform(config.synthetic_video_duration_s[0], config.synthetic_video_duration_s[1]);
   const auto frames = std::max<std::int64_t>(1, std::llround(duration * fr));
-  Viewing viewing(video_behaviour(seed, video), viewer_bias(seed, viewer), rng, 1.0 / fr);
+  Viewing viewing(video_behaviour(config, seed, video), viewer_bias(seed, viewer), rng, 1.0 / fr);
   std::vector<GazeSample> out(static_cast<std::size_t>(frames));
   for (std::int64_t i = 0; i < frames; ++i) out[static_cast<std::size_t>(i)] = viewing.frame(i);
   return out;

@@ -69,6 +69,15 @@ struct GazeConfig {
   int synthetic_videos = 208;
   double synthetic_frame_rate_hz = 30;
   std::array<double, 2> synthetic_video_duration_s = {20, 70};
+  // Ranges each synthetic video's viewing behaviour is drawn from (shared by
+  // every viewer of the video; the spread between videos makes a
+  // concatenated trace non-stationary). docs/gaze.md.
+  std::array<double, 2> synthetic_fixation_mean_s = {0.25, 0.50};
+  std::array<double, 2> synthetic_explore_prob = {0.30, 0.75};
+  std::array<double, 2> synthetic_pursuit_prob = {0.05, 0.35};
+  std::array<double, 2> synthetic_gaze_spread_deg = {8, 20};
+  std::array<double, 2> synthetic_head_speed_dps = {3, 20};
+  std::array<double, 2> synthetic_head_turn_rate_hz = {0.02, 0.15};
 };
 
 /// The physical world's drift (SPEC section 4; docs/model.md). Biases are
