@@ -1,6 +1,8 @@
 #include "dtec/cli/cli.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 
 #include <cstdio>
 #include <exception>
@@ -10,9 +12,17 @@
 namespace dtec::cli {
 
 int run_cli(int argc, char** argv) {
+  // Logs go to stderr so that stdout carries only results (JSON, summaries).
+  spdlog::set_default_logger(spdlog::stderr_color_mt("dtec"));
+  spdlog::set_pattern("[%H:%M:%S] %v");
   CLI::App app{"dtec: digital-twin-empowered edge computing for immersive VR (FPER-CDDPG)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "dtec 0.1.0");
+  bool quiet = false;
+  app.add_flag("-q,--quiet", quiet, "log warnings and errors only");
+  app.parse_complete_callback([&quiet] {
+    spdlog::set_level(quiet ? spdlog::level::warn : spdlog::level::info);
+  });
   add_eval_command(app);
   add_simulate_commands(app);
   add_gaze_commands(app);

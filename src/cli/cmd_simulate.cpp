@@ -1,6 +1,7 @@
 // `dtec simulate` / `dtec run`: the continual loop with a policy, writing
 // metrics.csv, summary.json and the resolved config.toml.
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <cstdio>
 #include <memory>
@@ -40,10 +41,13 @@ void run_simulate(const SimulateArgs& a) {
 
   const long long slots = static_cast<long long>(a.rounds) * config.system.slots_per_round;
   if (slots > 2'000'000'000LL) throw InputError("--rounds: too many slots for one run");
+  spdlog::info("{}: attention data for {} users x {} slots from gaze.source = \"{}\"",
+               a.algorithm, config.system.users, slots, config.gaze.source);
   auto trace = experiment::make_attention_trace(config, static_cast<int>(slots), a.seed);
   env::DtecEnv env(config, trace);
   const experiment::RunResult result = experiment::simulate(config, options, *policy, env);
   experiment::write_outputs(config, options, result);
+  spdlog::info("{}: {} rounds done in {:.2f} s", a.algorithm, a.rounds, result.wall_s);
 
   const auto summary = experiment::summary_json(config, options, result);
   const auto& all = summary["all_rounds"];

@@ -4,6 +4,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -21,7 +23,8 @@ std::string errno_text() { return std::strerror(errno); }
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view contents) {
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  std::string tmpl = (dir / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
+  // fmt rather than operator+: GCC 12 warns falsely (-Wrestrict) on "." + string.
+  std::string tmpl = (dir / fmt::format(".{}.tmp.XXXXXX", path.filename().string())).string();
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) {
     throw InputError(path.string() + ": cannot create a file in " + dir.string() + " (" +
