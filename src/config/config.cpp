@@ -50,7 +50,7 @@ public:
       : table_(table), section_(std::move(section)), file_(std::move(file)) {}
 
   template <class Int>
-    requires std::is_integral_v<Int>
+    requires(std::is_integral_v<Int> && !std::is_same_v<Int, bool>)
   void field(std::string_view key, Int& value, std::string_view /*help*/, Range range) {
     const toml::node* node = take(key);
     if (!node) return;
@@ -81,6 +81,17 @@ public:
     }
     value = *v;
   }
+
+  void field(std::string_view key, bool& value, std::string_view /*help*/, const Choices&) {
+    const toml::node* node = take(key);
+    if (!node) return;
+    auto v = node->value_exact<bool>();
+    if (!v) fail(node, key, "true or false", describe(*node));
+    value = *v;
+  }
+
+  /// Child tables of this section are described as sections of their own.
+  void skip(std::string_view key) { used_.insert(std::string(key)); }
 
   template <std::size_t N>
   void field(std::string_view key, std::array<double, N>& value, std::string_view /*help*/,
@@ -183,7 +194,7 @@ public:
   void begin(std::string_view section) { out_ += fmt::format("\n[{}]\n", section); }
 
   template <class Int>
-    requires std::is_integral_v<Int>
+    requires(std::is_integral_v<Int> && !std::is_same_v<Int, bool>)
   void field(std::string_view key, const Int& v, std::string_view help, Range) {
     line(key, fmt::format("{}", v), help);
   }
@@ -192,6 +203,9 @@ public:
   }
   void field(std::string_view key, const std::string& v, std::string_view help, const Choices&) {
     line(key, quoted(v), help);
+  }
+  void field(std::string_view key, const bool& v, std::string_view help, const Choices&) {
+    line(key, v ? "true" : "false", help);
   }
   template <std::size_t N>
   void field(std::string_view key, const std::array<double, N>& v, std::string_view help, Range) {
@@ -360,6 +374,42 @@ void describe_baseline(V& v, S& c) {
           "avg baseline: twin latency <= (1 - margin) T_th", Range{0, 1, false, true});
 }
 
+template <class V, class S>
+void describe_agent_profile(V& v, S& c) {
+  v.field("gamma", c.gamma, "gamma, discount factor", Range{0, 1, false, true});
+  v.field("tau", c.tau, "varsigma, Polyak coefficient of the target networks", Range{0, 1, true, false});
+  v.field("actor_learning_rate", c.actor_learning_rate, "varrho_chi, actor Adam step", Range{0, 1, true, false});
+  v.field("critic_learning_rate", c.critic_learning_rate, "varrho_Q, critic Adam step", Range{0, 1, true, false});
+  v.field("hidden_layers", c.hidden_layers, "hidden layers of actor and critic", Range{1, 16});
+  v.field("hidden_units", c.hidden_units, "units per hidden layer", Range{1, 8192});
+  v.field("batch_size", c.batch_size, "B, mini-batch size", Range{1, 65536});
+  v.field("buffer_size", c.buffer_size, "M, replay capacity (transitions)", Range{1, 1e8});
+  v.field("learning_starts", c.learning_starts, "transitions stored before the first update",
+          Range{1, 1e9});
+  v.field("train_freq", c.train_freq, "gradient updates per slot", Range{0, 1000});
+  v.field("alpha", c.alpha, "beta_1, degree of prioritisation (PER, FPER)", kUnit);
+  v.field("beta", c.beta, "beta_2, importance-sampling correction (PER, FPER)", kUnit);
+  v.field("epsilon", c.epsilon, "epsilon_2 of p = |delta| + epsilon_2 (PER)", Range{1e-12, 1e6});
+  v.field("freshness_epsilon", c.freshness_epsilon, "epsilon_3 of p = mu^n |delta| + epsilon_3 (FPER)",
+          Range{1e-12, 1e6});
+  v.field("mu", c.mu, "mu, freshness discount (FPER)", Range{0, 1, true, false});
+  v.field("stratified", c.stratified, "stratified proportional sampling", Choices{});
+  v.field("noise_std_start", c.noise_std_start, "Gaussian action noise std at slot 0", kNonNegative);
+  v.field("noise_std_end", c.noise_std_end, "Gaussian action noise std after the decay", kNonNegative);
+  v.field("noise_decay_slots", c.noise_decay_slots, "slots of the linear noise decay", Range{0, 2e9});
+  v.field("reward_scale", c.reward_scale, "critic learns (r - reward_offset) * reward_scale", kPositive);
+  v.field("reward_offset", c.reward_offset, "see reward_scale", kAny);
+  v.field("max_grad_norm", c.max_grad_norm, "gradient-norm clipping (0: off)", kNonNegative);
+  v.field("offline_rounds", c.offline_rounds, "offline DDPG: rounds of twin data it trains on",
+          Range{1, 1e7});
+}
+
+template <class V, class S>
+void describe_agent(V& v, S& c) {
+  v.field("default_profile", c.default_profile, "profile a run uses without --profile",
+          Choices{"paper", "tuned"});
+}
+
 template <class Fn>
 void for_each_section(Fn&& fn) {
   fn("system", [](auto& v, auto& c) { describe_system(v, c.system); });
@@ -367,6 +417,9 @@ void for_each_section(Fn&& fn) {
   fn("world", [](auto& v, auto& c) { describe_world(v, c.world); });
   fn("twin", [](auto& v, auto& c) { describe_twin(v, c.twin); });
   fn("baseline", [](auto& v, auto& c) { describe_baseline(v, c.baseline); });
+  fn("agent", [](auto& v, auto& c) { describe_agent(v, c.agent); });
+  fn("agent.paper", [](auto& v, auto& c) { describe_agent_profile(v, c.agent.paper); });
+  fn("agent.tuned", [](auto& v, auto& c) { describe_agent_profile(v, c.agent.tuned); });
 }
 
 void check(bool ok, const Config& c, const std::string& what) {
@@ -378,10 +431,25 @@ void check(bool ok, const Config& c, const std::string& what) {
 std::string_view to_string(FairnessHorizon h) { return kHorizonChoices.at(static_cast<int>(h)); }
 std::string_view to_string(NoiseMode m) { return kNoiseChoices.at(static_cast<int>(m)); }
 
-Config default_config() { return Config{}; }
+Config default_config() {
+  Config c;
+  // The profile that learns on the DTEC environment (docs/learning.md).
+  c.agent.tuned.actor_learning_rate = 1e-4;
+  c.agent.tuned.critic_learning_rate = 1e-3;
+  c.agent.tuned.gamma = 0.5;
+  c.agent.tuned.reward_offset = 50.0;
+  c.agent.tuned.reward_scale = 0.1;
+  return c;
+}
+
+const AgentConfig& AgentProfiles::profile(std::string_view name) const {
+  if (name == "paper") return paper;
+  if (name == "tuned") return tuned;
+  throw InputError("unknown agent profile '" + std::string(name) + "' (expected paper or tuned)");
+}
 
 Config parse_config(std::string_view text, std::string_view name) {
-  Config config;
+  Config config = default_config();
   config.source_name = std::string(name);
   toml::table root;
   try {
@@ -391,14 +459,22 @@ Config parse_config(std::string_view text, std::string_view name) {
                                  e.description()));
   }
   std::set<std::string> known;
+  std::vector<std::string> sections;
+  for_each_section([&](std::string_view section, auto) { sections.emplace_back(section); });
   for_each_section([&](std::string_view section, auto describe) {
-    known.insert(std::string(section));
-    const toml::node* node = root.get(section);
+    known.insert(std::string(section.substr(0, section.find('.'))));
+    const toml::node* node = root.at_path(section).node();
     if (node && !node->is_table()) {
       throw InputError(fmt::format("{}:{}: [{}] must be a table", name, node->source().begin.line,
                                    section));
     }
     Reader reader(node ? node->as_table() : nullptr, std::string(section), std::string(name));
+    for (const std::string& child : sections) {
+      if (child.size() > section.size() && child.starts_with(section) &&
+          child[section.size()] == '.') {
+        reader.skip(std::string_view(child).substr(section.size() + 1));
+      }
+    }
     describe(reader, config);
     reader.finish();
   });

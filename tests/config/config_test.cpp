@@ -77,7 +77,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"system = 3\n", "[system] must be a table"},
         BadCase{"[gaze]\nsource = \"cache\"\n", "gaze.cache_file: required"},
         BadCase{"[world]\nbias_max = 1.0\n", "world.bias_max"},
-        BadCase{"[system]\nuser_positions_m = [[1, 2], [3]]\n", "[x, y] pairs"}));
+        BadCase{"[system]\nuser_positions_m = [[1, 2], [3]]\n", "[x, y] pairs"},
+        BadCase{"[agent.paper]\nstratified = 1\n", "agent.paper.stratified: expected true or false"},
+        BadCase{"[agent.tuned]\nlearnig_rate = 1\n", "unknown key 'agent.tuned.learnig_rate'"},
+        BadCase{"[agent]\ndefault_profile = \"fast\"\n", "agent.default_profile"},
+        BadCase{"[agent.paper]\ngamma = 1.0\n", "agent.paper.gamma: expected a number in [0, 1)"},
+        BadCase{"[agent.other]\ngamma = 0.5\n", "unknown key 'agent.other'"}));
 
 TEST(Config, MissingFileIsInputError) {
   EXPECT_THROW(load_config("/nonexistent/dtec.toml"), InputError);
