@@ -63,7 +63,8 @@ dtec_module(baseline DEPS util config model env)
 dtec_module(oracle   DEPS util config model env baseline)
 dtec_module(nn       DEPS util EXTERNAL Eigen3::Eigen)
 dtec_module(replay   DEPS util)
-dtec_module(experiment DEPS util config env baseline oracle EXTERNAL nlohmann_json::nlohmann_json)
+dtec_module(agent    DEPS util config nn replay)
+dtec_module(experiment DEPS util config env baseline oracle agent EXTERNAL nlohmann_json::nlohmann_json)
 dtec_module(cli      DEPS util config model gaze env baseline experiment
                      EXTERNAL nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)
 

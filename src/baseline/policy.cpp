@@ -2,6 +2,14 @@
 
 namespace dtec::baseline {
 
+env::StepResult Policy::step(env::DtecEnv& env) {
+  if (allocation_.users() != env.params().users()) allocation_.resize(env.params().users());
+  decide(env, allocation_);
+  return env.step_allocation(allocation_);
+}
+
+void Policy::prepare(const Config&, std::shared_ptr<const gaze::AttentionTrace>, std::uint64_t) {}
+
 void average_shares(const model::SystemParams& p, model::Allocation& out) {
   const int users = p.users();
   for (int k = 0; k < users; ++k) {

@@ -11,6 +11,7 @@
 #include "dtec/baseline/policy.hpp"
 #include "dtec/cli/cli.hpp"
 #include "dtec/config/config.hpp"
+#include "dtec/experiment/learner.hpp"
 #include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/simulation.hpp"
 #include "dtec/util/error.hpp"
@@ -24,14 +25,18 @@ struct SimulateArgs {
   int rounds = 0;
   std::int64_t seed = 1;
   std::string out;
+  std::string profile;
   bool force = false;
 };
 
 void run_simulate(const SimulateArgs& a) {
   const Config config = load_config(a.config);
-  auto policy = experiment::make_policy(a.algorithm, config);
+  experiment::check_policy_name(a.algorithm);
+  const std::string profile = a.profile.empty() ? config.agent.default_profile : a.profile;
+  config.agent.profile(profile);  // rejects an unknown profile before any work
   experiment::RunOptions options;
   options.algorithm = a.algorithm;
+  options.profile = profile;
   options.rounds = a.rounds;
   options.seed = static_cast<std::uint64_t>(a.seed);
   options.out_dir = a.out.empty() ? fmt::format("out/{}-seed{}", a.algorithm, a.seed) : a.out;
@@ -39,12 +44,21 @@ void run_simulate(const SimulateArgs& a) {
   options.progress = ::isatty(STDERR_FILENO) != 0;
   experiment::prepare_output_dir(options.out_dir, options.force);
 
-  const long long slots = static_cast<long long>(a.rounds) * config.system.slots_per_round;
+  const long long slots =
+      static_cast<long long>(experiment::rounds_of_data(a.algorithm, config, profile, a.rounds)) *
+      config.system.slots_per_round;
   if (slots > 2'000'000'000LL) throw InputError("--rounds: too many slots for one run");
   spdlog::info("{}: attention data for {} users x {} slots from gaze.source = \"{}\"",
                a.algorithm, config.system.users, slots, config.gaze.source);
-  auto trace = experiment::make_attention_trace(config, static_cast<int>(slots), a.seed);
+  auto trace = experiment::make_attention_trace(config, static_cast<int>(slots), options.seed);
   env::DtecEnv env(config, trace);
+  auto policy = experiment::make_policy(
+      a.algorithm, config, {profile, options.seed, env.state_dim(), env.action_dim()});
+  if (experiment::learner_kind(a.algorithm) == experiment::LearnerKind::kOfflineDdpg) {
+    spdlog::info("ddpg: offline training on {} rounds of twin data",
+                 config.agent.profile(profile).offline_rounds);
+  }
+  policy->prepare(config, trace, options.seed);
   const experiment::RunResult result = experiment::simulate(config, options, *policy, env);
   experiment::write_outputs(config, options, result);
   spdlog::info("{}: {} rounds done in {:.2f} s", a.algorithm, a.rounds, result.wall_s);
@@ -71,6 +85,9 @@ void add_common(CLI::App* cmd, const std::shared_ptr<SimulateArgs>& a) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", a->out, "output directory (default out/ALGORITHM-seedS)");
   cmd->add_flag("--force", a->force, "overwrite the results of a finished run in --out");
+  cmd->add_option("--profile", a->profile,
+                  "agent hyper-parameters: paper | tuned (default: agent.default_profile)")
+      ->check(CLI::IsMember({"paper", "tuned"}));
 }
 
 }  // namespace

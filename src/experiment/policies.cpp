@@ -1,17 +1,39 @@
 #include "dtec/experiment/policies.hpp"
 
+#include <algorithm>
+#include <stdexcept>
 #include <string>
 
+#include "dtec/experiment/learner.hpp"
 #include "dtec/util/error.hpp"
 
 namespace dtec::experiment {
 
-std::string_view policy_names() { return "avg2k, avg"; }
+std::string_view policy_names() { return "fper-cddpg, per-cddpg, cddpg, ddpg, avg, avg2k"; }
 
-std::unique_ptr<baseline::Policy> make_policy(std::string_view name, const Config& config) {
-  if (auto p = baseline::make_baseline(name, config)) return p;
+void check_policy_name(std::string_view name) {
+  if (baseline::make_baseline(name, default_config()) || learner_kind(name)) return;
   throw InputError("--algorithm: unknown algorithm '" + std::string(name) +
                    "' (expected one of: " + std::string(policy_names()) + ")");
+}
+
+std::unique_ptr<baseline::Policy> make_policy(std::string_view name, const Config& config,
+                                              const PolicyOptions& options) {
+  if (auto p = baseline::make_baseline(name, config)) return p;
+  if (auto kind = learner_kind(name)) {
+    return std::make_unique<LearnerPolicy>(*kind, config.agent.profile(options.profile),
+                                           options.state_dim, options.action_dim, options.seed);
+  }
+  check_policy_name(name);
+  throw std::logic_error("make_policy: '" + std::string(name) + "' is accepted but not built");
+}
+
+int rounds_of_data(std::string_view name, const Config& config, const std::string& profile,
+                   int rounds) {
+  if (learner_kind(name) == LearnerKind::kOfflineDdpg) {
+    return std::max(rounds, config.agent.profile(profile).offline_rounds);
+  }
+  return rounds;
 }
 
 }  // namespace dtec::experiment

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "dtec/experiment/learner.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
 
@@ -116,17 +117,22 @@ RunResult simulate(const Config& config, const RunOptions& options, baseline::Po
   const auto start = std::chrono::steady_clock::now();
   RunResult result;
   result.rounds.reserve(static_cast<std::size_t>(options.rounds));
-  model::Allocation allocation(config.system.users);
   RoundAccumulator acc;
   env.reset(options.seed);
   const int per_round = config.system.slots_per_round;
   for (int round = 0; round < options.rounds; ++round) {
     for (int i = 0; i < per_round; ++i) {
-      policy.decide(env, allocation);
-      const env::StepResult r = env.step_allocation(allocation);
+      const env::StepResult r = policy.step(env);
       acc.add(env, *r.info);
     }
-    result.rounds.push_back(acc.finish(round));
+    RoundMetrics m = acc.finish(round);
+    if (auto* learner = dynamic_cast<LearnerPolicy*>(&policy)) {
+      const LearnerPolicy::Stats st = learner->take_stats();
+      m.critic_loss = st.critic_loss;
+      m.mean_abs_td = st.mean_abs_td;
+      m.updates = st.updates;
+    }
+    result.rounds.push_back(m);
     if (options.progress && ((round + 1) % 50 == 0 || round + 1 == options.rounds)) {
       const double s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -162,14 +168,15 @@ std::string metrics_csv(const std::vector<RoundMetrics>& rounds) {
   std::string out =
       "round,reward,latency_ms,delivery_rate,qoe,hfqoe,twin_reward,desync_ms,twin_latency_ms,"
       "qoe_penalty_rate,hfqoe_penalty_rate,rate_bias_true,rate_bias_est,cpu_bias_true,"
-      "cpu_bias_est,infinite_latencies\n";
+      "cpu_bias_est,infinite_latencies,critic_loss,mean_abs_td,updates\n";
   for (const RoundMetrics& m : rounds) {
     out += fmt::format("{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},"
-                       "{:.6f},{:.6f},{:.6f},{:.6f},{}\n",
+                       "{:.6f},{:.6f},{:.6f},{:.6f},{},{:.6g},{:.6g},{}\n",
                        m.round + 1, m.reward, m.latency_ms, m.delivery_rate, m.qoe, m.hfqoe,
                        m.twin_reward, m.desync_ms, m.twin_latency_ms, m.qoe_penalty_rate,
                        m.hfqoe_penalty_rate, m.rate_bias_true, m.rate_bias_est, m.cpu_bias_true,
-                       m.cpu_bias_est, m.infinite_latencies);
+                       m.cpu_bias_est, m.infinite_latencies, m.critic_loss, m.mean_abs_td,
+                       m.updates);
   }
   return out;
 }
@@ -200,6 +207,7 @@ nlohmann::json summary_json(const Config& config, const RunOptions& options,
   const std::size_t n = result.rounds.size();
   nlohmann::json j;
   j["algorithm"] = options.algorithm;
+  if (!options.profile.empty()) j["profile"] = options.profile;
   j["rounds"] = options.rounds;
   j["seed"] = options.seed;
   j["users"] = config.system.users;

@@ -17,6 +17,16 @@ public:
   virtual std::string_view name() const = 0;
   /// Fills `out` (sized for the env's users). Must not allocate.
   virtual void decide(const env::DtecEnv& env, model::Allocation& out) = 0;
+  /// Runs one slot: decide, then execute in the env. Learning policies
+  /// override it (act, execute, store the transition, train).
+  virtual env::StepResult step(env::DtecEnv& env);
+  /// Called once before a run's first slot with the run's attention data
+  /// (offline training happens here). Default: nothing.
+  virtual void prepare(const Config& config, std::shared_ptr<const gaze::AttentionTrace> trace,
+                       std::uint64_t seed);
+
+private:
+  model::Allocation allocation_;
 };
 
 /// "2K Resolution with Average Allocation": r = 4/9 (2560×1440 of 4K) at

@@ -1,6 +1,8 @@
 #pragma once
 /// Every policy a run accepts, by name (the `--algorithm` / `--policy` values).
+#include <cstdint>
 #include <memory>
+#include <string>
 #include <string_view>
 
 #include "dtec/baseline/policy.hpp"
@@ -8,10 +10,27 @@
 
 namespace dtec::experiment {
 
+/// What a learner needs besides the configuration.
+struct PolicyOptions {
+  std::string profile = "paper";  ///< agent profile (config [agent.PROFILE])
+  std::uint64_t seed = 0;         ///< run seed (the agent draws its own streams from it)
+  int state_dim = 0;              ///< env::DtecEnv::state_dim()
+  int action_dim = 0;             ///< env::DtecEnv::action_dim()
+};
+
 /// Names accepted by make_policy, for messages and help.
 std::string_view policy_names();
 
+/// Throws InputError naming the accepted names unless `name` is one.
+void check_policy_name(std::string_view name);
+
 /// The policy called `name`; throws InputError naming the accepted ones.
-std::unique_ptr<baseline::Policy> make_policy(std::string_view name, const Config& config);
+std::unique_ptr<baseline::Policy> make_policy(std::string_view name, const Config& config,
+                                              const PolicyOptions& options);
+
+/// Rounds of attention data a run of `name` needs (offline DDPG trains on
+/// the first agent.offline_rounds rounds, so it may need more than `rounds`).
+int rounds_of_data(std::string_view name, const Config& config, const std::string& profile,
+                   int rounds);
 
 }  // namespace dtec::experiment

@@ -38,6 +38,9 @@ struct RoundMetrics {
   double cpu_bias_true = 0;
   double cpu_bias_est = 0;
   int infinite_latencies = 0;   ///< (user, slot) pairs with T_k = +∞
+  double critic_loss = 0;       ///< learners: mean critic loss of the round's updates
+  double mean_abs_td = 0;       ///< learners: mean |δ|
+  std::uint64_t updates = 0;    ///< learners: gradient updates in the round
 };
 
 /// Accumulates one round's steps into a RoundMetrics row. No allocation.
@@ -61,6 +64,7 @@ std::shared_ptr<const gaze::AttentionTrace> make_attention_trace(const Config& c
 
 struct RunOptions {
   std::string algorithm;    ///< policy name
+  std::string profile;      ///< agent profile (learners only)
   int rounds = 0;
   std::uint64_t seed = 0;
   std::filesystem::path out_dir;

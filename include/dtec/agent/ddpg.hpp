@@ -1,0 +1,111 @@
+#pragma once
+/// DDPG (Lillicrap et al.) with a swappable replay: uniform (CDDPG), PER
+/// (PER-CDDPG) or FPER (FPER-CDDPG), as in Algorithm 1 of the paper. Generic:
+/// it sees float vectors (normalised states, actions in [−1, 1]) and scalar
+/// rewards, and knows nothing of the system it controls.
+#include <cstdint>
+#include <iosfwd>
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "dtec/config/config.hpp"
+#include "dtec/nn/adam.hpp"
+#include "dtec/nn/mlp.hpp"
+#include "dtec/nn/mlp_gradients.hpp"
+#include "dtec/nn/mlp_workspace.hpp"
+#include "dtec/replay/replay_buffer.hpp"
+#include "dtec/replay/sample_batch.hpp"
+#include "dtec/util/rng.hpp"
+
+namespace dtec::agent {
+
+/// What one gradient update measured.
+struct UpdateStats {
+  bool updated = false;      ///< false before learning_starts transitions
+  double critic_loss = 0;    ///< eq. (criticloss) with importance weights, scaled reward units
+  double actor_q = 0;        ///< mean Q(s, μ(s)) over the batch
+  double mean_abs_td = 0;    ///< mean |δ| (eq. TDerror)
+};
+
+/// Thrown when a loss, gradient, weight or priority becomes non-finite.
+class DivergenceError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Every scratch buffer of one update, allocated once (RLtools style).
+struct TrainingBuffers {
+  replay::SampleBatch batch;
+  Eigen::MatrixXf critic_input;       ///< [s; a] per column
+  Eigen::MatrixXf next_critic_input;  ///< [s'; μ'(s')]
+  Eigen::MatrixXf policy_input;       ///< [s; μ(s)]
+  Eigen::MatrixXf target;             ///< y, 1 × B
+  Eigen::MatrixXf d_q;                ///< ∂loss/∂Q, 1 × B
+  Eigen::MatrixXf d_policy_input;     ///< ∂(−Q)/∂[s; a]
+  std::vector<float> td_error;        ///< δ per sample
+  nn::MlpWorkspace actor_ws, critic_ws, target_actor_ws, target_critic_ws, policy_critic_ws;
+  nn::MlpWorkspace act_ws;            ///< batch 1, action selection
+  nn::MlpGradients actor_grads, critic_grads;
+  Eigen::VectorXf act_out;
+  TrainingBuffers(const nn::Mlp& actor, const nn::Mlp& critic, int batch, int state_dim,
+                  int action_dim);
+};
+
+class DdpgAgent {
+public:
+  /// Networks initialised from `seed`; replay of kind `kind`.
+  DdpgAgent(const AgentConfig& config, replay::ReplayKind kind, int state_dim, int action_dim,
+            std::uint64_t seed);
+
+  /// μ(s), the deterministic policy, into `action`.
+  void act(std::span<const float> state, std::span<float> action);
+
+  /// The action to execute while learning: uniform random before
+  /// learning_starts transitions, then μ(s) + N(0, σ(t)²) clipped to [−1, 1],
+  /// σ decaying linearly from noise_std_start to noise_std_end.
+  void explore(std::span<const float> state, std::span<float> action);
+
+  /// Stores one transition (Algorithm 1, line 10). `terminated` only for a
+  /// true terminal state: a round's end is a truncation and bootstraps.
+  void store(std::span<const float> state, std::span<const float> action, double reward,
+             std::span<const float> next_state, bool terminated);
+
+  /// One gradient update of critic and actor with soft target updates and
+  /// priority updates (Algorithm 1, lines 12–22). Allocates nothing.
+  UpdateStats update();
+
+  /// σ of the exploration noise at the current step.
+  double noise_std() const;
+  std::uint64_t steps() const { return steps_; }     ///< explore() calls
+  std::uint64_t updates() const { return updates_; }  ///< update() calls that trained
+  const replay::ReplayBuffer& replay() const { return replay_; }
+  const nn::Mlp& actor() const { return actor_; }
+  const nn::Mlp& critic() const { return critic_; }
+  const AgentConfig& config() const { return config_; }
+
+  /// Full state (networks, targets, Adam moments, replay with priorities and
+  /// counters, RNG, counters), for checkpoints.
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
+
+private:
+  AgentConfig config_;
+  int state_dim_, action_dim_;
+  nn::Mlp actor_, critic_, target_actor_, target_critic_;
+  nn::Adam actor_opt_, critic_opt_;
+  replay::ReplayBuffer replay_;
+  Rng rng_;
+  TrainingBuffers buf_;
+  std::uint64_t steps_ = 0, updates_ = 0;
+};
+
+/// Layer sizes {in, hidden…, out}.
+std::vector<Eigen::Index> layer_sizes(int in, int out, const AgentConfig& c);
+
+/// The replay configuration of a profile for a replay kind.
+replay::ReplayConfig replay_config(const AgentConfig& c, replay::ReplayKind kind);
+
+}  // namespace dtec::agent

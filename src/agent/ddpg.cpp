@@ -1,0 +1,250 @@
+#include "dtec/agent/ddpg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <istream>
+#include <ostream>
+#include <string>
+
+#include "dtec/nn/finite.hpp"
+#include "dtec/nn/polyak.hpp"
+#include "dtec/nn/serialize.hpp"
+
+namespace dtec::agent {
+namespace {
+
+using Matrix = Eigen::MatrixXf;
+using ConstMap = Eigen::Map<const Matrix>;
+
+nn::AdamConfig adam_config(double learning_rate, const AgentConfig& c) {
+  nn::AdamConfig a;
+  a.learning_rate = learning_rate;
+  a.max_grad_norm = c.max_grad_norm;
+  return a;
+}
+
+constexpr std::uint32_t kMagic = 0x44445047;  // "DDPG"
+constexpr std::uint32_t kVersion = 1;
+
+template <class T>
+void put(std::ostream& out, const T& v) {
+  out.write(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+template <class T>
+T get(std::istream& in) {
+  T v{};
+  in.read(reinterpret_cast<char*>(&v), sizeof(T));
+  if (!in) throw std::runtime_error("DdpgAgent::load: truncated state");
+  return v;
+}
+
+}  // namespace
+
+std::vector<Eigen::Index> layer_sizes(int in, int out, const AgentConfig& c) {
+  std::vector<Eigen::Index> sizes{in};
+  for (int l = 0; l < c.hidden_layers; ++l) sizes.push_back(c.hidden_units);
+  sizes.push_back(out);
+  return sizes;
+}
+
+replay::ReplayConfig replay_config(const AgentConfig& c, replay::ReplayKind kind) {
+  replay::ReplayConfig r;
+  r.capacity = static_cast<std::size_t>(c.buffer_size);
+  r.kind = kind;
+  r.beta1 = c.alpha;
+  r.beta2 = c.beta;
+  r.beta2_final = c.beta;
+  r.epsilon2 = c.epsilon;
+  r.epsilon3 = c.freshness_epsilon;
+  r.mu = c.mu;
+  r.stratified = c.stratified;
+  return r;
+}
+
+TrainingBuffers::TrainingBuffers(const nn::Mlp& actor, const nn::Mlp& critic, int batch,
+                                 int state_dim, int action_dim)
+    : critic_input(state_dim + action_dim, batch),
+      next_critic_input(state_dim + action_dim, batch),
+      policy_input(state_dim + action_dim, batch),
+      target(1, batch),
+      d_q(1, batch),
+      d_policy_input(state_dim + action_dim, batch),
+      td_error(static_cast<std::size_t>(batch)),
+      actor_ws(actor, batch),
+      critic_ws(critic, batch),
+      target_actor_ws(actor, batch),
+      target_critic_ws(critic, batch),
+      policy_critic_ws(critic, batch),
+      act_ws(actor, 1),
+      actor_grads(actor),
+      critic_grads(critic),
+      act_out(action_dim) {
+  this->batch.resize(static_cast<std::size_t>(batch), static_cast<std::size_t>(state_dim),
+                     static_cast<std::size_t>(action_dim));
+}
+
+DdpgAgent::DdpgAgent(const AgentConfig& config, replay::ReplayKind kind, int state_dim,
+                     int action_dim, std::uint64_t seed)
+    : config_(config),
+      state_dim_(state_dim),
+      action_dim_(action_dim),
+      actor_(layer_sizes(state_dim, action_dim, config), nn::Activation::kTanh),
+      critic_(layer_sizes(state_dim + action_dim, 1, config), nn::Activation::kIdentity),
+      target_actor_(actor_),
+      target_critic_(critic_),
+      actor_opt_(actor_, adam_config(config.actor_learning_rate, config)),
+      critic_opt_(critic_, adam_config(config.critic_learning_rate, config)),
+      replay_(replay_config(config, kind), static_cast<std::size_t>(state_dim),
+              static_cast<std::size_t>(action_dim)),
+      rng_(make_rng(seed, RngStream::kAgent)),
+      buf_(actor_, critic_, config.batch_size, state_dim, action_dim) {
+  Rng init = make_rng(seed, RngStream::kPolicy);
+  actor_.initialize(init);
+  critic_.initialize(init);
+  nn::hard_update(target_actor_, actor_);
+  nn::hard_update(target_critic_, critic_);
+}
+
+void DdpgAgent::act(std::span<const float> state, std::span<float> action) {
+  const Eigen::Map<const Eigen::VectorXf> s(state.data(), state_dim_);
+  actor_.infer(s, buf_.act_out, buf_.act_ws);
+  for (int i = 0; i < action_dim_; ++i) action[static_cast<std::size_t>(i)] = buf_.act_out[i];
+}
+
+double DdpgAgent::noise_std() const {
+  if (config_.noise_decay_slots <= 0) return config_.noise_std_end;
+  const double f = std::min(1.0, static_cast<double>(steps_) / config_.noise_decay_slots);
+  return config_.noise_std_start + f * (config_.noise_std_end - config_.noise_std_start);
+}
+
+void DdpgAgent::explore(std::span<const float> state, std::span<float> action) {
+  if (replay_.size() < static_cast<std::size_t>(config_.learning_starts)) {
+    // Warm-up: uniform random actions fill the buffer before learning starts.
+    for (float& a : action) a = static_cast<float>(rng_.uniform(-1.0, 1.0));
+  } else {
+    act(state, action);
+    const double sigma = noise_std();
+    for (float& a : action) {
+      a = static_cast<float>(std::clamp(a + sigma * rng_.normal(), -1.0, 1.0));
+    }
+  }
+  ++steps_;
+}
+
+void DdpgAgent::store(std::span<const float> state, std::span<const float> action, double reward,
+                      std::span<const float> next_state, bool terminated) {
+  const double scaled = (reward - config_.reward_offset) * config_.reward_scale;
+  replay_.add(state, action, static_cast<float>(scaled), next_state, terminated);
+}
+
+UpdateStats DdpgAgent::update() {
+  UpdateStats stats;
+  if (replay_.size() < static_cast<std::size_t>(std::max(config_.learning_starts, 1))) {
+    return stats;
+  }
+  const int b = config_.batch_size;
+  const int s = state_dim_, a = action_dim_;
+  replay::SampleBatch& batch = buf_.batch;
+  replay_.sample(static_cast<std::size_t>(b), rng_, batch);
+  const ConstMap states(batch.states.data(), s, b);
+  const ConstMap actions(batch.actions.data(), a, b);
+  const ConstMap next_states(batch.next_states.data(), s, b);
+
+  // Target value (eq. targetvalue): y = r + γ·Q'(s', χ'(s')), bootstrapping
+  // through truncations.
+  buf_.next_critic_input.topRows(s) = next_states;
+  buf_.next_critic_input.bottomRows(a) = target_actor_.forward(next_states, buf_.target_actor_ws);
+  const auto next_q = target_critic_.forward(buf_.next_critic_input, buf_.target_critic_ws);
+  for (int i = 0; i < b; ++i) {
+    const float not_done = 1.0f - batch.terminated[i];
+    buf_.target(0, i) =
+        batch.rewards[i] + static_cast<float>(config_.gamma) * not_done * next_q(0, i);
+  }
+
+  // Critic (eq. criticloss) with each sample's importance weight.
+  buf_.critic_input.topRows(s) = states;
+  buf_.critic_input.bottomRows(a) = actions;
+  const auto q = critic_.forward(buf_.critic_input, buf_.critic_ws);
+  double loss = 0, abs_td = 0;
+  for (int i = 0; i < b; ++i) {
+    const float delta = buf_.target(0, i) - q(0, i);  // eq. (TDerror)
+    buf_.td_error[static_cast<std::size_t>(i)] = delta;
+    const float w = batch.weights[i];
+    loss += static_cast<double>(w) * delta * delta;
+    abs_td += std::abs(delta);
+    buf_.d_q(0, i) = -2.0f * w * delta / static_cast<float>(b);
+  }
+  loss /= b;
+  if (!std::isfinite(loss)) {
+    throw DivergenceError("critic loss is not finite at update " + std::to_string(updates_ + 1));
+  }
+  critic_.backward(buf_.critic_ws, buf_.d_q, buf_.critic_grads);
+  critic_opt_.step(critic_, buf_.critic_grads);
+  replay_.update_priorities(batch.indices, buf_.td_error);
+
+  // Actor: ascend the weighted sampled policy gradient of Q(s, χ(s)).
+  buf_.policy_input.topRows(s) = states;
+  buf_.policy_input.bottomRows(a) = actor_.forward(states, buf_.actor_ws);
+  const auto policy_q = critic_.forward(buf_.policy_input, buf_.policy_critic_ws);
+  double mean_q = 0;
+  for (int i = 0; i < b; ++i) {
+    mean_q += policy_q(0, i);
+    buf_.d_q(0, i) = -batch.weights[i] / static_cast<float>(b);
+  }
+  critic_.backward_input(buf_.policy_critic_ws, buf_.d_q, buf_.d_policy_input);
+  actor_.backward(buf_.actor_ws, buf_.d_policy_input.bottomRows(a), buf_.actor_grads);
+  actor_opt_.step(actor_, buf_.actor_grads);
+
+  nn::polyak_update(target_actor_, actor_, config_.tau);
+  nn::polyak_update(target_critic_, critic_, config_.tau);
+  ++updates_;
+  if (!std::isfinite(mean_q)) {
+    throw DivergenceError("actor objective is not finite at update " + std::to_string(updates_));
+  }
+  stats.updated = true;
+  stats.critic_loss = loss;
+  stats.actor_q = mean_q / b;
+  stats.mean_abs_td = abs_td / b;
+  return stats;
+}
+
+void DdpgAgent::save(std::ostream& out) const {
+  put(out, kMagic);
+  put(out, kVersion);
+  put(out, static_cast<std::int32_t>(state_dim_));
+  put(out, static_cast<std::int32_t>(action_dim_));
+  nn::save(out, actor_);
+  nn::save(out, critic_);
+  nn::save(out, target_actor_);
+  nn::save(out, target_critic_);
+  nn::save(out, actor_opt_);
+  nn::save(out, critic_opt_);
+  replay_.save(out);
+  for (std::uint64_t w : rng_.state()) put(out, w);
+  put(out, steps_);
+  put(out, updates_);
+}
+
+void DdpgAgent::load(std::istream& in) {
+  if (get<std::uint32_t>(in) != kMagic) throw std::runtime_error("DdpgAgent::load: not an agent state");
+  if (get<std::uint32_t>(in) != kVersion) {
+    throw std::runtime_error("DdpgAgent::load: agent state of another version");
+  }
+  if (get<std::int32_t>(in) != state_dim_ || get<std::int32_t>(in) != action_dim_) {
+    throw std::runtime_error("DdpgAgent::load: state or action dimension differs");
+  }
+  nn::load(in, actor_);
+  nn::load(in, critic_);
+  nn::load(in, target_actor_);
+  nn::load(in, target_critic_);
+  nn::load(in, actor_opt_);
+  nn::load(in, critic_opt_);
+  replay_.load(in);
+  Rng::State st{};
+  for (auto& w : st) w = get<std::uint64_t>(in);
+  rng_.set_state(st);
+  steps_ = get<std::uint64_t>(in);
+  updates_ = get<std::uint64_t>(in);
+}
+
+}  // namespace dtec::agent

@@ -1,0 +1,129 @@
+// Does DDPG learn? A 1-D target-tracking task with a known optimum: the
+// state is a target x ~ U[−1, 1], the action a ∈ [−1, 1], the reward
+// −(a − x)²; the optimal policy is a = x with reward 0. Each replay variant
+// must get within the stated tolerance of the optimum in a bounded number
+// of updates.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <sstream>
+#include <vector>
+
+#include "dtec/agent/ddpg.hpp"
+
+namespace dtec::agent {
+namespace {
+
+AgentConfig small_config() {
+  AgentConfig c;
+  c.gamma = 0.0;  // one-step task: Q is the reward
+  c.tau = 0.05;
+  c.actor_learning_rate = 1e-3;
+  c.critic_learning_rate = 2e-3;
+  c.hidden_layers = 2;
+  c.hidden_units = 64;
+  c.batch_size = 32;
+  c.buffer_size = 2000;
+  c.learning_starts = 200;
+  c.noise_std_start = 0.3;
+  c.noise_std_end = 0.05;
+  c.noise_decay_slots = 1500;
+  return c;
+}
+
+/// Trains for `steps` steps and returns the greedy policy's mean reward on
+/// 200 fresh targets.
+double train_tracking_impl(replay::ReplayKind kind, int steps, std::uint64_t seed) {
+  DdpgAgent agent(small_config(), kind, 1, 1, seed);
+  Rng env(seed + 100);
+  std::vector<float> s(1), a(1), s2(1);
+  s[0] = static_cast<float>(env.uniform(-1, 1));
+  for (int t = 0; t < steps; ++t) {
+    agent.explore(s, a);
+    const double r = -(a[0] - s[0]) * (a[0] - s[0]);
+    s2[0] = static_cast<float>(env.uniform(-1, 1));
+    agent.store(s, a, r, s2, false);
+    agent.update();
+    s = s2;
+  }
+  double total = 0;
+  for (int i = 0; i < 200; ++i) {
+    s[0] = static_cast<float>(-1.0 + 2.0 * (i + 0.5) / 200);
+    agent.act(s, a);
+    total += -(a[0] - s[0]) * (a[0] - s[0]);
+  }
+  return total / 200;
+}
+
+double train_tracking(replay::ReplayKind kind, int steps, std::uint64_t seed) {
+  const double r = train_tracking_impl(kind, steps, seed);
+  ::testing::Test::RecordProperty("greedy_mean_reward", std::to_string(r));
+  std::printf("greedy mean reward after %d steps: %.5f\n", steps, r);
+  return r;
+}
+
+// A random policy scores −2/3 on average and a = 0 scores −1/3; we ask for
+// an RMS error below 0.1 (mean reward ≥ −0.01) after 3000 updates.
+TEST(DdpgLearns, UniformReplay) {
+  EXPECT_GT(train_tracking(replay::ReplayKind::kUniform, 3200, 1), -0.01);
+}
+TEST(DdpgLearns, PrioritizedReplay) {
+  EXPECT_GT(train_tracking(replay::ReplayKind::kPrioritized, 3200, 1), -0.01);
+}
+TEST(DdpgLearns, FreshnessPrioritizedReplay) {
+  EXPECT_GT(train_tracking(replay::ReplayKind::kFreshness, 3200, 1), -0.01);
+}
+
+TEST(Ddpg, DeterministicForASeedAndSaveLoadContinuesExactly) {
+  auto run = [](DdpgAgent& agent, Rng& env, int steps) {
+    std::vector<float> s(1), a(1), s2(1);
+    s[0] = static_cast<float>(env.uniform(-1, 1));
+    double sum = 0;
+    for (int t = 0; t < steps; ++t) {
+      agent.explore(s, a);
+      const double r = -(a[0] - s[0]) * (a[0] - s[0]);
+      s2[0] = static_cast<float>(env.uniform(-1, 1));
+      agent.store(s, a, r, s2, false);
+      sum += agent.update().critic_loss + a[0];
+      s = s2;
+    }
+    return sum;
+  };
+  AgentConfig c = small_config();
+  c.learning_starts = 50;
+  DdpgAgent a(c, replay::ReplayKind::kFreshness, 1, 1, 7), b(c, replay::ReplayKind::kFreshness, 1, 1, 7);
+  Rng ea(3), eb(3);
+  EXPECT_EQ(run(a, ea, 300), run(b, eb, 300));
+  // Save a, load into a fresh agent with another seed: both continue identically.
+  std::stringstream state;
+  a.save(state);
+  DdpgAgent c2(c, replay::ReplayKind::kFreshness, 1, 1, 99);
+  c2.load(state);
+  Rng ec = ea;
+  EXPECT_EQ(run(a, ea, 200), run(c2, ec, 200));
+}
+
+TEST(Ddpg, ExplorationNoiseSchedule) {
+  AgentConfig c = small_config();
+  c.learning_starts = 1;
+  c.noise_std_start = 0.4;
+  c.noise_std_end = 0.1;
+  c.noise_decay_slots = 100;
+  DdpgAgent agent(c, replay::ReplayKind::kUniform, 1, 1, 1);
+  std::vector<float> s{0.0f}, a(1);
+  EXPECT_DOUBLE_EQ(agent.noise_std(), 0.4);
+  for (int i = 0; i < 50; ++i) agent.explore(s, a);
+  EXPECT_NEAR(agent.noise_std(), 0.25, 1e-12);
+  for (int i = 0; i < 100; ++i) agent.explore(s, a);
+  EXPECT_DOUBLE_EQ(agent.noise_std(), 0.1);  // capped at the end value
+  for (int i = 0; i < 100; ++i) {
+    agent.explore(s, a);
+    ASSERT_GE(a[0], -1.0f);
+    ASSERT_LE(a[0], 1.0f);
+  }
+}
+
+}  // namespace
+}  // namespace dtec::agent
