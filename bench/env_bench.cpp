@@ -86,4 +86,4 @@ BENCHMARK(BM_AdaptiveAverage_Decide);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+

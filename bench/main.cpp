@@ -1,0 +1,4 @@
+// One main for all benchmark files (bench/<concept>_bench.cpp).
+#include <benchmark/benchmark.h>
+
+BENCHMARK_MAIN();

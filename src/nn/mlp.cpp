@@ -1,0 +1,297 @@
+#include "dtec/nn/mlp.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "internal.hpp"
+
+namespace dtec::nn {
+
+const char* to_string(Activation activation) {
+  switch (activation) {
+    case Activation::kIdentity: return "identity";
+    case Activation::kTanh: return "tanh";
+    case Activation::kSigmoid: return "sigmoid";
+  }
+  return "unknown";
+}
+
+namespace {
+
+/// Activation of one layer: ReLU for hidden layers, the net's choice last.
+enum class LayerActivation { kRelu, kIdentity, kTanh, kSigmoid };
+
+LayerActivation layer_activation(Activation output) {
+  switch (output) {
+    case Activation::kIdentity: return LayerActivation::kIdentity;
+    case Activation::kTanh: return LayerActivation::kTanh;
+    case Activation::kSigmoid: return LayerActivation::kSigmoid;
+  }
+  throw std::invalid_argument("mlp: unknown output activation " +
+                              std::to_string(static_cast<std::uint32_t>(output)));
+}
+
+/// z ← f(z + b) column by column: one pass over z, the bias add fused with
+/// the activation (each column of a column-major batch is contiguous).
+template <typename Dst, typename Scalar>
+void add_bias_activate(Dst&& z, const VectorX<Scalar>& b, LayerActivation f) {
+  const Eigen::Index n = z.cols();
+  switch (f) {
+    case LayerActivation::kRelu:
+      for (Eigen::Index j = 0; j < n; ++j) z.col(j) = (z.col(j) + b).cwiseMax(Scalar(0));
+      break;
+    case LayerActivation::kIdentity:
+      for (Eigen::Index j = 0; j < n; ++j) z.col(j) += b;
+      break;
+    case LayerActivation::kTanh:
+      for (Eigen::Index j = 0; j < n; ++j) z.col(j).array() = (z.col(j) + b).array().tanh();
+      break;
+    case LayerActivation::kSigmoid:
+      for (Eigen::Index j = 0; j < n; ++j) z.col(j).array() = (z.col(j) + b).array().logistic();
+      break;
+  }
+}
+
+/// δ ← δ ⊙ 1[y > 0]: the ReLU derivative read from the layer's output.
+/// Both blocks are whole leading columns, hence one contiguous run each.
+template <typename Scalar>
+void relu_mask(Scalar* delta, const Scalar* y, Eigen::Index count) {
+  for (Eigen::Index i = 0; i < count; ++i) delta[i] = y[i] > Scalar(0) ? delta[i] : Scalar(0);
+}
+
+}  // namespace
+
+// ---- workspace and gradients -------------------------------------------
+
+template <typename Scalar>
+BasicMlpWorkspace<Scalar>::BasicMlpWorkspace(const BasicMlp<Scalar>& net, Eigen::Index max_batch)
+    : max_batch_(max_batch) {
+  if (max_batch < 1) {
+    throw std::invalid_argument("mlp workspace: max_batch must be at least 1, got " +
+                                std::to_string(max_batch));
+  }
+  const std::vector<Eigen::Index>& sizes = net.layer_sizes();
+  activations_.reserve(sizes.size());
+  deltas_.reserve(sizes.size() - 1);
+  for (std::size_t l = 0; l < sizes.size(); ++l) {
+    activations_.push_back(Matrix::Zero(sizes[l], max_batch));
+    if (l > 0) deltas_.push_back(Matrix::Zero(sizes[l], max_batch));
+  }
+}
+
+template <typename Scalar>
+BasicMlpGradients<Scalar>::BasicMlpGradients(const BasicMlp<Scalar>& net) {
+  layers.reserve(net.num_layers());
+  for (const auto& layer : net.layers()) {
+    layers.push_back({MatrixX<Scalar>::Zero(layer.weight.rows(), layer.weight.cols()),
+                      VectorX<Scalar>::Zero(layer.bias.size())});
+  }
+}
+
+template <typename Scalar>
+double global_norm(const BasicMlpGradients<Scalar>& grads) {
+  double sum = 0.0;
+  for (const auto& layer : grads.layers) {
+    sum += static_cast<double>(layer.weight.squaredNorm()) +
+           static_cast<double>(layer.bias.squaredNorm());
+  }
+  return std::sqrt(sum);
+}
+
+// ---- net ----------------------------------------------------------------
+
+template <typename Scalar>
+BasicMlp<Scalar>::BasicMlp(std::vector<Eigen::Index> layer_sizes, Activation output_activation)
+    : sizes_(std::move(layer_sizes)), output_activation_(output_activation) {
+  if (sizes_.size() < 2) {
+    throw std::invalid_argument("mlp: need at least an input and an output size, got " +
+                                std::to_string(sizes_.size()) + " sizes");
+  }
+  for (const Eigen::Index s : sizes_) {
+    if (s < 1) throw std::invalid_argument("mlp: layer sizes must be >= 1, got " + detail::sizes_string(sizes_));
+  }
+  (void)layer_activation(output_activation_);  // rejects values outside the enum
+  layers_.reserve(sizes_.size() - 1);
+  for (std::size_t l = 0; l + 1 < sizes_.size(); ++l) {
+    layers_.push_back({Matrix::Zero(sizes_[l + 1], sizes_[l]), Vector::Zero(sizes_[l + 1])});
+  }
+}
+
+template <typename Scalar>
+BasicMlp<Scalar>::BasicMlp(std::vector<Eigen::Index> layer_sizes, Activation output_activation,
+                           Rng& rng, const MlpInit& init)
+    : BasicMlp(std::move(layer_sizes), output_activation) {
+  initialize(rng, init);
+}
+
+template <typename Scalar>
+void BasicMlp<Scalar>::initialize(Rng& rng, const MlpInit& init) {
+  if (init.final_layer_bound && !(*init.final_layer_bound >= 0.0 && std::isfinite(*init.final_layer_bound))) {
+    throw std::invalid_argument("mlp init: final_layer_bound must be finite and >= 0, got " +
+                                std::to_string(*init.final_layer_bound));
+  }
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    const bool last = l + 1 == layers_.size();
+    const double bound = last && init.final_layer_bound
+                             ? *init.final_layer_bound
+                             : 1.0 / std::sqrt(static_cast<double>(sizes_[l]));
+    Layer& layer = layers_[l];
+    Scalar* w = layer.weight.data();
+    for (Eigen::Index i = 0; i < layer.weight.size(); ++i) {
+      w[i] = static_cast<Scalar>(rng.uniform(-bound, bound));
+    }
+    for (Eigen::Index i = 0; i < layer.bias.size(); ++i) {
+      layer.bias[i] = static_cast<Scalar>(rng.uniform(-bound, bound));
+    }
+  }
+}
+
+template <typename Scalar>
+Eigen::Index BasicMlp<Scalar>::num_parameters() const {
+  Eigen::Index n = 0;
+  for (const auto& layer : layers_) n += layer.weight.size() + layer.bias.size();
+  return n;
+}
+
+template <typename Scalar>
+void BasicMlp<Scalar>::check_workspace(const Workspace& ws) const {
+  bool ok = ws.activations_.size() == sizes_.size() && ws.deltas_.size() == layers_.size();
+  for (std::size_t l = 0; ok && l < sizes_.size(); ++l) {
+    ok = ws.activations_[l].rows() == sizes_[l] && (l == 0 || ws.deltas_[l - 1].rows() == sizes_[l]);
+  }
+  for (std::size_t l = 0; ok && l < layers_.size(); ++l) {
+    ok = layers_[l].weight.rows() == sizes_[l + 1] && layers_[l].weight.cols() == sizes_[l] &&
+         layers_[l].bias.size() == sizes_[l + 1];
+  }
+  if (!ok) {
+    throw std::invalid_argument("mlp: workspace or parameters do not match layer sizes " +
+                                detail::sizes_string(sizes_));
+  }
+}
+
+template <typename Scalar>
+Eigen::Ref<const typename BasicMlp<Scalar>::Matrix> BasicMlp<Scalar>::forward(
+    const Eigen::Ref<const Matrix>& input, Workspace& ws) const {
+  check_workspace(ws);
+  const Eigen::Index n = input.cols();
+  if (input.rows() != input_size() || n < 1 || n > ws.max_batch_) {
+    throw std::invalid_argument("mlp forward: input is " + std::to_string(input.rows()) + " x " +
+                                std::to_string(n) + ", expected " + std::to_string(input_size()) +
+                                " x (1.." + std::to_string(ws.max_batch_) + ")");
+  }
+  const detail::FlushDenormalsScope flush;
+  ws.batch_ = 0;
+  ws.activations_[0].leftCols(n) = input;
+  const LayerActivation last = layer_activation(output_activation_);
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    detail::assign_product(ws.activations_[l + 1].leftCols(n), layers_[l].weight,
+                           ws.activations_[l].leftCols(n));
+    add_bias_activate(ws.activations_[l + 1].leftCols(n), layers_[l].bias,
+                      l + 1 == layers_.size() ? last : LayerActivation::kRelu);
+  }
+  ws.batch_ = n;
+  return ws.output();
+}
+
+template <typename Scalar>
+void BasicMlp<Scalar>::infer(const Eigen::Ref<const Vector>& input, Eigen::Ref<Vector> output,
+                             Workspace& ws) const {
+  check_workspace(ws);
+  if (input.size() != input_size() || output.size() != output_size()) {
+    throw std::invalid_argument("mlp infer: input " + std::to_string(input.size()) + ", output " +
+                                std::to_string(output.size()) + "; expected " +
+                                std::to_string(input_size()) + ", " + std::to_string(output_size()));
+  }
+  const detail::FlushDenormalsScope flush;
+  ws.batch_ = 0;  // column 0 is overwritten: no backward on it any more
+  const LayerActivation last_activation = layer_activation(output_activation_);
+  const Scalar* x = input.data();
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    const bool last = l + 1 == layers_.size();
+    Scalar* y = last ? output.data() : ws.activations_[l + 1].data();
+    Eigen::Map<Vector> y_vec(y, sizes_[l + 1]);
+    detail::assign_product(y_vec, layers_[l].weight, Eigen::Map<const Vector>(x, sizes_[l]));
+    add_bias_activate(y_vec, layers_[l].bias, last ? last_activation : LayerActivation::kRelu);
+    x = y;
+  }
+}
+
+template <typename Scalar>
+void BasicMlp<Scalar>::backward(Workspace& ws, const Eigen::Ref<const Matrix>& d_output,
+                                Gradients& grads, Matrix* d_input) const {
+  if (!detail::same_shapes(grads.layers, layers_)) {
+    throw std::invalid_argument("mlp backward: gradients are " + detail::shapes_string(grads.layers) +
+                                ", net is " + detail::sizes_string(sizes_));
+  }
+  backward_impl(ws, d_output, &grads, d_input);
+}
+
+template <typename Scalar>
+void BasicMlp<Scalar>::backward_input(Workspace& ws, const Eigen::Ref<const Matrix>& d_output,
+                                      Matrix& d_input) const {
+  backward_impl(ws, d_output, nullptr, &d_input);
+}
+
+template <typename Scalar>
+void BasicMlp<Scalar>::backward_impl(Workspace& ws, const Eigen::Ref<const Matrix>& d_output,
+                                     Gradients* grads, Matrix* d_input) const {
+  check_workspace(ws);
+  const Eigen::Index n = ws.batch_;
+  if (n < 1) throw std::invalid_argument("mlp backward: the workspace holds no forward pass");
+  if (d_output.rows() != output_size() || d_output.cols() != n) {
+    throw std::invalid_argument("mlp backward: d_output is " + std::to_string(d_output.rows()) +
+                                " x " + std::to_string(d_output.cols()) + ", expected " +
+                                std::to_string(output_size()) + " x " + std::to_string(n));
+  }
+  const detail::FlushDenormalsScope flush;
+  const std::size_t num = layers_.size();
+  {
+    // δ_L = ∂loss/∂y ⊙ f'(z), with f' written in terms of the output y.
+    const Matrix& y = ws.activations_[num];
+    Matrix& delta = ws.deltas_[num - 1];
+    switch (output_activation_) {
+      case Activation::kIdentity:
+        delta.leftCols(n) = d_output;
+        break;
+      case Activation::kTanh:
+        delta.leftCols(n).array() =
+            d_output.array() * (Scalar(1) - y.leftCols(n).array().square());
+        break;
+      case Activation::kSigmoid:
+        delta.leftCols(n).array() =
+            d_output.array() * y.leftCols(n).array() * (Scalar(1) - y.leftCols(n).array());
+        break;
+    }
+  }
+  for (std::size_t l = num; l-- > 0;) {
+    const Eigen::Ref<const Matrix> delta = ws.deltas_[l].leftCols(n);
+    if (grads != nullptr) {
+      // ∂W_l = δ_l · x_lᵀ and ∂b_l = Σ_samples δ_l (summed over columns).
+      Layer& g = grads->layers[l];
+      detail::assign_product(g.weight, delta, ws.activations_[l].leftCols(n).transpose());
+      g.bias = delta.col(0);
+      for (Eigen::Index j = 1; j < n; ++j) g.bias += delta.col(j);
+    }
+    if (l > 0) {
+      // δ_{l−1} = (W_lᵀ δ_l) ⊙ ReLU'(z_{l−1}).
+      detail::assign_product(ws.deltas_[l - 1].leftCols(n), layers_[l].weight.transpose(), delta);
+      relu_mask(ws.deltas_[l - 1].data(), ws.activations_[l].data(), sizes_[l] * n);
+    } else if (d_input != nullptr) {
+      d_input->resize(input_size(), n);
+      detail::assign_product(*d_input, layers_[0].weight.transpose(), delta);
+    }
+  }
+}
+
+template class BasicMlpWorkspace<float>;
+template class BasicMlpWorkspace<double>;
+template struct BasicMlpGradients<float>;
+template struct BasicMlpGradients<double>;
+template double global_norm<float>(const BasicMlpGradients<float>&);
+template double global_norm<double>(const BasicMlpGradients<double>&);
+template class BasicMlp<float>;
+template class BasicMlp<double>;
+
+}  // namespace dtec::nn
