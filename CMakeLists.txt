@@ -11,6 +11,20 @@ endif()
 
 option(DTEC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DTEC_WERROR "Treat warnings as errors" OFF)
+# The network update is GEMM-bound: AVX2 + FMA make it ~2.5x faster than the
+# x86-64 baseline; Eigen's AVX-512 path is slower again for our shapes
+# (docs/performance.md). DTEC_ARCH=auto picks x86-64-v3 when the building
+# CPU has AVX2 and FMA, so the binary runs on any such machine.
+set(DTEC_ARCH "auto" CACHE STRING "auto | none | a -march value")
+if(DTEC_ARCH STREQUAL "auto")
+  try_run(dtec_avx2_run dtec_avx2_compiled ${PROJECT_BINARY_DIR}/cpu-check
+          SOURCES ${PROJECT_SOURCE_DIR}/cmake/cpu_has_avx2.cpp)
+  if(dtec_avx2_compiled AND dtec_avx2_run EQUAL 0)
+    set(dtec_march "x86-64-v3")
+  endif()
+elseif(NOT DTEC_ARCH STREQUAL "none")
+  set(dtec_march "${DTEC_ARCH}")
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -26,6 +40,10 @@ add_library(dtec_options INTERFACE)
 target_compile_options(dtec_options INTERFACE -Wall -Wextra -Wpedantic)
 if(DTEC_WERROR)
   target_compile_options(dtec_options INTERFACE -Werror)
+endif()
+if(dtec_march)
+  message(STATUS "dtec: -march=${dtec_march}")
+  target_compile_options(dtec_options INTERFACE -march=${dtec_march})
 endif()
 if(DTEC_SANITIZE)
   target_compile_options(dtec_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
