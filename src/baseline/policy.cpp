@@ -9,6 +9,8 @@ env::StepResult Policy::step(env::DtecEnv& env) {
 }
 
 void Policy::prepare(const Config&, std::shared_ptr<const gaze::AttentionTrace>, std::uint64_t) {}
+void Policy::save(std::ostream&) const {}
+void Policy::load(std::istream&) {}
 
 void average_shares(const model::SystemParams& p, model::Allocation& out) {
   const int users = p.users();

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "dtec/model/equations.hpp"
+#include "dtec/util/binary_io.hpp"
 
 namespace dtec::env {
 namespace {
@@ -199,6 +200,124 @@ void DtecEnv::write_state() {
     *x++ = clip_latency(last.t_total_s / s.deadline_s);
   }
   *x++ = static_cast<float>(twin_fairness_.value());
+}
+
+namespace {
+
+constexpr std::uint32_t kEnvMagic = 0x44454E56;  // "DENV"
+
+void save_fairness(std::ostream& out, const model::HorizonFairness& f) {
+  const auto st = f.state();
+  bin::write_vector(out, st.sum_per_user);
+  bin::write_vector(out, st.window_qoe);
+  bin::write_vector(out, st.window_max);
+  bin::write_vector(out, st.window_min);
+  bin::write(out, st.count);
+  bin::write(out, st.head);
+  bin::write(out, st.highest);
+  bin::write(out, st.lowest);
+  bin::write(out, st.value);
+}
+
+void load_fairness(std::istream& in, model::HorizonFairness& f) {
+  model::HorizonFairness::State st;
+  st.sum_per_user = bin::read_vector<double>(in, "fairness sums");
+  st.window_qoe = bin::read_vector<double>(in, "fairness window");
+  st.window_max = bin::read_vector<double>(in, "fairness window");
+  st.window_min = bin::read_vector<double>(in, "fairness window");
+  st.count = bin::read<std::int64_t>(in, "fairness");
+  st.head = bin::read<std::int64_t>(in, "fairness");
+  st.highest = bin::read<double>(in, "fairness");
+  st.lowest = bin::read<double>(in, "fairness");
+  st.value = bin::read<double>(in, "fairness");
+  f.set_state(st);
+}
+
+}  // namespace
+
+void DtecEnv::save(std::ostream& out) const {
+  bin::write(out, kEnvMagic);
+  bin::write<std::int32_t>(out, params_.users());
+  bin::write<std::int32_t>(out, slot_);
+  const world::PhysicalWorld::State w = world_.state();
+  bin::write<std::int32_t>(out, w.slot);
+  bin::write_vector(out, w.gain);
+  bin::write_vector(out, w.drift.rate_level);
+  bin::write_vector(out, w.drift.rate_regime);
+  bin::write_vector(out, w.drift.cpu_level);
+  bin::write(out, w.drift.cpu_regime);
+  bin::write(out, w.fading);
+  bin::write(out, w.rate_drift);
+  bin::write(out, w.cpu_drift);
+  bin::write_vector(out, world_.feedback().channel_gain);
+  bin::write_vector(out, world_.feedback().rate_bias_fraction);
+  bin::write_vector(out, world_.feedback().cpu_bias_fraction);
+  const twin::DigitalTwin::State t = twin_.state();
+  bin::write<std::int32_t>(out, t.round_first_slot);
+  bin::write_vector(out, t.round_tiles);
+  bin::write_vector(out, t.rate_bias);
+  bin::write_vector(out, t.cpu_bias);
+  bin::write_vector(out, t.rate_sum);
+  bin::write_vector(out, t.cpu_sum);
+  bin::write<std::int32_t>(out, t.feedback_count);
+  save_fairness(out, physical_fairness_);
+  save_fairness(out, twin_fairness_);
+  bin::write_vector(out, allocation_.resolution);
+  bin::write_vector(out, allocation_.bandwidth_hz);
+  bin::write_vector(out, allocation_.cpu_hz);
+  bin::write_vector(out, physical_.users);
+  bin::write_vector(out, twin_outcome_.users);
+  bin::write_vector(out, previous_tiles_);
+  bin::write_vector(out, state_);
+}
+
+void DtecEnv::load(std::istream& in) {
+  if (bin::read<std::uint32_t>(in, "environment") != kEnvMagic) {
+    throw std::runtime_error("checkpoint: no environment state where one was expected");
+  }
+  const long long k = params_.users();
+  if (bin::read<std::int32_t>(in, "environment") != k) {
+    throw std::runtime_error("checkpoint: environment of another number of users");
+  }
+  const int slot = bin::read<std::int32_t>(in, "environment");
+  world::PhysicalWorld::State w;
+  w.slot = bin::read<std::int32_t>(in, "world");
+  w.gain = bin::read_vector<double>(in, "channel gains", k);
+  w.drift.rate_level = bin::read_vector<double>(in, "rate drift", k);
+  w.drift.rate_regime = bin::read_vector<double>(in, "rate drift", k);
+  w.drift.cpu_level = bin::read_vector<double>(in, "cpu drift", k);
+  w.drift.cpu_regime = bin::read<double>(in, "cpu drift");
+  w.fading = bin::read<Rng::State>(in, "fading stream");
+  w.rate_drift = bin::read<Rng::State>(in, "rate drift stream");
+  w.cpu_drift = bin::read<Rng::State>(in, "cpu drift stream");
+  world::Feedback feedback;
+  feedback.channel_gain = bin::read_vector<double>(in, "feedback", k);
+  feedback.rate_bias_fraction = bin::read_vector<double>(in, "feedback", k);
+  feedback.cpu_bias_fraction = bin::read_vector<double>(in, "feedback", k);
+  twin::DigitalTwin::State t;
+  t.round_first_slot = bin::read<std::int32_t>(in, "twin");
+  t.round_tiles = bin::read_vector<gaze::TileCounts>(in, "twin tiles");
+  t.rate_bias = bin::read_vector<double>(in, "twin biases", k);
+  t.cpu_bias = bin::read_vector<double>(in, "twin biases", k);
+  t.rate_sum = bin::read_vector<double>(in, "twin feedback", k);
+  t.cpu_sum = bin::read_vector<double>(in, "twin feedback", k);
+  t.feedback_count = bin::read<std::int32_t>(in, "twin");
+  if (slot < 0 || slot > world_.slots_available() || w.slot < -1 || w.slot >= world_.slots_available()) {
+    throw std::runtime_error("checkpoint: slot outside the attention data");
+  }
+  world_.set_state(w);
+  world_.set_feedback(feedback);
+  twin_.set_state(t);
+  load_fairness(in, physical_fairness_);
+  load_fairness(in, twin_fairness_);
+  allocation_.resolution = bin::read_vector<std::array<double, 3>>(in, "allocation", k);
+  allocation_.bandwidth_hz = bin::read_vector<double>(in, "allocation", k);
+  allocation_.cpu_hz = bin::read_vector<double>(in, "allocation", k);
+  physical_.users = bin::read_vector<model::UserOutcome>(in, "outcomes", k);
+  twin_outcome_.users = bin::read_vector<model::UserOutcome>(in, "outcomes", k);
+  previous_tiles_ = bin::read_vector<gaze::TileCounts>(in, "tiles", k);
+  state_ = bin::read_vector<float>(in, "state", state_dim_);
+  slot_ = slot;
 }
 
 }  // namespace dtec::env

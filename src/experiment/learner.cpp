@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "dtec/util/binary_io.hpp"
 #include "dtec/util/error.hpp"
 
 namespace dtec::experiment {
@@ -94,6 +95,16 @@ void LearnerPolicy::prepare(const Config& config,
   for (long long t = 0; t < slots; ++t) learn_step(offline);
   training_ = false;
   stats_ = Stats{};
+}
+
+void LearnerPolicy::save(std::ostream& out) const {
+  bin::write<std::uint8_t>(out, training_ ? 1 : 0);
+  agent_.save(out);
+}
+
+void LearnerPolicy::load(std::istream& in) {
+  training_ = bin::read<std::uint8_t>(in, "learner") != 0;
+  agent_.load(in);
 }
 
 LearnerPolicy::Stats LearnerPolicy::take_stats() {

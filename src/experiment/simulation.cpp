@@ -112,15 +112,15 @@ std::shared_ptr<const gaze::AttentionTrace> make_attention_trace(const Config& c
   return std::make_shared<const gaze::AttentionTrace>(std::move(trace));
 }
 
-RunResult simulate(const Config& config, const RunOptions& options, baseline::Policy& policy,
-                   env::DtecEnv& env) {
+void run_rounds(const Config& config, const RunOptions& options, baseline::Policy& policy,
+                env::DtecEnv& env, RunResult& result,
+                const std::function<void(int round)>& after_round) {
   const auto start = std::chrono::steady_clock::now();
-  RunResult result;
+  const int first = static_cast<int>(result.rounds.size());
   result.rounds.reserve(static_cast<std::size_t>(options.rounds));
   RoundAccumulator acc;
-  env.reset(options.seed);
   const int per_round = config.system.slots_per_round;
-  for (int round = 0; round < options.rounds; ++round) {
+  for (int round = first; round < options.rounds; ++round) {
     for (int i = 0; i < per_round; ++i) {
       const env::StepResult r = policy.step(env);
       acc.add(env, *r.info);
@@ -133,15 +133,25 @@ RunResult simulate(const Config& config, const RunOptions& options, baseline::Po
       m.updates = st.updates;
     }
     result.rounds.push_back(m);
-    if (options.progress && ((round + 1) % 50 == 0 || round + 1 == options.rounds)) {
+    if (after_round) after_round(round);
+    if (options.progress && ((round + 1) % 10 == 0 || round + 1 == options.rounds)) {
       const double s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "\r%s: round %d/%d (%.0f rounds/s)", std::string(policy.name()).c_str(),
-                   round + 1, options.rounds, (round + 1) / std::max(s, 1e-9));
+      const double rate = (round + 1 - first) / std::max(s, 1e-9);
+      std::fprintf(stderr, "\r%s: round %d/%d, %.1f rounds/s, ETA %.0f s   ",
+                   std::string(policy.name()).c_str(), round + 1, options.rounds, rate,
+                   (options.rounds - round - 1) / std::max(rate, 1e-9));
       if (round + 1 == options.rounds) std::fprintf(stderr, "\n");
     }
   }
-  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+RunResult simulate(const Config& config, const RunOptions& options, baseline::Policy& policy,
+                   env::DtecEnv& env) {
+  RunResult result;
+  env.reset(options.seed);
+  run_rounds(config, options, policy, env, result);
   return result;
 }
 
@@ -158,8 +168,8 @@ void prepare_output_dir(const std::filesystem::path& dir, bool force) {
   for (const char* name : {"metrics.csv", "summary.json"}) {
     if (!force && std::filesystem::exists(dir / name, ec)) {
       throw InputError((dir / name).string() +
-                       ": the output directory already holds a run's results; choose another "
-                       "--out or pass --force to overwrite");
+                       ": the output directory already holds a run's results; choose another --out, "
+                       "continue it with `dtec run --resume DIR`, or pass --force to overwrite");
     }
   }
 }

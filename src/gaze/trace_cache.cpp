@@ -6,6 +6,7 @@
 #include <string>
 
 #include "dtec/gaze/gaze.hpp"
+#include "dtec/util/binary_io.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
 
@@ -18,16 +19,9 @@ constexpr std::size_t kHeaderBytes = 56;
 constexpr std::size_t kChecksumBytes = 8;
 constexpr std::size_t kBytesPerCount = 2;
 
-/// FNV-1a, 64 bit: enough to catch a flipped byte or a torn copy; the cache
-/// is not a security boundary.
-std::uint64_t fnv1a64(std::string_view bytes) {
-  std::uint64_t h = 0xCBF29CE484222325ULL;
-  for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001B3ULL;
-  }
-  return h;
-}
+// FNV-1a 64 (bin::fnv1a64): enough to catch a flipped byte or a torn copy;
+// the cache is not a security boundary.
+using bin::fnv1a64;
 
 void put_u(std::string& out, std::uint64_t v, int bytes) {
   for (int i = 0; i < bytes; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);

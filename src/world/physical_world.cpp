@@ -122,4 +122,12 @@ void PhysicalWorld::set_state(const State& s) {
   cpu_drift_.set_state(s.cpu_drift);
 }
 
+void PhysicalWorld::set_feedback(const Feedback& f) {
+  if (f.channel_gain.size() != gain_.size() || f.rate_bias_fraction.size() != gain_.size() ||
+      f.cpu_bias_fraction.size() != gain_.size()) {
+    throw std::invalid_argument("PhysicalWorld::set_feedback: wrong number of users");
+  }
+  feedback_ = f;
+}
+
 }  // namespace dtec::world

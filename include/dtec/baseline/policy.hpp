@@ -1,6 +1,7 @@
 #pragma once
 /// Policies that choose an allocation from what the twin knows, and the two
 /// baselines of Section IV-C / SPEC section 5.
+#include <iosfwd>
 #include <memory>
 #include <string_view>
 
@@ -24,6 +25,9 @@ public:
   /// (offline training happens here). Default: nothing.
   virtual void prepare(const Config& config, std::shared_ptr<const gaze::AttentionTrace> trace,
                        std::uint64_t seed);
+  /// Full learning state, for checkpoints (stateless policies write nothing).
+  virtual void save(std::ostream& out) const;
+  virtual void load(std::istream& in);
 
 private:
   model::Allocation allocation_;

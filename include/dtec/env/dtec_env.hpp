@@ -6,6 +6,7 @@
 /// (for learning) and in the physical world (the measured outcome).
 /// Rounds end by truncation (bootstrap through them), never termination.
 #include <cstdint>
+#include <iosfwd>
 #include <memory>
 #include <span>
 #include <vector>
@@ -73,6 +74,12 @@ public:
   const world::PhysicalWorld& world() const { return world_; }
   const model::HorizonFairness& physical_fairness() const { return physical_fairness_; }
   const model::HorizonFairness& twin_fairness() const { return twin_fairness_; }
+
+  /// Full state (world, twins, fairness trackers, the last slot's outcomes
+  /// that the next state is built from), for checkpoints. load() expects an
+  /// environment built with the same configuration and attention data.
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
 
 private:
   void advance();

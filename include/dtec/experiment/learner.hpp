@@ -33,6 +33,9 @@ public:
   void prepare(const Config& config, std::shared_ptr<const gaze::AttentionTrace> trace,
                std::uint64_t seed) override;
 
+  void save(std::ostream& out) const override;
+  void load(std::istream& in) override;
+
   bool training() const { return training_; }
   agent::DdpgAgent& agent() { return agent_; }
   const agent::DdpgAgent& agent() const { return agent_; }

@@ -6,6 +6,7 @@
 /// configuration to config.toml.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -77,7 +78,15 @@ struct RunResult {
   double wall_s = 0;
 };
 
-/// Runs `rounds` rounds of `policy` and returns the per-round metrics.
+/// Runs rounds [result.rounds.size(), options.rounds) with an environment
+/// already positioned at the first of them, appending one row per round and
+/// calling `after_round(round)` after each (checkpoints hook in here).
+void run_rounds(const Config& config, const RunOptions& options, baseline::Policy& policy,
+                env::DtecEnv& env, RunResult& result,
+                const std::function<void(int round)>& after_round = {});
+
+/// A whole run from slot 0: env.reset(seed), then run_rounds. The caller
+/// prepares the policy (offline training) first.
 RunResult simulate(const Config& config, const RunOptions& options, baseline::Policy& policy,
                    env::DtecEnv& env);
 

@@ -68,6 +68,8 @@ public:
   };
   State state() const;
   void set_state(const State& s);
+  /// Restores the last slot's feedback (checkpoints).
+  void set_feedback(const Feedback& f);
 
 private:
   void step_drift();
