@@ -436,9 +436,12 @@ Config default_config() {
   // The profile that learns on the DTEC environment (docs/learning.md).
   c.agent.tuned.actor_learning_rate = 1e-4;
   c.agent.tuned.critic_learning_rate = 1e-3;
-  c.agent.tuned.gamma = 0.5;
+  c.agent.tuned.gamma = 0.0;
   c.agent.tuned.reward_offset = 50.0;
   c.agent.tuned.reward_scale = 0.1;
+  c.agent.tuned.noise_std_start = 0.1;
+  c.agent.tuned.noise_std_end = 0.02;
+  c.agent.tuned.noise_decay_slots = 20000;
   return c;
 }
 
