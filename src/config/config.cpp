@@ -402,6 +402,9 @@ void describe_agent_profile(V& v, S& c) {
   v.field("max_grad_norm", c.max_grad_norm, "gradient-norm clipping (0: off)", kNonNegative);
   v.field("offline_rounds", c.offline_rounds, "offline DDPG: rounds of twin data it trains on",
           Range{1, 1e7});
+  v.field("reward_source", c.reward_source,
+          "twin (Algorithm 1) | physical: the reward the critic learns from",
+          Choices{"twin", "physical"});
 }
 
 template <class V, class S>

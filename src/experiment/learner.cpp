@@ -56,7 +56,9 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
   agent_.explore(state_, action_);
   const env::StepResult r = env.step(action_);
   // Rounds end by truncation: never a terminal state, always bootstrap.
-  agent_.store(state_, action_, r.reward, r.state, r.terminated);
+  const double reward =
+      agent_.config().reward_source == "physical" ? r.info->physical_reward : r.reward;
+  agent_.store(state_, action_, reward, r.state, r.terminated);
   for (int i = 0; i < agent_.config().train_freq; ++i) {
     const agent::UpdateStats u = agent_.update();
     if (u.updated) {

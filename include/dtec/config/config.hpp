@@ -137,6 +137,9 @@ struct AgentConfig {
   double reward_offset = 0.0;
   double max_grad_norm = 0.0;           ///< 0: no clipping
   int offline_rounds = 1000;            ///< offline DDPG: rounds of twin data it trains on
+  /// Reward the critic learns from: "twin" (Algorithm 1: the DT
+  /// environment's) or "physical" (the measured outcome's).
+  std::string reward_source = "twin";
 };
 
 /// The agent section: the profiles and which one a run uses by default.
