@@ -8,10 +8,11 @@ dtec=${1:-build/dtec}
 out=${2:-out/learning-study}
 rounds=${3:-1000}
 mkdir -p "$out"
+# The study's own copy of the configuration: later edits cannot change it.
+[ -f "$out/paper.toml" ] || cp configs/paper.toml "$out/paper.toml"
 jobs=()
-for seed in 1 2 3; do
-  for alg in fper-cddpg per-cddpg cddpg ddpg; do jobs+=("$alg tuned $seed"); done
-  jobs+=("fper-cddpg paper $seed")
+for run in "fper-cddpg tuned" "fper-cddpg paper" "per-cddpg tuned" "cddpg tuned" "ddpg tuned"; do
+  for seed in 1 2 3; do jobs+=("$run $seed"); done
 done
 printf '%s\n' "${jobs[@]}" | xargs -P "$(nproc)" -L 1 bash -c '
   alg=$0 profile=$1 seed=$2 dir='"$out"'/$0-$1-seed$2
@@ -19,7 +20,7 @@ printf '%s\n' "${jobs[@]}" | xargs -P "$(nproc)" -L 1 bash -c '
   if [ -f "$dir/run.json" ]; then
     '"$dtec"' -q run --resume "$dir" > "$dir.log" 2>&1
   else
-    '"$dtec"' -q run --config configs/paper.toml --algorithm "$alg" --profile "$profile" \
+    '"$dtec"' -q run --config '"$out"'/paper.toml --algorithm "$alg" --profile "$profile" \
       --rounds '"$rounds"' --seed "$seed" --out "$dir" --checkpoint-every 50 > "$dir.log" 2>&1
   fi
-  echo "done: $dir"'
+  if [ -f "$dir/summary.json" ]; then echo "done: $dir"; else echo "FAILED: $dir (see $dir.log)"; fi'

@@ -445,6 +445,7 @@ Config default_config() {
   c.agent.tuned.noise_std_start = 0.1;
   c.agent.tuned.noise_std_end = 0.02;
   c.agent.tuned.noise_decay_slots = 20000;
+  c.agent.tuned.reward_source = "physical";
   return c;
 }
 
