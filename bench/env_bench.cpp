@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "dtec/baseline/policy.hpp"
+#include "bench_support.hpp"
 #include "dtec/config/config.hpp"
 #include "dtec/env/dtec_env.hpp"
 #include "dtec/model/system.hpp"
@@ -12,28 +13,6 @@
 
 namespace {
 
-dtec::Config config_for(int users) {
-  dtec::Config c = dtec::default_config();
-  c.system.users = users;
-  while (static_cast<int>(c.system.user_positions_m.size()) < users) {
-    const double i = static_cast<double>(c.system.user_positions_m.size());
-    c.system.user_positions_m.push_back({5.0 + i, 2.0 + 0.5 * i});
-  }
-  return c;
-}
-
-std::shared_ptr<const dtec::gaze::AttentionTrace> trace_for(int users, int slots) {
-  auto t = std::make_shared<dtec::gaze::AttentionTrace>();
-  t->users = users;
-  t->slots = slots;
-  dtec::Rng rng(1);
-  for (int i = 0; i < users * slots; ++i) {
-    const auto n3 = static_cast<std::uint16_t>(1 + rng.uniform_index(3));
-    const auto n2 = static_cast<std::uint16_t>(4 + rng.uniform_index(10));
-    t->counts.push_back({static_cast<std::uint16_t>(16 - n2 - n3), n2, n3});
-  }
-  return t;
-}
 
 void BM_Model_EvaluateUser(benchmark::State& state) {
   const dtec::model::SystemParams p(dtec::default_config().system);
@@ -51,7 +30,7 @@ BENCHMARK(BM_Model_EvaluateUser);
 void BM_DtecEnv_Step(benchmark::State& state) {
   const int users = static_cast<int>(state.range(0));
   const int slots = 100000;
-  dtec::env::DtecEnv env(config_for(users), trace_for(users, slots));
+  dtec::env::DtecEnv env(dtec::bench::config_for(users), dtec::bench::trace_for(users, slots));
   env.reset(1);
   dtec::Rng rng(2);
   std::vector<std::vector<float>> actions(64, std::vector<float>(4 * users));
@@ -72,8 +51,8 @@ void BM_DtecEnv_Step(benchmark::State& state) {
 BENCHMARK(BM_DtecEnv_Step)->Arg(4)->Arg(16)->Arg(64)->Arg(256)->Complexity(benchmark::oN);
 
 void BM_AdaptiveAverage_Decide(benchmark::State& state) {
-  const dtec::Config c = config_for(4);
-  dtec::env::DtecEnv env(c, trace_for(4, 1000));
+  const dtec::Config c = dtec::bench::config_for(4);
+  dtec::env::DtecEnv env(c, dtec::bench::trace_for(4, 1000));
   env.reset(1);
   dtec::baseline::AdaptiveAverage policy(c.baseline);
   dtec::model::Allocation a(4);

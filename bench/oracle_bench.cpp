@@ -1,0 +1,55 @@
+// The oracle's cost per slot (docs/oracle.md): OraclePolicy::decide on the
+// slots of a running environment (the step between decisions is not timed),
+// at K = 4 (the paper's setting) and K = 16 (same budgets: scarce).
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "bench_support.hpp"
+#include "dtec/config/config.hpp"
+#include "dtec/env/dtec_env.hpp"
+#include "dtec/model/system.hpp"
+#include "dtec/oracle/oracle.hpp"
+#include "dtec/util/rng.hpp"
+
+namespace {
+
+
+void BM_Oracle_Decide(benchmark::State& state) {
+  const int users = static_cast<int>(state.range(0));
+  const int slots = 20000;
+  const dtec::Config c = dtec::bench::config_for(users);
+  dtec::env::DtecEnv env(c, dtec::bench::trace_for(users, slots));
+  env.reset(1);
+  dtec::oracle::OraclePolicy oracle(c);
+  dtec::model::Allocation a(users);
+  // Past the first rounds, where a young hfQoE horizon keeps the penalty
+  // searches busy: the steady state is what a long run costs.
+  for (int s = 0; s < 1000; ++s) {
+    oracle.decide(env, a);
+    env.step_allocation(a);
+  }
+  double solves = 0, proven = 0, decisions = 0;
+  for (auto _ : state) {
+    oracle.decide(env, a);
+    benchmark::DoNotOptimize(a.bandwidth_hz.data());
+    state.PauseTiming();
+    solves += oracle.stats().convex_solves;
+    proven += oracle.stats().proven;
+    decisions += 1;
+    env.step_allocation(a);
+    if (env.slot() + 1 >= slots) {
+      env.reset(1);
+      for (int s = 0; s < 1000; ++s) {
+        oracle.decide(env, a);
+        env.step_allocation(a);
+      }
+    }
+    state.ResumeTiming();
+  }
+  state.counters["solves_per_slot"] = solves / decisions;
+  state.counters["proven"] = proven / decisions;
+}
+BENCHMARK(BM_Oracle_Decide)->Arg(4)->Arg(16)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

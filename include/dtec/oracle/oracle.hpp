@@ -1,0 +1,151 @@
+#pragma once
+/// The full-knowledge per-slot oracle: the upper bound every learner is read
+/// against (docs/oracle.md). For the slot about to execute it sees the
+/// physical truth (tiles, channel gains, true rate and CPU biases) and
+/// chooses r_{k,1}, r_{k,2}, B_k, f_k for all users to maximise that slot's
+/// reward (eq. 13) under Σ B_k ≤ B_max, Σ f_k ≤ f_max and the resolution
+/// ranges. It is myopic: one slot at a time, with the hfQoE horizon's state
+/// as it stands; an upper bound per slot, not over a run.
+///
+/// Method: for a fixed choice of which users are served and which are held
+/// at QoE_th, the problem is convex in (ln r, ln B, ln f) and solved exactly
+/// by a Lagrangian decomposition over the two budgets (prices λ for
+/// bandwidth, θλ for CPU; per-user closed-form least cost and a 2-variable
+/// Newton). The discrete choices are searched by branch and bound with the
+/// Lagrangian bound (a local search first when not every user fits); the
+/// hfQoE term is evaluated exactly on every candidate and, when its penalty
+/// is paid, searched locally.
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "dtec/baseline/policy.hpp"
+#include "dtec/config/config.hpp"
+#include "dtec/env/dtec_env.hpp"
+#include "dtec/gaze/tile_counts.hpp"
+#include "dtec/model/fairness.hpp"
+#include "dtec/model/system.hpp"
+
+namespace dtec::oracle {
+
+/// The physical truth of one slot, as the oracle sees it.
+struct SlotTruth {
+  std::vector<gaze::TileCounts> tiles;     ///< true N_{k,a}
+  std::vector<double> channel_gain;        ///< drawn h_k
+  std::vector<double> rate_bias_fraction;  ///< ρ_R,k: real rate = (1 − ρ_R,k)·R_k
+  std::vector<double> cpu_bias_fraction;   ///< ρ_f,k: real CPU = (1 − ρ_f,k)·f_k
+
+  /// A truth for `users` users: no tiles, unit gains, no bias.
+  explicit SlotTruth(int users = 0) { resize(users); }
+  /// Resets to `users` users (allocates).
+  void resize(int users);
+  /// Number of users.
+  int users() const { return static_cast<int>(tiles.size()); }
+  /// Copies the truth of the slot `env` executes next (no allocation once sized).
+  void read(const env::DtecEnv& env);
+};
+
+/// Evaluates an allocation under a slot's truth exactly as the physical
+/// world does (world::PhysicalWorld::execute), with eq. 13's reward. The
+/// hfQoE term comes from a horizon state plus this slot, on a preallocated
+/// scratch copy: nothing allocates after construction.
+class SlotEvaluator {
+public:
+  /// Sized for params.users(); the scratch horizon has the configured shape.
+  explicit SlotEvaluator(const model::SystemParams& params);
+
+  /// Reward (eq. 13) of `a` under `truth`; without `fairness` the hfQoE
+  /// penalty is 0.
+  double reward(const SlotTruth& truth, const model::Allocation& a,
+                const model::HorizonFairness* fairness);
+  /// hfQoE after adding one slot with per-user QoE `qoe` to `fairness`.
+  double hfqoe_after(const model::HorizonFairness& fairness, const std::vector<double>& qoe);
+
+  const model::SlotOutcome& outcome() const { return outcome_; }  ///< of the last reward()
+  double hfqoe() const { return hfqoe_; }                          ///< of the last reward()
+  int hfqoe_penalty() const { return hfqoe_penalty_; }             ///< of the last reward()
+  /// Σ QoE − ϖ1·Σ q^QoE of the last reward(): the reward without the hfQoE term.
+  double reward_without_hfqoe() const;
+
+private:
+  model::SystemParams params_;
+  model::SlotOutcome outcome_;
+  model::HorizonFairness scratch_;
+  std::vector<double> qoe_;
+  double hfqoe_ = 1;
+  int hfqoe_penalty_ = 0;
+};
+
+/// Tuning of the oracle's search (defaults are what the docs measure).
+struct OracleOptions {
+  /// Convex solves the branch and bound may spend beyond the first; when it
+  /// runs out the best allocation found is returned and stats().proven is false.
+  int max_search_solves = 32;
+  /// When the best candidate pays the hfQoE penalty, search for one that
+  /// avoids it: lowered resolutions, then a local search over shares.
+  bool hfqoe_search = true;
+  /// Allocations that local search may evaluate.
+  int max_hfqoe_evaluations = 1000;
+  /// Also allow a user the 2K baseline's stream (r = twok_resolution at every
+  /// level, outside the adaptive ranges at levels 1 and 3), so that the
+  /// oracle bounds avg2k slot by slot too. Off: the problem, the
+  /// resolution ranges only (what a learner's action space covers).
+  bool twok_stream = false;
+  /// The 2K stream's resolution (baseline.twok_resolution; OraclePolicy sets it).
+  double twok_resolution = 4.0 / 9.0;
+};
+
+/// What the last solve did.
+struct OracleStats {
+  int convex_solves = 0;    ///< convex problems solved (each a full decomposition)
+  int candidates = 0;       ///< allocations evaluated under the truth
+  bool proven = false;      ///< the bound certifies the reward without hfQoE optimal
+  double reward = 0;        ///< eq. 13 of the returned allocation
+  double upper_bound = 0;   ///< Lagrangian bound on Σ QoE − ϖ1·Σ q^QoE
+  double hfqoe = 1;         ///< hfQoE after the returned allocation
+  int served = 0;           ///< users given resources
+  int lifted = 0;           ///< users held at QoE_th by a floor
+  int twok = 0;             ///< users given the 2K stream (OracleOptions::twok_stream)
+};
+
+/// Solves one slot's problem. Sized for params.users(); solve() does not
+/// allocate.
+class SlotOracle {
+public:
+  /// Copies `params`; sizes every buffer for params.users().
+  explicit SlotOracle(const model::SystemParams& params, const OracleOptions& options = {});
+  ~SlotOracle();
+  SlotOracle(const SlotOracle&) = delete;
+  SlotOracle& operator=(const SlotOracle&) = delete;
+
+  /// The allocation that maximises eq. 13 for `truth`, written to `out`;
+  /// hfQoE from `fairness` plus this slot (nullptr: no hfQoE term).
+  void solve(const SlotTruth& truth, const model::HorizonFairness* fairness,
+             model::Allocation& out);
+  /// What the last solve() did.
+  const OracleStats& stats() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The oracle as a policy ("--algorithm oracle"): reads env.world() and
+/// env.physical_fairness(), i.e. what no deployable policy may see.
+class OraclePolicy final : public baseline::Policy {
+public:
+  /// For `config`'s system; the 2K stream's resolution from config.baseline.
+  explicit OraclePolicy(const Config& config, const OracleOptions& options = {});
+  std::string_view name() const override { return "oracle"; }
+  /// The oracle's allocation for the slot `env` executes next (no allocation).
+  void decide(const env::DtecEnv& env, model::Allocation& out) override;
+  /// What the last decide() did.
+  const OracleStats& stats() const { return oracle_.stats(); }
+
+private:
+  model::SystemParams params_;
+  SlotOracle oracle_;
+  SlotTruth truth_;
+};
+
+}  // namespace dtec::oracle
