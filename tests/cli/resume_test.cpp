@@ -44,7 +44,8 @@ protected:
 
   std::string run_args(const std::string& algorithm, const fs::path& out, int every) const {
     return test::dtec_binary() + " -q run --config " + (dir_ / "small.toml").string() +
-           " --algorithm " + algorithm + " --rounds 60 --seed 5 --out " + out.string() +
+           " --algorithm " + algorithm + " --profile paper --rounds 60 --seed 5 --out " +
+           out.string() +
            " --checkpoint-every " + std::to_string(every);
   }
 

@@ -144,7 +144,7 @@ struct AgentConfig {
 
 /// The agent section: the profiles and which one a run uses by default.
 struct AgentProfiles {
-  std::string default_profile = "paper";  ///< paper | tuned
+  std::string default_profile = "tuned";  ///< paper | tuned (tuned: the one that learns)
   AgentConfig paper;
   AgentConfig tuned;
   const AgentConfig& profile(std::string_view name) const;
