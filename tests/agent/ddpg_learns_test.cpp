@@ -5,6 +5,7 @@
 // of updates.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -123,6 +124,55 @@ TEST(Ddpg, ExplorationNoiseSchedule) {
     ASSERT_GE(a[0], -1.0f);
     ASSERT_LE(a[0], 1.0f);
   }
+}
+
+}  // namespace
+}  // namespace dtec::agent
+
+namespace dtec::test {
+extern std::atomic<bool> g_count_allocations;
+extern std::atomic<long> g_allocations;
+}  // namespace dtec::test
+
+namespace dtec::agent {
+namespace {
+
+// A whole update (replay sampling, critic and actor passes, Adam, Polyak,
+// priority update) and the acting path allocate nothing after warm-up, at
+// the paper's network size (3 × 256, batch 64) with FPER replay.
+TEST(Ddpg, UpdateDoesNotAllocateAfterWarmUp) {
+  AgentConfig c;  // Table II sizes
+  c.learning_starts = 64;
+  DdpgAgent agent(c, replay::ReplayKind::kFreshness, 57, 16, 3);
+  Rng env(4);
+  std::vector<float> s(57), a(16), s2(57);
+  auto fill = [&](std::vector<float>& v) {
+    for (float& x : v) x = static_cast<float>(env.uniform(-1, 1));
+  };
+  fill(s);
+  for (int t = 0; t < 80; ++t) {  // warm-up: past learning_starts, a few updates
+    agent.explore(s, a);
+    fill(s2);
+    agent.store(s, a, env.uniform(40, 56), s2, false);
+    agent.update();
+    s = s2;
+  }
+  test::g_allocations = 0;
+  test::g_count_allocations = true;
+  for (int t = 0; t < 20; ++t) {
+    agent.explore(s, a);
+    agent.store(s, a, 50.0, s2, false);
+    agent.update();
+  }
+  test::g_count_allocations = false;
+  EXPECT_EQ(test::g_allocations.load(), 0);
+  // The counter works: it sees an Eigen allocation.
+  test::g_allocations = 0;
+  test::g_count_allocations = true;
+  Eigen::MatrixXf m(64, 64);
+  test::g_count_allocations = false;
+  m.setZero();
+  EXPECT_GE(test::g_allocations.load(), 1);
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #pragma once
 // Counting replacement of the global allocation functions. Include it in
 // exactly one source file of a test binary; tests turn counting on around a
-// hot path and assert zero.
+// hot path and assert zero. Eigen allocates with std::malloc, not operator
+// new, so on glibc without a sanitizer malloc/calloc/realloc are counted too
+// (glibc lets the executable replace them; ours forward to glibc's).
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -9,12 +11,45 @@
 namespace dtec::test {
 std::atomic<bool> g_count_allocations{false};
 std::atomic<long> g_allocations{0};
+inline void note_allocation() {
+  if (g_count_allocations.load(std::memory_order_relaxed)) {
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
+  }
+}
 }  // namespace dtec::test
 
+#if defined(__SANITIZE_ADDRESS__)
+#define DTEC_TEST_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer)
+#define DTEC_TEST_SANITIZED 1
+#endif
+#endif
+
+#if defined(__GLIBC__) && !defined(DTEC_TEST_SANITIZED)
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* pointer, std::size_t size);
+void __libc_free(void* pointer);
+void* malloc(std::size_t size) noexcept {
+  dtec::test::note_allocation();
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t count, std::size_t size) noexcept {
+  dtec::test::note_allocation();
+  return __libc_calloc(count, size);
+}
+void* realloc(void* pointer, std::size_t size) noexcept {
+  dtec::test::note_allocation();
+  return __libc_realloc(pointer, size);
+}
+void free(void* pointer) noexcept { __libc_free(pointer); }
+}
+#endif
+
 void* operator new(std::size_t n) {
-  if (dtec::test::g_count_allocations.load(std::memory_order_relaxed)) {
-    dtec::test::g_allocations.fetch_add(1, std::memory_order_relaxed);
-  }
+  dtec::test::note_allocation();
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
   throw std::bad_alloc();
 }
