@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dtec/agent/ddpg.hpp"
+#include "../support/allocation_counter.hpp"
 
 namespace dtec::agent {
 namespace {
@@ -128,11 +129,6 @@ TEST(Ddpg, ExplorationNoiseSchedule) {
 
 }  // namespace
 }  // namespace dtec::agent
-
-namespace dtec::test {
-extern std::atomic<bool> g_count_allocations;
-extern std::atomic<long> g_allocations;
-}  // namespace dtec::test
 
 namespace dtec::agent {
 namespace {

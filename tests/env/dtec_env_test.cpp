@@ -12,11 +12,7 @@
 
 #include "../support/trace_fixture.hpp"
 #include "dtec/util/rng.hpp"
-
-namespace dtec::test {
-extern std::atomic<bool> g_count_allocations;
-extern std::atomic<long> g_allocations;
-}  // namespace dtec::test
+#include "../support/allocation_counter.hpp"
 
 namespace dtec::env {
 namespace {

@@ -11,11 +11,7 @@
 #include "dtec/baseline/policy.hpp"
 #include "dtec/model/equations.hpp"
 #include "oracle_fixture.hpp"
-
-namespace dtec::test {
-extern std::atomic<bool> g_count_allocations;
-extern std::atomic<long> g_allocations;
-}  // namespace dtec::test
+#include "../support/allocation_counter.hpp"
 
 namespace dtec::oracle {
 namespace {
