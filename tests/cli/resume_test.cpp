@@ -49,9 +49,7 @@ protected:
            " --checkpoint-every " + std::to_string(every);
   }
 
-  /// Starts `command` through the shell, kills it with SIGKILL after
-  /// `delay_ms`; returns true if it was still running when killed.
-  static bool run_and_kill(const std::string& command, int delay_ms) {
+  static pid_t start(const std::string& command) {
     const pid_t pid = ::fork();
     if (pid == 0) {
       ::setpgid(0, 0);
@@ -59,13 +57,48 @@ protected:
               static_cast<char*>(nullptr));
       ::_exit(127);
     }
+    return pid;
+  }
+
+  /// Starts `command` through the shell and kills it with SIGKILL after
+  /// `delay_ms`; returns true if it was still running when killed.
+  static bool run_and_kill(const std::string& command, int delay_ms) {
+    const pid_t pid = start(command);
     int status = 0;
     bool running = true;
     const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(delay_ms);
     while (running && std::chrono::steady_clock::now() < until) {
       running = ::waitpid(pid, &status, WNOHANG) == 0;
-      if (running) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      if (running) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
+    if (running) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+    }
+    return running;
+  }
+
+  /// Starts `command`, waits until the run in `dir` has written new
+  /// progress (metrics.csv grew), then kills it `jitter_ms` later, so that
+  /// each kill lands mid-run at a random point between or inside
+  /// checkpoint writes whatever the machine's speed. Returns true if killed.
+  static bool kill_after_progress(const std::string& command, const fs::path& dir, int jitter_ms) {
+    std::error_code ec;
+    const auto size_now = [&] {
+      const auto n = fs::file_size(dir / "metrics.csv", ec);
+      return ec ? std::uintmax_t{0} : n;
+    };
+    const std::uintmax_t before = size_now();
+    const pid_t pid = start(command);
+    int status = 0;
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < give_up) {
+      if (::waitpid(pid, &status, WNOHANG) != 0) return false;  // finished first
+      if (size_now() > before) break;
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(jitter_ms));
+    const bool running = ::waitpid(pid, &status, WNOHANG) == 0;
     if (running) {
       ::kill(pid, SIGKILL);
       ::waitpid(pid, &status, 0);
@@ -87,12 +120,17 @@ TEST_F(Resume, KilledRunsResumeToTheUninterruptedResult) {
     Rng rng(algorithm.size());
     int kills = 0;
     bool started = false;
-    for (int attempt = 0; attempt < 40 && !fs::exists(killed / "summary.json"); ++attempt) {
+    for (int attempt = 0; attempt < 60 && !fs::exists(killed / "summary.json"); ++attempt) {
       const std::string command =
           started ? test::dtec_binary() + " -q run --resume " + killed.string()
                   : run_args(algorithm, killed, 1);
-      const int delay = attempt < 8 ? 20 + static_cast<int>(rng.uniform_index(250)) : 60000;
-      kills += run_and_kill(command, delay) ? 1 : 0;
+      if (kills < 8) {
+        kills += kill_after_progress(command, killed, static_cast<int>(rng.uniform_index(5)))
+                     ? 1
+                     : 0;
+      } else {
+        run_and_kill(command, 120000);  // let it finish
+      }
       started = started || fs::exists(killed / "run.json");
       // Whatever is on disk after a kill is complete and valid.
       if (fs::exists(killed / "checkpoint.bin")) {
@@ -109,9 +147,7 @@ TEST_F(Resume, KilledRunsResumeToTheUninterruptedResult) {
           << entry.path();
     }
     EXPECT_EQ(slurp(killed / "metrics.csv"), expected) << algorithm;
-    if (algorithm == "fper-cddpg") {
-      EXPECT_GE(kills, 3) << "the run finished before it could be killed";
-    }
+    EXPECT_EQ(kills, 8) << algorithm << ": the run finished before it could be killed 8 times";
   }
 }
 
