@@ -2,10 +2,10 @@
 ///
 /// Eigen allocates with std::malloc, not operator new, so counting operator
 /// new alone would miss exactly the allocations that matter (a product that
-/// needs a heap temporary). This binary therefore counts both: a replacement
-/// global operator new, and, on glibc without a sanitizer, malloc/calloc/
-/// realloc themselves (glibc supports replacing them in the executable; ours
-/// forward to glibc's allocator). EIGEN_RUNTIME_NO_MALLOC is not used: its
+/// needs a heap temporary). This binary therefore counts both, with
+/// tests/support/counting_new.hpp: a replacement global operator new, and,
+/// on glibc without a sanitizer, malloc/calloc/realloc themselves (glibc
+/// lets the executable replace them). EIGEN_RUNTIME_NO_MALLOC is not used: its
 /// check sits in inline code compiled into the library, and is an
 /// eigen_assert, which Release builds compile out.
 #include <gtest/gtest.h>
@@ -15,6 +15,8 @@
 #include <new>
 #include <vector>
 
+#include "../support/allocation_counter.hpp"
+#include "../support/counting_new.hpp"
 #include "dtec/nn/adam.hpp"
 #include "dtec/nn/finite.hpp"
 #include "dtec/nn/loss.hpp"
@@ -22,72 +24,10 @@
 #include "dtec/nn/polyak.hpp"
 #include "dtec/util/rng.hpp"
 
-namespace {
-
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-
-void note_allocation() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-}
-
-}  // namespace
-
-#if defined(__SANITIZE_ADDRESS__)
-#define DTEC_NN_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer)
-#define DTEC_NN_SANITIZED 1
-#endif
-#endif
-
-#if defined(__GLIBC__) && !defined(DTEC_NN_SANITIZED)
-#define DTEC_NN_COUNTS_MALLOC 1
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* pointer, std::size_t size);
-void __libc_free(void* pointer);
-
-void* malloc(std::size_t size) noexcept {
-  note_allocation();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) noexcept {
-  note_allocation();
-  return __libc_calloc(count, size);
-}
-void* realloc(void* pointer, std::size_t size) noexcept {
-  note_allocation();
-  return __libc_realloc(pointer, size);
-}
-void free(void* pointer) noexcept { __libc_free(pointer); }
-}
-#endif
-
-void* operator new(std::size_t size) {
-  note_allocation();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* pointer) noexcept { std::free(pointer); }
-void operator delete(void* pointer, std::size_t) noexcept { std::free(pointer); }
-
 namespace dtec::nn {
 namespace {
 
-/// Counts allocations between construction and count().
-class AllocationCounter {
-public:
-  AllocationCounter() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~AllocationCounter() { g_counting = false; }
-  AllocationCounter(const AllocationCounter&) = delete;
-  AllocationCounter& operator=(const AllocationCounter&) = delete;
-  long count() const { return g_allocations.load(); }
-};
+using AllocationCounter = test::CountAllocations;
 
 void* volatile g_sink = nullptr;
 
@@ -100,7 +40,7 @@ TEST(NoAllocation, CounterSeesOperatorNewAndEigen) {
     delete p;
     EXPECT_GE(counter.count(), 1);
   }
-#ifdef DTEC_NN_COUNTS_MALLOC
+#ifdef DTEC_TEST_COUNTS_MALLOC
   {
     AllocationCounter counter;
     Eigen::MatrixXf m(n, n);

@@ -1,7 +1,7 @@
 // sample(), update_priorities() and add() must not touch the heap once the
 // batch is sized (mlpack's sample() allocated on every call). This file
-// replaces the global operator new/delete of the whole test binary with a
-// counting version; it counts only while g_counting is set.
+// replaces the global allocation functions of the whole test binary with
+// counting versions (tests/support/counting_new.hpp).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -9,69 +9,14 @@
 #include <new>
 #include <vector>
 
+#include "../support/allocation_counter.hpp"
+#include "../support/counting_new.hpp"
 #include "dtec/replay/replay_buffer.hpp"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-
-void* counted_malloc(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-
-void* counted_aligned(std::size_t size, std::align_val_t align) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  const auto a = static_cast<std::size_t>(align);
-  // aligned_alloc wants a positive size that is a multiple of the alignment.
-  const std::size_t rounded = size == 0 ? a : (size + a - 1) / a * a;
-  if (void* p = std::aligned_alloc(a, rounded)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t size) { return counted_malloc(size); }
-void* operator new[](std::size_t size) { return counted_malloc(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return counted_malloc(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return counted_malloc(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new(std::size_t size, std::align_val_t align) { return counted_aligned(size, align); }
-void* operator new[](std::size_t size, std::align_val_t align) {
-  return counted_aligned(size, align);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace dtec::replay {
 namespace {
 
-class CountAllocations {
-public:
-  CountAllocations() {
-    g_allocations.store(0);
-    g_counting.store(true);
-  }
-  ~CountAllocations() { g_counting.store(false); }
-  long count() const { return g_allocations.load(); }
-};
+using test::CountAllocations;
 
 void* volatile g_sink = nullptr;
 

@@ -27,6 +27,7 @@ inline void note_allocation() {
 #endif
 
 #if defined(__GLIBC__) && !defined(DTEC_TEST_SANITIZED)
+#define DTEC_TEST_COUNTS_MALLOC 1
 extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
@@ -48,13 +49,47 @@ void free(void* pointer) noexcept { __libc_free(pointer); }
 }
 #endif
 
-void* operator new(std::size_t n) {
-  dtec::test::note_allocation();
+namespace dtec::test {
+inline void* counted_new(std::size_t n) {
+  note_allocation();
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
   throw std::bad_alloc();
 }
-void* operator new[](std::size_t n) { return ::operator new(n); }
+inline void* counted_aligned_new(std::size_t n, std::align_val_t align) {
+  note_allocation();
+  const auto a = static_cast<std::size_t>(align);
+  // aligned_alloc wants a positive size that is a multiple of the alignment.
+  const std::size_t rounded = n == 0 ? a : (n + a - 1) / a * a;
+  if (void* p = std::aligned_alloc(a, rounded)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace dtec::test
+
+void* operator new(std::size_t n) { return dtec::test::counted_new(n); }
+void* operator new[](std::size_t n) { return dtec::test::counted_new(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return dtec::test::counted_new(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return dtec::test::counted_new(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new(std::size_t n, std::align_val_t a) { return dtec::test::counted_aligned_new(n, a); }
+void* operator new[](std::size_t n, std::align_val_t a) {
+  return dtec::test::counted_aligned_new(n, a);
+}
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
