@@ -456,7 +456,11 @@ const AgentConfig& AgentProfiles::profile(std::string_view name) const {
 }
 
 Config parse_config(std::string_view text, std::string_view name) {
-  Config config = default_config();
+  return parse_config_over(default_config(), text, name, {});
+}
+
+Config parse_config_over(Config config, std::string_view text, std::string_view name,
+                         std::string_view foreign_section) {
   config.source_name = std::string(name);
   toml::table root;
   try {
@@ -486,6 +490,7 @@ Config parse_config(std::string_view text, std::string_view name) {
     reader.finish();
   });
   for (const auto& [k, node] : root) {
+    if (!foreign_section.empty() && k.str() == foreign_section) continue;
     if (!known.contains(std::string(k.str()))) {
       throw InputError(fmt::format("{}:{}: unknown section or key '{}'", name,
                                    node.source().begin.line, k.str()));

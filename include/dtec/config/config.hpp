@@ -171,6 +171,13 @@ Config load_config(const std::string& path);
 /// Same, from text; `name` is used in messages.
 Config parse_config(std::string_view text, std::string_view name);
 
+/// Applies the keys that `text` sets over `base` (keys it omits keep base's
+/// values), with the same checks. A top-level table named `foreign_section`
+/// is left to the caller (a reproduction profile keeps its own [reproduce]
+/// table in a file that is otherwise a configuration).
+Config parse_config_over(Config base, std::string_view text, std::string_view name,
+                         std::string_view foreign_section);
+
 /// Cross-field checks (positions per user, ranges ordered, ...).
 void validate(const Config& config);
 
