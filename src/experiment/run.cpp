@@ -79,7 +79,7 @@ void sweep_temporaries(const fs::path& dir) {
 }
 
 RunResult execute(const Config& config, const RunSpec& spec, const fs::path& dir, bool resume,
-                  bool progress) {
+                  bool progress, const RoundObserver& on_round) {
   sweep_temporaries(dir);
   RunOptions options;
   options.algorithm = spec.algorithm;
@@ -110,6 +110,7 @@ RunResult execute(const Config& config, const RunSpec& spec, const fs::path& dir
       write_file_atomic(dir / "metrics.csv", metrics_csv(result.rounds));
       write_checkpoint(checkpoint, checkpoint_payload(spec, result, env, *policy));
     }
+    if (on_round) on_round(round);
   });
   write_file_atomic(dir / "metrics.csv", metrics_csv(result.rounds));
   write_file_atomic(dir / "summary.json", summary_json(config, options, result).dump(2) + "\n");
@@ -144,7 +145,7 @@ RunSpec read_run_spec(const fs::path& dir) {
 }
 
 RunResult start_run(const Config& config, const RunSpec& spec, const fs::path& dir, bool force,
-                    bool progress) {
+                    bool progress, const RoundObserver& on_round) {
   check_policy_name(spec.algorithm);
   config.agent.profile(spec.profile);
   prepare_output_dir(dir, force);
@@ -152,10 +153,11 @@ RunResult start_run(const Config& config, const RunSpec& spec, const fs::path& d
   fs::remove(dir / kCheckpointFile, ec);  // a forced restart must not resume an old run
   write_file_atomic(dir / "config.toml", to_toml(config));
   write_run_spec(dir, spec);
-  return execute(config, spec, dir, false, progress);
+  return execute(config, spec, dir, false, progress, on_round);
 }
 
-RunResult resume_run(const fs::path& dir, bool progress, bool* finished) {
+RunResult resume_run(const fs::path& dir, bool progress, bool* finished,
+                     const RoundObserver& on_round) {
   const RunSpec spec = read_run_spec(dir);
   const Config config = load_config((dir / "config.toml").string());
   if (fs::exists(dir / "summary.json")) {
@@ -163,7 +165,7 @@ RunResult resume_run(const fs::path& dir, bool progress, bool* finished) {
     return {};
   }
   if (finished) *finished = false;
-  return execute(config, spec, dir, true, progress);
+  return execute(config, spec, dir, true, progress, on_round);
 }
 
 }  // namespace dtec::experiment

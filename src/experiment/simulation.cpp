@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <array>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -189,6 +191,91 @@ std::string metrics_csv(const std::vector<RoundMetrics>& rounds) {
                        m.updates);
   }
   return out;
+}
+
+namespace {
+
+/// One field of a metrics.csv row; InputError naming the file, line and column.
+template <class T>
+T parse_field(std::string_view cell, std::string_view name, int line, std::string_view column) {
+  T value{};
+  const char* end = cell.data() + cell.size();
+  const auto [ptr, ec] = std::from_chars(cell.data(), end, value);
+  bool ok = ec == std::errc() && ptr == end;
+  if constexpr (std::is_floating_point_v<T>) ok = ok && std::isfinite(value);
+  if (!ok) {
+    throw InputError(fmt::format("{}:{}: column {}: expected a finite number, got '{}'", name,
+                                 line, column, cell));
+  }
+  return value;
+}
+
+}  // namespace
+
+std::vector<RoundMetrics> parse_metrics_csv(std::string_view text, std::string_view name) {
+  static constexpr std::array<std::string_view, 19> kColumns = {
+      "round",           "reward",          "latency_ms",         "delivery_rate",
+      "qoe",             "hfqoe",           "twin_reward",        "desync_ms",
+      "twin_latency_ms", "qoe_penalty_rate", "hfqoe_penalty_rate", "rate_bias_true",
+      "rate_bias_est",   "cpu_bias_true",   "cpu_bias_est",       "infinite_latencies",
+      "critic_loss",     "mean_abs_td",     "updates"};
+  std::vector<RoundMetrics> rows;
+  std::array<std::string_view, kColumns.size()> cells;
+  int line = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t eol = text.find('\n', pos);
+    if (eol == std::string_view::npos) {
+      throw InputError(fmt::format("{}:{}: truncated: the last line has no newline", name,
+                                   line + 1));
+    }
+    const std::string_view row = text.substr(pos, eol - pos);
+    pos = eol + 1;
+    ++line;
+    std::size_t n = 0, start = 0;
+    for (;;) {
+      const std::size_t comma = row.find(',', start);
+      if (n < cells.size()) cells[n] = row.substr(start, comma - start);
+      ++n;
+      if (comma == std::string_view::npos) break;
+      start = comma + 1;
+    }
+    if (n != cells.size()) {
+      throw InputError(fmt::format("{}:{}: expected {} columns, got {}", name, line,
+                                   cells.size(), n));
+    }
+    if (line == 1) {
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        if (cells[c] != kColumns[c]) {
+          throw InputError(fmt::format("{}:1: not a dtec metrics.csv: column {} is '{}', "
+                                       "expected '{}'",
+                                       name, c + 1, cells[c], kColumns[c]));
+        }
+      }
+      continue;
+    }
+    RoundMetrics m;
+    m.round = parse_field<int>(cells[0], name, line, kColumns[0]) - 1;
+    if (m.round != static_cast<int>(rows.size())) {
+      throw InputError(fmt::format("{}:{}: expected round {}, got {}", name, line,
+                                   rows.size() + 1, cells[0]));
+    }
+    double* doubles[] = {&m.reward,           &m.latency_ms,      &m.delivery_rate,
+                         &m.qoe,              &m.hfqoe,           &m.twin_reward,
+                         &m.desync_ms,        &m.twin_latency_ms, &m.qoe_penalty_rate,
+                         &m.hfqoe_penalty_rate, &m.rate_bias_true, &m.rate_bias_est,
+                         &m.cpu_bias_true,    &m.cpu_bias_est};
+    for (std::size_t c = 0; c < std::size(doubles); ++c) {
+      *doubles[c] = parse_field<double>(cells[c + 1], name, line, kColumns[c + 1]);
+    }
+    m.infinite_latencies = parse_field<int>(cells[15], name, line, kColumns[15]);
+    m.critic_loss = parse_field<double>(cells[16], name, line, kColumns[16]);
+    m.mean_abs_td = parse_field<double>(cells[17], name, line, kColumns[17]);
+    m.updates = parse_field<std::uint64_t>(cells[18], name, line, kColumns[18]);
+    rows.push_back(m);
+  }
+  if (line == 0) throw InputError(fmt::format("{}: empty file, expected a metrics.csv", name));
+  return rows;
 }
 
 nlohmann::json summary_json(const Config& config, const RunOptions& options,

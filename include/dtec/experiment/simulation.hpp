@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -96,6 +97,11 @@ void prepare_output_dir(const std::filesystem::path& dir, bool force);
 
 /// metrics.csv text (fixed formatting, so that equal runs give equal bytes).
 std::string metrics_csv(const std::vector<RoundMetrics>& rounds);
+
+/// Reads metrics.csv text back (as metrics_csv writes it: same header, one
+/// row per round from 1, finite numbers). InputError naming `name`, the line
+/// and the column.
+std::vector<RoundMetrics> parse_metrics_csv(std::string_view text, std::string_view name);
 
 /// summary.json: means over all rounds and over the last min(100, N) rounds.
 nlohmann::json summary_json(const Config& config, const RunOptions& options,
