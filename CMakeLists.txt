@@ -83,7 +83,10 @@ dtec_module(nn       DEPS util EXTERNAL Eigen3::Eigen)
 dtec_module(replay   DEPS util)
 dtec_module(agent    DEPS util config nn replay)
 dtec_module(experiment DEPS util config env baseline oracle agent EXTERNAL nlohmann_json::nlohmann_json)
-dtec_module(cli      DEPS util config model gaze env baseline experiment
+dtec_module(reproduce DEPS util config experiment
+                     EXTERNAL nlohmann_json::nlohmann_json PkgConfig::TOMLPP spdlog::spdlog)
+target_compile_definitions(dtec_reproduce PRIVATE DTEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+dtec_module(cli      DEPS util config model gaze env baseline experiment reproduce
                      EXTERNAL nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)
 
 add_executable(dtec apps/dtec_main.cpp)

@@ -13,6 +13,7 @@ packages=(
   libfmt-dev libspdlog-dev  # formatting and logging
   libgtest-dev libgmock-dev # tests
   libbenchmark-dev     # benchmarks
+  gnuplot-nox          # figures of `dtec reproduce` (PNG via cairo, SVG)
 )
 
 missing=()

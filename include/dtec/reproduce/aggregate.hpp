@@ -1,0 +1,77 @@
+#pragma once
+/// From the runs' metrics to each figure's numbers: means and 95% confidence
+/// intervals over seeds, per round (Figs. 4, 6) or per setting over each
+/// run's last rounds (Figs. 5, 7-10, the gap to the oracle). Written as
+/// CSVs; the plots and the report read the same numbers.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "dtec/experiment/simulation.hpp"
+#include "dtec/reproduce/plan.hpp"
+#include "dtec/reproduce/stats.hpp"
+
+namespace dtec::reproduce {
+
+/// Means over a run's last rounds, then over seeds.
+struct Tail {
+  MeanCi reward, latency_ms, delivery_rate, qoe, hfqoe;
+};
+
+/// One swept parameter: every algorithm at every value.
+struct SweepResult {
+  SweepParameter parameter;
+  std::vector<double> values;
+  std::vector<std::string> algorithms;
+  std::vector<std::vector<Tail>> tail;                ///< [algorithm][value]
+  std::vector<std::vector<std::vector<double>>> raw;  ///< [algorithm][value][seed] tail reward
+  std::vector<std::vector<MeanCi>> curves;            ///< Fig. 6: [value][round], reward
+};
+
+struct GapRow {
+  std::string algorithm;
+  MeanCi reward;
+  MeanCi gap;          ///< oracle − algorithm, paired by seed
+  double gap_percent;  ///< gap.mean / oracle's mean reward
+};
+
+struct Aggregates {
+  int curve_rounds = 0, curve_tail_rounds = 0, sweep_tail_rounds = 0;
+  std::vector<std::string> curve_algorithms;
+  std::vector<std::vector<MeanCi>> fig4;  ///< [algorithm][round], reward
+  std::vector<Tail> fig5;                 ///< [algorithm]
+  std::vector<GapRow> gaps;               ///< empty without the oracle among the curves
+  std::vector<SweepResult> sweeps;        ///< in SweepParameter order
+  std::optional<nlohmann::json> timing;   ///< Table IV (dtec bench --json), if measured
+
+  const SweepResult* sweep(SweepParameter p) const;
+  /// Index of an algorithm among curve_algorithms, or -1.
+  int curve_index(const std::string& algorithm) const;
+};
+
+/// Every run's per-round metrics, by run id.
+using RunData = std::map<std::string, std::vector<experiment::RoundMetrics>>;
+
+/// Reads every run of the plan from runs_dir/ID/metrics.csv. InputError
+/// naming the file if one is missing, unfinished (no summary.json), short or
+/// malformed.
+RunData load_runs(const Plan& plan, const std::filesystem::path& runs_dir);
+
+/// The figures' numbers.
+Aggregates aggregate(const Plan& plan, const RunData& data);
+
+/// Writes figN/aggregate*.csv and figN/raw.csv, gap/aggregate.csv and
+/// table4/table4.csv under out.
+void write_aggregate_csvs(const Aggregates& a, const Plan& plan, const RunData& data,
+                          const std::filesystem::path& out);
+
+/// The paper's symbol and unit of a swept parameter, for axes and tables.
+std::string sweep_label(SweepParameter p);
+/// A value as the plots show it (GHz, MHz, ms where that reads better).
+double sweep_display_value(SweepParameter p, double v);
+
+}  // namespace dtec::reproduce

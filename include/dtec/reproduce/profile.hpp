@@ -1,0 +1,76 @@
+#pragma once
+/// A reproduction profile (configs/reproduce/NAME.toml): how many rounds and
+/// seeds each figure gets, the sweep grids, and any configuration keys that
+/// override the base configuration. The file is a configuration file plus a
+/// [reproduce] table, so overrides are checked by the configuration reader.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dtec/config/config.hpp"
+
+namespace dtec::reproduce {
+
+/// A swept parameter, in the order of the paper's figures.
+enum class SweepParameter {
+  kAlpha,            ///< β1, degree of prioritisation (Fig. 6a)
+  kBeta,             ///< β2, importance-sampling correction (Fig. 6b)
+  kMu,               ///< μ, freshness discount (Fig. 6c)
+  kDeadline,         ///< T_th (Fig. 7a)
+  kHfqoeThreshold,   ///< hfQoE_th (Fig. 7b)
+  kCompressionRatio, ///< ω (Fig. 7c)
+  kUsers,            ///< K (Fig. 8)
+  kCpuMax,           ///< f_max (Fig. 9)
+  kBandwidthMax,     ///< B_max (Fig. 10)
+};
+inline constexpr int kSweepParameters = 9;
+
+/// The profile key of a parameter ("alpha", "deadline_s", ...).
+std::string_view sweep_key(SweepParameter p);
+
+struct SweepGrid {
+  SweepParameter parameter;
+  std::vector<double> values;
+};
+
+struct Profile {
+  std::string name;              ///< as given to --profile
+  std::string path;              ///< the profile file
+  std::string text;              ///< its contents (stored with shard outputs)
+  std::string base_config_path;  ///< as resolved when the profile was read
+  std::string base_config_text;
+  Config config;                 ///< base configuration with the profile's overrides
+  std::string description;
+  std::string agent_profile;     ///< [agent.NAME] every learner uses
+  int checkpoint_every = 0;
+  int timing_repetitions = 0;    ///< Table IV: timed updates per row (0: no Table IV)
+
+  // Figs. 4 and 5 and the gap table: every algorithm on the base setting.
+  int curve_rounds = 0;
+  int curve_tail_rounds = 0;     ///< window of the per-run means (Fig. 5, gap table)
+  std::vector<std::uint64_t> curve_seeds;
+  std::vector<std::string> curve_algorithms;
+
+  // Figs. 6-10: one parameter changed at a time.
+  int sweep_rounds = 0;
+  int sweep_tail_rounds = 0;
+  std::vector<std::uint64_t> sweep_seeds;
+  std::vector<std::string> sweep_algorithms;  ///< Figs. 7-10; Fig. 6 is FPER-CDDPG's
+  std::vector<SweepGrid> grids;               ///< in SweepParameter order, absent ones omitted
+};
+
+/// Finds a profile by name (configs/reproduce/NAME.toml, looked up in the
+/// working directory, then in the source tree dtec was built from) or by
+/// path (anything ending in .toml). InputError if there is none.
+std::filesystem::path find_profile(const std::string& name_or_path);
+
+/// Reads a profile file and its base configuration. InputError naming the
+/// file, line and key.
+Profile load_profile(const std::string& name_or_path);
+
+/// The same from stored texts (what `dtec merge` reads from shard outputs).
+Profile parse_profile(const std::string& name, const std::string& path, const std::string& text,
+                      const std::string& base_config_path, const std::string& base_config_text);
+
+}  // namespace dtec::reproduce

@@ -1,0 +1,31 @@
+#pragma once
+/// REPORT.md: every figure embedded, and for each the paper's statements
+/// beside our measurement with a one-line verdict; the gap of every
+/// algorithm to the oracle; Table IV.
+#include <string>
+#include <vector>
+
+#include "dtec/reproduce/aggregate.hpp"
+
+namespace dtec::reproduce {
+
+/// One statement of the paper checked against our numbers.
+struct Claim {
+  std::string figure;     ///< "Fig. 4", "Table IV"
+  std::string statement;  ///< what the paper says
+  std::string ours;       ///< what we measured
+  std::string verdict;    ///< "agrees", "differs" or "no claim to check"
+  std::string by;         ///< how far, where it differs
+};
+
+/// The paper's statements, checked. Figures absent from the profile are left out.
+std::vector<Claim> check_claims(const Aggregates& a, const Plan& plan);
+
+struct ReportContext {
+  double wall_s = 0;      ///< of the runs (sum over shards for a merge)
+  std::string how;        ///< the command(s) that produced it
+};
+
+std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportContext& ctx);
+
+}  // namespace dtec::reproduce

@@ -1,0 +1,319 @@
+#include "dtec/reproduce/aggregate.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "dtec/util/atomic_file.hpp"
+#include "dtec/util/error.hpp"
+
+namespace dtec::reproduce {
+namespace fs = std::filesystem;
+using experiment::RoundMetrics;
+namespace {
+
+/// The five per-run quantities the figures show.
+struct RunTail {
+  double reward = 0, latency_ms = 0, delivery_rate = 0, qoe = 0, hfqoe = 0;
+};
+
+RunTail run_tail(const std::vector<RoundMetrics>& rounds, int tail_rounds, int rounds_used) {
+  RunTail t;
+  const int from = rounds_used - tail_rounds;
+  for (int i = from; i < rounds_used; ++i) {
+    const RoundMetrics& m = rounds[static_cast<std::size_t>(i)];
+    t.reward += m.reward;
+    t.latency_ms += m.latency_ms;
+    t.delivery_rate += m.delivery_rate;
+    t.qoe += m.qoe;
+    t.hfqoe += m.hfqoe;
+  }
+  const double n = tail_rounds;
+  t.reward /= n;
+  t.latency_ms /= n;
+  t.delivery_rate /= n;
+  t.qoe /= n;
+  t.hfqoe /= n;
+  return t;
+}
+
+Tail over_seeds(const std::vector<RunTail>& runs) {
+  auto field = [&](double RunTail::*f) {
+    std::vector<double> x;
+    for (const RunTail& r : runs) x.push_back(r.*f);
+    return mean_ci95(x);
+  };
+  return {field(&RunTail::reward), field(&RunTail::latency_ms), field(&RunTail::delivery_rate),
+          field(&RunTail::qoe), field(&RunTail::hfqoe)};
+}
+
+std::vector<MeanCi> reward_curve(const std::vector<const std::vector<RoundMetrics>*>& runs,
+                                 int rounds) {
+  std::vector<MeanCi> out;
+  std::vector<double> x(runs.size());
+  for (int t = 0; t < rounds; ++t) {
+    for (std::size_t s = 0; s < runs.size(); ++s) x[s] = (*runs[s])[static_cast<std::size_t>(t)].reward;
+    out.push_back(mean_ci95(x));
+  }
+  return out;
+}
+
+std::string num(double v) {
+  if (std::isnan(v)) return "nan";
+  return fmt::format("{:.6g}", v);
+}
+
+std::string tail_header() {
+  std::string h;
+  for (const char* f : {"reward", "latency_ms", "delivery_rate", "qoe", "hfqoe"}) {
+    h += fmt::format(",{}_mean,{}_ci95", f, f);
+  }
+  return h;
+}
+
+std::string tail_cells(const Tail& t) {
+  std::string s;
+  for (const MeanCi* m : {&t.reward, &t.latency_ms, &t.delivery_rate, &t.qoe, &t.hfqoe}) {
+    s += "," + num(m->mean) + "," + num(m->ci95);
+  }
+  return s;
+}
+
+bool is_fig6(SweepParameter p) {
+  return p == SweepParameter::kAlpha || p == SweepParameter::kBeta || p == SweepParameter::kMu;
+}
+
+}  // namespace
+
+const SweepResult* Aggregates::sweep(SweepParameter p) const {
+  for (const SweepResult& s : sweeps) {
+    if (s.parameter == p) return &s;
+  }
+  return nullptr;
+}
+
+int Aggregates::curve_index(const std::string& algorithm) const {
+  for (std::size_t i = 0; i < curve_algorithms.size(); ++i) {
+    if (curve_algorithms[i] == algorithm) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::string sweep_label(SweepParameter p) {
+  switch (p) {
+    case SweepParameter::kAlpha: return "β1 (degree of prioritisation)";
+    case SweepParameter::kBeta: return "β2 (importance-sampling correction)";
+    case SweepParameter::kMu: return "μ (freshness discount)";
+    case SweepParameter::kDeadline: return "T_th (ms)";
+    case SweepParameter::kHfqoeThreshold: return "hfQoE_th";
+    case SweepParameter::kCompressionRatio: return "ω (compression ratio)";
+    case SweepParameter::kUsers: return "users K";
+    case SweepParameter::kCpuMax: return "f_max (GHz)";
+    case SweepParameter::kBandwidthMax: return "B_max (MHz)";
+  }
+  return "?";
+}
+
+double sweep_display_value(SweepParameter p, double v) {
+  switch (p) {
+    case SweepParameter::kDeadline: return v * 1e3;
+    case SweepParameter::kCpuMax: return v * 1e-9;
+    case SweepParameter::kBandwidthMax: return v * 1e-6;
+    default: return v;
+  }
+}
+
+RunData load_runs(const Plan& plan, const fs::path& runs_dir) {
+  RunData data;
+  for (const RunItem& run : plan.runs) {
+    const fs::path dir = runs_dir / run.id;
+    std::error_code ec;
+    if (!fs::exists(dir / "summary.json", ec)) {
+      throw InputError(fmt::format("{}: run {} is missing or unfinished (no summary.json)",
+                                   dir.string(), run.id));
+    }
+    const fs::path file = dir / "metrics.csv";
+    auto rows = experiment::parse_metrics_csv(read_file(file), file.string());
+    if (static_cast<int>(rows.size()) != run.rounds) {
+      throw InputError(fmt::format("{}: holds {} rounds, the run has {}", file.string(),
+                                   rows.size(), run.rounds));
+    }
+    data.emplace(run.id, std::move(rows));
+  }
+  return data;
+}
+
+Aggregates aggregate(const Plan& plan, const RunData& data) {
+  const Profile& p = plan.profile;
+  Aggregates a;
+  a.curve_rounds = p.curve_rounds;
+  a.curve_tail_rounds = p.curve_tail_rounds;
+  a.sweep_tail_rounds = p.sweep_tail_rounds;
+  a.curve_algorithms = p.curve_algorithms;
+  auto rows = [&](const std::string& alg, const std::string& setting, int rounds,
+                  std::uint64_t seed) -> const std::vector<RoundMetrics>& {
+    return data.at(plan.find(alg, setting, rounds, seed).id);
+  };
+  std::vector<std::vector<double>> tail_rewards;  // [algorithm][seed], for the gap
+  for (const std::string& alg : p.curve_algorithms) {
+    std::vector<const std::vector<RoundMetrics>*> runs;
+    std::vector<RunTail> tails;
+    std::vector<double> rewards;
+    for (std::uint64_t s : p.curve_seeds) {
+      const auto& r = rows(alg, "base", p.curve_rounds, s);
+      runs.push_back(&r);
+      tails.push_back(run_tail(r, p.curve_tail_rounds, p.curve_rounds));
+      rewards.push_back(tails.back().reward);
+    }
+    a.fig4.push_back(reward_curve(runs, p.curve_rounds));
+    a.fig5.push_back(over_seeds(tails));
+    tail_rewards.push_back(rewards);
+  }
+  if (const int o = a.curve_index("oracle"); o >= 0) {
+    for (std::size_t i = 0; i < p.curve_algorithms.size(); ++i) {
+      if (static_cast<int>(i) == o) continue;
+      std::vector<double> gap;
+      for (std::size_t s = 0; s < p.curve_seeds.size(); ++s) {
+        gap.push_back(tail_rewards[static_cast<std::size_t>(o)][s] - tail_rewards[i][s]);
+      }
+      GapRow g{p.curve_algorithms[i], a.fig5[i].reward, mean_ci95(gap), 0};
+      g.gap_percent = 100.0 * g.gap.mean / a.fig5[static_cast<std::size_t>(o)].reward.mean;
+      a.gaps.push_back(g);
+    }
+  }
+  for (const SweepGrid& g : p.grids) {
+    SweepResult r;
+    r.parameter = g.parameter;
+    r.values = g.values;
+    r.algorithms = is_fig6(g.parameter) ? std::vector<std::string>{kProposedAlgorithm}
+                                        : p.sweep_algorithms;
+    for (const std::string& alg : r.algorithms) {
+      std::vector<Tail> per_value;
+      std::vector<std::vector<double>> raw;
+      for (double v : g.values) {
+        const std::string setting = fmt::format("{}={:g}", sweep_key(g.parameter), v);
+        std::vector<RunTail> tails;
+        std::vector<double> rewards;
+        std::vector<const std::vector<RoundMetrics>*> runs;
+        for (std::uint64_t s : p.sweep_seeds) {
+          const auto& m = rows(alg, setting, p.sweep_rounds, s);
+          runs.push_back(&m);
+          tails.push_back(run_tail(m, p.sweep_tail_rounds, p.sweep_rounds));
+          rewards.push_back(tails.back().reward);
+        }
+        per_value.push_back(over_seeds(tails));
+        raw.push_back(rewards);
+        if (is_fig6(g.parameter)) r.curves.push_back(reward_curve(runs, p.sweep_rounds));
+      }
+      r.tail.push_back(std::move(per_value));
+      r.raw.push_back(std::move(raw));
+    }
+    a.sweeps.push_back(std::move(r));
+  }
+  return a;
+}
+
+void write_aggregate_csvs(const Aggregates& a, const Plan& plan, const RunData& data,
+                          const fs::path& out) {
+  const Profile& p = plan.profile;
+  auto write = [&](const fs::path& file, const std::string& text) {
+    fs::create_directories(file.parent_path());
+    write_file_atomic(file, text);
+  };
+  {  // Fig. 4: reward per round
+    std::string agg = "round";
+    for (const std::string& alg : a.curve_algorithms) agg += fmt::format(",{}_mean,{}_ci95", alg, alg);
+    agg += "\n";
+    for (int t = 0; t < a.curve_rounds; ++t) {
+      agg += std::to_string(t + 1);
+      for (const auto& curve : a.fig4) {
+        agg += "," + num(curve[static_cast<std::size_t>(t)].mean) + "," +
+               num(curve[static_cast<std::size_t>(t)].ci95);
+      }
+      agg += "\n";
+    }
+    write(out / "fig4" / "aggregate.csv", agg);
+    std::string raw = "algorithm,seed,round,reward,latency_ms,delivery_rate,qoe,hfqoe\n";
+    for (const std::string& alg : a.curve_algorithms) {
+      for (std::uint64_t s : p.curve_seeds) {
+        const auto& rows = data.at(plan.find(alg, "base", p.curve_rounds, s).id);
+        for (const RoundMetrics& m : rows) {
+          raw += fmt::format("{},{},{},{},{},{},{},{}\n", alg, s, m.round + 1, num(m.reward),
+                             num(m.latency_ms), num(m.delivery_rate), num(m.qoe), num(m.hfqoe));
+        }
+      }
+    }
+    write(out / "fig4" / "raw.csv", raw);
+  }
+  {  // Fig. 5: the last rounds' means per algorithm
+    std::string agg = "algorithm,n" + tail_header() + "\n";
+    for (std::size_t i = 0; i < a.curve_algorithms.size(); ++i) {
+      agg += a.curve_algorithms[i] + "," + std::to_string(a.fig5[i].reward.n) +
+             tail_cells(a.fig5[i]) + "\n";
+    }
+    write(out / "fig5" / "aggregate.csv", agg);
+    std::string raw = "algorithm,seed,reward,latency_ms,delivery_rate,qoe,hfqoe\n";
+    for (const std::string& alg : a.curve_algorithms) {
+      for (std::uint64_t s : p.curve_seeds) {
+        const auto& rows = data.at(plan.find(alg, "base", p.curve_rounds, s).id);
+        const RunTail t = run_tail(rows, p.curve_tail_rounds, p.curve_rounds);
+        raw += fmt::format("{},{},{},{},{},{},{}\n", alg, s, num(t.reward), num(t.latency_ms),
+                           num(t.delivery_rate), num(t.qoe), num(t.hfqoe));
+      }
+    }
+    write(out / "fig5" / "raw.csv", raw);
+  }
+  if (!a.gaps.empty()) {
+    std::string agg = "algorithm,n,reward_mean,reward_ci95,gap_mean,gap_ci95,gap_percent\n";
+    for (const GapRow& g : a.gaps) {
+      agg += fmt::format("{},{},{},{},{},{},{}\n", g.algorithm, g.gap.n, num(g.reward.mean),
+                         num(g.reward.ci95), num(g.gap.mean), num(g.gap.ci95),
+                         num(g.gap_percent));
+    }
+    write(out / "gap" / "aggregate.csv", agg);
+  }
+  // Figs. 6-10: one file per figure, one row per (parameter, value, algorithm).
+  for (const char* fig : {"fig6", "fig7", "fig8", "fig9", "fig10"}) {
+    std::string agg = "parameter,value,algorithm,n" + tail_header() + "\n";
+    std::string raw = "parameter,value,algorithm,seed,tail_reward\n";
+    bool any = false;
+    for (const SweepResult& r : a.sweeps) {
+      const char* owner = is_fig6(r.parameter) ? "fig6"
+                          : r.parameter == SweepParameter::kUsers  ? "fig8"
+                          : r.parameter == SweepParameter::kCpuMax ? "fig9"
+                          : r.parameter == SweepParameter::kBandwidthMax ? "fig10"
+                                                                         : "fig7";
+      if (std::string_view(owner) != fig) continue;
+      any = true;
+      for (std::size_t v = 0; v < r.values.size(); ++v) {
+        for (std::size_t al = 0; al < r.algorithms.size(); ++al) {
+          agg += fmt::format("{},{},{},{}{}\n", sweep_key(r.parameter), num(r.values[v]),
+                             r.algorithms[al], r.tail[al][v].reward.n, tail_cells(r.tail[al][v]));
+          for (std::size_t s = 0; s < p.sweep_seeds.size(); ++s) {
+            raw += fmt::format("{},{},{},{},{}\n", sweep_key(r.parameter), num(r.values[v]),
+                               r.algorithms[al], p.sweep_seeds[s], num(r.raw[al][v][s]));
+          }
+        }
+      }
+      if (!r.curves.empty()) {  // Fig. 6 also per round
+        std::string curves = "round";
+        for (double v : r.values) {
+          curves += fmt::format(",{}={}_mean,{}={}_ci95", sweep_key(r.parameter), num(v),
+                                sweep_key(r.parameter), num(v));
+        }
+        curves += "\n";
+        for (std::size_t t = 0; t < r.curves[0].size(); ++t) {
+          curves += std::to_string(t + 1);
+          for (const auto& c : r.curves) curves += "," + num(c[t].mean) + "," + num(c[t].ci95);
+          curves += "\n";
+        }
+        write(out / fig / fmt::format("aggregate-{}.csv", sweep_key(r.parameter)), curves);
+      }
+    }
+    if (!any) continue;
+    write(out / fig / "aggregate.csv", agg);
+    write(out / fig / "raw.csv", raw);
+  }
+}
+
+}  // namespace dtec::reproduce

@@ -1,0 +1,188 @@
+#include "dtec/reproduce/plan.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+#include "dtec/experiment/learner.hpp"
+#include "dtec/util/error.hpp"
+
+namespace dtec::reproduce {
+namespace {
+
+std::string key_of(const std::string& algorithm, const std::string& setting, int rounds,
+                   std::uint64_t seed) {
+  return fmt::format("{}|{}|{}|{}", algorithm, setting, rounds, seed);
+}
+
+/// A directory name: the setting with '=' replaced, nothing a shell minds.
+std::string run_id(const std::string& algorithm, const std::string& setting, int rounds,
+                   std::uint64_t seed) {
+  std::string s = setting;
+  for (char& c : s) {
+    if (c == '=') c = '-';
+  }
+  return fmt::format("{}_{}_r{}_s{}", algorithm, s, rounds, seed);
+}
+
+/// The configuration TOML that sets one sweep value, so that the
+/// configuration reader checks its range like any other key.
+std::string sweep_toml(const Profile& p, SweepParameter param, double value) {
+  const std::string v = fmt::format("{}", value);
+  const std::string real = v.find_first_of(".eEn") == std::string::npos ? v + ".0" : v;
+  switch (param) {
+    case SweepParameter::kAlpha:
+      return fmt::format("[agent.{}]\nalpha = {}\n", p.agent_profile, real);
+    case SweepParameter::kBeta:
+      return fmt::format("[agent.{}]\nbeta = {}\n", p.agent_profile, real);
+    case SweepParameter::kMu:
+      return fmt::format("[agent.{}]\nmu = {}\n", p.agent_profile, real);
+    case SweepParameter::kDeadline:
+      return fmt::format("[system]\ndeadline_s = {}\n", real);
+    case SweepParameter::kHfqoeThreshold:
+      return fmt::format("[system]\nhfqoe_th = {}\n", real);
+    case SweepParameter::kCompressionRatio:
+      return fmt::format("[system]\ncompression_ratio = {}\n", real);
+    case SweepParameter::kCpuMax:
+      return fmt::format("[system]\ncpu_max_hz = {}\n", real);
+    case SweepParameter::kBandwidthMax:
+      return fmt::format("[system]\nbandwidth_max_hz = {}\n", real);
+    case SweepParameter::kUsers: {
+      // More users than the base configuration places: user k stands where
+      // base user (k mod K_base) stands, so only the count changes (docs/reproduce.md).
+      const auto& base = p.config.system.user_positions_m;
+      const int users = static_cast<int>(value);
+      std::string positions;
+      for (int k = 0; k < users; ++k) {
+        const auto& pos = base[static_cast<std::size_t>(k) % base.size()];
+        positions += fmt::format("{}[{}, {}]", k ? ", " : "", pos[0], pos[1]);
+      }
+      return fmt::format("[system]\nusers = {}\nuser_positions_m = [{}]\n", users, positions);
+    }
+  }
+  throw std::logic_error("sweep_toml: unknown parameter");
+}
+
+/// Expected run time in units of one base-setting uniform-replay learner
+/// round; only the order of the run list depends on it.
+double run_cost(const std::string& algorithm, const Config& c, const std::string& agent_profile,
+                int rounds) {
+  const double users = c.system.users;
+  const auto kind = experiment::learner_kind(algorithm);
+  if (!kind) {
+    const double per_round = algorithm == "oracle" ? 0.02 * std::pow(users / 4.0, 1.5) : 0.005;
+    return rounds * per_round;
+  }
+  const double network = 1.0 + users / 16.0;  // wider input and output layers
+  double r = rounds;
+  if (kind == experiment::LearnerKind::kOfflineDdpg) r += c.agent.profile(agent_profile).offline_rounds;
+  return r * network;
+}
+
+}  // namespace
+
+const RunItem& Plan::find(const std::string& algorithm, const std::string& setting, int rounds,
+                          std::uint64_t seed) const {
+  const auto it = index.find(key_of(algorithm, setting, rounds, seed));
+  if (it == index.end()) {
+    throw std::logic_error(fmt::format("plan has no run {} / {} / {} rounds / seed {}", algorithm,
+                                       setting, rounds, seed));
+  }
+  return runs[it->second];
+}
+
+Plan build_plan(const Profile& profile) {
+  Plan plan;
+  plan.profile = profile;
+  plan.timing = profile.timing_repetitions > 0;
+  std::map<std::string, std::size_t> by_content;  // algorithm|rounds|seed|config -> run
+  auto add = [&](const std::string& algorithm, const std::string& setting, int rounds,
+                 std::uint64_t seed, const Config& config) {
+    const std::string key = key_of(algorithm, setting, rounds, seed);
+    if (plan.index.contains(key)) return;
+    const std::string content = fmt::format("{}|{}|{}|{}", algorithm, rounds, seed,
+                                            to_toml(config));
+    if (const auto it = by_content.find(content); it != by_content.end()) {
+      plan.index[key] = it->second;
+      return;
+    }
+    RunItem item;
+    item.id = run_id(algorithm, setting, rounds, seed);
+    item.algorithm = algorithm;
+    item.setting = setting;
+    item.rounds = rounds;
+    item.seed = seed;
+    item.config = config;
+    item.cost = run_cost(algorithm, config, profile.agent_profile, rounds);
+    by_content[content] = plan.runs.size();
+    plan.index[key] = plan.runs.size();
+    plan.runs.push_back(std::move(item));
+  };
+  for (const std::string& a : profile.curve_algorithms) {
+    for (std::uint64_t s : profile.curve_seeds) add(a, "base", profile.curve_rounds, s, profile.config);
+  }
+  for (const SweepGrid& g : profile.grids) {
+    const bool fig6 = g.parameter == SweepParameter::kAlpha ||
+                      g.parameter == SweepParameter::kBeta || g.parameter == SweepParameter::kMu;
+    const std::vector<std::string> algorithms =
+        fig6 ? std::vector<std::string>{kProposedAlgorithm} : profile.sweep_algorithms;
+    for (double v : g.values) {
+      SweepPoint point{g.parameter, v, fmt::format("{}={:g}", sweep_key(g.parameter), v)};
+      const std::string name = fmt::format("{}: reproduce.sweeps.{} = {}", profile.path,
+                                           sweep_key(g.parameter), v);
+      const Config config =
+          parse_config_over(profile.config, sweep_toml(profile, g.parameter, v), name, {});
+      for (const std::string& a : algorithms) {
+        for (std::uint64_t s : profile.sweep_seeds) add(a, point.setting, profile.sweep_rounds, s, config);
+      }
+      plan.sweep_points.push_back(std::move(point));
+    }
+  }
+  // Most expensive first (workers and shards balance better), ties by id.
+  std::vector<std::size_t> order(plan.runs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (plan.runs[a].cost != plan.runs[b].cost) return plan.runs[a].cost > plan.runs[b].cost;
+    return plan.runs[a].id < plan.runs[b].id;
+  });
+  std::vector<std::size_t> position(order.size());
+  std::vector<RunItem> sorted;
+  sorted.reserve(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    position[order[i]] = i;
+    sorted.push_back(std::move(plan.runs[order[i]]));
+  }
+  plan.runs = std::move(sorted);
+  for (auto& [key, i] : plan.index) i = position[i];
+  return plan;
+}
+
+std::vector<const RunItem*> shard_runs(const Plan& plan, Shard shard) {
+  std::vector<const RunItem*> out;
+  for (std::size_t i = static_cast<std::size_t>(shard.index - 1); i < plan.runs.size();
+       i += static_cast<std::size_t>(shard.count)) {
+    out.push_back(&plan.runs[i]);
+  }
+  return out;
+}
+
+bool shard_has_timing(const Plan& plan, Shard shard) { return plan.timing && shard.index == 1; }
+
+Shard parse_shard(const std::string& text) {
+  Shard s;
+  const auto slash = text.find('/');
+  auto parse = [&](std::string_view part, int& out) {
+    const auto [p, ec] = std::from_chars(part.data(), part.data() + part.size(), out);
+    return ec == std::errc() && p == part.data() + part.size();
+  };
+  const std::string_view t(text);
+  if (slash == std::string::npos || !parse(t.substr(0, slash), s.index) ||
+      !parse(t.substr(slash + 1), s.count) || s.count < 1 || s.index < 1 || s.index > s.count) {
+    throw InputError(fmt::format("--shard {}: expected I/N with 1 <= I <= N (e.g. 2/8)", text));
+  }
+  return s;
+}
+
+}  // namespace dtec::reproduce

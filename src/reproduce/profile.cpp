@@ -1,0 +1,259 @@
+#include "dtec/reproduce/profile.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
+#include <set>
+#include <toml++/toml.h>
+
+#include "dtec/experiment/policies.hpp"
+#include "dtec/util/atomic_file.hpp"
+#include "dtec/util/error.hpp"
+
+#ifndef DTEC_SOURCE_DIR
+#define DTEC_SOURCE_DIR "."
+#endif
+
+namespace dtec::reproduce {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr std::array<std::string_view, kSweepParameters> kSweepKeys = {
+    "alpha",    "beta",  "mu",         "deadline_s",      "hfqoe_th",
+    "compression_ratio", "users", "cpu_max_hz", "bandwidth_max_hz"};
+
+/// Strict reading of one table of [reproduce]: every key it holds must be
+/// read, and every message names file:line and the dotted key.
+class Table {
+public:
+  Table(const toml::table* table, std::string section, std::string file)
+      : table_(table), section_(std::move(section)), file_(std::move(file)) {}
+
+  bool has(std::string_view key) const { return table_ && table_->contains(key); }
+
+  const toml::table* subtable(std::string_view key) {
+    const toml::node* n = take(key);
+    if (!n) return nullptr;
+    if (!n->is_table()) fail(n, key, "a table");
+    return n->as_table();
+  }
+
+  int integer(std::string_view key, int lo, int hi) {
+    const toml::node* n = need(key, fmt::format("an integer in [{}, {}]", lo, hi));
+    auto v = n->value_exact<std::int64_t>();
+    if (!v || *v < lo || *v > hi) fail(n, key, fmt::format("an integer in [{}, {}]", lo, hi));
+    return static_cast<int>(*v);
+  }
+
+  std::string string(std::string_view key) {
+    const toml::node* n = need(key, "a string");
+    auto v = n->value_exact<std::string>();
+    if (!v) fail(n, key, "a string");
+    return *v;
+  }
+
+  std::vector<std::string> strings(std::string_view key) {
+    const std::string expected = "a non-empty array of strings";
+    const toml::array* a = array(key, expected);
+    std::vector<std::string> out;
+    for (const toml::node& item : *a) {
+      auto v = item.value_exact<std::string>();
+      if (!v) fail(&item, key, expected);
+      out.push_back(*v);
+    }
+    return out;
+  }
+
+  std::vector<std::uint64_t> seeds(std::string_view key) {
+    const std::string expected = "a non-empty array of distinct non-negative integers";
+    const toml::array* a = array(key, expected);
+    std::vector<std::uint64_t> out;
+    std::set<std::int64_t> seen;
+    for (const toml::node& item : *a) {
+      auto v = item.value_exact<std::int64_t>();
+      if (!v || *v < 0 || !seen.insert(*v).second) fail(&item, key, expected);
+      out.push_back(static_cast<std::uint64_t>(*v));
+    }
+    return out;
+  }
+
+  std::vector<double> numbers(std::string_view key) {
+    const std::string expected = "a non-empty array of distinct finite numbers";
+    const toml::array* a = array(key, expected);
+    std::vector<double> out;
+    for (const toml::node& item : *a) {
+      std::optional<double> v;
+      if (auto i = item.value_exact<std::int64_t>()) v = static_cast<double>(*i);
+      if (auto d = item.value_exact<double>()) v = *d;
+      if (!v || !std::isfinite(*v)) fail(&item, key, expected);
+      for (double seen : out) {
+        if (seen == *v) fail(&item, key, expected);
+      }
+      out.push_back(*v);
+    }
+    return out;
+  }
+
+  /// Unknown keys are errors, not silently ignored settings.
+  void finish() const {
+    if (!table_) return;
+    for (const auto& [k, node] : *table_) {
+      if (!used_.contains(std::string(k.str()))) {
+        throw InputError(fmt::format("{}:{}: unknown key '{}.{}'", file_,
+                                     node.source().begin.line, section_, k.str()));
+      }
+    }
+  }
+
+  [[noreturn]] void fail(const toml::node* n, std::string_view key,
+                         const std::string& expected) const {
+    throw InputError(fmt::format("{}:{}: {}.{}: expected {}", file_,
+                                 n ? n->source().begin.line : 0, section_, key, expected));
+  }
+
+private:
+  const toml::node* take(std::string_view key) {
+    used_.insert(std::string(key));
+    return table_ ? table_->get(key) : nullptr;
+  }
+  const toml::node* need(std::string_view key, const std::string& expected) {
+    const toml::node* n = take(key);
+    if (!n) {
+      throw InputError(fmt::format("{}: [{}] needs the key '{}' ({})", file_, section_, key,
+                                   expected));
+    }
+    return n;
+  }
+  const toml::array* array(std::string_view key, const std::string& expected) {
+    const toml::node* n = need(key, expected);
+    const toml::array* a = n->as_array();
+    if (!a || a->empty()) fail(n, key, expected);
+    return a;
+  }
+
+  const toml::table* table_;
+  std::string section_;
+  std::string file_;
+  std::set<std::string> used_;
+};
+
+void check_algorithms(const std::vector<std::string>& names, Table& t, std::string_view key) {
+  for (const std::string& n : names) {
+    try {
+      experiment::check_policy_name(n);
+    } catch (const InputError& e) {
+      t.fail(nullptr, key, fmt::format("algorithm names ({})", e.what()));
+    }
+  }
+}
+
+}  // namespace
+
+std::string_view sweep_key(SweepParameter p) { return kSweepKeys.at(static_cast<std::size_t>(p)); }
+
+fs::path find_profile(const std::string& name_or_path) {
+  if (name_or_path.ends_with(".toml") || name_or_path.find('/') != std::string::npos) {
+    return name_or_path;
+  }
+  const fs::path relative = fs::path("configs") / "reproduce" / (name_or_path + ".toml");
+  for (const fs::path& root : {fs::path("."), fs::path(DTEC_SOURCE_DIR)}) {
+    std::error_code ec;
+    if (fs::is_regular_file(root / relative, ec)) return root / relative;
+  }
+  throw InputError(fmt::format(
+      "--profile {}: no such profile (looked for {} in the working directory and in {}); give "
+      "smoke, quick, full or the path of a profile file",
+      name_or_path, relative.string(), DTEC_SOURCE_DIR));
+}
+
+Profile load_profile(const std::string& name_or_path) {
+  const fs::path path = find_profile(name_or_path);
+  const std::string text = read_file(path);
+  // base_config is relative to the profile file; read it before parsing fully.
+  toml::table root;
+  try {
+    root = toml::parse(text, path.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(fmt::format("{}:{}: invalid TOML: {}", path.string(), e.source().begin.line,
+                                 e.description()));
+  }
+  auto base = root["reproduce"]["base_config"].value_exact<std::string>();
+  if (!base) {
+    throw InputError(fmt::format("{}: [reproduce] needs the key 'base_config' (the path of a "
+                                 "configuration file, relative to this file)",
+                                 path.string()));
+  }
+  const fs::path base_path = path.parent_path() / *base;
+  return parse_profile(name_or_path, path.string(), text, base_path.lexically_normal().string(),
+                       read_file(base_path));
+}
+
+Profile parse_profile(const std::string& name, const std::string& path, const std::string& text,
+                      const std::string& base_config_path, const std::string& base_config_text) {
+  Profile p;
+  p.name = name;
+  p.path = path;
+  p.text = text;
+  p.base_config_path = base_config_path;
+  p.base_config_text = base_config_text;
+  p.config = parse_config_over(parse_config(base_config_text, base_config_path), text, path,
+                               "reproduce");
+  const toml::table root = toml::parse(text, path);  // parsed above already: cannot fail here
+  const toml::node* node = root.get("reproduce");
+  if (!node || !node->is_table()) {
+    throw InputError(fmt::format("{}: not a reproduction profile: it has no [reproduce] table",
+                                 path));
+  }
+  Table r(node->as_table(), "reproduce", path);
+  (void)r.string("base_config");
+  p.description = r.string("description");
+  p.agent_profile = r.string("agent_profile");
+  try {
+    (void)p.config.agent.profile(p.agent_profile);
+  } catch (const InputError&) {
+    r.fail(node, "agent_profile", "paper or tuned");
+  }
+  const std::vector<std::uint64_t> seeds = r.seeds("seeds");
+  p.checkpoint_every = r.integer("checkpoint_every", 0, 1'000'000);
+  p.timing_repetitions = r.integer("timing_repetitions", 0, 1'000'000);
+
+  Table curves(r.subtable("curves"), "reproduce.curves", path);
+  if (!r.has("curves")) {
+    throw InputError(fmt::format("{}: needs a [reproduce.curves] table (Figs. 4 and 5)", path));
+  }
+  p.curve_rounds = curves.integer("rounds", 1, 10'000'000);
+  p.curve_tail_rounds = curves.integer("tail_rounds", 1, p.curve_rounds);
+  p.curve_seeds = curves.has("seeds") ? curves.seeds("seeds") : seeds;
+  p.curve_algorithms = curves.strings("algorithms");
+  check_algorithms(p.curve_algorithms, curves, "algorithms");
+  curves.finish();
+
+  Table sweeps(r.subtable("sweeps"), "reproduce.sweeps", path);
+  if (!r.has("sweeps")) {
+    throw InputError(fmt::format("{}: needs a [reproduce.sweeps] table (Figs. 6-10)", path));
+  }
+  p.sweep_rounds = sweeps.integer("rounds", 1, 10'000'000);
+  p.sweep_tail_rounds = sweeps.integer("tail_rounds", 1, p.sweep_rounds);
+  p.sweep_seeds = sweeps.has("seeds") ? sweeps.seeds("seeds") : seeds;
+  p.sweep_algorithms = sweeps.strings("algorithms");
+  check_algorithms(p.sweep_algorithms, sweeps, "algorithms");
+  for (int i = 0; i < kSweepParameters; ++i) {
+    const auto param = static_cast<SweepParameter>(i);
+    if (!sweeps.has(sweep_key(param))) continue;
+    SweepGrid g{param, sweeps.numbers(sweep_key(param))};
+    if (param == SweepParameter::kUsers) {
+      for (double v : g.values) {
+        if (v != std::floor(v) || v < 1 || v > 1024) {
+          sweeps.fail(nullptr, "users", "whole numbers of users in [1, 1024]");
+        }
+      }
+    }
+    p.grids.push_back(std::move(g));
+  }
+  sweeps.finish();
+  r.finish();
+  return p;
+}
+
+}  // namespace dtec::reproduce

@@ -1,0 +1,274 @@
+#include "dtec/reproduce/reproduce.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+
+#include "dtec/experiment/simulation.hpp"
+#include "dtec/reproduce/aggregate.hpp"
+#include "dtec/reproduce/plots.hpp"
+#include "dtec/reproduce/report.hpp"
+#include "dtec/reproduce/runner.hpp"
+#include "dtec/util/atomic_file.hpp"
+#include "dtec/util/error.hpp"
+
+namespace dtec::reproduce {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kManifest = "shard.json";
+constexpr const char* kTimings = "table4/timings.json";
+
+nlohmann::json manifest(const Plan& plan, Shard shard, const std::vector<const RunItem*>& runs,
+                        bool complete, double wall_s) {
+  const Profile& p = plan.profile;
+  nlohmann::json ids = nlohmann::json::array();
+  for (const RunItem* r : runs) ids.push_back(r->id);
+  return {{"format", "dtec-reproduce-shard"},
+          {"version", 1},
+          {"profile", {{"name", p.name}, {"path", p.path}, {"text", p.text}}},
+          {"base_config", {{"path", p.base_config_path}, {"text", p.base_config_text}}},
+          {"shard", {{"index", shard.index}, {"count", shard.count}}},
+          {"runs", ids},
+          {"timing", shard_has_timing(plan, shard)},
+          {"complete", complete},
+          {"wall_s", wall_s}};
+}
+
+/// A shard directory's manifest, checked. InputError naming the file and key.
+struct Manifest {
+  Profile profile;
+  Shard shard;
+  std::vector<std::string> runs;
+  bool timing = false;
+  bool complete = false;
+  double wall_s = 0;
+};
+
+Manifest read_manifest(const fs::path& dir) {
+  const fs::path file = dir / kManifest;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    throw InputError(fmt::format("{}: not a directory (expected a `dtec reproduce` output)",
+                                 dir.string()));
+  }
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file(file));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("{}: invalid JSON: {}", file.string(), e.what()));
+  }
+  Manifest m;
+  std::string key;
+  try {
+    auto at = [&](const nlohmann::json& obj, const char* k) -> const nlohmann::json& {
+      key = k;
+      return obj.at(k);
+    };
+    if (at(j, "format").get<std::string>() != "dtec-reproduce-shard" ||
+        at(j, "version").get<int>() != 1) {
+      throw InputError(fmt::format("{}: not a dtec reproduce shard manifest of version 1",
+                                   file.string()));
+    }
+    const auto& prof = at(j, "profile");
+    const auto& base = at(j, "base_config");
+    const std::string name = at(prof, "name").get<std::string>();
+    const std::string path = at(prof, "path").get<std::string>();
+    const std::string text = at(prof, "text").get<std::string>();
+    const std::string base_path = at(base, "path").get<std::string>();
+    const std::string base_text = at(base, "text").get<std::string>();
+    const auto& shard = at(j, "shard");
+    m.shard.index = at(shard, "index").get<int>();
+    m.shard.count = at(shard, "count").get<int>();
+    for (const auto& id : at(j, "runs")) m.runs.push_back(id.get<std::string>());
+    m.timing = at(j, "timing").get<bool>();
+    m.complete = at(j, "complete").get<bool>();
+    m.wall_s = at(j, "wall_s").get<double>();
+    key.clear();
+    if (m.shard.count < 1 || m.shard.index < 1 || m.shard.index > m.shard.count) {
+      throw InputError(fmt::format("{}: shard {}/{} is not I/N with 1 <= I <= N", file.string(),
+                                   m.shard.index, m.shard.count));
+    }
+    m.profile = parse_profile(name, path, text, base_path, base_text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("{}: {}{}", file.string(), key.empty() ? "" : "key '" + key + "': ",
+                                 e.what()));
+  }
+  return m;
+}
+
+void check_output_dir(const fs::path& out) {
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
+    throw InputError(out.string() + ": exists and is not a directory");
+  }
+  fs::create_directories(out / "runs", ec);
+  if (ec) throw InputError(fmt::format("{}: cannot create ({})", out.string(), ec.message()));
+  if (::access(out.c_str(), W_OK) != 0 || ::access((out / "runs").c_str(), W_OK) != 0) {
+    throw InputError(out.string() + ": output directory is not writable");
+  }
+}
+
+/// Refuses a directory that holds another profile's reproduction.
+void check_same_reproduction(const fs::path& out, const Profile& p, bool force) {
+  std::error_code ec;
+  if (force || !fs::exists(out / kManifest, ec)) return;
+  const Manifest old = read_manifest(out);
+  if (old.profile.text != p.text || old.profile.base_config_text != p.base_config_text) {
+    throw InputError(fmt::format(
+        "{}: holds a reproduction of another profile or configuration ({}); use another --out, or "
+        "--force to reuse it",
+        (out / kManifest).string(), old.profile.path));
+  }
+}
+
+/// Aggregates, plots and REPORT.md from a complete set of runs in out/runs.
+fs::path finish(const Plan& plan, const fs::path& out, const std::string& how, double wall_s) {
+  const RunData data = load_runs(plan, out / "runs");
+  Aggregates a = aggregate(plan, data);
+  if (plan.timing) {
+    const fs::path file = out / kTimings;
+    try {
+      a.timing = nlohmann::json::parse(read_file(file));
+      for (const char* alg : {"cddpg", "per-cddpg", "fper-cddpg"}) {
+        (void)a.timing->at("update_ms").at(alg).get<double>();
+      }
+      for (const char* k : {"2", "4", "8", "16"}) {
+        (void)a.timing->at("fper_cddpg_update_ms_by_users").at(k).get<double>();
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(fmt::format("{}: not Table IV timings: {}", file.string(), e.what()));
+    }
+  }
+  write_aggregate_csvs(a, plan, data, out);
+  if (a.timing) {
+    const auto& u = (*a.timing)["update_ms"];
+    const auto& k = (*a.timing)["fper_cddpg_update_ms_by_users"];
+    write_file_atomic(out / "table4" / "table4.csv",
+                      fmt::format("algorithm,users,paper_ms,ours_ms\ncddpg,4,0.96,{}\n"
+                                  "per-cddpg,4,6.61,{}\nfper-cddpg,4,10.28,{}\n"
+                                  "fper-cddpg,2,10.05,{}\nfper-cddpg,8,11.57,{}\n"
+                                  "fper-cddpg,16,12.21,{}\n",
+                                  u["cddpg"].get<double>(), u["per-cddpg"].get<double>(),
+                                  u["fper-cddpg"].get<double>(), k["2"].get<double>(),
+                                  k["8"].get<double>(), k["16"].get<double>()));
+  }
+  draw_figures(a, plan, out);
+  const fs::path report = out / "REPORT.md";
+  write_file_atomic(report, report_markdown(a, plan, {wall_s, how}));
+  return report;
+}
+
+}  // namespace
+
+fs::path reproduce(const ReproduceOptions& o) {
+  const Profile profile = load_profile(o.profile);
+  const Plan plan = build_plan(profile);
+  const std::vector<const RunItem*> runs = shard_runs(plan, o.shard);
+  check_output_dir(o.out);
+  check_same_reproduction(o.out, profile, o.force);
+  write_file_atomic(o.out / kManifest, manifest(plan, o.shard, runs, false, 0).dump(2) + "\n");
+  spdlog::info("reproduce {}: {} runs{} into {}, {} worker{}", profile.name, runs.size(),
+               o.shard.count > 1 ? fmt::format(" (shard {}/{} of {})", o.shard.index,
+                                               o.shard.count, plan.runs.size())
+                                 : "",
+               o.out.string(), o.jobs, o.jobs == 1 ? "" : "s");
+  const RunnerSummary s = run_all(runs, o.out / "runs", plan, {o.jobs, o.force, o.terminal});
+  spdlog::info("reproduce {}: {} runs started, {} resumed, {} already finished ({:.1f} s)",
+               profile.name, s.started, s.resumed, s.skipped, s.wall_s);
+  if (shard_has_timing(plan, o.shard)) {
+    // Timed alone, after the runs, so that no other run shares the machine.
+    std::error_code ec;
+    if (!fs::exists(o.out / kTimings, ec)) {
+      spdlog::info("reproduce {}: timing Table IV ({} updates per row)", profile.name,
+                   profile.timing_repetitions);
+      const auto start = std::chrono::steady_clock::now();
+      const nlohmann::json t = measure_table_iv(plan);
+      fs::create_directories(o.out / "table4");
+      write_file_atomic(o.out / kTimings, t.dump(2) + "\n");
+      spdlog::info("reproduce {}: Table IV timed in {:.1f} s", profile.name,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+  }
+  double wall = s.wall_s;
+  std::error_code ec;
+  write_file_atomic(o.out / kManifest, manifest(plan, o.shard, runs, true, wall).dump(2) + "\n");
+  if (o.shard.count > 1) return {};
+  const std::string how = fmt::format("`dtec reproduce --profile {} --jobs {}`", profile.name, o.jobs);
+  return finish(plan, o.out, how, wall);
+}
+
+fs::path merge(const fs::path& out, const std::vector<fs::path>& shards, bool force) {
+  if (shards.empty()) throw InputError("dtec merge: give the shard directories to merge");
+  std::vector<Manifest> manifests;
+  for (const fs::path& dir : shards) manifests.push_back(read_manifest(dir));
+  const Manifest& first = manifests.front();
+  for (std::size_t i = 1; i < manifests.size(); ++i) {
+    const Manifest& m = manifests[i];
+    if (m.profile.text != first.profile.text ||
+        m.profile.base_config_text != first.profile.base_config_text) {
+      throw InputError(fmt::format("{}: a shard of another profile or configuration than {}",
+                                   (shards[i] / kManifest).string(),
+                                   (shards[0] / kManifest).string()));
+    }
+  }
+  const Plan plan = build_plan(first.profile);
+  // Which shard holds each run; every run of the plan must be somewhere, finished.
+  std::map<std::string, std::size_t> holder;
+  std::optional<std::size_t> timing;
+  double wall = 0;
+  for (std::size_t i = 0; i < manifests.size(); ++i) {
+    if (!manifests[i].complete) {
+      throw InputError(fmt::format("{}: shard {}/{} did not finish (rerun its `dtec reproduce` "
+                                   "to complete it)",
+                                   (shards[i] / kManifest).string(), manifests[i].shard.index,
+                                   manifests[i].shard.count));
+    }
+    wall += manifests[i].wall_s;
+    for (const std::string& id : manifests[i].runs) holder.emplace(id, i);
+    if (manifests[i].timing) timing = i;
+  }
+  for (const RunItem& run : plan.runs) {
+    if (!holder.contains(run.id)) {
+      throw InputError(fmt::format("dtec merge: no shard holds run {} (give every shard of the "
+                                   "sweep)",
+                                   run.id));
+    }
+  }
+  if (plan.timing && !timing) {
+    throw InputError("dtec merge: no shard holds Table IV's timings (shard 1 measures them)");
+  }
+  check_output_dir(out);
+  check_same_reproduction(out, first.profile, force);
+  for (const RunItem& run : plan.runs) {
+    const fs::path from = shards[holder.at(run.id)] / "runs" / run.id;
+    const fs::path to = out / "runs" / run.id;
+    if (fs::equivalent(from.parent_path(), to.parent_path())) continue;
+    if (!run_finished(run, from.parent_path(), plan)) {
+      throw InputError(fmt::format("{}: not a finished run of this profile (no summary.json, or "
+                                   "its run.json / config.toml differ)",
+                                   from.string()));
+    }
+    fs::create_directories(to);
+    for (const char* f : {"metrics.csv", "summary.json", "config.toml", "run.json"}) {
+      write_file_atomic(to / f, read_file(from / f));
+    }
+  }
+  if (timing) {
+    fs::create_directories(out / "table4");
+    const fs::path from = shards[*timing] / kTimings;
+    if (!fs::equivalent(from.parent_path(), (out / "table4"))) {
+      write_file_atomic(out / kTimings, read_file(from));
+    }
+  }
+  std::vector<const RunItem*> all;
+  for (const RunItem& r : plan.runs) all.push_back(&r);
+  write_file_atomic(out / kManifest, manifest(plan, Shard{1, 1}, all, true, wall).dump(2) + "\n");
+  const std::string how = fmt::format("`dtec merge` of {} shards of `dtec reproduce --profile {}`",
+                                      shards.size(), plan.profile.name);
+  return finish(plan, out, how, wall);
+}
+
+}  // namespace dtec::reproduce

@@ -1,0 +1,235 @@
+// `dtec reproduce` and `dtec merge` end to end on a tiny profile: results do
+// not depend on --jobs, two shards merged equal one unsharded run, a killed
+// reproduction resumes to the same results, and bad inputs exit 2 naming
+// what is wrong.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "../support/run_command.hpp"
+
+namespace dtec {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const std::string kTiny = test::source_dir() + "/tests/data/reproduce/tiny.toml";
+
+/// Every aggregated and raw CSV of a reproduction, by path relative to it.
+std::map<std::string, std::string> figure_csvs(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string rel = fs::relative(e.path(), dir).string();
+    if (rel.starts_with("runs") || e.path().extension() != ".csv") continue;
+    if (rel == "table4/table4.csv") continue;  // timings differ between measurements
+    out[rel] = slurp(e.path());
+  }
+  return out;
+}
+
+class Reproduce : public ::testing::Test {
+protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("dtec-reproduce-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static test::CommandResult reproduce(const std::string& args) {
+    return test::run_command(test::dtec_binary() + " -q reproduce --profile " + kTiny + " " + args);
+  }
+
+  /// The unsharded reference, made once per test that needs it.
+  std::map<std::string, std::string> reference() {
+    const auto r = reproduce("--jobs 1 --out " + (dir_ / "ref").string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return figure_csvs(dir_ / "ref");
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Reproduce, WritesEveryFigureAndTheReport) {
+  const auto ref = reference();
+  for (const char* f : {"fig4/aggregate.csv", "fig4/raw.csv", "fig5/aggregate.csv", "gap/aggregate.csv",
+                        "fig6/aggregate-mu.csv", "fig7/aggregate.csv", "fig8/aggregate.csv",
+                        "fig10/aggregate.csv"}) {
+    EXPECT_TRUE(ref.contains(f)) << f;
+  }
+  EXPECT_FALSE(ref.contains("fig9/aggregate.csv"));  // tiny.toml has no f_max sweep
+  for (const char* png : {"fig4/fig4.png", "fig5/fig5.png", "fig6/fig6.png", "fig7/fig7.png",
+                          "fig8/fig8.png", "fig10/fig10.png", "fig4/fig4.svg"}) {
+    EXPECT_GT(fs::file_size(dir_ / "ref" / png), 1000u) << png;
+  }
+  const std::string report = slurp(dir_ / "ref" / "REPORT.md");
+  for (const char* s : {"![Fig. 4](fig4/fig4.png)", "## Gap to the oracle", "## Table IV",
+                        "Fig. 9: CPU capacity f_max\n\nNot in this profile", "**agrees**"}) {
+    EXPECT_NE(report.find(s), std::string::npos) << s;
+  }
+  // The aggregate is the mean of the raw runs: check one cell by hand.
+  const std::string agg = ref.at("fig5/aggregate.csv");
+  EXPECT_NE(agg.find("\navg2k,2,"), std::string::npos) << agg;
+}
+
+TEST_F(Reproduce, ResultsDoNotDependOnJobs) {
+  const auto ref = reference();
+  const auto r = reproduce("--jobs 3 --out " + (dir_ / "j3").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(figure_csvs(dir_ / "j3"), ref);
+}
+
+TEST_F(Reproduce, TwoShardsMergedEqualOneUnshardedRun) {
+  const auto ref = reference();
+  for (int i : {1, 2}) {
+    const auto r = reproduce("--jobs 2 --shard " + std::to_string(i) + "/2 --out " +
+                             (dir_ / ("shard" + std::to_string(i))).string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("dtec merge"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / ("shard" + std::to_string(i)) / "REPORT.md"));
+  }
+  const auto m = test::run_command(test::dtec_binary() + " -q merge --out " +
+                                   (dir_ / "merged").string() + " " + (dir_ / "shard2").string() +
+                                   " " + (dir_ / "shard1").string());
+  ASSERT_EQ(m.exit_code, 0) << m.output;
+  EXPECT_EQ(figure_csvs(dir_ / "merged"), ref);
+  EXPECT_TRUE(fs::exists(dir_ / "merged" / "REPORT.md"));
+  EXPECT_TRUE(fs::exists(dir_ / "merged" / "fig4" / "fig4.png"));
+}
+
+TEST_F(Reproduce, AKilledReproductionResumesToTheSameResults) {
+  const auto ref = reference();
+  const fs::path out = dir_ / "killed";
+  const std::string cmd = test::dtec_binary() + " -q reproduce --profile " + kTiny +
+                          " --jobs 2 --out " + out.string();
+  int kills = 0;
+  for (int attempt = 0; attempt < 40 && kills < 3; ++attempt) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>&1").c_str(),
+              static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    // Kill once some run has written a checkpoint or finished.
+    for (int i = 0; i < 400; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      int status = 0;
+      if (::waitpid(pid, &status, WNOHANG) == pid) goto finished;
+      bool progress = false;
+      if (fs::exists(out / "runs")) {
+        for (const auto& e : fs::directory_iterator(out / "runs")) {
+          progress = progress || fs::exists(e.path() / "checkpoint.bin") ||
+                     fs::exists(e.path() / "summary.json");
+        }
+      }
+      if (progress && i % 7 == static_cast<int>(attempt % 7)) break;
+    }
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    ++kills;
+    continue;
+  finished:
+    break;
+  }
+  EXPECT_GE(kills, 1);
+  const auto r = test::run_command(test::dtec_binary() + " reproduce --profile " + kTiny +
+                                   " --jobs 2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(figure_csvs(out), ref);
+  // A second call finds everything done and runs nothing again.
+  const auto again = test::run_command(test::dtec_binary() + " reproduce --profile " + kTiny +
+                                       " --jobs 2 --out " + out.string());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("0 runs started, 0 resumed, 22 already finished"), std::string::npos)
+      << again.output;
+}
+
+TEST_F(Reproduce, BadInputsExitTwoNamingTheProblem) {
+  const auto ref = reference();  // a complete output to damage copies of
+  const fs::path shard1 = dir_ / "s1";
+  ASSERT_EQ(reproduce("--jobs 2 --shard 1/2 --out " + shard1.string()).exit_code, 0);
+  std::ofstream(dir_ / "afile") << "x";
+  auto copy = [&](const std::string& name) {
+    fs::copy(dir_ / "ref", dir_ / name, fs::copy_options::recursive);
+    return (dir_ / name).string();
+  };
+  const std::string bad_json = copy("badjson");
+  std::ofstream(fs::path(bad_json) / "shard.json") << "{\"format\": ";
+  const std::string wrong_format = copy("wrongformat");
+  std::ofstream(fs::path(wrong_format) / "shard.json") << "{\"format\": \"other\", \"version\": 1}";
+  const std::string missing_key = copy("missingkey");
+  {
+    std::string j = slurp(fs::path(missing_key) / "shard.json");
+    j.replace(j.find("\"complete\""), 10, "\"finished\"");
+    std::ofstream(fs::path(missing_key) / "shard.json") << j;
+  }
+  const std::string damaged = copy("damaged");
+  {
+    const fs::path runs = fs::path(damaged) / "runs";
+    const fs::path one = fs::directory_iterator(runs)->path() / "metrics.csv";
+    std::string m = slurp(one);
+    std::ofstream(one) << m.substr(0, m.size() / 2);
+  }
+  const std::string unfinished = copy("unfinished");
+  {
+    std::string j = slurp(fs::path(unfinished) / "shard.json");
+    j.replace(j.find("\"complete\": true"), 16, "\"complete\": false");
+    std::ofstream(fs::path(unfinished) / "shard.json") << j;
+  }
+  const std::string other_profile = dir_ / "other.toml";
+  {
+    std::string p = slurp(kTiny);
+    p.replace(p.find("rounds = 6"), 10, "rounds = 5");
+    p.replace(p.find("../../../configs/paper.toml"), 27, test::source_dir() + "/configs/paper.toml");
+    std::ofstream(other_profile) << p;
+  }
+  const std::string bin = test::dtec_binary() + " ";
+  struct Case {
+    const char* name;
+    std::string args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"no_profile", "reproduce --out " + (dir_ / "x").string(), "--profile is required"},
+      {"unknown_profile", "reproduce --profile huge --out " + (dir_ / "x").string(), "huge: no such profile"},
+      {"profile_is_dir", "reproduce --profile " + dir_.string() + "/ --out " + (dir_ / "x").string(), dir_.string() + "/: is a directory"},
+      {"bad_shard", "reproduce --profile " + kTiny + " --shard 3/2 --out " + (dir_ / "x").string(), "--shard 3/2: expected I/N"},
+      {"bad_jobs", "reproduce --profile " + kTiny + " --jobs 0 --out " + (dir_ / "x").string(), "--jobs"},
+      {"out_is_file", "reproduce --profile " + kTiny + " --out " + (dir_ / "afile").string(), "exists and is not a directory"},
+      {"out_holds_other", "reproduce --profile " + other_profile + " --out " + (dir_ / "ref").string(), "holds a reproduction of another profile"},
+      {"merge_nothing", "merge --out " + (dir_ / "m").string(), "shards is required"},
+      {"merge_missing_shard", "merge --out " + (dir_ / "m").string() + " " + shard1.string(), "no shard holds run"},
+      {"merge_not_a_dir", "merge --out " + (dir_ / "m").string() + " " + (dir_ / "afile").string(), "not a directory"},
+      {"merge_no_manifest", "merge --out " + (dir_ / "m").string() + " " + dir_.string(), "shard.json"},
+      {"merge_bad_json", "merge --out " + (dir_ / "m").string() + " " + bad_json, "shard.json: invalid JSON"},
+      {"merge_wrong_format", "merge --out " + (dir_ / "m").string() + " " + wrong_format, "not a dtec reproduce shard manifest"},
+      {"merge_missing_key", "merge --out " + (dir_ / "m").string() + " " + missing_key, "key 'complete'"},
+      {"merge_unfinished", "merge --out " + (dir_ / "m").string() + " " + unfinished, "did not finish"},
+      {"merge_damaged_run", "merge --out " + (dir_ / "m2").string() + " " + damaged, "metrics.csv"},
+      {"merge_mixed_profiles", "merge --out " + (dir_ / "m").string() + " " + (dir_ / "ref").string() + " " + shard1.string() + " " + bad_json, "shard.json"},
+  };
+  for (const Case& c : cases) {
+    const auto r = test::run_command(bin + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.name << ": " << r.output;
+    EXPECT_EQ(r.output.find("terminate"), std::string::npos) << c.name;
+  }
+}
+
+}  // namespace
+}  // namespace dtec

@@ -1,0 +1,223 @@
+// The reproduction's pieces: statistics, profiles (and their bad inputs),
+// the run list and its shards, metrics.csv read back.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <vector>
+
+#include "dtec/experiment/simulation.hpp"
+#include "dtec/reproduce/plan.hpp"
+#include "dtec/reproduce/profile.hpp"
+#include "dtec/reproduce/stats.hpp"
+#include "dtec/util/error.hpp"
+
+namespace dtec::reproduce {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kTiny = std::string(DTEC_SOURCE_DIR) + "/tests/data/reproduce/tiny.toml";
+
+TEST(Stats, StudentQuantilesAndInterval) {
+  EXPECT_NEAR(student_t975(1), 12.706, 1e-3);
+  EXPECT_NEAR(student_t975(4), 2.776, 1e-3);
+  EXPECT_NEAR(student_t975(60), 2.000, 2e-3);
+  EXPECT_THROW(student_t975(0), std::invalid_argument);
+  const std::vector<double> x = {1.0, 2.0, 3.0};
+  const MeanCi m = mean_ci95(x);
+  EXPECT_DOUBLE_EQ(m.mean, 2.0);
+  EXPECT_EQ(m.n, 3);
+  EXPECT_NEAR(m.ci95, 4.3027 * 1.0 / std::sqrt(3.0), 1e-4);  // s = 1
+  const std::vector<double> one = {5.0};
+  EXPECT_TRUE(std::isnan(mean_ci95(one).ci95));
+}
+
+TEST(Profile, ShippedProfilesLoad) {
+  for (const char* name : {"smoke", "quick", "full"}) {
+    const fs::path path = fs::path(DTEC_SOURCE_DIR) / "configs/reproduce" / (std::string(name) + ".toml");
+    const Profile p = load_profile(path.string());
+    EXPECT_FALSE(p.curve_algorithms.empty()) << name;
+    EXPECT_EQ(p.grids.size(), static_cast<std::size_t>(kSweepParameters)) << name;
+    EXPECT_GE(p.curve_seeds.size(), 2u) << name;
+  }
+  const Profile full =
+      load_profile((fs::path(DTEC_SOURCE_DIR) / "configs/reproduce/full.toml").string());
+  EXPECT_EQ(full.curve_rounds, 5000);
+  EXPECT_GE(full.curve_seeds.size(), 5u);
+}
+
+TEST(Profile, OverridesApplyToTheBaseConfiguration) {
+  const Profile p = load_profile(kTiny);
+  EXPECT_EQ(p.config.system.slots_per_round, 50);
+  EXPECT_EQ(p.config.agent.tuned.hidden_units, 16);
+  EXPECT_EQ(p.config.system.users, 4);  // from the base configuration
+}
+
+/// Writes `text` as a profile next to tiny.toml (so base_config resolves).
+std::string write_profile(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "dtec-profile-test";
+  fs::create_directories(dir / "a" / "b" / "c");
+  const fs::path file = dir / "a" / "b" / "c" / (name + ".toml");
+  std::ofstream(file) << text;
+  return file.string();
+}
+
+TEST(Profile, BadProfilesAreRejectedWithFileLineAndKey) {
+  const std::string base = "base_config = \"" + std::string(DTEC_SOURCE_DIR) + "/configs/paper.toml\"\n";
+  const std::string head = "[reproduce]\n" + base +
+                           "description = \"d\"\nagent_profile = \"tuned\"\nseeds = [1, 2]\n"
+                           "checkpoint_every = 0\ntiming_repetitions = 0\n";
+  const std::string curves = "[reproduce.curves]\nrounds = 4\ntail_rounds = 2\nalgorithms = [\"avg2k\"]\n";
+  const std::string sweeps = "[reproduce.sweeps]\nrounds = 4\ntail_rounds = 2\nalgorithms = [\"avg2k\"]\n";
+  struct Case {
+    const char* name;
+    std::string text;
+    const char* message;
+  };
+  const std::vector<Case> cases = {
+      {"empty", "", "needs the key 'base_config'"},
+      {"not_toml", "[reproduce\n", "invalid TOML"},
+      {"no_curves", head + sweeps, "needs a [reproduce.curves] table"},
+      {"no_sweeps", head + curves, "needs a [reproduce.sweeps] table"},
+      {"unknown_key", head + "colour = 3\n" + curves + sweeps, "unknown key 'reproduce.colour'"},
+      {"unknown_sweep", head + curves + sweeps + "gamma = [0.5]\n", "unknown key 'reproduce.sweeps.gamma'"},
+      {"bad_algorithm", head + "[reproduce.curves]\nrounds = 4\ntail_rounds = 2\nalgorithms = [\"sac\"]\n" + sweeps,
+       "reproduce.curves.algorithms"},
+      {"tail_too_long", head + "[reproduce.curves]\nrounds = 4\ntail_rounds = 9\nalgorithms = [\"avg2k\"]\n" + sweeps,
+       "reproduce.curves.tail_rounds: expected an integer in [1, 4]"},
+      {"rounds_string", head + "[reproduce.curves]\nrounds = \"4\"\ntail_rounds = 2\nalgorithms = [\"avg2k\"]\n" + sweeps,
+       "reproduce.curves.rounds"},
+      {"duplicate_seeds", "[reproduce]\n" + base + "description = \"d\"\nagent_profile = \"tuned\"\nseeds = [1, 1]\n"
+       "checkpoint_every = 0\ntiming_repetitions = 0\n" + curves + sweeps, "reproduce.seeds: expected a non-empty array of distinct"},
+      {"negative_seed", "[reproduce]\n" + base + "description = \"d\"\nagent_profile = \"tuned\"\nseeds = [-1]\n"
+       "checkpoint_every = 0\ntiming_repetitions = 0\n" + curves + sweeps, "reproduce.seeds"},
+      {"bad_agent_profile", "[reproduce]\n" + base + "description = \"d\"\nagent_profile = \"fast\"\nseeds = [1]\n"
+       "checkpoint_every = 0\ntiming_repetitions = 0\n" + curves + sweeps, "agent_profile: expected paper or tuned"},
+      {"fractional_users", head + curves + sweeps + "users = [2.5]\n", "whole numbers of users"},
+      {"nan_grid", head + curves + sweeps + "mu = [nan]\n", "reproduce.sweeps.mu"},
+      {"empty_grid", head + curves + sweeps + "mu = []\n", "reproduce.sweeps.mu"},
+      {"bad_override", head + curves + sweeps + "[system]\nusers = 0\n", "system.users"},
+      {"unknown_section", head + curves + sweeps + "[plots]\nx = 1\n", "unknown section or key 'plots'"},
+      {"missing_base", "[reproduce]\nbase_config = \"/nonexistent/paper.toml\"\n", "/nonexistent/paper.toml"},
+  };
+  for (const Case& c : cases) {
+    const std::string file = write_profile(c.name, c.text);
+    try {
+      (void)build_plan(load_profile(file));
+      ADD_FAILURE() << c.name << ": accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos)
+          << c.name << ": " << e.what();
+    }
+  }
+  // A sweep value out of the configuration's range is caught when the plan is built.
+  const std::string file = write_profile("bad_value", head + curves + sweeps + "mu = [1.5]\n");
+  EXPECT_THROW((void)build_plan(load_profile(file)), InputError);
+  EXPECT_THROW((void)load_profile("no-such-profile"), InputError);
+}
+
+TEST(Plan, SharedRunsAreRunOnceAndShardsPartitionThePlan) {
+  const Plan plan = build_plan(load_profile(kTiny));
+  // Curves: 4 algorithms x 2 seeds. Sweeps (mu only fper; others fper + avg2k), 2 values
+  // each, one of which equals the base setting (shared with the curves).
+  // mu: 1 new value x 1 alg x 2 seeds = 2; deadline, users, bandwidth: 1 new value x 2 algs
+  // x 2 seeds = 4 each. Total 8 + 2 + 12 = 22.
+  EXPECT_EQ(plan.runs.size(), 22u);
+  std::set<std::string> ids;
+  for (const RunItem& r : plan.runs) EXPECT_TRUE(ids.insert(r.id).second) << r.id;
+  EXPECT_EQ(plan.find("fper-cddpg", "mu=0.95", 6, 1).id, plan.find("fper-cddpg", "base", 6, 1).id);
+  EXPECT_NE(plan.find("fper-cddpg", "mu=0.9", 6, 1).id, plan.find("fper-cddpg", "base", 6, 1).id);
+  EXPECT_EQ(plan.find("avg2k", "users=2", 6, 2).config.system.users, 2);
+  EXPECT_DOUBLE_EQ(plan.find("avg2k", "bandwidth_max_hz=8e+06", 6, 2).config.system.bandwidth_max_hz, 8e6);
+  for (std::size_t i = 1; i < plan.runs.size(); ++i) {
+    EXPECT_GE(plan.runs[i - 1].cost, plan.runs[i].cost);  // most expensive first
+  }
+  for (int n : {1, 2, 3, 7, 40}) {
+    std::multiset<std::string> seen;
+    for (int i = 1; i <= n; ++i) {
+      for (const RunItem* r : shard_runs(plan, {i, n})) seen.insert(r->id);
+      EXPECT_EQ(shard_has_timing(plan, {i, n}), i == 1);
+    }
+    EXPECT_EQ(seen.size(), plan.runs.size()) << n;
+    for (const RunItem& r : plan.runs) EXPECT_EQ(seen.count(r.id), 1u) << n << " " << r.id;
+  }
+  // Deterministic: the same profile gives the same list.
+  const Plan again = build_plan(load_profile(kTiny));
+  ASSERT_EQ(again.runs.size(), plan.runs.size());
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) EXPECT_EQ(again.runs[i].id, plan.runs[i].id);
+}
+
+TEST(Plan, MoreUsersThanPlacedReuseTheBasePositions) {
+  const std::string base = std::string(DTEC_SOURCE_DIR) + "/configs/paper.toml";
+  const std::string file = write_profile(
+      "users16", "[reproduce]\nbase_config = \"" + base +
+                     "\"\ndescription = \"d\"\nagent_profile = \"tuned\"\nseeds = [1]\n"
+                     "checkpoint_every = 0\ntiming_repetitions = 0\n[reproduce.curves]\nrounds = 2\n"
+                     "tail_rounds = 1\nalgorithms = [\"avg2k\"]\n[reproduce.sweeps]\nrounds = 2\n"
+                     "tail_rounds = 1\nalgorithms = [\"avg2k\"]\nusers = [16]\n");
+  const Plan plan = build_plan(load_profile(file));
+  const Config& c = plan.find("avg2k", "users=16", 2, 1).config;
+  ASSERT_EQ(c.system.users, 16);
+  ASSERT_EQ(c.system.user_positions_m.size(), 16u);
+  for (std::size_t k = 0; k < 16; ++k) {
+    EXPECT_EQ(c.system.user_positions_m[k], c.system.user_positions_m[k % 4]);
+  }
+}
+
+TEST(Shard, ParsesIOverN) {
+  EXPECT_EQ(parse_shard("2/8").index, 2);
+  EXPECT_EQ(parse_shard("2/8").count, 8);
+  for (const char* bad : {"", "3", "0/2", "3/2", "1/0", "a/b", "1/2/3", "-1/2", "1 /2"}) {
+    EXPECT_THROW((void)parse_shard(bad), InputError) << bad;
+  }
+}
+
+TEST(MetricsCsv, ReadsBackWhatItWritesAndRejectsDamage) {
+  std::vector<experiment::RoundMetrics> rows(3);
+  for (int i = 0; i < 3; ++i) {
+    rows[i].round = i;
+    rows[i].reward = 50.0 + i;
+    rows[i].latency_ms = 120.5;
+    rows[i].updates = 100;
+  }
+  const std::string text = experiment::metrics_csv(rows);
+  const auto back = experiment::parse_metrics_csv(text, "m.csv");
+  ASSERT_EQ(back.size(), 3u);
+  EXPECT_EQ(experiment::metrics_csv(back), text);
+  const std::string header = text.substr(0, text.find('\n') + 1);
+  const std::string row1 = text.substr(header.size(), text.find('\n', header.size()) + 1 - header.size());
+  struct Case {
+    const char* name;
+    std::string text;
+    const char* message;
+  };
+  std::string nan_row = row1;
+  nan_row.replace(nan_row.find(',') + 1, nan_row.find(',', nan_row.find(',') + 1) - nan_row.find(',') - 1, "nan");
+  const std::vector<Case> cases = {
+      {"empty", "", "empty file"},
+      {"no_newline", header + row1.substr(0, row1.size() - 1), "truncated"},
+      {"cut_row", header + row1.substr(0, 20) + "\n", "expected 19 columns"},
+      {"other_header", "a,b\n", "expected 19 columns"},
+      {"renamed_column", "round,score" + header.substr(12), "not a dtec metrics.csv"},
+      {"nan", header + nan_row, "column reward: expected a finite number, got 'nan'"},
+      {"word", header + "1,x" + row1.substr(row1.find(',', 2)), "column reward"},
+      {"wrong_round", header + "2" + row1.substr(1), "expected round 1"},
+      {"extra_column", header + row1.substr(0, row1.size() - 1) + ",7\n", "expected 19 columns"},
+      {"negative_updates", header + row1.substr(0, row1.rfind(',') + 1) + "-3\n", "column updates"},
+  };
+  for (const Case& c : cases) {
+    try {
+      (void)experiment::parse_metrics_csv(c.text, "m.csv");
+      ADD_FAILURE() << c.name << ": accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << c.name << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find("m.csv"), std::string::npos) << c.name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dtec::reproduce
