@@ -3,7 +3,8 @@
 BUILD_DIR ?= build
 SAN_DIR   ?= build-sanitize
 JOBS      ?= $(shell nproc)
-RUN_OUT   ?= out/default
+PROFILE   ?= quick
+RUN_OUT   ?= out/reproduce-$(PROFILE)
 
 .PHONY: deps build run test bench clean
 
@@ -14,10 +15,13 @@ build: deps
 	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release >/dev/null
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The default job: the 2K baseline and the adaptive-resolution baseline on
-# the paper's setting, 200 DT-update rounds each.
+# The default job: the paper's figures and Table IV at reduced scale
+# (configs/reproduce/quick.toml, under 15 minutes on 2 cores), with plots and
+# $(RUN_OUT)/REPORT.md. `make run PROFILE=smoke` takes a minute; PROFILE=full
+# is the paper's scale (docs/cluster.md). Rerunning resumes: finished runs
+# are not repeated.
 run: build
-	@bash scripts/default-run.sh $(BUILD_DIR)/dtec $(RUN_OUT)
+	@$(BUILD_DIR)/dtec reproduce --profile $(PROFILE) --out $(RUN_OUT)
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
