@@ -53,6 +53,42 @@ private:
   const Aggregates& a_;
 };
 
+/// "`subject` is the highest (or lowest) of the paper's algorithms in `metric`".
+void extreme_claim(std::vector<Claim>& out, const Fig5View& f5, const std::string& figure,
+                   const std::string& statement, const std::string& subject,
+                   MeanCi Tail::*metric, bool max, int digits, const std::string& unit) {
+  const std::string top = f5.extreme(metric, max);
+  const char* word = max ? "highest" : "lowest";
+  std::string other;  // the best of the rest, to say by how much
+  for (const auto& alg : f5.paper_algorithms()) {
+    if (alg == top) continue;
+    const double v = (f5.of(alg).*metric).mean;
+    if (other.empty() || (max ? v > (f5.of(other).*metric).mean : v < (f5.of(other).*metric).mean)) {
+      other = alg;
+    }
+  }
+  const double s = (f5.of(subject).*metric).mean;
+  if (top == subject) {
+    const std::string next =
+        other.empty() ? "" : fmt::format("; next: {} {}{}", display_name(other),
+                                         pm(f5.of(other).*metric, digits), unit);
+    out.push_back({figure, statement,
+                   fmt::format("{} {}{}{}", display_name(subject), pm(f5.of(subject).*metric, digits),
+                               unit, next),
+                   "agrees",
+                   other.empty() ? "" : fmt::format("by {:.{}f}{}", std::abs(s - (f5.of(other).*metric).mean),
+                                                    digits, unit)});
+  } else {
+    out.push_back({figure, statement,
+                   fmt::format("{}: {} {}{}; {} {}{}", word, display_name(top),
+                               pm(f5.of(top).*metric, digits), unit, display_name(subject),
+                               pm(f5.of(subject).*metric, digits), unit),
+                   "differs",
+                   fmt::format("{:.{}f}{} from the {}", std::abs((f5.of(top).*metric).mean - s), digits,
+                               unit, word)});
+  }
+}
+
 /// "rises", "falls" or "is not monotonic" over a sweep, for one algorithm.
 struct Trend {
   bool rising = true, falling = true;
@@ -136,22 +172,10 @@ std::vector<Claim> check_claims(const Aggregates& a, const Plan& plan) {
   }
   // Fig. 5
   if (f5.has("ddpg")) {
-    const std::string hi = f5.extreme(&Tail::latency_ms, true);
-    out.push_back({"Fig. 5a", "Offline DDPG has the highest latency.",
-                   fmt::format("highest: {} ({} ms); offline DDPG {} ms", display_name(hi),
-                               pm(f5.of(hi).latency_ms, 1), pm(f5.of("ddpg").latency_ms, 1)),
-                   hi == "ddpg" ? "agrees" : "differs",
-                   hi == "ddpg" ? "" : fmt::format("{} ms below the highest",
-                                                   fmt::format("{:.1f}", f5.of(hi).latency_ms.mean -
-                                                                             f5.of("ddpg").latency_ms.mean))});
-    const std::string lo = f5.extreme(&Tail::delivery_rate, false);
-    out.push_back({"Fig. 5a", "Offline DDPG has the lowest successful delivery rate.",
-                   fmt::format("lowest: {} ({}); offline DDPG {}", display_name(lo),
-                               pm(f5.of(lo).delivery_rate, 4), pm(f5.of("ddpg").delivery_rate, 4)),
-                   lo == "ddpg" ? "agrees" : "differs",
-                   lo == "ddpg" ? "" : fmt::format("{:.4f} above the lowest",
-                                                   f5.of("ddpg").delivery_rate.mean -
-                                                       f5.of(lo).delivery_rate.mean)});
+    extreme_claim(out, f5, "Fig. 5a", "Offline DDPG has the highest latency.", "ddpg",
+                  &Tail::latency_ms, true, 1, " ms");
+    extreme_claim(out, f5, "Fig. 5a", "Offline DDPG has the lowest successful delivery rate.",
+                  "ddpg", &Tail::delivery_rate, false, 4, "");
     double mn = 1, mx = 0;
     for (const auto& alg : f5.paper_algorithms()) {
       if (alg == "ddpg") continue;
@@ -164,24 +188,12 @@ std::vector<Claim> check_claims(const Aggregates& a, const Plan& plan) {
                    fmt::format("spread {:.4f} (tolerance 0.01)", mx - mn)});
   }
   if (f5.has("avg2k")) {
-    const std::string lo = f5.extreme(&Tail::latency_ms, false);
-    out.push_back({"Fig. 5a", "The 2K baseline has the lowest latency of all.",
-                   fmt::format("lowest: {} ({} ms); 2K {} ms", display_name(lo),
-                               pm(f5.of(lo).latency_ms, 1), pm(f5.of("avg2k").latency_ms, 1)),
-                   lo == "avg2k" ? "agrees" : "differs",
-                   lo == "avg2k" ? "" : fmt::format("{:.1f} ms above the lowest",
-                                                    f5.of("avg2k").latency_ms.mean -
-                                                        f5.of(lo).latency_ms.mean)});
+    extreme_claim(out, f5, "Fig. 5a", "The 2K baseline has the lowest latency of all.", "avg2k",
+                  &Tail::latency_ms, false, 1, " ms");
   }
   if (f5.has("fper-cddpg")) {
-    const std::string hi = f5.extreme(&Tail::qoe, true);
-    out.push_back({"Fig. 5b", "FPER-CDDPG achieves the highest QoE of all.",
-                   fmt::format("highest: {} ({}); FPER-CDDPG {}", display_name(hi),
-                               pm(f5.of(hi).qoe, 3), pm(f5.of("fper-cddpg").qoe, 3)),
-                   hi == "fper-cddpg" ? "agrees" : "differs",
-                   hi == "fper-cddpg" ? "" : fmt::format("{:.3f} below the highest",
-                                                         f5.of(hi).qoe.mean -
-                                                             f5.of("fper-cddpg").qoe.mean)});
+    extreme_claim(out, f5, "Fig. 5b", "FPER-CDDPG achieves the highest QoE of all.",
+                  "fper-cddpg", &Tail::qoe, true, 3, "");
   }
   {
     std::string below;
