@@ -2,6 +2,10 @@
 # Installs the Debian packages dtec needs to build, test and benchmark.
 # Idempotent: packages already present are left alone and nothing is
 # downloaded when everything is installed. Debian packages only (apt-get).
+#
+#   scripts/install-deps.sh            the build, test and benchmark packages
+#   scripts/install-deps.sh PKG...     only the named packages (same checks),
+#                                      e.g. scripts/slurm-local.sh's slurm-wlm
 set -euo pipefail
 
 packages=(
@@ -14,6 +18,9 @@ packages=(
   libgtest-dev libgmock-dev # tests
   libbenchmark-dev     # benchmarks
 )
+if [ $# -gt 0 ]; then
+  packages=("$@")
+fi
 
 missing=()
 for p in "${packages[@]}"; do
