@@ -278,7 +278,7 @@ MpiDefault=none
 ReturnToService=2
 KillWait=5
 # A job whose dependency can never be met (e.g. merge after a failed shard)
-# is cancelled instead of pending forever, so `sbatch --wait` on it returns.
+# is cancelled instead of pending forever, so sbatch --wait on it returns.
 DependencyParameters=kill_invalid_depend
 NodeName=$host NodeAddr=127.0.0.1 $hw State=UNKNOWN
 PartitionName=local Nodes=ALL Default=YES MaxTime=INFINITE State=UP
