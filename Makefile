@@ -5,7 +5,7 @@ SAN_DIR   ?= build-sanitize
 JOBS      ?= $(shell nproc)
 RUN_OUT   ?= out/default
 
-.PHONY: deps build run test bench clean
+.PHONY: deps build run test test-slurm bench clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -21,6 +21,12 @@ run: build
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# The sharded smoke reproduction as a 2-task job array on a real local
+# single-node Slurm (scripts/slurm-local.sh), merged, must equal an unsharded
+# run byte for byte (docs/cluster.md). Installs slurm-wlm if missing.
+test-slurm: build
+	@bash scripts/test-slurm.sh $(BUILD_DIR)
 
 bench: build
 	@$(BUILD_DIR)/dtec-bench

@@ -21,8 +21,8 @@
 # The only lasting change is the installed packages (and the users munge and
 # slurm that they create); `down` leaves those.
 #
-# Both `up` and `down` are idempotent. Must run as root (or with sudo for the
-# install and to run munged as the munge user).
+# Both `up` and `down` are idempotent. Must run as root (it installs
+# packages, runs munged as the munge user and the Slurm daemons as root).
 #
 # Environment:
 #   DTEC_SLURM_STATE    state directory            [/tmp/dtec-slurm]
@@ -126,17 +126,22 @@ cancel_jobs() {
 # these can only be what they left: a job step (slurmstepd keeps slurmd.log
 # open), slurmscriptd.
 leftovers() {
-  local p pid st f
+  local p pid line st comm args f
   [ -n "$DIR" ] || return 0
   for p in /proc/[0-9]*; do
     pid=${p#/proc/}
-    [ "$pid" != $$ ] || continue
-    st=$(sed 's/.*) //' "$p/stat" 2>/dev/null | cut -d' ' -f1) || continue
-    if [ -z "$st" ] || [ "$st" = Z ]; then continue; fi
-    if tr '\0' ' ' <"$p/cmdline" 2>/dev/null | grep -qF -- "$DIR/"; then
-      echo "$pid"
-      continue
-    fi
+    read -r line 2>/dev/null <"$p/stat" || continue
+    st=${line##*) }
+    st=${st%% *}
+    [ "$st" != Z ] || continue
+    comm=${line#*(}
+    comm=${comm%)*}
+    args=()
+    mapfile -d '' args 2>/dev/null <"$p/cmdline" || continue
+    case " ${args[*]} " in *"$DIR/"*) echo "$pid"; continue ;; esac
+    # Open files and working directory: only the Slurm and munge processes
+    # (readlink per file descriptor is slow over every process).
+    case $comm in slurm* | munge*) ;; *) continue ;; esac
     for f in "$p/cwd" "$p"/fd/*; do
       case $(readlink "$f" 2>/dev/null) in
         "$DIR" | "$DIR"/*) echo "$pid"; break ;;
@@ -145,21 +150,58 @@ leftovers() {
   done
 }
 
+# with_descendants PID...: those PIDs and all their live descendants (a job
+# step's tasks do not mention our directory, but are children of its step).
+with_descendants() {
+  local p line rest st ppid queue=("$@") out=() x
+  local -A kids=() seen=()
+  for p in /proc/[0-9]*; do
+    read -r line 2>/dev/null <"$p/stat" || continue
+    rest=${line##*) }
+    read -r st ppid _ <<<"$rest"
+    [ "$st" != Z ] || continue
+    kids[$ppid]+=" ${p#/proc/}"
+  done
+  while [ ${#queue[@]} -gt 0 ]; do
+    x=${queue[0]}
+    queue=("${queue[@]:1}")
+    [ -z "${seen[$x]:-}" ] || continue
+    seen[$x]=1
+    out+=("$x")
+    # shellcheck disable=SC2206  # a list of PIDs
+    [ -z "${kids[$x]:-}" ] || queue+=(${kids[$x]})
+  done
+  echo "${out[@]}"
+}
+
+alive() {
+  local line st
+  read -r line 2>/dev/null <"/proc/$1/stat" || return 1
+  st=${line##*) }
+  [ "${st%% *}" != Z ]
+}
+
 stop_leftovers() {
-  local pids pid i
+  local pids pid i left
   pids=$(leftovers)
   [ -n "$pids" ] || return 0
+  # shellcheck disable=SC2086  # a list of PIDs
+  pids=$(with_descendants $pids)
   for pid in $pids; do
     say "stopping leftover $(cat "/proc/$pid/comm" 2>/dev/null || echo process) (pid $pid)"
     kill -TERM "$pid" 2>/dev/null || true
   done
   for ((i = 0; i < 50; i++)); do
-    pids=$(leftovers)
-    [ -n "$pids" ] || return 0
+    left=''
+    for pid in $pids; do alive "$pid" && left+=" $pid"; done
+    [ -n "$left" ] || break
     sleep 0.1
   done
-  for pid in $pids; do kill -KILL "$pid" 2>/dev/null || true; done
-  sleep 0.5
+  if [ -n "$left" ]; then
+    say "sending KILL to what did not stop after TERM within 5 s:$left"
+    for pid in $left; do kill -KILL "$pid" 2>/dev/null || true; done
+    sleep 0.5
+  fi
   pids=$(leftovers)
   [ -z "$pids" ] || die "processes still using $DIR after KILL: ${pids//$'\n'/ }"
 }
@@ -191,18 +233,25 @@ do_down() {
 }
 
 # --- starting ---------------------------------------------------------------
+# The end of each daemon's log (its .out, stdout and stderr, where the daemon
+# failed before opening its log file).
 log_tails() {
-  local f
-  for f in "$DIR"/munged.log "$DIR"/slurmctld.log "$DIR"/slurmd.log "$DIR"/*.out; do
+  local d f
+  for d in munged slurmctld slurmd; do
+    f=$DIR/$d.log
+    [ -s "$f" ] || f=$DIR/$d.out
     [ -s "$f" ] || continue
     echo "----- last lines of $f" >&2
-    tail -n 20 "$f" >&2
+    tail -n 8 "$f" >&2
   done
 }
 
 fail_up() {
   echo "slurm-local: error: $*" >&2
   log_tails
+  if grep -qs 'Address already in use' "$DIR"/*.log "$DIR"/*.out; then
+    echo "slurm-local: hint: port $ctld_port or $((ctld_port + 1)) is taken (another Slurm?); choose others with DTEC_SLURM_PORT=N" >&2
+  fi
   echo "slurm-local: stopping what was started" >&2
   do_down >&2 || true
   exit 1
@@ -295,6 +344,7 @@ do_up() {
     fi
     say "stale state in $state_file (a daemon is gone); cleaning it up first"
     do_down
+    DIR='' MUNGED_PID='' SLURMCTLD_PID='' SLURMD_PID=''
   fi
 
   install_slurm
