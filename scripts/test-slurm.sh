@@ -46,8 +46,12 @@ limit=${TEST_SLURM_TIMEOUT:-3600}
 work=$build/test-slurm
 
 [ -x "$dtec" ] || die "$dtec is not an executable (run make build)"
+# (`dtec NOSUCH --help` prints the main help and exits 0: look for the
+# subcommand's own "Usage: ... CMD" line.)
 for cmd in reproduce merge; do
-  "$dtec" "$cmd" --help >/dev/null 2>&1 || die "$dtec has no working '$cmd' command ($dtec $cmd --help failed)"
+  help=$("$dtec" "$cmd" --help 2>&1 || true)
+  grep -qE "^Usage: .* $cmd( |\$)" <<<"$help" \
+    || die "$dtec has no '$cmd' command ('$dtec $cmd --help' shows no 'Usage: ... $cmd')"
 done
 
 now() { date +%s.%N; }
@@ -56,9 +60,11 @@ t_start=$(now)
 times=()
 
 was_up=false
+exec 3>&1 4>&2
 finish() {
   local rc=$? t
   trap - EXIT INT TERM
+  exec 1>&3 2>&4   # a signal may come while a command's output is redirected
   if ! $was_up; then
     t=$(now)
     if bash "$slurm_local" down; then times+=("down $(since "$t") s"); else rc=1; fi
@@ -71,6 +77,7 @@ finish() {
   if [ "$rc" -eq 0 ]; then
     say "$compared passed, 0 failed"
   else
+    case $rc in 130 | 143) say "interrupted" ;; esac
     say "FAILED (work directory $work)"
     say "0 passed, 1 failed"
   fi

@@ -23,7 +23,7 @@ reproduce() {
   local profile='' jobs=1 shard=1/1 out=''
   while [ $# -gt 0 ]; do
     case $1 in
-      --help) echo "fake-dtec reproduce --profile P [--jobs N] [--shard I/N] --out DIR"; return 0 ;;
+      --help) echo "Usage: fake-dtec.sh reproduce --profile P [--jobs N] [--shard I/N] --out DIR"; return 0 ;;
       --profile) profile=$2; shift 2 ;;
       --jobs) jobs=$2; shift 2 ;;
       --shard) shard=$2; shift 2 ;;
@@ -51,7 +51,7 @@ merge() {
   local out='' dirs=() fig d f
   while [ $# -gt 0 ]; do
     case $1 in
-      --help) echo "fake-dtec merge --out DIR SHARD_DIR..."; return 0 ;;
+      --help) echo "Usage: fake-dtec.sh merge --out DIR SHARD_DIR..."; return 0 ;;
       --out) out=$2; shift 2 ;;
       -*) die "merge: unknown option $1" ;;
       *) dirs+=("$1"); shift ;;
