@@ -114,6 +114,8 @@ cancel_jobs() {
   say "cancelling jobs: ${jobs//$'\n'/ }"
   # shellcheck disable=SC2086
   slurm scancel $jobs 2>/dev/null || true
+  # Without slurmd the jobs cannot finish: stop_leftovers ends their steps.
+  ours "$SLURMD_PID" slurmd || return 0
   for ((i = 0; i < timeout * 10; i++)); do
     [ -z "$(slurm squeue -h -o %i 2>/dev/null || true)" ] && return 0
     sleep 0.1
