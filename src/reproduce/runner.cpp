@@ -180,6 +180,7 @@ RunnerSummary run_all(const std::vector<const RunItem*>& runs, const fs::path& r
           continue;
         }
         experiment::RunResult result;
+        const auto run_start = Clock::now();
         const bool resume = stored == Stored::kSame;
         if (resume) {
           bool finished = false;
@@ -190,7 +191,9 @@ RunnerSummary run_all(const std::vector<const RunItem*>& runs, const fs::path& r
           result = experiment::start_run(run.config, spec_of(run, plan), dir, true, false, observer);
           ++started;
         }
-        progress.finished(run, tail_reward(result), result.wall_s, resume);
+        // The run's whole time, offline training included (result.wall_s is its rounds').
+        progress.finished(run, tail_reward(result),
+                          std::chrono::duration<double>(Clock::now() - run_start).count(), resume);
       } catch (const Cancelled&) {
         return;
       } catch (...) {
