@@ -1,0 +1,63 @@
+#pragma once
+/// Timing of one behavioural-model update, the quantity of the paper's
+/// Table IV: one full DDPG update (replay sample, target passes, critic and
+/// actor updates, soft target updates, priority update) of a CDDPG,
+/// PER-CDDPG or FPER-CDDPG agent at the DTEC environment's dimensions for K
+/// users, single thread. `dtec bench` and the benchmarks use it; a
+/// reproduction report can call table_iv_timings() without the CLI.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "dtec/agent/ddpg.hpp"
+#include "dtec/config/config.hpp"
+#include "dtec/replay/replay_config.hpp"
+
+namespace dtec::experiment {
+
+/// What to time and how often.
+struct UpdateTimingOptions {
+  std::string profile = "paper";  ///< agent profile ([agent.PROFILE]) whose sizes are timed
+  int repetitions = 100;          ///< timed updates per entry (≥ 1); an entry is their median
+  int warmup = 20;                ///< untimed updates before them (≥ 0): caches, code, Adam state
+  std::uint64_t seed = 1;         ///< networks, replay contents and sampling
+
+  /// Throws InputError unless repetitions ≥ 1 and warmup ≥ 0.
+  void validate() const;
+};
+
+/// State and action dimensions of env::DtecEnv at K users (14K + 1 and 4K),
+/// without building one.
+int dtec_state_dim(int users);
+int dtec_action_dim(int users);
+
+/// An agent of `kind` for K = `users` whose replay is full (buffer_size
+/// transitions of uniform random states and actions in [−1, 1] and rewards
+/// around the environment's scale), so that update() trains at once: the
+/// steady state of a long run, where PER/FPER trees are at full depth.
+/// Replay contents do not change the cost of an update (dense products and
+/// tree walks of fixed depth), only the learning, which is not timed here.
+std::unique_ptr<agent::DdpgAgent> make_update_ready_agent(const AgentConfig& config,
+                                                          replay::ReplayKind kind, int users,
+                                                          std::uint64_t seed);
+
+/// Median wall time in milliseconds of one update() of a
+/// make_update_ready_agent(config, kind, users, seed) agent, over
+/// options.repetitions updates after options.warmup untimed ones.
+double median_update_ms(const AgentConfig& config, replay::ReplayKind kind, int users,
+                        const UpdateTimingOptions& options);
+
+/// Table IV's rows as measured here:
+///   {"update_ms": {"cddpg": x, "per-cddpg": x, "fper-cddpg": x},   // K = 4
+///    "fper_cddpg_update_ms_by_users": {"2": x, "4": x, "8": x, "16": x},
+///    "settings": {...}}   // profile, batch, hidden layers, repetitions, threads
+/// each x the median of options.repetitions timed updates, one thread. The
+/// first object is at K = 4 (the paper's table), whatever
+/// config.system.users says: the configuration gives the profile's network
+/// sizes and hyper-parameters, the user counts are the table's. The FPER
+/// entry at K = 4 is one measurement, reported in both objects.
+nlohmann::json table_iv_timings(const Config& config, const UpdateTimingOptions& options);
+
+}  // namespace dtec::experiment
