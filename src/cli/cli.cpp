@@ -26,6 +26,7 @@ int run_cli(int argc, char** argv) {
   add_eval_command(app);
   add_simulate_commands(app);
   add_gaze_commands(app);
+  add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -14,5 +14,6 @@ int run_cli(int argc, char** argv);
 void add_eval_command(CLI::App& app);
 void add_simulate_commands(CLI::App& app);
 void add_gaze_commands(CLI::App& app);
+void add_bench_command(CLI::App& app);
 
 }  // namespace dtec::cli
