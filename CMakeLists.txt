@@ -11,15 +11,21 @@ endif()
 
 option(DTEC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DTEC_WERROR "Treat warnings as errors" OFF)
-# The network update is GEMM-bound: AVX2 + FMA make it ~2.5x faster than the
-# x86-64 baseline; Eigen's AVX-512 path is slower again for our shapes
-# (docs/performance.md). DTEC_ARCH=auto picks x86-64-v3 when the building
-# CPU has AVX2 and FMA, so the binary runs on any such machine.
+# The network update is GEMM-bound: the wider the vectors, the faster
+# (docs/performance.md: one update 7.5 ms with SSE2, 2.9 ms with AVX2 + FMA,
+# 2.2 ms with AVX-512 on the development machine). DTEC_ARCH=auto picks the
+# highest x86-64 level the building CPU runs (x86-64-v4 = AVX-512, else
+# x86-64-v3 = AVX2 + FMA), so the binary runs on any CPU of that level;
+# DTEC_ARCH=none builds for the x86-64 baseline, anything else is a -march
+# value. Results are deterministic for a seed within one build; builds for
+# different levels differ in the last bits of every product.
 set(DTEC_ARCH "auto" CACHE STRING "auto | none | a -march value")
 if(DTEC_ARCH STREQUAL "auto")
-  try_run(dtec_avx2_run dtec_avx2_compiled ${PROJECT_BINARY_DIR}/cpu-check
-          SOURCES ${PROJECT_SOURCE_DIR}/cmake/cpu_has_avx2.cpp)
-  if(dtec_avx2_compiled AND dtec_avx2_run EQUAL 0)
+  try_run(dtec_level dtec_level_compiled ${PROJECT_BINARY_DIR}/cpu-check
+          SOURCES ${PROJECT_SOURCE_DIR}/cmake/cpu_x86_level.cpp)
+  if(dtec_level_compiled AND dtec_level EQUAL 4)
+    set(dtec_march "x86-64-v4")
+  elseif(dtec_level_compiled AND dtec_level EQUAL 3)
     set(dtec_march "x86-64-v3")
   endif()
 elseif(NOT DTEC_ARCH STREQUAL "none")
@@ -44,6 +50,13 @@ endif()
 if(dtec_march)
   message(STATUS "dtec: -march=${dtec_march}")
   target_compile_options(dtec_options INTERFACE -march=${dtec_march})
+  # GCC 12's AVX-512 intrinsics initialise their "undefined" vectors from
+  # themselves (__m512 __Y = __Y), which -Wmaybe-uninitialized reports
+  # wherever Eigen inlines them (GCC bug 105593, fixed in GCC 13).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13
+     AND dtec_march MATCHES "v4|native|avx512|sapphirerapids|icelake|skylake-avx512|cascadelake|tigerlake|znver4")
+    target_compile_options(dtec_options INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
 if(DTEC_SANITIZE)
   target_compile_options(dtec_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
