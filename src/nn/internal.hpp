@@ -48,58 +48,6 @@ private:
 #endif
 };
 
-/// Smallest tile ≤ max_tile that splits `total` into equal-as-possible parts
-/// (so no tile is a sliver).
-inline Eigen::Index even_tile(Eigen::Index total, Eigen::Index max_tile) {
-  const Eigen::Index tiles = (total + max_tile - 1) / max_tile;
-  return (total + tiles - 1) / tiles;
-}
-
-/// dst = lhs·rhs (dst must not alias lhs or rhs) without heap allocation.
-///
-/// Why the tiling: Eigen's GEMM packs panels of both operands into scratch
-/// buffers of kc·mc and kc·nc scalars (kc ≤ depth, mc ≤ rows, nc ≤ cols) and
-/// takes them from the stack only up to EIGEN_STACK_ALLOCATION_LIMIT bytes
-/// (128 KiB by default), from the heap above it: a 256×256 by 256×64 float
-/// product already wants 256 KiB. Splitting the product into tiles whose
-/// panels fit under the limit keeps every pass allocation-free whatever cache
-/// sizes Eigen detected, for the price of packing the shared operand once per
-/// tile (a copy that is small next to the multiply). The no-allocation test
-/// (tests/nn/no_allocation_test.cpp) checks this.
-template <typename Dst, typename Lhs, typename Rhs>
-void assign_product(Dst&& dst, const Lhs& lhs, const Rhs& rhs) {
-  using Scalar = typename std::decay_t<Dst>::Scalar;
-  constexpr Eigen::Index kLimit = EIGEN_STACK_ALLOCATION_LIMIT / sizeof(Scalar);
-  static_assert(kLimit >= 256, "EIGEN_STACK_ALLOCATION_LIMIT too small for tiled products");
-  const Eigen::Index m = dst.rows();
-  const Eigen::Index n = dst.cols();
-  const Eigen::Index k = lhs.cols();
-  if (m == 0 || n == 0) return;
-  if (k == 0) {
-    dst.setZero();
-    return;
-  }
-  // Depth is tiled only beyond kLimit/16 (2048 floats: deeper than any layer
-  // here), so that row and column tiles stay at least 16 wide.
-  const Eigen::Index kt = std::min(k, kLimit / 16);
-  const Eigen::Index mt = even_tile(m, kLimit / kt);
-  const Eigen::Index nt = even_tile(n, kLimit / kt);
-  for (Eigen::Index k0 = 0; k0 < k; k0 += kt) {
-    const Eigen::Index kk = std::min(kt, k - k0);
-    for (Eigen::Index j0 = 0; j0 < n; j0 += nt) {
-      const Eigen::Index nn = std::min(nt, n - j0);
-      for (Eigen::Index i0 = 0; i0 < m; i0 += mt) {
-        const Eigen::Index mm = std::min(mt, m - i0);
-        if (k0 == 0) {
-          dst.block(i0, j0, mm, nn).noalias() = lhs.block(i0, k0, mm, kk) * rhs.block(k0, j0, kk, nn);
-        } else {
-          dst.block(i0, j0, mm, nn).noalias() += lhs.block(i0, k0, mm, kk) * rhs.block(k0, j0, kk, nn);
-        }
-      }
-    }
-  }
-}
-
 /// True iff a and b have the same number of layers and every weight and bias
 /// has the same shape.
 template <typename Scalar>

@@ -3,8 +3,10 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
+#include "gemm.hpp"
 #include "internal.hpp"
 
 namespace dtec::nn {
@@ -33,25 +35,31 @@ LayerActivation layer_activation(Activation output) {
                               std::to_string(static_cast<std::uint32_t>(output)));
 }
 
-/// z ← f(z + b) column by column: one pass over z, the bias add fused with
-/// the activation (each column of a column-major batch is contiguous).
-template <typename Dst, typename Scalar>
-void add_bias_activate(Dst&& z, const VectorX<Scalar>& b, LayerActivation f) {
-  const Eigen::Index n = z.cols();
+/// y ← f(z) in place, z already holding W·x + b.
+template <typename Dst>
+void activate(Dst&& z, LayerActivation f) {
+  using Scalar = typename std::decay_t<Dst>::Scalar;
   switch (f) {
     case LayerActivation::kRelu:
-      for (Eigen::Index j = 0; j < n; ++j) z.col(j) = (z.col(j) + b).cwiseMax(Scalar(0));
+      z = z.cwiseMax(Scalar(0));
       break;
     case LayerActivation::kIdentity:
-      for (Eigen::Index j = 0; j < n; ++j) z.col(j) += b;
       break;
     case LayerActivation::kTanh:
-      for (Eigen::Index j = 0; j < n; ++j) z.col(j).array() = (z.col(j) + b).array().tanh();
+      z.array() = z.array().tanh();
       break;
     case LayerActivation::kSigmoid:
-      for (Eigen::Index j = 0; j < n; ++j) z.col(j).array() = (z.col(j) + b).array().logistic();
+      z.array() = z.array().logistic();
       break;
   }
+}
+
+/// z ← b in every column: the product then adds W·x into it (add_product),
+/// which gives exactly the rounding of (W·x) + b, without a zero fill and
+/// without a separate bias pass.
+template <typename Dst, typename Scalar>
+void broadcast_bias(Dst&& z, const VectorX<Scalar>& b) {
+  for (Eigen::Index j = 0; j < z.cols(); ++j) z.col(j) = b;
 }
 
 /// δ ← δ ⊙ 1[y > 0]: the ReLU derivative read from the layer's output.
@@ -186,10 +194,11 @@ Eigen::Ref<const typename BasicMlp<Scalar>::Matrix> BasicMlp<Scalar>::forward(
   ws.activations_[0].leftCols(n) = input;
   const LayerActivation last = layer_activation(output_activation_);
   for (std::size_t l = 0; l < layers_.size(); ++l) {
-    detail::assign_product(ws.activations_[l + 1].leftCols(n), layers_[l].weight,
-                           ws.activations_[l].leftCols(n));
-    add_bias_activate(ws.activations_[l + 1].leftCols(n), layers_[l].bias,
-                      l + 1 == layers_.size() ? last : LayerActivation::kRelu);
+    auto z = ws.activations_[l + 1].leftCols(n);
+    broadcast_bias(z, layers_[l].bias);
+    detail::add_product<Scalar>(z, layers_[l].weight, detail::Op::kPlain,
+                                ws.activations_[l].leftCols(n), detail::Op::kPlain);
+    activate(z, l + 1 == layers_.size() ? last : LayerActivation::kRelu);
   }
   ws.batch_ = n;
   return ws.output();
@@ -212,8 +221,10 @@ void BasicMlp<Scalar>::infer(const Eigen::Ref<const Vector>& input, Eigen::Ref<V
     const bool last = l + 1 == layers_.size();
     Scalar* y = last ? output.data() : ws.activations_[l + 1].data();
     Eigen::Map<Vector> y_vec(y, sizes_[l + 1]);
-    detail::assign_product(y_vec, layers_[l].weight, Eigen::Map<const Vector>(x, sizes_[l]));
-    add_bias_activate(y_vec, layers_[l].bias, last ? last_activation : LayerActivation::kRelu);
+    // Matrix-vector products: y = b + W·x, as in forward().
+    y_vec = layers_[l].bias;
+    y_vec.noalias() += layers_[l].weight * Eigen::Map<const Vector>(x, sizes_[l]);
+    activate(y_vec, last ? last_activation : LayerActivation::kRelu);
     x = y;
   }
 }
@@ -270,17 +281,20 @@ void BasicMlp<Scalar>::backward_impl(Workspace& ws, const Eigen::Ref<const Matri
     if (grads != nullptr) {
       // ∂W_l = δ_l · x_lᵀ and ∂b_l = Σ_samples δ_l (summed over columns).
       Layer& g = grads->layers[l];
-      detail::assign_product(g.weight, delta, ws.activations_[l].leftCols(n).transpose());
+      detail::assign_product<Scalar>(g.weight, delta, detail::Op::kPlain,
+                                     ws.activations_[l].leftCols(n), detail::Op::kTransposed);
       g.bias = delta.col(0);
       for (Eigen::Index j = 1; j < n; ++j) g.bias += delta.col(j);
     }
     if (l > 0) {
       // δ_{l−1} = (W_lᵀ δ_l) ⊙ ReLU'(z_{l−1}).
-      detail::assign_product(ws.deltas_[l - 1].leftCols(n), layers_[l].weight.transpose(), delta);
+      detail::assign_product<Scalar>(ws.deltas_[l - 1].leftCols(n), layers_[l].weight,
+                                     detail::Op::kTransposed, delta, detail::Op::kPlain);
       relu_mask(ws.deltas_[l - 1].data(), ws.activations_[l].data(), sizes_[l] * n);
     } else if (d_input != nullptr) {
       d_input->resize(input_size(), n);
-      detail::assign_product(*d_input, layers_[0].weight.transpose(), delta);
+      detail::assign_product<Scalar>(*d_input, layers_[0].weight, detail::Op::kTransposed, delta,
+                                     detail::Op::kPlain);
     }
   }
 }

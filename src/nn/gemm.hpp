@@ -1,0 +1,51 @@
+#pragma once
+/// The module's matrix product (internal): C += op(A)·op(B) on Eigen's GEMM
+/// kernel with fixed blocking and packing buffers that belong to the thread.
+#include <Eigen/Core>
+
+#include "dtec/nn/dense_layer.hpp"
+
+namespace dtec::nn::detail {
+
+/// Whether an operand enters the product transposed.
+enum class Op { kPlain, kTransposed };
+
+/// c += op_a(a) · op_b(b) for column-major c, a, b (blocks of column-major
+/// matrices bind without a copy); c must not alias a or b.
+///
+/// Why not `c.noalias() += a * b`: Eigen's GEMM packs panels of both operands
+/// into scratch buffers and takes them from the heap once they exceed
+/// EIGEN_STACK_ALLOCATION_LIMIT (128 KiB): a 256×256 by 256×64 float product
+/// wants 320 KiB. Here the buffers are allocated once per thread and scalar
+/// type (on the first product: warm-up) and handed to Eigen's sequential
+/// GEMM with a fixed blocking (kc ≤ 256, mc ≤ 256, nc ≤ 128), so that
+///  - no product allocates after warm-up, whatever cache sizes Eigen detects;
+///  - a hidden layer's product (depth ≤ 256, ≤ 256 rows, batch ≤ 128) is one
+///    block: each operand is packed exactly once (the earlier tiling under
+///    the stack limit packed the right-hand side once per row tile);
+///  - the accumulation order, hence every bit of the result, depends on the
+///    build's instruction set only, not on the detected cache sizes;
+///  - the sum is added into c, which lets a forward pass start c at the bias
+///    (z = b + W·x, one pass fewer) and skip Eigen's zero fill of c.
+/// Products with one row or column or tiny ones go to Eigen's own product
+/// (matrix-vector kernels, no packing), which needs no heap for these shapes.
+/// Uses Eigen 3.4 internals (general_matrix_matrix_product,
+/// level3_blocking); the static_assert in gemm.cpp names the version.
+template <typename Scalar>
+void add_product(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const MatrixX<Scalar>>& a, Op op_a,
+                 const Eigen::Ref<const MatrixX<Scalar>>& b, Op op_b);
+
+/// c = op_a(a) · op_b(b): zero fill, then add_product.
+template <typename Scalar>
+void assign_product(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const MatrixX<Scalar>>& a,
+                    Op op_a, const Eigen::Ref<const MatrixX<Scalar>>& b, Op op_b) {
+  c.setZero();
+  add_product<Scalar>(c, a, op_a, b, op_b);
+}
+
+extern template void add_product<float>(Eigen::Ref<MatrixX<float>>, const Eigen::Ref<const MatrixX<float>>&,
+                                        Op, const Eigen::Ref<const MatrixX<float>>&, Op);
+extern template void add_product<double>(Eigen::Ref<MatrixX<double>>, const Eigen::Ref<const MatrixX<double>>&,
+                                         Op, const Eigen::Ref<const MatrixX<double>>&, Op);
+
+}  // namespace dtec::nn::detail
