@@ -15,5 +15,6 @@ void add_eval_command(CLI::App& app);
 void add_simulate_commands(CLI::App& app);
 void add_gaze_commands(CLI::App& app);
 void add_reproduce_commands(CLI::App& app);
+void add_bench_command(CLI::App& app);
 
 }  // namespace dtec::cli
