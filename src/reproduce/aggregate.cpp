@@ -74,7 +74,7 @@ std::string tail_header() {
 std::string tail_cells(const Tail& t) {
   std::string s;
   for (const MeanCi* m : {&t.reward, &t.latency_ms, &t.delivery_rate, &t.qoe, &t.hfqoe}) {
-    s += "," + num(m->mean) + "," + num(m->ci95);
+    s += fmt::format(",{},{}", num(m->mean), num(m->ci95));
   }
   return s;
 }
@@ -227,8 +227,8 @@ void write_aggregate_csvs(const Aggregates& a, const Plan& plan, const RunData& 
     for (int t = 0; t < a.curve_rounds; ++t) {
       agg += std::to_string(t + 1);
       for (const auto& curve : a.fig4) {
-        agg += "," + num(curve[static_cast<std::size_t>(t)].mean) + "," +
-               num(curve[static_cast<std::size_t>(t)].ci95);
+        agg += fmt::format(",{},{}", num(curve[static_cast<std::size_t>(t)].mean),
+                           num(curve[static_cast<std::size_t>(t)].ci95));
       }
       agg += "\n";
     }
@@ -304,7 +304,7 @@ void write_aggregate_csvs(const Aggregates& a, const Plan& plan, const RunData& 
         curves += "\n";
         for (std::size_t t = 0; t < r.curves[0].size(); ++t) {
           curves += std::to_string(t + 1);
-          for (const auto& c : r.curves) curves += "," + num(c[t].mean) + "," + num(c[t].ci95);
+          for (const auto& c : r.curves) curves += fmt::format(",{},{}", num(c[t].mean), num(c[t].ci95));
           curves += "\n";
         }
         write(out / fig / fmt::format("aggregate-{}.csv", sweep_key(r.parameter)), curves);
