@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "internal.hpp"
+#include "update_kernels.hpp"
 
 namespace dtec::nn {
 
@@ -17,36 +18,6 @@ void AdamConfig::validate() const {
   if (!(std::isfinite(epsilon) && epsilon > 0.0)) fail("epsilon must be > 0");
   if (!(std::isfinite(max_grad_norm) && max_grad_norm >= 0.0)) fail("max_grad_norm must be >= 0");
 }
-
-namespace {
-
-/// Coefficients of one step, computed once in double.
-struct StepCoefficients {
-  double beta1, beta2;
-  double g1;            ///< (1 − β₁)·s, s the clipping scale
-  double g2;            ///< (1 − β₂)·s²
-  double step_size;     ///< α / (1 − β₁ᵗ)
-  double inv_sqrt_bc2;  ///< 1 / √(1 − β₂ᵗ)
-  double epsilon;
-};
-
-/// The update of one tensor: three Eigen array passes, each vectorised and
-/// none allocating. (Chunking them for L1 locality measured no faster: the
-/// step is bound by the vector sqrt and divide, not by memory.)
-template <typename Scalar>
-void update_tensor(Scalar* theta, const Scalar* g, Scalar* m, Scalar* v, Eigen::Index size,
-                   const StepCoefficients& c) {
-  using Array = Eigen::Array<Scalar, Eigen::Dynamic, 1>;
-  Eigen::Map<Array> th(theta, size);
-  Eigen::Map<const Array> gr(g, size);
-  Eigen::Map<Array> mm(m, size);
-  Eigen::Map<Array> vv(v, size);
-  mm = Scalar(c.beta1) * mm + Scalar(c.g1) * gr;
-  vv = Scalar(c.beta2) * vv + Scalar(c.g2) * gr.square();
-  th -= Scalar(c.step_size) * mm / (vv.sqrt() * Scalar(c.inv_sqrt_bc2) + Scalar(c.epsilon));
-}
-
-}  // namespace
 
 template <typename Scalar>
 BasicAdam<Scalar>::BasicAdam(const BasicMlp<Scalar>& net, const AdamConfig& config)
@@ -71,12 +42,55 @@ void BasicAdam<Scalar>::set_learning_rate(double learning_rate) {
 }
 
 template <typename Scalar>
-void BasicAdam<Scalar>::step(BasicMlp<Scalar>& net, const BasicMlpGradients<Scalar>& grads) {
+void BasicAdam<Scalar>::check_shapes(const BasicMlp<Scalar>& net,
+                                     const BasicMlpGradients<Scalar>& grads) const {
   if (!detail::same_shapes(net.layers(), m_) || !detail::same_shapes(grads.layers, m_)) {
     throw std::invalid_argument("adam step: net " + detail::shapes_string(net.layers()) +
                                 " / gradients " + detail::shapes_string(grads.layers) +
                                 " do not match the optimiser's " + detail::shapes_string(m_));
   }
+}
+
+template <typename Scalar>
+detail::AdamCoefficients<Scalar> BasicAdam<Scalar>::begin_step(double scale) {
+  ++t_;
+  // Computed once per step in double, then rounded.
+  const double t = static_cast<double>(t_);
+  return {
+      static_cast<Scalar>(config_.beta1),
+      static_cast<Scalar>(config_.beta2),
+      static_cast<Scalar>((1.0 - config_.beta1) * scale),
+      static_cast<Scalar>((1.0 - config_.beta2) * scale * scale),
+      static_cast<Scalar>(config_.learning_rate / (1.0 - std::pow(config_.beta1, t))),
+      static_cast<Scalar>(1.0 / std::sqrt(1.0 - std::pow(config_.beta2, t))),
+      static_cast<Scalar>(config_.epsilon),
+  };
+}
+
+template <typename Scalar>
+void BasicAdam<Scalar>::update_layer(std::size_t l, Layer& params, const Scalar* grad_weight,
+                                     const Scalar* grad_bias,
+                                     const detail::AdamCoefficients<Scalar>& c, Layer* target,
+                                     double tau) {
+  // θ' ← τθ + (1 − τ)θ' in the same pass for 0 < τ < 1; the end points are
+  // polyak_update's exact ones (no update, a copy) after it.
+  const bool blend = target != nullptr && tau > 0.0 && tau < 1.0;
+  const detail::PolyakCoefficients<Scalar> p{static_cast<Scalar>(tau),
+                                             static_cast<Scalar>(1.0 - tau)};
+  detail::adam_kernel(params.weight.data(), grad_weight, m_[l].weight.data(),
+                      v_[l].weight.data(), params.weight.size(), c,
+                      blend ? target->weight.data() : nullptr, p);
+  detail::adam_kernel(params.bias.data(), grad_bias, m_[l].bias.data(), v_[l].bias.data(),
+                      params.bias.size(), c, blend ? target->bias.data() : nullptr, p);
+  if (target != nullptr && tau == 1.0) {
+    target->weight = params.weight;
+    target->bias = params.bias;
+  }
+}
+
+template <typename Scalar>
+void BasicAdam<Scalar>::step(BasicMlp<Scalar>& net, const BasicMlpGradients<Scalar>& grads) {
+  check_shapes(net, grads);
   const detail::FlushDenormalsScope flush;
   double scale = 1.0;
   if (config_.max_grad_norm > 0.0) {
@@ -85,24 +99,10 @@ void BasicAdam<Scalar>::step(BasicMlp<Scalar>& net, const BasicMlpGradients<Scal
     // all_finite check then stops, rather than a silent skip.
     if (!(norm <= config_.max_grad_norm)) scale = config_.max_grad_norm / norm;
   }
-  ++t_;
-  const double t = static_cast<double>(t_);
-  const StepCoefficients c{
-      config_.beta1,
-      config_.beta2,
-      (1.0 - config_.beta1) * scale,
-      (1.0 - config_.beta2) * scale * scale,
-      config_.learning_rate / (1.0 - std::pow(config_.beta1, t)),
-      1.0 / std::sqrt(1.0 - std::pow(config_.beta2, t)),
-      config_.epsilon,
-  };
+  const detail::AdamCoefficients<Scalar> c = begin_step(scale);
   for (std::size_t l = 0; l < m_.size(); ++l) {
-    Layer& p = net.layer(l);
-    const Layer& g = grads.layers[l];
-    update_tensor(p.weight.data(), g.weight.data(), m_[l].weight.data(), v_[l].weight.data(),
-                  p.weight.size(), c);
-    update_tensor(p.bias.data(), g.bias.data(), m_[l].bias.data(), v_[l].bias.data(),
-                  p.bias.size(), c);
+    update_layer(l, net.layer(l), grads.layers[l].weight.data(), grads.layers[l].bias.data(), c,
+                 nullptr, 0.0);
   }
 }
 

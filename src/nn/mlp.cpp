@@ -1,13 +1,18 @@
 #include "dtec/nn/mlp.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
+#include "dtec/nn/adam.hpp"
+#include "dtec/nn/polyak.hpp"
 #include "gemm.hpp"
 #include "internal.hpp"
+#include "update_kernels.hpp"
 
 namespace dtec::nn {
 
@@ -67,6 +72,48 @@ void broadcast_bias(Dst&& z, const VectorX<Scalar>& b) {
 template <typename Scalar>
 void relu_mask(Scalar* delta, const Scalar* y, Eigen::Index count) {
   for (Eigen::Index i = 0; i < count; ++i) delta[i] = y[i] > Scalar(0) ? delta[i] : Scalar(0);
+}
+
+/// backward_impl's "no weight gradients" (backward_input).
+struct NoGradients {};
+NoGradients no_gradients() { return {}; }
+
+/// backward_impl's gradient destinations in a BasicMlpGradients.
+template <typename Scalar>
+auto grads_of(BasicMlpGradients<Scalar>& grads) {
+  return [&grads](std::size_t l) {
+    BasicDenseLayer<Scalar>& g = grads.layers[l];
+    return std::pair{Eigen::Map<MatrixX<Scalar>>(g.weight.data(), g.weight.rows(), g.weight.cols()),
+                     Eigen::Map<VectorX<Scalar>>(g.bias.data(), g.bias.size())};
+  };
+}
+
+/// One layer's weight and bias gradients, for backward_step: a buffer of
+/// this thread that grows to the largest layer it has seen (allocation in
+/// warm-up only). The bias starts on a 64-byte boundary after the weight.
+template <typename Scalar>
+class GradientScratch {
+public:
+  void reserve_for(const std::vector<BasicDenseLayer<Scalar>>& layers) {
+    Eigen::Index need = 0;
+    for (const auto& layer : layers) need = std::max(need, bias_offset(layer.weight.size()) + layer.bias.size());
+    if (static_cast<Eigen::Index>(buffer_.size()) < need) buffer_.resize(static_cast<std::size_t>(need));
+  }
+  Scalar* weight() { return buffer_.data(); }
+  Scalar* bias(Eigen::Index weight_size) { return buffer_.data() + bias_offset(weight_size); }
+
+private:
+  static Eigen::Index bias_offset(Eigen::Index weight_size) {
+    constexpr Eigen::Index kAlign = 64 / sizeof(Scalar);
+    return (weight_size + kAlign - 1) / kAlign * kAlign;
+  }
+  std::vector<Scalar, Eigen::aligned_allocator<Scalar>> buffer_;
+};
+
+template <typename Scalar>
+GradientScratch<Scalar>& gradient_scratch() {
+  thread_local GradientScratch<Scalar> scratch;
+  return scratch;
 }
 
 }  // namespace
@@ -236,18 +283,76 @@ void BasicMlp<Scalar>::backward(Workspace& ws, const Eigen::Ref<const Matrix>& d
     throw std::invalid_argument("mlp backward: gradients are " + detail::shapes_string(grads.layers) +
                                 ", net is " + detail::sizes_string(sizes_));
   }
-  backward_impl(ws, d_output, &grads, d_input);
+  backward_impl(ws, d_output, grads_of(grads), d_input, 0, [](std::size_t) {});
 }
 
 template <typename Scalar>
 void BasicMlp<Scalar>::backward_input(Workspace& ws, const Eigen::Ref<const Matrix>& d_output,
-                                      Matrix& d_input) const {
-  backward_impl(ws, d_output, nullptr, &d_input);
+                                      Matrix& d_input, Eigen::Index first_input) const {
+  if (first_input < 0 || first_input >= input_size()) {
+    throw std::invalid_argument("mlp backward_input: first_input " + std::to_string(first_input) +
+                                " outside [0, " + std::to_string(input_size()) + ")");
+  }
+  backward_impl(ws, d_output, no_gradients(), &d_input, first_input, [](std::size_t) {});
 }
 
 template <typename Scalar>
-void BasicMlp<Scalar>::backward_impl(Workspace& ws, const Eigen::Ref<const Matrix>& d_output,
-                                     Gradients* grads, Matrix* d_input) const {
+void BasicMlp<Scalar>::backward_step(Workspace& ws, const Eigen::Ref<const Matrix>& d_output,
+                                     Gradients& grads, BasicAdam<Scalar>& adam, BasicMlp* target,
+                                     double tau, Matrix* d_input) {
+  if (!detail::same_shapes(grads.layers, layers_)) {
+    throw std::invalid_argument("mlp backward_step: gradients are " +
+                                detail::shapes_string(grads.layers) + ", net is " +
+                                detail::sizes_string(sizes_));
+  }
+  adam.check_shapes(*this, grads);
+  if (target != nullptr) {
+    if (!(tau >= 0.0 && tau <= 1.0)) {
+      throw std::invalid_argument("mlp backward_step: tau must be in [0, 1], got " +
+                                  std::to_string(tau));
+    }
+    if (target->layer_sizes() != sizes_ || target->output_activation() != output_activation_ ||
+        !detail::same_shapes(target->layers(), layers_)) {
+      throw std::invalid_argument("mlp backward_step: target " +
+                                  detail::sizes_string(target->layer_sizes()) + " vs net " +
+                                  detail::sizes_string(sizes_));
+    }
+  }
+  if (adam.config().max_grad_norm > 0.0) {
+    backward_impl(ws, d_output, grads_of(grads), d_input, 0, [](std::size_t) {});
+    adam.step(*this, grads);
+    if (target != nullptr) polyak_update(*target, *this, tau);
+    return;
+  }
+  // Without clipping the step's coefficients do not depend on the
+  // gradients, so the step can start before they exist; every check runs
+  // before it, so that a bad argument leaves t and the parameters as they
+  // were.
+  check_backward(ws, d_output);
+  const detail::AdamCoefficients<Scalar> c = adam.begin_step(1.0);
+  const detail::FlushDenormalsScope flush;
+  // Each layer's gradient goes to this thread's scratch, which Adam reads
+  // right away: one buffer of the largest layer's size, hot in cache, rather
+  // than a gradient array per layer written here and read back from memory.
+  GradientScratch<Scalar>& scratch = gradient_scratch<Scalar>();
+  scratch.reserve_for(layers_);
+  backward_impl(
+      ws, d_output,
+      [&](std::size_t l) {
+        const Layer& p = layers_[l];
+        return std::pair{Eigen::Map<Matrix>(scratch.weight(), p.weight.rows(), p.weight.cols()),
+                         Eigen::Map<Vector>(scratch.bias(p.weight.size()), p.bias.size())};
+      },
+      d_input, 0,
+      [&](std::size_t l) {
+        adam.update_layer(l, layers_[l], scratch.weight(), scratch.bias(layers_[l].weight.size()), c,
+                          target != nullptr ? &target->layers_[l] : nullptr, tau);
+      });
+}
+
+template <typename Scalar>
+Eigen::Index BasicMlp<Scalar>::check_backward(const Workspace& ws,
+                                              const Eigen::Ref<const Matrix>& d_output) const {
   check_workspace(ws);
   const Eigen::Index n = ws.batch_;
   if (n < 1) throw std::invalid_argument("mlp backward: the workspace holds no forward pass");
@@ -256,6 +361,15 @@ void BasicMlp<Scalar>::backward_impl(Workspace& ws, const Eigen::Ref<const Matri
                                 " x " + std::to_string(d_output.cols()) + ", expected " +
                                 std::to_string(output_size()) + " x " + std::to_string(n));
   }
+  return n;
+}
+
+template <typename Scalar>
+template <typename GradientsOf, typename AfterLayer>
+void BasicMlp<Scalar>::backward_impl(Workspace& ws, const Eigen::Ref<const Matrix>& d_output,
+                                     GradientsOf&& gradients_of, Matrix* d_input,
+                                     Eigen::Index first_input, AfterLayer&& after_layer) const {
+  const Eigen::Index n = check_backward(ws, d_output);
   const detail::FlushDenormalsScope flush;
   const std::size_t num = layers_.size();
   {
@@ -278,13 +392,13 @@ void BasicMlp<Scalar>::backward_impl(Workspace& ws, const Eigen::Ref<const Matri
   }
   for (std::size_t l = num; l-- > 0;) {
     const Eigen::Ref<const Matrix> delta = ws.deltas_[l].leftCols(n);
-    if (grads != nullptr) {
+    if constexpr (!std::is_same_v<std::decay_t<GradientsOf>, NoGradients>) {
       // ∂W_l = δ_l · x_lᵀ and ∂b_l = Σ_samples δ_l (summed over columns).
-      Layer& g = grads->layers[l];
-      detail::assign_product<Scalar>(g.weight, delta, detail::Op::kPlain,
+      auto [g_weight, g_bias] = gradients_of(l);
+      detail::assign_product<Scalar>(g_weight, delta, detail::Op::kPlain,
                                      ws.activations_[l].leftCols(n), detail::Op::kTransposed);
-      g.bias = delta.col(0);
-      for (Eigen::Index j = 1; j < n; ++j) g.bias += delta.col(j);
+      g_bias = delta.col(0);
+      for (Eigen::Index j = 1; j < n; ++j) g_bias += delta.col(j);
     }
     if (l > 0) {
       // δ_{l−1} = (W_lᵀ δ_l) ⊙ ReLU'(z_{l−1}).
@@ -292,10 +406,12 @@ void BasicMlp<Scalar>::backward_impl(Workspace& ws, const Eigen::Ref<const Matri
                                      detail::Op::kTransposed, delta, detail::Op::kPlain);
       relu_mask(ws.deltas_[l - 1].data(), ws.activations_[l].data(), sizes_[l] * n);
     } else if (d_input != nullptr) {
-      d_input->resize(input_size(), n);
-      detail::assign_product<Scalar>(*d_input, layers_[0].weight, detail::Op::kTransposed, delta,
-                                     detail::Op::kPlain);
+      const Eigen::Index rows = input_size() - first_input;
+      d_input->resize(rows, n);
+      detail::assign_product<Scalar>(*d_input, layers_[0].weight.middleCols(first_input, rows),
+                                     detail::Op::kTransposed, delta, detail::Op::kPlain);
     }
+    after_layer(l);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "internal.hpp"
+#include "update_kernels.hpp"
 
 namespace dtec::nn {
 
@@ -40,13 +41,15 @@ void polyak_update(BasicMlp<Scalar>& target, const BasicMlp<Scalar>& source, dou
     return;
   }
   const detail::FlushDenormalsScope flush;
-  const Scalar a = static_cast<Scalar>(tau);
-  const Scalar b = static_cast<Scalar>(1.0 - tau);
+  // The kernel BasicMlp::backward_step fuses into its Adam pass: the same
+  // bits either way.
+  const detail::PolyakCoefficients<Scalar> c{static_cast<Scalar>(tau),
+                                             static_cast<Scalar>(1.0 - tau)};
   for (std::size_t l = 0; l < target.num_layers(); ++l) {
     BasicDenseLayer<Scalar>& t = target.layer(l);
     const BasicDenseLayer<Scalar>& s = source.layers()[l];
-    t.weight = a * s.weight + b * t.weight;
-    t.bias = a * s.bias + b * t.bias;
+    detail::polyak_kernel(t.weight.data(), s.weight.data(), t.weight.size(), c);
+    detail::polyak_kernel(t.bias.data(), s.bias.data(), t.bias.size(), c);
   }
 }
 

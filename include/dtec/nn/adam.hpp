@@ -11,6 +11,11 @@
 
 namespace dtec::nn {
 
+namespace detail {
+template <typename Scalar>
+struct AdamCoefficients;
+}  // namespace detail
+
 /// Adam hyper-parameters (PyTorch's names and defaults).
 struct AdamConfig {
   double learning_rate = 1e-3;  ///< α, step size
@@ -60,6 +65,22 @@ public:
                  std::vector<Layer> second_moment);
 
 private:
+  // BasicMlp::backward_step applies a step layer by layer, fused with the
+  // backward pass and the soft target update.
+  friend class BasicMlp<Scalar>;
+
+  /// Throws std::invalid_argument unless net and grads have this
+  /// optimiser's shapes.
+  void check_shapes(const BasicMlp<Scalar>& net, const BasicMlpGradients<Scalar>& grads) const;
+  /// Starts step t + 1 with gradient scale `scale` (clipping): t ← t + 1 and
+  /// the step's coefficients.
+  detail::AdamCoefficients<Scalar> begin_step(double scale);
+  /// The update of layer l's tensors (and the soft update of the target's,
+  /// if not null) with the coefficients of begin_step; the gradients are
+  /// shaped like the layer's weight and bias.
+  void update_layer(std::size_t l, Layer& params, const Scalar* grad_weight, const Scalar* grad_bias,
+                    const detail::AdamCoefficients<Scalar>& c, Layer* target, double tau);
+
   AdamConfig config_;
   std::vector<Layer> m_;
   std::vector<Layer> v_;

@@ -23,6 +23,9 @@
 
 namespace dtec::nn {
 
+template <typename Scalar>
+class BasicAdam;
+
 /// Initialisation scheme. Every hidden layer (fan-in f) draws weights and
 /// biases from U(−1/√f, 1/√f): PyTorch's nn.Linear default, which is also
 /// what DDPG (Lillicrap et al. 2016, §7) uses for its hidden layers.
@@ -97,12 +100,32 @@ public:
   void backward(Workspace& ws, const Eigen::Ref<const Matrix>& d_output, Gradients& grads,
                 Matrix* d_input = nullptr) const;
 
-  /// Only ∂loss/∂input (n_0 × batch) of the last forward() on `ws`, skipping
-  /// the weight gradients: DDPG's actor update needs ∂Q/∂a from the critic
-  /// but never the critic's own gradients, and skipping them halves the
-  /// critic's backward time (one product per layer instead of two).
-  void backward_input(Workspace& ws, const Eigen::Ref<const Matrix>& d_output,
-                      Matrix& d_input) const;
+  /// Only ∂loss/∂input of the last forward() on `ws`, skipping the weight
+  /// gradients: DDPG's actor update needs ∂Q/∂a from the critic but never
+  /// the critic's own gradients, and skipping them halves the critic's
+  /// backward time (one product per layer instead of two). Rows
+  /// [first_input, n_0) of ∂loss/∂input go to d_input, resized to
+  /// (n_0 − first_input) × batch (size it once): a critic's input [s; a]
+  /// with first_input = dim s gives ∂Q/∂a alone, and the first layer's
+  /// product shrinks to those rows.
+  void backward_input(Workspace& ws, const Eigen::Ref<const Matrix>& d_output, Matrix& d_input,
+                      Eigen::Index first_input = 0) const;
+
+  /// backward(ws, d_output, grads, d_input), adam.step(*this, grads) and,
+  /// when target is not null, polyak_update(*target, *this, tau), with the
+  /// same results bit for bit, but fused layer by layer: each layer's
+  /// parameters are updated right after its gradient and the layer below's
+  /// δ are computed, while the gradient and the weights are still in cache,
+  /// in one pass that reads and writes θ, m, v (and θ') once. Each layer's
+  /// gradient lives in a per-thread scratch buffer only while Adam uses it,
+  /// so `grads` is left unchanged, except with gradient clipping
+  /// (max_grad_norm > 0): the global norm needs every gradient first, so
+  /// the three steps then run one after the other and `grads` holds the
+  /// gradients as backward() leaves them. Throws std::invalid_argument
+  /// on any shape mismatch or τ outside [0, 1], before changing anything.
+  void backward_step(Workspace& ws, const Eigen::Ref<const Matrix>& d_output, Gradients& grads,
+                     BasicAdam<Scalar>& adam, BasicMlp* target = nullptr, double tau = 0.0,
+                     Matrix* d_input = nullptr);
 
   /// Output for one sample (action selection): a chain of matrix-vector
   /// products without the input copy forward() makes. Uses column 0 of `ws`
@@ -113,9 +136,18 @@ public:
 
 private:
   void check_workspace(const Workspace& ws) const;
-  /// Shared backward: weight gradients when `grads` is not null.
-  void backward_impl(Workspace& ws, const Eigen::Ref<const Matrix>& d_output, Gradients* grads,
-                     Matrix* d_input) const;
+  /// Checks the workspace, that it holds a forward pass and d_output's
+  /// shape; returns the batch size.
+  Eigen::Index check_backward(const Workspace& ws, const Eigen::Ref<const Matrix>& d_output) const;
+  /// Shared backward: layer l's weight gradients go to the (weight, bias)
+  /// maps gradients_of(l) returns (none for NoGradients, see mlp.cpp), rows
+  /// [first_input, n_0) of ∂loss/∂input to d_input when it is not null;
+  /// after_layer(l) runs once layer l's gradients and the δ of the layer
+  /// below are computed (layer l's parameters are not read after that).
+  template <typename GradientsOf, typename AfterLayer>
+  void backward_impl(Workspace& ws, const Eigen::Ref<const Matrix>& d_output,
+                     GradientsOf&& gradients_of, Matrix* d_input, Eigen::Index first_input,
+                     AfterLayer&& after_layer) const;
 
   std::vector<Eigen::Index> sizes_;
   Activation output_activation_;
