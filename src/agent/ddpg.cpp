@@ -64,17 +64,12 @@ replay::ReplayConfig replay_config(const AgentConfig& c, replay::ReplayKind kind
 TrainingBuffers::TrainingBuffers(const nn::Mlp& actor, const nn::Mlp& critic, int batch,
                                  int state_dim, int action_dim)
     : critic_input(state_dim + action_dim, batch),
-      next_critic_input(state_dim + action_dim, batch),
-      policy_input(state_dim + action_dim, batch),
       target(1, batch),
       d_q(1, batch),
-      d_policy_input(state_dim + action_dim, batch),
+      d_policy_action(action_dim, batch),
       td_error(static_cast<std::size_t>(batch)),
       actor_ws(actor, batch),
       critic_ws(critic, batch),
-      target_actor_ws(actor, batch),
-      target_critic_ws(critic, batch),
-      policy_critic_ws(critic, batch),
       act_ws(actor, 1),
       actor_grads(actor),
       critic_grads(critic),
@@ -150,11 +145,17 @@ UpdateStats DdpgAgent::update() {
   const ConstMap actions(batch.actions.data(), a, b);
   const ConstMap next_states(batch.next_states.data(), s, b);
 
+  // One actor and one critic workspace serve every pass, and one input
+  // buffer every critic input: each pass's results are used up before the
+  // next pass on the same buffers, and the fewer buffers an update touches,
+  // the more of them stay in cache from pass to pass.
+  Eigen::MatrixXf& input = buf_.critic_input;
+
   // Target value (eq. targetvalue): y = r + γ·Q'(s', χ'(s')), bootstrapping
   // through truncations.
-  buf_.next_critic_input.topRows(s) = next_states;
-  buf_.next_critic_input.bottomRows(a) = target_actor_.forward(next_states, buf_.target_actor_ws);
-  const auto next_q = target_critic_.forward(buf_.next_critic_input, buf_.target_critic_ws);
+  input.topRows(s) = next_states;
+  input.bottomRows(a) = target_actor_.forward(next_states, buf_.actor_ws);
+  const auto next_q = target_critic_.forward(input, buf_.critic_ws);
   for (int i = 0; i < b; ++i) {
     const float not_done = 1.0f - batch.terminated[i];
     buf_.target(0, i) =
@@ -162,9 +163,9 @@ UpdateStats DdpgAgent::update() {
   }
 
   // Critic (eq. criticloss) with each sample's importance weight.
-  buf_.critic_input.topRows(s) = states;
-  buf_.critic_input.bottomRows(a) = actions;
-  const auto q = critic_.forward(buf_.critic_input, buf_.critic_ws);
+  input.topRows(s) = states;
+  input.bottomRows(a) = actions;
+  const auto q = critic_.forward(input, buf_.critic_ws);
   double loss = 0, abs_td = 0;
   for (int i = 0; i < b; ++i) {
     const float delta = buf_.target(0, i) - q(0, i);  // eq. (TDerror)
@@ -178,25 +179,26 @@ UpdateStats DdpgAgent::update() {
   if (!std::isfinite(loss)) {
     throw DivergenceError("critic loss is not finite at update " + std::to_string(updates_ + 1));
   }
-  critic_.backward(buf_.critic_ws, buf_.d_q, buf_.critic_grads);
-  critic_opt_.step(critic_, buf_.critic_grads);
+  // Backward, Adam and the critic's soft target update in one fused pass
+  // (nn::BasicMlp::backward_step: the same bits as the three steps). The
+  // target critic is next read by the next update, so updating it here
+  // rather than after the actor changes nothing.
+  critic_.backward_step(buf_.critic_ws, buf_.d_q, buf_.critic_grads, critic_opt_, &target_critic_,
+                        config_.tau);
   replay_.update_priorities(batch.indices, buf_.td_error);
 
   // Actor: ascend the weighted sampled policy gradient of Q(s, χ(s)).
-  buf_.policy_input.topRows(s) = states;
-  buf_.policy_input.bottomRows(a) = actor_.forward(states, buf_.actor_ws);
-  const auto policy_q = critic_.forward(buf_.policy_input, buf_.policy_critic_ws);
+  input.bottomRows(a) = actor_.forward(states, buf_.actor_ws);  // the top rows hold s
+  const auto policy_q = critic_.forward(input, buf_.critic_ws);
   double mean_q = 0;
   for (int i = 0; i < b; ++i) {
     mean_q += policy_q(0, i);
     buf_.d_q(0, i) = -batch.weights[i] / static_cast<float>(b);
   }
-  critic_.backward_input(buf_.policy_critic_ws, buf_.d_q, buf_.d_policy_input);
-  actor_.backward(buf_.actor_ws, buf_.d_policy_input.bottomRows(a), buf_.actor_grads);
-  actor_opt_.step(actor_, buf_.actor_grads);
-
-  nn::polyak_update(target_actor_, actor_, config_.tau);
-  nn::polyak_update(target_critic_, critic_, config_.tau);
+  // ∂Q/∂a only: the critic's input rows from s on.
+  critic_.backward_input(buf_.critic_ws, buf_.d_q, buf_.d_policy_action, s);
+  actor_.backward_step(buf_.actor_ws, buf_.d_policy_action, buf_.actor_grads, actor_opt_,
+                       &target_actor_, config_.tau);
   ++updates_;
   if (!std::isfinite(mean_q)) {
     throw DivergenceError("actor objective is not finite at update " + std::to_string(updates_));

@@ -39,14 +39,13 @@ public:
 /// Every scratch buffer of one update, allocated once (RLtools style).
 struct TrainingBuffers {
   replay::SampleBatch batch;
-  Eigen::MatrixXf critic_input;       ///< [s; a] per column
-  Eigen::MatrixXf next_critic_input;  ///< [s'; μ'(s')]
-  Eigen::MatrixXf policy_input;       ///< [s; μ(s)]
+  Eigen::MatrixXf critic_input;       ///< [s'; μ'(s')], then [s; a], then [s; μ(s)]
   Eigen::MatrixXf target;             ///< y, 1 × B
   Eigen::MatrixXf d_q;                ///< ∂loss/∂Q, 1 × B
-  Eigen::MatrixXf d_policy_input;     ///< ∂(−Q)/∂[s; a]
+  Eigen::MatrixXf d_policy_action;    ///< ∂(−Q)/∂a at a = μ(s), A × B
   std::vector<float> td_error;        ///< δ per sample
-  nn::MlpWorkspace actor_ws, critic_ws, target_actor_ws, target_critic_ws, policy_critic_ws;
+  /// The passes of the actor and its target, of the critic and its target.
+  nn::MlpWorkspace actor_ws, critic_ws;
   nn::MlpWorkspace act_ws;            ///< batch 1, action selection
   nn::MlpGradients actor_grads, critic_grads;
   Eigen::VectorXf act_out;
