@@ -152,14 +152,21 @@ UpdateStats DdpgAgent::update() {
   Eigen::MatrixXf& input = buf_.critic_input;
 
   // Target value (eq. targetvalue): y = r + γ·Q'(s', χ'(s')), bootstrapping
-  // through truncations.
-  input.topRows(s) = next_states;
-  input.bottomRows(a) = target_actor_.forward(next_states, buf_.actor_ws);
-  const auto next_q = target_critic_.forward(input, buf_.critic_ws);
-  for (int i = 0; i < b; ++i) {
-    const float not_done = 1.0f - batch.terminated[i];
-    buf_.target(0, i) =
-        batch.rewards[i] + static_cast<float>(config_.gamma) * not_done * next_q(0, i);
+  // through truncations. With γ = 0 (profile "tuned") y is r exactly, so the
+  // two target passes, a fifth of the update's products, are skipped. (Only
+  // a non-finite Q' could tell the difference, and the target nets are
+  // averages of the online nets, whose divergence the checks below catch.)
+  if (config_.gamma == 0.0) {
+    for (int i = 0; i < b; ++i) buf_.target(0, i) = batch.rewards[i];
+  } else {
+    input.topRows(s) = next_states;
+    input.bottomRows(a) = target_actor_.forward(next_states, buf_.actor_ws);
+    const auto next_q = target_critic_.forward(input, buf_.critic_ws);
+    for (int i = 0; i < b; ++i) {
+      const float not_done = 1.0f - batch.terminated[i];
+      buf_.target(0, i) =
+          batch.rewards[i] + static_cast<float>(config_.gamma) * not_done * next_q(0, i);
+    }
   }
 
   // Critic (eq. criticloss) with each sample's importance weight.
