@@ -451,9 +451,13 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
   if (a.timing) {
     const auto& u = (*a.timing)["update_ms"];
     const auto& k = (*a.timing)["fper_cddpg_update_ms_by_users"];
-    md += "Median of repeated timings of one full update (batch 64, 3 hidden layers of 256), one "
-          "thread, on the machine that ran this reproduction (`dtec bench --json`); the paper's on "
-          "an RTX 3060 laptop GPU.\n\n";
+    const auto& st = (*a.timing)["settings"];
+    md += fmt::format(
+        "Median of {} timed updates of one full DDPG update of profile `{}` (batch {}, {} hidden "
+        "layers of {}, target networks included), one thread, on the machine that ran this "
+        "reproduction (`dtec bench --json`); the paper's on an RTX 3060 laptop GPU.\n\n",
+        st.value("repetitions", 0), st.value("profile", std::string("?")), st.value("batch_size", 0),
+        st.value("hidden_layers", 0), st.value("hidden_units", 0));
     md += "| update | paper (ms) | ours (ms) |\n|---|---|---|\n";
     md += fmt::format("| CDDPG, K = 4 | 0.96 | {:.3f} |\n", u["cddpg"].get<double>());
     md += fmt::format("| PER-CDDPG, K = 4 | 6.61 | {:.3f} |\n", u["per-cddpg"].get<double>());

@@ -5,7 +5,9 @@ namespace dtec::reproduce {
 
 nlohmann::json measure_table_iv(const Plan& plan) {
   experiment::UpdateTimingOptions options;
-  options.profile = plan.profile.agent_profile;
+  // The paper's update (γ > 0: target passes included), whatever profile
+  // the runs use, so that the rows compare with its Table IV.
+  options.profile = "paper";
   options.repetitions = plan.profile.timing_repetitions;
   options.warmup = std::max(5, plan.profile.timing_repetitions / 5);
   options.validate();
