@@ -1,38 +1,16 @@
 #pragma once
-// Helpers shared by the gaze tests: a scratch directory and hand-placed
-// gaze samples.
-#include <unistd.h>
-
+// Helpers shared by the gaze tests: a scratch directory (tests/support) and
+// hand-placed gaze samples.
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "../support/temp_dir.hpp"
 #include "dtec/gaze/gaze.hpp"
 
 namespace dtec::gaze::test {
 
-/// A fresh directory under the system temp dir, removed with its contents.
-class TempDir {
-public:
-  TempDir() {
-    static int counter = 0;
-    path_ = std::filesystem::temp_directory_path() /
-            ("dtec-gaze-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
-private:
-  std::filesystem::path path_;
-};
+using dtec::test::TempDir;
 
 inline void write_text(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::create_directories(path.parent_path());
