@@ -70,7 +70,7 @@ function(dtec_module name)
   endforeach()
 endfunction()
 
-dtec_module(util     EXTERNAL fmt::fmt)
+dtec_module(util     EXTERNAL fmt::fmt nlohmann_json::nlohmann_json)
 dtec_module(config   DEPS util EXTERNAL PkgConfig::TOMLPP)
 dtec_module(model    DEPS util config)
 dtec_module(gaze     DEPS util config)

@@ -63,6 +63,34 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   }
 }
 
+void require_writable_dir(const std::filesystem::path& dir, std::string_view what) {
+  std::string probe = (dir / ".dtec-probe.XXXXXX").string();
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0) {
+    throw InputError(fmt::format("{}: {} is not writable ({})", dir.string(), what, errno_text()));
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+void require_creatable_dir(const std::filesystem::path& dir, std::string_view what) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) throw InputError(fmt::format("the {} is an empty path", what));
+  std::error_code ec;
+  fs::path existing = dir;
+  while (!fs::exists(existing, ec) && existing.has_relative_path()) {
+    existing = existing.parent_path();
+  }
+  if (existing.empty()) existing = ".";
+  const bool itself = existing == dir;
+  if (!fs::is_directory(existing, ec)) {
+    throw InputError(existing.string() + ": exists and is not a directory" +
+                     (itself ? "" : fmt::format(" (on the way to {} {})", what, dir.string())));
+  }
+  require_writable_dir(existing,
+                       itself ? std::string(what) : fmt::format("parent of {} {}", what, dir.string()));
+}
+
 std::string read_file(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path.string() + ": no such file");

@@ -2,6 +2,7 @@
 /// Little-endian binary I/O of scalars, arrays and vectors, for checkpoints.
 /// Readers throw std::runtime_error naming what they were reading when the
 /// stream ends early or a length is absurd.
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -54,9 +55,17 @@ std::vector<T> read_vector(std::istream& in, const char* what, long long expecte
                              (expected_size >= 0 ? ", expected " + std::to_string(expected_size)
                                                  : std::string(", too many")));
   }
-  std::vector<T> v(static_cast<std::size_t>(n));
-  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-  if (!in) throw std::runtime_error(std::string("checkpoint ends inside ") + what);
+  // Read in chunks of at most 1 MiB, so that memory follows the bytes that
+  // are really there: a corrupt length cannot ask for gigabytes up front.
+  constexpr std::uint64_t kChunk = std::max<std::uint64_t>(1, (1u << 20) / sizeof(T));
+  std::vector<T> v;
+  while (v.size() < n) {
+    const std::size_t at = v.size();
+    const auto take = static_cast<std::size_t>(std::min<std::uint64_t>(kChunk, n - at));
+    v.resize(at + take);
+    in.read(reinterpret_cast<char*>(v.data() + at), static_cast<std::streamsize>(take * sizeof(T)));
+    if (!in) throw std::runtime_error(std::string("checkpoint ends inside ") + what);
+  }
   return v;
 }
 
