@@ -465,6 +465,13 @@ Config parse_config(std::string_view text, std::string_view name) {
     throw InputError(fmt::format("{}:{}: invalid TOML: {}", name, e.source().begin.line,
                                  e.description()));
   }
+  // An empty file is far more often a failed copy or a wrong path than a
+  // wish for every default; configs/paper.toml states the defaults.
+  if (root.empty()) {
+    throw InputError(fmt::format("{}: empty configuration (no section or key); expected TOML "
+                                 "such as configs/paper.toml",
+                                 name));
+  }
   std::set<std::string> known;
   std::vector<std::string> sections;
   for_each_section([&](std::string_view section, auto) { sections.emplace_back(section); });

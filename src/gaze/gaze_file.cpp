@@ -71,12 +71,22 @@ std::int64_t parse_frame(std::string_view field, std::string_view name, std::siz
        "column 1 (frame): expected a non-negative integer frame index, got " + shown(field));
 }
 
-GazeSample parse_line(std::string_view ln, std::string_view name, std::size_t line) {
+/// `columns` is the first line's column count (0 before it is read): rows
+/// of another width mean a damaged or spliced file, so they are refused.
+GazeSample parse_line(std::string_view ln, std::string_view name, std::size_t line,
+                      std::size_t& columns) {
   if (trim(ln).empty()) {
     fail(name, line,
          "expected at least 8 comma-separated columns, got an empty line (only trailing empty "
          "lines are allowed)");
   }
+  const auto width = static_cast<std::size_t>(1 + std::count(ln.begin(), ln.end(), ','));
+  if (width >= kMinColumns && columns != 0 && width != columns) {
+    fail(name, line,
+         "expected " + std::to_string(columns) + " comma-separated columns as on line 1, got " +
+             std::to_string(width) + " (ragged rows): " + shown(ln));
+  }
+  if (columns == 0) columns = width;
   std::array<std::string_view, kMinColumns> col;
   std::size_t n = 0;
   std::size_t start = 0;
@@ -136,13 +146,14 @@ std::vector<GazeSample> parse_gaze_text(std::string_view text, std::string_view 
   out.reserve(end / 48 + 1);
   std::size_t pos = 0;
   std::size_t line = 0;
+  std::size_t columns = 0;
   while (pos < end) {
     ++line;
     std::size_t nl = text.find('\n', pos);
     if (nl == std::string_view::npos || nl > end) nl = end;
     std::string_view ln = text.substr(pos, nl - pos);
     if (!ln.empty() && ln.back() == '\r') ln.remove_suffix(1);
-    out.push_back(parse_line(ln, name, line));
+    out.push_back(parse_line(ln, name, line, columns));
     pos = nl + 1;
   }
   if (out.empty()) throw InputError(std::string(name) + ": no gaze samples (the file is empty)");

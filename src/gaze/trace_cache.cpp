@@ -71,8 +71,11 @@ void save_trace(const std::filesystem::path& path, const AttentionTrace& trace) 
 }
 
 AttentionTrace load_trace(const std::filesystem::path& path) {
-  const std::string data = read_file(path);
-  const std::string name = path.string();
+  return parse_trace(read_file(path), path.string());
+}
+
+AttentionTrace parse_trace(std::string_view data, std::string_view file) {
+  const std::string name(file);
   auto bad = [&](const std::string& what) { throw InputError(name + ": " + what); };
   if (data.size() < kHeaderBytes + kChecksumBytes) {
     bad("truncated gaze cache (" + std::to_string(data.size()) + " bytes, the header alone is " +
@@ -115,7 +118,7 @@ AttentionTrace load_trace(const std::filesystem::path& path) {
         " users x " + std::to_string(t.slots) + " slots");
   }
   const std::size_t body = data.size() - kChecksumBytes;
-  if (fnv1a64(std::string_view(data).substr(0, body)) != get_u(data, body, 8)) {
+  if (fnv1a64(data.substr(0, body)) != get_u(data, body, 8)) {
     bad("gaze cache checksum mismatch (the file is corrupt; rebuild it with `dtec gaze build`)");
   }
   if (manhattan > 1) bad("corrupt gaze cache: neighbourhood flag " + std::to_string(manhattan));

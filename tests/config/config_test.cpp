@@ -82,7 +82,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"[agent.tuned]\nlearnig_rate = 1\n", "unknown key 'agent.tuned.learnig_rate'"},
         BadCase{"[agent]\ndefault_profile = \"fast\"\n", "agent.default_profile"},
         BadCase{"[agent.paper]\ngamma = 1.0\n", "agent.paper.gamma: expected a number in [0, 1)"},
-        BadCase{"[agent.other]\ngamma = 0.5\n", "unknown key 'agent.other'"}));
+        BadCase{"[agent.other]\ngamma = 0.5\n", "unknown key 'agent.other'"},
+        BadCase{"", "bad.toml: empty configuration"},
+        BadCase{"# nothing but a comment\n\n", "bad.toml: empty configuration"}));
 
 TEST(Config, MissingFileIsInputError) {
   EXPECT_THROW(load_config("/nonexistent/dtec.toml"), InputError);

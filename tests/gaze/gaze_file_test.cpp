@@ -19,9 +19,10 @@ using test::write_text;
 TEST(GazeReader, ReadsUsedColumnsAndIgnoresOthers) {
   TempDir dir;
   const auto path = dir / "a.txt";
-  // Columns 0, 2 and 5 and everything after column 7 are not ours to judge.
+  // Columns 0, 2 and 5 and everything after column 7 are not ours to judge
+  // (but every row has as many columns as the first).
   write_text(path,
-             "0.0,0,x,0.25,0.75,y,0.3,0.6\n"
+             "0.0,0,x,0.25,0.75,y,0.3,0.6,,,\n"
              "t,7,,1,0, anything ,0,1,extra,columns,here\n");
   const auto s = read_gaze_file(path);
   ASSERT_EQ(s.size(), 2u);
@@ -98,6 +99,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadLine{"text frame", "0,first,0,0.5,0.5,0,0.5,0.5\n", 1, "column 1"},
         BadLine{"empty line inside", "0,0,0,0.5,0.5,0,0.5,0.5\n\n0,1,0,0.5,0.5,0,0.5,0.5\n", 2,
                 "empty line"},
+        BadLine{"ragged: a wider row", "0,0,0,0.5,0.5,0,0.5,0.5\n0,1,0,0.5,0.5,0,0.5,0.5,9\n", 2,
+                "expected 8 comma-separated columns as on line 1, got 9"},
+        BadLine{"ragged: a narrower row", "0,0,0,0.5,0.5,0,0.5,0.5,9,9\n0,1,0,0.5,0.5,0,0.5,0.5\n",
+                2, "ragged rows"},
         BadLine{"bad third line after CRLF",
                 "0,0,0,0.5,0.5,0,0.5,0.5\r\n0,1,0,0.5,0.5,0,0.5,0.5\r\n0,2,0,0.5,0.5,0,0.5\r\n", 3,
                 "got 7"}),

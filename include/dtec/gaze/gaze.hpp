@@ -130,5 +130,7 @@ void save_trace(const std::filesystem::path& path, const AttentionTrace& trace);
 /// Throws InputError naming the file for a missing, truncated, corrupt or
 /// foreign file.
 AttentionTrace load_trace(const std::filesystem::path& path);
+/// Same, from the file's bytes already in memory; `name` is used in messages.
+AttentionTrace parse_trace(std::string_view bytes, std::string_view name);
 
 }  // namespace dtec::gaze
