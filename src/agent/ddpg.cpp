@@ -108,6 +108,9 @@ DdpgAgent::DdpgAgent(const AgentConfig& config, replay::ReplayKind kind, int sta
 void DdpgAgent::act(std::span<const float> state, std::span<float> action) {
   const Eigen::Map<const Eigen::VectorXf> s(state.data(), state_dim_);
   actor_.infer(s, buf_.act_out, buf_.act_ws);
+  if (!buf_.act_out.allFinite()) {
+    throw DivergenceError(diagnose("the actor's output at step " + std::to_string(steps_ + 1)));
+  }
   for (int i = 0; i < action_dim_; ++i) action[static_cast<std::size_t>(i)] = buf_.act_out[i];
 }
 
@@ -133,8 +136,13 @@ void DdpgAgent::explore(std::span<const float> state, std::span<float> action) {
 
 void DdpgAgent::store(std::span<const float> state, std::span<const float> action, double reward,
                       std::span<const float> next_state, bool terminated) {
-  const double scaled = (reward - config_.reward_offset) * config_.reward_scale;
-  replay_.add(state, action, static_cast<float>(scaled), next_state, terminated);
+  const auto scaled = static_cast<float>((reward - config_.reward_offset) * config_.reward_scale);
+  if (!std::isfinite(scaled)) {
+    throw DivergenceError("the scaled reward (r - reward_offset) * reward_scale = " +
+                          std::to_string(scaled) + " is not finite (r = " + std::to_string(reward) +
+                          ")");
+  }
+  replay_.add(state, action, scaled, next_state, terminated);
 }
 
 UpdateStats DdpgAgent::update() {
@@ -175,8 +183,13 @@ UpdateStats DdpgAgent::update() {
     buf_.d_q(0, i) = -2.0f * w * delta / static_cast<float>(b);
   }
   loss /= b;
+  // Only scalars are checked per update (a pass over every parameter would
+  // cost a few per cent of the update): a non-finite gradient, weight or
+  // moment shows in the next loss, objective or action within one update,
+  // before anything uses it, and diagnose() then names it. check_finite()
+  // covers the last update of a round before its checkpoint.
   if (!std::isfinite(loss)) {
-    throw DivergenceError("critic loss is not finite at update " + std::to_string(updates_ + 1));
+    throw DivergenceError(diagnose("the critic loss at update " + std::to_string(updates_ + 1)));
   }
   critic_.backward(buf_.critic_ws, buf_.d_q, buf_.critic_grads);
   critic_opt_.step(critic_, buf_.critic_grads);
@@ -192,20 +205,52 @@ UpdateStats DdpgAgent::update() {
     buf_.d_q(0, i) = -batch.weights[i] / static_cast<float>(b);
   }
   critic_.backward_input(buf_.policy_critic_ws, buf_.d_q, buf_.d_policy_input);
+  if (!std::isfinite(mean_q)) {
+    throw DivergenceError(
+        diagnose("the actor objective at update " + std::to_string(updates_ + 1)));
+  }
   actor_.backward(buf_.actor_ws, buf_.d_policy_input.bottomRows(a), buf_.actor_grads);
   actor_opt_.step(actor_, buf_.actor_grads);
 
   nn::polyak_update(target_actor_, actor_, config_.tau);
   nn::polyak_update(target_critic_, critic_, config_.tau);
   ++updates_;
-  if (!std::isfinite(mean_q)) {
-    throw DivergenceError("actor objective is not finite at update " + std::to_string(updates_));
-  }
   stats.updated = true;
   stats.critic_loss = loss;
   stats.actor_q = mean_q / b;
   stats.mean_abs_td = abs_td / b;
   return stats;
+}
+
+std::string DdpgAgent::diagnose(const std::string& seen_as) const {
+  // In the order an update computes them, so the first one found is the
+  // origin: a critic gradient, the critic's Adam step (its second moment
+  // can overflow float for a huge but finite gradient), then the actor's.
+  const char* origin = nullptr;
+  if (!nn::all_finite(buf_.critic_grads)) {
+    origin = "a critic gradient";
+  } else if (!nn::all_finite(critic_opt_)) {
+    origin = "a critic Adam moment";
+  } else if (!nn::all_finite(critic_)) {
+    origin = "a critic weight";
+  } else if (!nn::all_finite(buf_.actor_grads)) {
+    origin = "an actor gradient";
+  } else if (!nn::all_finite(actor_opt_)) {
+    origin = "an actor Adam moment";
+  } else if (!nn::all_finite(actor_)) {
+    origin = "an actor weight";
+  } else if (!nn::all_finite(target_actor_) || !nn::all_finite(target_critic_)) {
+    origin = "a target-network weight";
+  } else if (!std::isfinite(replay_.max_priority())) {
+    origin = "a replay priority";
+  }
+  if (!origin) return seen_as + " is not finite";
+  return std::string(origin) + " is not finite (seen as " + seen_as + ")";
+}
+
+void DdpgAgent::check_finite() const {
+  const std::string what = diagnose("the check after update " + std::to_string(updates_));
+  if (what.find(" (seen as ") != std::string::npos) throw DivergenceError(what);
 }
 
 void DdpgAgent::save(std::ostream& out) const {
@@ -245,6 +290,13 @@ void DdpgAgent::load(std::istream& in) {
   rng_.set_state(st);
   steps_ = get<std::uint64_t>(in);
   updates_ = get<std::uint64_t>(in);
+  // A written state was finite (training stops on the first non-finite
+  // value, before any checkpoint); one that is not did not come from us.
+  if (!nn::all_finite(actor_) || !nn::all_finite(critic_) || !nn::all_finite(target_actor_) ||
+      !nn::all_finite(target_critic_) || !nn::all_finite(actor_opt_) ||
+      !nn::all_finite(critic_opt_)) {
+    throw std::runtime_error("DdpgAgent::load: a weight or Adam moment is not finite");
+  }
 }
 
 }  // namespace dtec::agent

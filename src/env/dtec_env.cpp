@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -219,17 +221,65 @@ void save_fairness(std::ostream& out, const model::HorizonFairness& f) {
   bin::write(out, st.value);
 }
 
-void load_fairness(std::istream& in, model::HorizonFairness& f) {
+// A checkpoint's payload is checksummed, so these checks guard against a
+// bug or a hand-made file rather than disk damage: every size, index and
+// count is checked before it is used, so that a checkpoint either restores
+// a state the simulation can continue from or is refused.
+[[noreturn]] void corrupt(const std::string& what) {
+  throw std::runtime_error("checkpoint: inconsistent environment state: " + what);
+}
+
+void require_finite(const std::vector<double>& v, const char* what) {
+  for (const double x : v) {
+    if (!std::isfinite(x)) corrupt(std::string(what) + " holds a non-finite value");
+  }
+}
+
+void require_tiles(const std::vector<gaze::TileCounts>& v, int tiles, const char* what) {
+  for (const gaze::TileCounts& c : v) {
+    if (c[0] + c[1] + c[2] != tiles) corrupt(std::string(what) + ": N_1 + N_2 + N_3 != N");
+  }
+}
+
+/// Outcomes are stored as their memory image; `delivered` is a bool, so its
+/// byte is checked before any code reads it as one.
+std::vector<model::UserOutcome> read_outcomes(std::istream& in, long long users) {
+  auto v = bin::read_vector<model::UserOutcome>(in, "outcomes", users);
+  for (const model::UserOutcome& u : v) {
+    unsigned char flag = 0;
+    std::memcpy(&flag, reinterpret_cast<const unsigned char*>(&u) +
+                           offsetof(model::UserOutcome, delivered), 1);
+    if (flag > 1) corrupt("an outcome's delivered flag is not 0 or 1");
+    for (const double x : {u.rate_bps, u.gop_bits, u.t_download_s, u.t_render_s, u.t_total_s,
+                           u.psnr_db, u.qoe}) {
+      if (std::isnan(x)) corrupt("an outcome holds NaN");
+    }
+  }
+  return v;
+}
+
+void load_fairness(std::istream& in, model::HorizonFairness& f, const SystemConfig& s) {
+  const bool window = s.hfqoe_horizon == FairnessHorizon::kWindow;
+  const long long w = window ? s.hfqoe_window_slots : 0;
   model::HorizonFairness::State st;
-  st.sum_per_user = bin::read_vector<double>(in, "fairness sums");
-  st.window_qoe = bin::read_vector<double>(in, "fairness window");
-  st.window_max = bin::read_vector<double>(in, "fairness window");
-  st.window_min = bin::read_vector<double>(in, "fairness window");
+  st.sum_per_user = bin::read_vector<double>(in, "fairness sums", s.users);
+  st.window_qoe = bin::read_vector<double>(in, "fairness window", w * s.users);
+  st.window_max = bin::read_vector<double>(in, "fairness window", w);
+  st.window_min = bin::read_vector<double>(in, "fairness window", w);
   st.count = bin::read<std::int64_t>(in, "fairness");
   st.head = bin::read<std::int64_t>(in, "fairness");
   st.highest = bin::read<double>(in, "fairness");
   st.lowest = bin::read<double>(in, "fairness");
   st.value = bin::read<double>(in, "fairness");
+  // The window is a ring filled in order: head = count until it is full.
+  const bool ring_ok = window ? st.count >= 0 && st.count <= w && st.head >= 0 && st.head < w &&
+                                    (st.count == w || st.head == st.count)
+                              : st.count >= 0 && st.head == 0;
+  if (!ring_ok) corrupt("hfQoE horizon count or position out of range");
+  for (const auto* v : {&st.sum_per_user, &st.window_qoe, &st.window_max, &st.window_min}) {
+    require_finite(*v, "hfQoE horizon");
+  }
+  require_finite({st.highest, st.lowest, st.value}, "hfQoE horizon");
   f.set_state(st);
 }
 
@@ -279,6 +329,8 @@ void DtecEnv::load(std::istream& in) {
   if (bin::read<std::int32_t>(in, "environment") != k) {
     throw std::runtime_error("checkpoint: environment of another number of users");
   }
+  const SystemConfig& s = params_.config;
+  const int per_round = s.slots_per_round;
   const int slot = bin::read<std::int32_t>(in, "environment");
   world::PhysicalWorld::State w;
   w.slot = bin::read<std::int32_t>(in, "world");
@@ -296,27 +348,51 @@ void DtecEnv::load(std::istream& in) {
   feedback.cpu_bias_fraction = bin::read_vector<double>(in, "feedback", k);
   twin::DigitalTwin::State t;
   t.round_first_slot = bin::read<std::int32_t>(in, "twin");
-  t.round_tiles = bin::read_vector<gaze::TileCounts>(in, "twin tiles");
+  t.round_tiles = bin::read_vector<gaze::TileCounts>(in, "twin tiles", k * per_round);
   t.rate_bias = bin::read_vector<double>(in, "twin biases", k);
   t.cpu_bias = bin::read_vector<double>(in, "twin biases", k);
   t.rate_sum = bin::read_vector<double>(in, "twin feedback", k);
   t.cpu_sum = bin::read_vector<double>(in, "twin feedback", k);
   t.feedback_count = bin::read<std::int32_t>(in, "twin");
-  if (slot < 0 || slot > world_.slots_available() || w.slot < -1 || w.slot >= world_.slots_available()) {
-    throw std::runtime_error("checkpoint: slot outside the attention data");
+  // advance() draws slot t's world and round unless the run is over (slot
+  // = slots_available), when they stay at the last slot's.
+  const int available = world_.slots_available();
+  if (slot < 0 || slot > available) corrupt("slot outside the attention data");
+  const int drawn = std::min(slot, available - 1);
+  if (w.slot != drawn) corrupt("the world's slot does not match the environment's");
+  if (t.round_first_slot != drawn / per_round * per_round) {
+    corrupt("the twin's round does not match the slot");
   }
+  if (t.feedback_count < 0 || t.feedback_count > per_round) {
+    corrupt("the twin's feedback count is out of range");
+  }
+  for (const auto* v : {&w.gain, &w.drift.rate_level, &w.drift.rate_regime, &w.drift.cpu_level,
+                        &feedback.channel_gain, &feedback.rate_bias_fraction,
+                        &feedback.cpu_bias_fraction, &t.rate_bias, &t.cpu_bias, &t.rate_sum,
+                        &t.cpu_sum}) {
+    require_finite(*v, "world or twin");
+  }
+  require_finite({w.drift.cpu_regime}, "world");
+  require_tiles(t.round_tiles, s.tiles(), "twin tiles");
   world_.set_state(w);
   world_.set_feedback(feedback);
   twin_.set_state(t);
-  load_fairness(in, physical_fairness_);
-  load_fairness(in, twin_fairness_);
+  load_fairness(in, physical_fairness_, s);
+  load_fairness(in, twin_fairness_, s);
   allocation_.resolution = bin::read_vector<std::array<double, 3>>(in, "allocation", k);
   allocation_.bandwidth_hz = bin::read_vector<double>(in, "allocation", k);
   allocation_.cpu_hz = bin::read_vector<double>(in, "allocation", k);
-  physical_.users = bin::read_vector<model::UserOutcome>(in, "outcomes", k);
-  twin_outcome_.users = bin::read_vector<model::UserOutcome>(in, "outcomes", k);
+  for (const auto& r : allocation_.resolution) require_finite({r[0], r[1], r[2]}, "allocation");
+  require_finite(allocation_.bandwidth_hz, "allocation");
+  require_finite(allocation_.cpu_hz, "allocation");
+  physical_.users = read_outcomes(in, k);
+  twin_outcome_.users = read_outcomes(in, k);
   previous_tiles_ = bin::read_vector<gaze::TileCounts>(in, "tiles", k);
+  require_tiles(previous_tiles_, s.tiles(), "previous tiles");
   state_ = bin::read_vector<float>(in, "state", state_dim_);
+  for (const float x : state_) {
+    if (!std::isfinite(x)) corrupt("the RL state holds a non-finite value");
+  }
   slot_ = slot;
 }
 

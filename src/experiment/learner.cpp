@@ -1,5 +1,7 @@
 #include "dtec/experiment/learner.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "dtec/util/binary_io.hpp"
@@ -94,7 +96,15 @@ void LearnerPolicy::prepare(const Config& config,
   // round an episode; then the policy executes frozen.
   env::DtecEnv offline(config, trace);
   offline.reset(seed);
-  for (long long t = 0; t < slots; ++t) learn_step(offline);
+  long long t = 0;
+  try {
+    for (; t < slots; ++t) learn_step(offline);
+    agent_.check_finite();
+  } catch (const agent::DivergenceError& e) {
+    throw RunFailure(fmt::format("offline training diverged in round {} of its {}: {}",
+                                 std::min(t, slots - 1) / config.system.slots_per_round + 1,
+                                 rounds, e.what()));
+  }
   training_ = false;
   stats_ = Stats{};
 }
@@ -105,7 +115,14 @@ void LearnerPolicy::save(std::ostream& out) const {
 }
 
 void LearnerPolicy::load(std::istream& in) {
-  training_ = bin::read<std::uint8_t>(in, "learner") != 0;
+  // Online learners train throughout; offline DDPG is frozen from its first
+  // round on (checkpoints are written only after prepare()).
+  const auto training = bin::read<std::uint8_t>(in, "learner");
+  if (training != (kind_ == LearnerKind::kOfflineDdpg ? 0 : 1)) {
+    throw std::runtime_error("checkpoint: learner training flag " + std::to_string(training) +
+                             " does not fit " + std::string(name()));
+  }
+  training_ = training != 0;
   agent_.load(in);
 }
 

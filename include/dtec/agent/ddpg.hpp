@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <span>
+#include <string>
 #include <stdexcept>
 #include <vector>
 
@@ -30,7 +31,8 @@ struct UpdateStats {
   double mean_abs_td = 0;    ///< mean |δ| (eq. TDerror)
 };
 
-/// Thrown when a loss, gradient, weight or priority becomes non-finite.
+/// Thrown when a loss, gradient, weight, priority, reward or action becomes
+/// non-finite: the first one stops training, rather than training on NaN.
 class DivergenceError : public std::runtime_error {
 public:
   using std::runtime_error::runtime_error;
@@ -77,6 +79,12 @@ public:
   /// priority updates (Algorithm 1, lines 12–22). Allocates nothing.
   UpdateStats update();
 
+  /// DivergenceError unless every gradient, weight (networks and targets),
+  /// Adam moment and replay priority is finite. A pass over all parameters,
+  /// so the trainer calls it once per round (before the round's checkpoint)
+  /// rather than per update; update() and act() check their scalars.
+  void check_finite() const;
+
   /// σ of the exploration noise at the current step.
   double noise_std() const;
   std::uint64_t steps() const { return steps_; }     ///< explore() calls
@@ -87,11 +95,18 @@ public:
   const AgentConfig& config() const { return config_; }
 
   /// Full state (networks, targets, Adam moments, replay with priorities and
-  /// counters, RNG, counters), for checkpoints.
+  /// counters, RNG, counters), for checkpoints. load() throws
+  /// std::runtime_error for a stream that is not such a state, including
+  /// one holding a non-finite weight or moment.
   void save(std::ostream& out) const;
   void load(std::istream& in);
 
 private:
+  /// What a DivergenceError says when `seen_as` ("the critic loss at update
+  /// 7") is not finite: the first non-finite gradient, moment, weight or
+  /// priority, which is where the divergence began.
+  std::string diagnose(const std::string& seen_as) const;
+
   AgentConfig config_;
   int state_dim_, action_dim_;
   nn::Mlp actor_, critic_, target_actor_, target_critic_;
