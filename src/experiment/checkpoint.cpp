@@ -20,7 +20,7 @@ void append(std::string& out, T v) {
   out.append(reinterpret_cast<const char*>(&v), sizeof(T));
 }
 template <class T>
-T take(const std::string& data, std::size_t at) {
+T take(std::string_view data, std::size_t at) {
   T v{};
   std::memcpy(&v, data.data() + at, sizeof(T));
   return v;
@@ -28,18 +28,17 @@ T take(const std::string& data, std::size_t at) {
 
 }  // namespace
 
-void write_checkpoint(const std::filesystem::path& path, std::string_view payload) {
+std::string encode_checkpoint(std::string_view payload) {
   std::string out(kMagic, sizeof(kMagic));
   append<std::uint32_t>(out, kCheckpointVersion);
   append<std::uint64_t>(out, payload.size());
   out.append(payload);
   append<std::uint64_t>(out, bin::fnv1a64(payload));
-  write_file_atomic(path, out);
+  return out;
 }
 
-std::string read_checkpoint(const std::filesystem::path& path) {
-  const std::string data = read_file(path);
-  const std::string name = path.string();
+std::string decode_checkpoint(std::string_view data, std::string_view file) {
+  const std::string name(file);
   if (data.size() < kHeader + 8 || std::memcmp(data.data(), kMagic, sizeof(kMagic)) != 0) {
     throw InputError(name + ": not a dtec checkpoint (bad magic or shorter than its header)");
   }
@@ -54,11 +53,19 @@ std::string read_checkpoint(const std::filesystem::path& path) {
                                  "says {})",
                                  name, data.size() - kHeader - 8, size));
   }
-  std::string payload = data.substr(kHeader, size);
+  const std::string_view payload = data.substr(kHeader, size);
   if (bin::fnv1a64(payload) != take<std::uint64_t>(data, kHeader + size)) {
     throw InputError(name + ": checkpoint checksum mismatch (the file is corrupt)");
   }
-  return payload;
+  return std::string(payload);
+}
+
+void write_checkpoint(const std::filesystem::path& path, std::string_view payload) {
+  write_file_atomic(path, encode_checkpoint(payload));
+}
+
+std::string read_checkpoint(const std::filesystem::path& path) {
+  return decode_checkpoint(read_file(path), path.string());
 }
 
 }  // namespace dtec::experiment

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "dtec/env/dtec_env.hpp"
@@ -11,20 +14,144 @@
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/binary_io.hpp"
 #include "dtec/util/error.hpp"
+#include "dtec/util/strict_json.hpp"
+#include "dtec/util/version.hpp"
 
 namespace dtec::experiment {
 namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kCheckpointFile = "checkpoint.bin";
+constexpr const char* kRunFile = "run.json";
+constexpr int kMaxRounds = 100000000;  // as --rounds and --checkpoint-every accept
 
 void write_run_spec(const fs::path& dir, const RunSpec& spec) {
   const nlohmann::json j = {{"algorithm", spec.algorithm},   {"profile", spec.profile},
                             {"rounds", spec.rounds},         {"seed", spec.seed},
                             {"checkpoint_every", spec.checkpoint_every},
-                            {"dtec_version", "0.1.0"}};
-  write_file_atomic(dir / "run.json", j.dump(2) + "\n");
+                            {"dtec_version", kDtecVersion}};
+  write_file_atomic(dir / kRunFile, j.dump(2) + "\n");
 }
+
+/// Everything a run needs in memory, built before anything is written so
+/// that a bad input (a gaze file, a cache) leaves no output behind.
+struct Prepared {
+  RunOptions options;
+  std::shared_ptr<const gaze::AttentionTrace> trace;
+  std::unique_ptr<env::DtecEnv> env;
+  std::unique_ptr<baseline::Policy> policy;
+};
+
+Prepared prepare(const Config& config, const RunSpec& spec, const fs::path& dir, bool progress) {
+  Prepared p;
+  p.options.algorithm = spec.algorithm;
+  p.options.profile = spec.profile;
+  p.options.rounds = spec.rounds;
+  p.options.seed = spec.seed;
+  p.options.out_dir = dir;
+  p.options.progress = progress;
+  const long long slots =
+      static_cast<long long>(rounds_of_data(spec.algorithm, config, spec.profile, spec.rounds)) *
+      config.system.slots_per_round;
+  if (slots > 2'000'000'000LL) {
+    throw InputError(fmt::format("--rounds {}: {} slots of {} per round are too many for one run "
+                                 "(at most 2e9 slots)",
+                                 spec.rounds, slots, config.system.slots_per_round));
+  }
+  p.trace = make_attention_trace(config, static_cast<int>(slots), spec.seed);
+  p.env = std::make_unique<env::DtecEnv>(config, p.trace);
+  p.policy = make_policy(spec.algorithm, config,
+                         {spec.profile, spec.seed, p.env->state_dim(), p.env->action_dim()});
+  return p;
+}
+
+/// Removes temporary files that a killed atomic write left behind.
+void sweep_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with(".") && name.find(".tmp.") != std::string::npos) fs::remove(entry, ec);
+  }
+}
+
+/// Positions the environment at slot 0 and prepares the policy (offline
+/// DDPG trains here, before any checkpoint can exist).
+void start_from_scratch(const Config& config, const RunSpec& spec, const fs::path& dir,
+                        Prepared& p) {
+  p.env->reset(spec.seed);
+  try {
+    p.policy->prepare(config, p.trace, spec.seed);
+  } catch (const RunFailure& e) {
+    throw RunFailure(dir.string() + ": " + e.what());
+  }
+}
+
+/// Runs the remaining rounds with checkpoints, then writes the results.
+/// `checkpointed` is the round count of the checkpoint restored (0: none).
+RunResult execute(const Config& config, const RunSpec& spec, const fs::path& dir, Prepared& p,
+                  RunResult result, int checkpointed) {
+  const fs::path checkpoint = dir / kCheckpointFile;
+  try {
+    run_rounds(config, p.options, *p.policy, *p.env, result, [&](int round) {
+      const int done = round + 1;
+      if (spec.checkpoint_every > 0 && done % spec.checkpoint_every == 0 && done < spec.rounds) {
+        // metrics.csv first: a kill between the two leaves rows the
+        // checkpoint does not know yet, which a resume rewrites.
+        write_file_atomic(dir / "metrics.csv", metrics_csv(result.rounds));
+        write_checkpoint(checkpoint, checkpoint_payload(spec, result, *p.env, *p.policy));
+        checkpointed = done;
+      }
+    });
+  } catch (const RunFailure& e) {
+    throw RunFailure(fmt::format(
+        "{}: {}; {}", dir.string(), e.what(),
+        checkpointed > 0
+            ? fmt::format("the last good checkpoint, {} (after round {}), is kept",
+                          checkpoint.string(), checkpointed)
+            : std::string("no checkpoint was written before it (see --checkpoint-every)")));
+  }
+  write_file_atomic(dir / "metrics.csv", metrics_csv(result.rounds));
+  write_file_atomic(dir / "summary.json", summary_json(config, p.options, result).dump(2) + "\n");
+  return result;
+}
+
+/// A run.json field, with the file and key in every complaint.
+class SpecReader {
+public:
+  SpecReader(const nlohmann::json& j, std::string file) : j_(j), file_(std::move(file)) {}
+
+  const nlohmann::json& field(const char* key, const std::string& expected) const {
+    if (!j_.contains(key)) fail(key, "missing (expected " + expected + ")");
+    return j_.at(key);
+  }
+  std::string text(const char* key, const std::set<std::string>& allowed,
+                   const std::string& expected) const {
+    const nlohmann::json& v = field(key, expected);
+    if (!v.is_string() || (!allowed.empty() && !allowed.contains(v.get<std::string>()))) {
+      fail(key, "expected " + expected + ", got " + v.dump());
+    }
+    return v.get<std::string>();
+  }
+  std::uint64_t integer(const char* key, std::uint64_t lo, std::uint64_t hi) const {
+    const std::string expected = fmt::format("an integer in [{}, {}]", lo, hi);
+    const nlohmann::json& v = field(key, expected);
+    // nlohmann reads every integer >= 0 as unsigned: negatives and
+    // decimals ("5.0") fail is_number_unsigned.
+    if (!v.is_number_unsigned() || v.get<std::uint64_t>() < lo || v.get<std::uint64_t>() > hi) {
+      fail(key, "expected " + expected + ", got " + v.dump());
+    }
+    return v.get<std::uint64_t>();
+  }
+  [[noreturn]] void fail(std::string_view key, const std::string& what) const {
+    throw InputError(fmt::format("{}: /{}: {}", file_, key, what));
+  }
+
+private:
+  const nlohmann::json& j_;
+  std::string file_;
+};
+
+}  // namespace
 
 std::string checkpoint_payload(const RunSpec& spec, const RunResult& result,
                                const env::DtecEnv& env, const baseline::Policy& policy) {
@@ -39,10 +166,10 @@ std::string checkpoint_payload(const RunSpec& spec, const RunResult& result,
   return out.str();
 }
 
-/// Restores a checkpoint's rows, environment and policy.
-void restore(const fs::path& file, const RunSpec& spec, RunResult& result, env::DtecEnv& env,
-             baseline::Policy& policy) {
-  std::istringstream in(read_checkpoint(file));
+void restore_checkpoint(std::string_view payload, std::string_view name, const RunSpec& spec,
+                        const Config& config, RunResult& result, env::DtecEnv& env,
+                        baseline::Policy& policy) {
+  std::istringstream in{std::string(payload)};
   try {
     const std::string algorithm = bin::read_string(in, "algorithm");
     const std::string profile = bin::read_string(in, "profile");
@@ -55,91 +182,58 @@ void restore(const fs::path& file, const RunSpec& spec, RunResult& result, env::
           "/ {} rounds)",
           algorithm, profile, seed, rounds, spec.algorithm, spec.profile, spec.seed, spec.rounds));
     }
-    result.rounds = bin::read_vector<RoundMetrics>(in, "metrics", -1, 100000000);
-    if (static_cast<int>(result.rounds.size()) > spec.rounds) {
-      throw std::runtime_error("holds more rounds than the run has");
+    result.rounds = bin::read_vector<RoundMetrics>(in, "metrics", -1, spec.rounds);
+    for (std::size_t i = 0; i < result.rounds.size(); ++i) {
+      if (result.rounds[i].round != static_cast<int>(i)) {
+        throw std::runtime_error(fmt::format("metrics row {} is labelled round {}", i,
+                                             result.rounds[i].round));
+      }
     }
     env.load(in);
+    // Checkpoints are written at the end of a round, so the environment
+    // stands at the first slot of the next one.
+    if (static_cast<long long>(env.slot()) !=
+        static_cast<long long>(result.rounds.size()) * config.system.slots_per_round) {
+      throw std::runtime_error(fmt::format("holds {} rounds of metrics but its environment is at "
+                                           "slot {}",
+                                           result.rounds.size(), env.slot()));
+    }
     policy.load(in);
     if (in.peek() != std::char_traits<char>::eof()) {
       throw std::runtime_error("has trailing data");
     }
   } catch (const std::runtime_error& e) {
-    throw InputError(file.string() + ": " + e.what());
+    throw InputError(std::string(name) + ": " + e.what());
   }
 }
-
-/// Removes temporary files that a killed atomic write left behind.
-void sweep_temporaries(const fs::path& dir) {
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.starts_with(".") && name.find(".tmp.") != std::string::npos) fs::remove(entry, ec);
-  }
-}
-
-RunResult execute(const Config& config, const RunSpec& spec, const fs::path& dir, bool resume,
-                  bool progress) {
-  sweep_temporaries(dir);
-  RunOptions options;
-  options.algorithm = spec.algorithm;
-  options.profile = spec.profile;
-  options.rounds = spec.rounds;
-  options.seed = spec.seed;
-  options.out_dir = dir;
-  options.progress = progress;
-  const long long slots =
-      static_cast<long long>(rounds_of_data(spec.algorithm, config, spec.profile, spec.rounds)) *
-      config.system.slots_per_round;
-  if (slots > 2'000'000'000LL) throw InputError("--rounds: too many slots for one run");
-  auto trace = make_attention_trace(config, static_cast<int>(slots), spec.seed);
-  env::DtecEnv env(config, trace);
-  auto policy = make_policy(spec.algorithm, config,
-                            {spec.profile, spec.seed, env.state_dim(), env.action_dim()});
-  RunResult result;
-  const fs::path checkpoint = dir / kCheckpointFile;
-  if (resume && fs::exists(checkpoint)) {
-    restore(checkpoint, spec, result, env, *policy);
-  } else {
-    env.reset(spec.seed);
-    policy->prepare(config, trace, spec.seed);
-  }
-  run_rounds(config, options, *policy, env, result, [&](int round) {
-    const int done = round + 1;
-    if (spec.checkpoint_every > 0 && done % spec.checkpoint_every == 0 && done < spec.rounds) {
-      write_file_atomic(dir / "metrics.csv", metrics_csv(result.rounds));
-      write_checkpoint(checkpoint, checkpoint_payload(spec, result, env, *policy));
-    }
-  });
-  write_file_atomic(dir / "metrics.csv", metrics_csv(result.rounds));
-  write_file_atomic(dir / "summary.json", summary_json(config, options, result).dump(2) + "\n");
-  return result;
-}
-
-}  // namespace
 
 RunSpec read_run_spec(const fs::path& dir) {
-  const fs::path file = dir / "run.json";
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file(file));
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file.string() + ": invalid JSON: " + e.what());
+  const fs::path file = dir / kRunFile;
+  const nlohmann::json j = parse_json_strict(read_file(file), file.string());
+  SpecReader in(j, file.string());
+  if (!j.is_object()) in.fail("", "expected a JSON object, as `dtec run` writes");
+  const std::set<std::string> known{"algorithm",        "profile",     "rounds", "seed",
+                                    "checkpoint_every", "dtec_version"};
+  for (const auto& [key, value] : j.items()) {
+    if (!known.contains(key)) in.fail(key, "unknown key");
   }
   RunSpec spec;
+  spec.algorithm = in.text("algorithm", {}, "an algorithm name");
   try {
-    spec.algorithm = j.at("algorithm").get<std::string>();
-    spec.profile = j.at("profile").get<std::string>();
-    spec.rounds = j.at("rounds").get<int>();
-    spec.seed = j.at("seed").get<std::uint64_t>();
-    spec.checkpoint_every = j.at("checkpoint_every").get<int>();
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file.string() + ": " + e.what());
+    check_policy_name(spec.algorithm);
+  } catch (const InputError&) {
+    in.fail("algorithm", fmt::format("unknown algorithm '{}' (expected one of: {})",
+                                     spec.algorithm, policy_names()));
   }
-  if (spec.rounds < 1 || spec.checkpoint_every < 0) {
-    throw InputError(file.string() + ": rounds must be >= 1 and checkpoint_every >= 0");
-  }
-  check_policy_name(spec.algorithm);
+  spec.profile = in.text("profile", {"paper", "tuned"}, "\"paper\" or \"tuned\"");
+  spec.rounds = static_cast<int>(in.integer("rounds", 1, kMaxRounds));
+  spec.seed = in.integer("seed", 0, std::numeric_limits<std::uint64_t>::max());
+  spec.checkpoint_every = static_cast<int>(in.integer("checkpoint_every", 0, kMaxRounds));
+  // Another version may simulate differently: resuming with it would splice
+  // two programs' results into one run.
+  in.text("dtec_version", {kDtecVersion},
+          fmt::format("\"{}\" (this dtec; resume a run with the version that started it)",
+                      kDtecVersion));
   return spec;
 }
 
@@ -147,12 +241,21 @@ RunResult start_run(const Config& config, const RunSpec& spec, const fs::path& d
                     bool progress) {
   check_policy_name(spec.algorithm);
   config.agent.profile(spec.profile);
-  prepare_output_dir(dir, force);
+  check_output_dir(dir, force);
+  Prepared p = prepare(config, spec, dir, progress);
   std::error_code ec;
-  fs::remove(dir / kCheckpointFile, ec);  // a forced restart must not resume an old run
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string() + ": cannot create output directory (" + ec.message() + ")");
+  sweep_temporaries(dir);
+  // A forced restart must not resume or report the old run: its run.json
+  // goes first, so a kill in between leaves no run.json beside old results.
+  for (const char* old : {kRunFile, kCheckpointFile, "summary.json", "metrics.csv"}) {
+    fs::remove(dir / old, ec);
+  }
   write_file_atomic(dir / "config.toml", to_toml(config));
   write_run_spec(dir, spec);
-  return execute(config, spec, dir, false, progress);
+  start_from_scratch(config, spec, dir, p);
+  return execute(config, spec, dir, p, RunResult{}, 0);
 }
 
 RunResult resume_run(const fs::path& dir, bool progress, bool* finished) {
@@ -163,7 +266,21 @@ RunResult resume_run(const fs::path& dir, bool progress, bool* finished) {
     return {};
   }
   if (finished) *finished = false;
-  return execute(config, spec, dir, true, progress);
+  require_writable_dir(dir, "run directory");
+  Prepared p = prepare(config, spec, dir, progress);
+  RunResult result;
+  const fs::path checkpoint = dir / kCheckpointFile;
+  int checkpointed = 0;
+  std::error_code ec;
+  if (fs::exists(checkpoint, ec) || fs::is_symlink(checkpoint, ec)) {
+    restore_checkpoint(read_checkpoint(checkpoint), checkpoint.string(), spec, config, result,
+                       *p.env, *p.policy);
+    checkpointed = static_cast<int>(result.rounds.size());
+  } else {
+    start_from_scratch(config, spec, dir, p);
+  }
+  sweep_temporaries(dir);
+  return execute(config, spec, dir, p, std::move(result), checkpointed);
 }
 
 }  // namespace dtec::experiment

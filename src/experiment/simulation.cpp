@@ -1,7 +1,6 @@
 #include "dtec/experiment/simulation.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -10,6 +9,7 @@
 #include "dtec/experiment/learner.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
+#include "dtec/util/version.hpp"
 
 namespace dtec::experiment {
 
@@ -120,13 +120,21 @@ void run_rounds(const Config& config, const RunOptions& options, baseline::Polic
   result.rounds.reserve(static_cast<std::size_t>(options.rounds));
   RoundAccumulator acc;
   const int per_round = config.system.slots_per_round;
+  auto* learner = dynamic_cast<LearnerPolicy*>(&policy);
   for (int round = first; round < options.rounds; ++round) {
-    for (int i = 0; i < per_round; ++i) {
-      const env::StepResult r = policy.step(env);
-      acc.add(env, *r.info);
+    try {
+      for (int i = 0; i < per_round; ++i) {
+        const env::StepResult r = policy.step(env);
+        acc.add(env, *r.info);
+      }
+      // Before the round's row and checkpoint: only finite states are kept.
+      if (learner) learner->agent().check_finite();
+    } catch (const agent::DivergenceError& e) {
+      throw RunFailure(fmt::format("training diverged in round {} of {}: {}", round + 1,
+                                   options.rounds, e.what()));
     }
     RoundMetrics m = acc.finish(round);
-    if (auto* learner = dynamic_cast<LearnerPolicy*>(&policy)) {
+    if (learner) {
       const LearnerPolicy::Stats st = learner->take_stats();
       m.critic_loss = st.critic_loss;
       m.mean_abs_td = st.mean_abs_td;
@@ -155,23 +163,24 @@ RunResult simulate(const Config& config, const RunOptions& options, baseline::Po
   return result;
 }
 
-void prepare_output_dir(const std::filesystem::path& dir, bool force) {
+void check_output_dir(const std::filesystem::path& dir, bool force) {
+  require_creatable_dir(dir, "output directory");
   std::error_code ec;
-  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
-    throw InputError(dir.string() + ": exists and is not a directory");
-  }
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir.string() + ": cannot create output directory (" + ec.message() + ")");
-  if (::access(dir.c_str(), W_OK) != 0) {
-    throw InputError(dir.string() + ": output directory is not writable");
-  }
-  for (const char* name : {"metrics.csv", "summary.json"}) {
-    if (!force && std::filesystem::exists(dir / name, ec)) {
+  if (force || !std::filesystem::exists(dir, ec)) return;
+  for (const char* name : {"run.json", "checkpoint.bin", "metrics.csv", "summary.json"}) {
+    if (std::filesystem::exists(dir / name, ec)) {
       throw InputError((dir / name).string() +
-                       ": the output directory already holds a run's results; choose another --out, "
+                       ": the output directory already holds a run; choose another --out, "
                        "continue it with `dtec run --resume DIR`, or pass --force to overwrite");
     }
   }
+}
+
+void prepare_output_dir(const std::filesystem::path& dir, bool force) {
+  check_output_dir(dir, force);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string() + ": cannot create output directory (" + ec.message() + ")");
 }
 
 std::string metrics_csv(const std::vector<RoundMetrics>& rounds) {
@@ -225,7 +234,7 @@ nlohmann::json summary_json(const Config& config, const RunOptions& options,
   j["all_rounds"] = means(0);
   j["last_100_rounds"] = means(n > 100 ? n - 100 : 0);
   j["wall_s"] = result.wall_s;
-  j["dtec_version"] = "0.1.0";
+  j["dtec_version"] = kDtecVersion;
   return j;
 }
 

@@ -2,6 +2,7 @@
 /// Checkpoint files: versioned, checksummed, written atomically. The payload
 /// is opaque here (the run writes it); this layer guarantees that a payload
 /// read back is exactly the one written, or an InputError says why not.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -11,12 +12,20 @@ namespace dtec::experiment {
 /// Checkpoint format version this build writes and reads.
 inline constexpr std::uint32_t kCheckpointVersion = 1;
 
-/// Writes magic, version, payload size, payload and its FNV-1a checksum to
-/// `path` atomically (temporary file, fsync, rename).
+/// The file's bytes: magic, version, payload size, payload and its FNV-1a
+/// checksum.
+std::string encode_checkpoint(std::string_view payload);
+
+/// The payload of a checkpoint file's bytes. InputError naming `name` for a
+/// truncated, foreign, other-version or corrupt (checksum) file.
+std::string decode_checkpoint(std::string_view bytes, std::string_view name);
+
+/// Writes encode_checkpoint(payload) to `path` atomically (temporary file,
+/// fsync, rename).
 void write_checkpoint(const std::filesystem::path& path, std::string_view payload);
 
-/// The payload of a checkpoint. InputError naming the file for a missing,
-/// truncated, foreign, other-version or corrupt (checksum) file.
+/// The payload of a checkpoint file. InputError naming the file for a
+/// missing, unreadable or directory path, and as decode_checkpoint.
 std::string read_checkpoint(const std::filesystem::path& path);
 
 }  // namespace dtec::experiment

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "dtec/config/config.hpp"
 #include "dtec/experiment/simulation.hpp"
@@ -20,10 +21,13 @@ struct RunSpec {
   int checkpoint_every = 0;   ///< rounds between checkpoints; 0: none
 };
 
-/// Starts a run in `dir` (refused if it holds another run's results unless
-/// `force`). Writes config.toml and run.json first, then checkpoint.bin every
-/// checkpoint_every rounds (with metrics.csv so far), and at the end
-/// metrics.csv and summary.json.
+/// Starts a run in `dir` (refused, before any work, if the directory is not
+/// writable or holds another run unless `force`). Builds the run in memory
+/// (so a bad gaze input leaves nothing behind), then writes config.toml and
+/// run.json, checkpoint.bin every checkpoint_every rounds (with metrics.csv
+/// so far), and at the end metrics.csv and summary.json, each atomically.
+/// A run whose training diverges throws RunFailure naming the round and
+/// leaves the last checkpoint as it was.
 RunResult start_run(const Config& config, const RunSpec& spec, const std::filesystem::path& dir,
                     bool force, bool progress);
 
@@ -32,7 +36,21 @@ RunResult start_run(const Config& config, const RunSpec& spec, const std::filesy
 /// Sets *finished (and does nothing) when the run had already finished.
 RunResult resume_run(const std::filesystem::path& dir, bool progress, bool* finished);
 
-/// Reads run.json of a run directory. InputError if missing or malformed.
+/// Reads run.json of a run directory strictly: InputError naming the file
+/// and key if missing, malformed, of another dtec version or holding an
+/// unknown key or a value out of range.
 RunSpec read_run_spec(const std::filesystem::path& dir);
+
+/// A checkpoint's payload: the run's identity, its metric rows so far, the
+/// environment's and the policy's full state.
+std::string checkpoint_payload(const RunSpec& spec, const RunResult& result,
+                               const env::DtecEnv& env, const baseline::Policy& policy);
+
+/// Restores a payload written by checkpoint_payload into an environment and
+/// policy built from `spec` and `config`, as a resume does. InputError
+/// naming `name` unless the payload is exactly such a state, of this run.
+void restore_checkpoint(std::string_view payload, std::string_view name, const RunSpec& spec,
+                        const Config& config, RunResult& result, env::DtecEnv& env,
+                        baseline::Policy& policy);
 
 }  // namespace dtec::experiment

@@ -90,8 +90,13 @@ void run_rounds(const Config& config, const RunOptions& options, baseline::Polic
 RunResult simulate(const Config& config, const RunOptions& options, baseline::Policy& policy,
                    env::DtecEnv& env);
 
-/// Checks an output directory before any work: creatable, writable, and
-/// not holding another run's results unless `force`. Throws InputError.
+/// Checks an output directory before any work, creating nothing: it is a
+/// directory, or the nearest existing parent is one that it can be created
+/// in; it is writable; and unless `force` it holds no run (run.json,
+/// checkpoint.bin, metrics.csv or summary.json). Throws InputError.
+void check_output_dir(const std::filesystem::path& dir, bool force);
+
+/// check_output_dir, then creates the directory.
 void prepare_output_dir(const std::filesystem::path& dir, bool force);
 
 /// metrics.csv text (fixed formatting, so that equal runs give equal bytes).
