@@ -4,12 +4,66 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <charconv>
 #include <cstdio>
 #include <exception>
+#include <limits>
 
 #include "dtec/util/error.hpp"
+#include "dtec/util/version.hpp"
 
 namespace dtec::cli {
+
+std::uint64_t parse_seed(const std::string& text, std::string_view flag) {
+  std::uint64_t v = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || ptr != end) {
+    throw InputError(fmt::format("{}: expected an integer in [0, {}], got \"{}\"", flag,
+                                 std::numeric_limits<std::uint64_t>::max(), text));
+  }
+  return v;
+}
+
+CLI::Validator non_empty(const char* type) {
+  return CLI::Validator(
+      [type](std::string& s) {
+        return s.empty() ? fmt::format("expected a {}, got an empty string", type) : std::string();
+      },
+      type);
+}
+
+namespace {
+
+/// CLI11 says only "A subcommand is required" for `dtec frobnicate` or a
+/// bare `dtec gaze`; this names the word it did not know and the choices.
+std::string missing_command_message(CLI::App& app, int argc, char** argv) {
+  CLI::App* cur = &app;
+  std::string path = "dtec";
+  std::string unknown;
+  for (int i = 1; i < argc; ++i) {
+    const std::string token = argv[i];
+    if (token.starts_with("-")) continue;  // global flags such as -q
+    const auto found = cur->get_subcommands(
+        [&](const CLI::App* sub) { return sub->get_name() == token; });
+    if (found.empty()) {
+      unknown = token;
+      break;
+    }
+    cur = found.front();
+    path += " " + token;
+  }
+  std::string choices;
+  for (const CLI::App* sub : cur->get_subcommands([](const CLI::App*) { return true; })) {
+    choices += (choices.empty() ? "" : ", ") + sub->get_name();
+  }
+  return unknown.empty()
+             ? fmt::format("'{}' needs a command: one of {}", path, choices)
+             : fmt::format("unknown command '{}' for '{}'; expected one of {}", unknown, path,
+                           choices);
+}
+
+}  // namespace
 
 int run_cli(int argc, char** argv) {
   // Logs go to stderr so that stdout carries only results (JSON, summaries).
@@ -17,7 +71,7 @@ int run_cli(int argc, char** argv) {
   spdlog::set_pattern("[%H:%M:%S] %v");
   CLI::App app{"dtec: digital-twin-empowered edge computing for immersive VR (FPER-CDDPG)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "dtec 0.1.0");
+  app.set_version_flag("--version", std::string("dtec ") + kDtecVersion);
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "log warnings and errors only");
   app.parse_complete_callback([&quiet] {
@@ -34,6 +88,13 @@ int run_cli(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::RequiredError& e) {
+    const std::string what = e.what();
+    std::fprintf(stderr, "dtec: %s\n",
+                 what.find("subcommand") != std::string::npos
+                     ? missing_command_message(app, argc, argv).c_str()
+                     : what.c_str());
+    return kExitBadInput;
   } catch (const CLI::ParseError& e) {
     // Includes errors thrown by the command callbacks as CLI::RuntimeError.
     if (e.get_exit_code() == kExitOk) return kExitOk;
@@ -42,6 +103,9 @@ int run_cli(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "dtec: %s\n", e.what());
     return kExitBadInput;
+  } catch (const RunFailure& e) {
+    std::fprintf(stderr, "dtec: %s\n", e.what());
+    return kExitRunFailed;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dtec: internal error: %s\n", e.what());
     return kExitInternal;

@@ -23,7 +23,7 @@ struct RunArgs {
   std::string config;
   std::string algorithm;
   int rounds = 0;
-  std::int64_t seed = 1;
+  std::string seed;  // empty: not given (default 1)
   std::string out;
   std::string profile;
   int checkpoint_every = 0;
@@ -51,9 +51,11 @@ void print_summary(const experiment::RunSpec& spec, const Config& config,
 void run_command(const RunArgs& a, const char* algorithm_flag) {
   const bool progress = ::isatty(STDERR_FILENO) != 0;
   if (!a.resume.empty()) {
-    if (!a.config.empty() || !a.algorithm.empty() || a.rounds != 0 || !a.out.empty()) {
+    if (!a.config.empty() || !a.algorithm.empty() || a.rounds != 0 || !a.out.empty() ||
+        !a.profile.empty() || a.checkpoint_every != 0 || !a.seed.empty() || a.force) {
       throw InputError("--resume DIR takes the run's stored config.toml and run.json; do not "
-                       "combine it with --config, --algorithm, --rounds or --out");
+                       "combine it with --config, --algorithm, --rounds, --seed, --profile, "
+                       "--checkpoint-every, --out or --force");
     }
     bool finished = false;
     const experiment::RunSpec spec = experiment::read_run_spec(a.resume);
@@ -77,27 +79,28 @@ void run_command(const RunArgs& a, const char* algorithm_flag) {
   spec.algorithm = a.algorithm;
   spec.profile = a.profile.empty() ? config.agent.default_profile : a.profile;
   spec.rounds = a.rounds;
-  spec.seed = static_cast<std::uint64_t>(a.seed);
+  spec.seed = a.seed.empty() ? 1 : parse_seed(a.seed, "--seed");
   spec.checkpoint_every = a.checkpoint_every;
   const std::string dir =
-      a.out.empty() ? fmt::format("out/{}-seed{}", a.algorithm, a.seed) : a.out;
+      a.out.empty() ? fmt::format("out/{}-seed{}", a.algorithm, spec.seed) : a.out;
   if (experiment::learner_kind(a.algorithm) == experiment::LearnerKind::kOfflineDdpg) {
     spdlog::info("ddpg: offline training on {} rounds of twin data, then frozen",
                  config.agent.profile(spec.profile).offline_rounds);
   }
   spdlog::info("{}: {} rounds of {} slots, {} users, seed {}", a.algorithm, a.rounds,
-               config.system.slots_per_round, config.system.users, a.seed);
+               config.system.slots_per_round, config.system.users, spec.seed);
   const auto result = experiment::start_run(config, spec, dir, a.force, progress);
   spdlog::info("{}: {} rounds done in {:.2f} s", a.algorithm, a.rounds, result.wall_s);
   print_summary(spec, config, result, dir);
 }
 
 void add_common(CLI::App* cmd, const std::shared_ptr<RunArgs>& a) {
-  cmd->add_option("--config", a->config, "configuration file (TOML)");
+  cmd->add_option("--config", a->config, "configuration file (TOML)")->check(non_empty());
   cmd->add_option("--rounds", a->rounds, "DT-update rounds to run")->check(CLI::Range(1, 100000000));
-  cmd->add_option("--seed", a->seed, "run seed, a non-negative integer (default 1)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--out", a->out, "output directory (default out/ALGORITHM-seedS)");
+  cmd->add_option("--seed", a->seed, "run seed, an integer in [0, 2^64) (default 1)")
+      ->check(non_empty("UINT64"));
+  cmd->add_option("--out", a->out, "output directory (default out/ALGORITHM-seedS)")
+      ->check(non_empty());
   cmd->add_flag("--force", a->force, "overwrite the results of a run in --out");
   cmd->add_option("--profile", a->profile,
                   "agent hyper-parameters: paper | tuned (default: agent.default_profile)")
@@ -105,7 +108,8 @@ void add_common(CLI::App* cmd, const std::shared_ptr<RunArgs>& a) {
   cmd->add_option("--checkpoint-every", a->checkpoint_every,
                   "write a checkpoint every N rounds (0: none)")
       ->check(CLI::Range(0, 100000000));
-  cmd->add_option("--resume", a->resume, "continue the run stored in DIR");
+  cmd->add_option("--resume", a->resume, "continue the run stored in DIR")
+      ->check(non_empty());
 }
 
 }  // namespace

@@ -1,13 +1,27 @@
 #pragma once
 /// The `dtec` command line. apps/dtec_main.cpp calls run_cli; it is the only
-/// place that turns exceptions into exit codes (0 ok, 2 bad input, 1 bug).
+/// place that turns exceptions into exit codes (0 ok, 2 bad input, 3 run
+/// failed, 1 bug).
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
+#include <string>
+#include <string_view>
 
 namespace dtec::cli {
 
 /// Parses argv, runs the chosen command, returns the process exit code.
 int run_cli(int argc, char** argv);
+
+/// A seed argument: a decimal integer in [0, 2^64), strictly (CLI11 would
+/// clamp an overflowing value to the largest one without a word).
+/// InputError naming `flag` otherwise.
+std::uint64_t parse_seed(const std::string& text, std::string_view flag);
+
+/// Validator for arguments that take a value (paths, seeds): "" is refused,
+/// since it would otherwise select a default silently. `type` is shown in
+/// the help.
+CLI::Validator non_empty(const char* type = "PATH");
 
 /// Each command group registers its subcommands; the callback it sets runs
 /// after parsing succeeded.

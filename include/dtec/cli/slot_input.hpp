@@ -1,0 +1,29 @@
+#pragma once
+/// The slot JSON of `dtec eval` (SPEC section 7): one slot's inputs per user.
+/// Read strictly: every field is validated against the configuration and a
+/// bad one is an InputError naming the file and the JSON path (or line).
+#include <array>
+#include <filesystem>
+#include <string_view>
+#include <vector>
+
+#include "dtec/config/config.hpp"
+#include "dtec/gaze/tile_counts.hpp"
+
+namespace dtec::cli {
+
+struct SlotInput {
+  std::vector<gaze::TileCounts> tiles;              ///< N_{k,1..3}, summing to N
+  std::vector<std::array<double, 3>> resolution;    ///< r_{k,1..3} > 0, taken as given
+  std::vector<double> bandwidth_hz, cpu_hz;         ///< ≥ 0, Σ ≤ B_max and f_max
+  std::vector<double> channel_gain;                 ///< > 0
+  std::vector<double> rate_bias_bps, cpu_bias_hz;   ///< finite
+};
+
+/// Parses slot JSON already in memory; `name` is used in messages.
+SlotInput parse_slot(std::string_view text, std::string_view name, const SystemConfig& system);
+
+/// Reads and parses a slot file (missing, directory, unreadable: InputError).
+SlotInput read_slot(const std::filesystem::path& path, const SystemConfig& system);
+
+}  // namespace dtec::cli
