@@ -1,7 +1,8 @@
 // Checkpoints and --resume: a run killed with SIGKILL at random moments and
-// resumed produces a metrics.csv byte-identical to the uninterrupted run;
-// every file present after a kill is complete; a corrupt or truncated
-// checkpoint is refused with exit code 2.
+// resumed produces results byte-identical to the uninterrupted run's; every
+// file present after a kill is complete and valid; a run whose training
+// diverges stops with exit code 3 and keeps its last good checkpoint. (Bad
+// checkpoints and run.json files: tests/cli/bad_input_test.cpp.)
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -10,11 +11,14 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
 #include "../support/run_command.hpp"
+#include "dtec/config/config.hpp"
 #include "dtec/experiment/checkpoint.hpp"
+#include "dtec/experiment/run.hpp"
 #include "dtec/util/rng.hpp"
 
 namespace dtec {
@@ -109,8 +113,47 @@ protected:
   fs::path dir_;
 };
 
-TEST_F(Resume, KilledRunsResumeToTheUninterruptedResult) {
+/// summary.json without its wall_s, the one field that differs between a
+/// run and its resumed twin (it is the time the last process took).
+std::string summary_without_wall_time(const fs::path& file) {
+  nlohmann::json j = nlohmann::json::parse(slurp(file));
+  j.erase("wall_s");
+  return j.dump();
+}
+
+/// Every file a killed run left is complete and valid: each output is one
+/// that dtec reads back without complaint (or a prefix of the uninterrupted
+/// run's rows), and nothing else is there but the temporaries of writes the
+/// kill interrupted (a resume sweeps them).
+void expect_only_valid_files(const fs::path& dir, const fs::path& whole) {
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    SCOPED_TRACE(entry.path().string());
+    if (name.starts_with(".") && name.find(".tmp.") != std::string::npos) continue;
+    if (name == "config.toml") {
+      EXPECT_NO_THROW(load_config(entry.path().string()));
+      EXPECT_EQ(slurp(entry.path()), slurp(whole / name));
+    } else if (name == "run.json") {
+      EXPECT_NO_THROW(experiment::read_run_spec(dir));
+    } else if (name == "checkpoint.bin") {
+      EXPECT_NO_THROW(experiment::read_checkpoint(entry.path()));
+    } else if (name == "metrics.csv") {
+      const std::string partial = slurp(entry.path());
+      const std::string expected = slurp(whole / name);
+      EXPECT_EQ(expected.compare(0, partial.size(), partial), 0) << "a torn metrics.csv";
+      EXPECT_TRUE(!partial.empty() && partial.back() == '\n') << "a row cut short";
+    } else if (name == "summary.json") {
+      EXPECT_EQ(summary_without_wall_time(entry.path()), summary_without_wall_time(whole / name));
+    } else {
+      ADD_FAILURE() << "an unexpected file";
+    }
+  }
+}
+
+TEST_F(Resume, KilledAtRandomMomentsRunsResumeToTheUninterruptedResult) {
+  constexpr int kKills = 20;
   for (const std::string algorithm : {"fper-cddpg", "avg"}) {
+    SCOPED_TRACE(algorithm);
     const fs::path whole = dir_ / (algorithm + "-whole");
     ASSERT_EQ(test::run_command(run_args(algorithm, whole, 0)).exit_code, 0);
     const std::string expected = slurp(whole / "metrics.csv");
@@ -119,35 +162,38 @@ TEST_F(Resume, KilledRunsResumeToTheUninterruptedResult) {
     const fs::path killed = dir_ / (algorithm + "-killed");
     Rng rng(algorithm.size());
     int kills = 0;
-    bool started = false;
-    for (int attempt = 0; attempt < 60 && !fs::exists(killed / "summary.json"); ++attempt) {
+    for (int attempt = 0; attempt < 200 && !fs::exists(killed / "summary.json"); ++attempt) {
+      // A fresh start until run.json exists (a kill may land before it is
+      // written), then --resume.
       const std::string command =
-          started ? test::dtec_binary() + " -q run --resume " + killed.string()
-                  : run_args(algorithm, killed, 1);
-      if (kills < 8) {
-        kills += kill_after_progress(command, killed, static_cast<int>(rng.uniform_index(5)))
+          fs::exists(killed / "run.json")
+              ? test::dtec_binary() + " -q run --resume " + killed.string()
+              : run_args(algorithm, killed, 1);
+      if (kills < kKills) {
+        // Every third kill at a random moment of the start (configuration,
+        // attention data, the first checkpoint's writes); the others at a
+        // random moment of the round after progress was seen, which often
+        // falls inside the fsync'd writes of metrics.csv and checkpoint.bin.
+        const bool early = attempt % 3 == 0;
+        const int delay_ms = static_cast<int>(rng.uniform_index(early ? 40 : 25));
+        kills += (early ? run_and_kill(command, delay_ms)
+                        : kill_after_progress(command, killed, delay_ms))
                      ? 1
                      : 0;
       } else {
         run_and_kill(command, 120000);  // let it finish
       }
-      started = started || fs::exists(killed / "run.json");
-      // Whatever is on disk after a kill is complete and valid.
-      if (fs::exists(killed / "checkpoint.bin")) {
-        EXPECT_NO_THROW(experiment::read_checkpoint(killed / "checkpoint.bin"));
-      }
-      if (fs::exists(killed / "metrics.csv")) {
-        const std::string partial = slurp(killed / "metrics.csv");
-        EXPECT_EQ(expected.compare(0, partial.size(), partial), 0) << "a torn metrics.csv";
-      }
+      if (fs::exists(killed)) expect_only_valid_files(killed, whole);
     }
-    ASSERT_TRUE(fs::exists(killed / "summary.json")) << algorithm;
+    ASSERT_TRUE(fs::exists(killed / "summary.json"));
     for (const auto& entry : fs::directory_iterator(killed)) {  // stale temporaries are swept
       EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos)
           << entry.path();
     }
-    EXPECT_EQ(slurp(killed / "metrics.csv"), expected) << algorithm;
-    EXPECT_EQ(kills, 8) << algorithm << ": the run finished before it could be killed 8 times";
+    EXPECT_EQ(slurp(killed / "metrics.csv"), expected);
+    EXPECT_EQ(summary_without_wall_time(killed / "summary.json"),
+              summary_without_wall_time(whole / "summary.json"));
+    EXPECT_EQ(kills, kKills) << "the run finished before it could be killed " << kKills << " times";
   }
 }
 
@@ -165,38 +211,42 @@ TEST_F(Resume, ResumeWithoutCheckpointStartsFromTheBeginning) {
   EXPECT_NE(again.output.find("already finished"), std::string::npos) << again.output;
 }
 
-TEST_F(Resume, CorruptOrTruncatedCheckpointIsRefused) {
-  const fs::path run = dir_ / "run";
-  // Kill after the first checkpoints so that a checkpoint exists.
-  std::string command = run_args("fper-cddpg", run, 1);
-  for (int i = 0; i < 50 && !fs::exists(run / "checkpoint.bin"); ++i) run_and_kill(command, 300);
-  ASSERT_TRUE(fs::exists(run / "checkpoint.bin"));
-  fs::remove(run / "summary.json");
-  const std::string good = slurp(run / "checkpoint.bin");
-  struct Case {
-    std::string bytes, message;
-  };
-  std::string flipped = good;
-  flipped[flipped.size() / 2] ^= 0x5A;
-  std::string version = good;
-  version[8] = 9;
-  const std::vector<Case> cases = {
-      {flipped, "checksum mismatch"},
-      {good.substr(0, good.size() - 100), "truncated"},
-      {good.substr(0, 10), "not a dtec checkpoint"},
-      {"hello world, not a checkpoint at all", "not a dtec checkpoint"},
-      {version, "version 9"},
-  };
-  for (const auto& c : cases) {
-    std::ofstream(run / "checkpoint.bin", std::ios::binary) << c.bytes;
-    const auto r = test::run_command(test::dtec_binary() + " -q run --resume " + run.string());
-    EXPECT_EQ(r.exit_code, 2) << c.message << ": " << r.output;
-    EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("checkpoint.bin"), std::string::npos) << r.output;
-  }
-  const auto bad = test::run_command(test::dtec_binary() + " run --resume " + (dir_ / "nothing").string());
-  EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.output.find("run.json"), std::string::npos) << bad.output;
+TEST_F(Resume, DivergedTrainingStopsWithExitThreeAndKeepsTheLastCheckpoint) {
+  // No injected fault: rewards scaled by 1e30 are finite in float but their
+  // squares are not, so at the first update (round 5: learning_starts = 100
+  // at 20 slots per round) the critic's Adam second moment overflows and its
+  // weights turn NaN.
+  std::ofstream(dir_ / "diverge.toml") << "[system]\nslots_per_round = 20\n"
+                                          "[agent.paper]\nhidden_layers = 2\nhidden_units = 32\n"
+                                          "batch_size = 16\nbuffer_size = 400\n"
+                                          "learning_starts = 100\nreward_scale = 1e30\n";
+  const fs::path run = dir_ / "diverged";
+  const auto r = test::run_command(test::dtec_binary() + " -q run --config " +
+                                   (dir_ / "diverge.toml").string() +
+                                   " --algorithm fper-cddpg --profile paper --rounds 30 --seed 5 "
+                                   "--checkpoint-every 2 --out " + run.string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_EQ(r.output.rfind("dtec: " + run.string() + ": training diverged in round 5 of 30: ", 0),
+            0u)
+      << r.output;
+  EXPECT_NE(r.output.find(" is not finite (seen as "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the last good checkpoint, " + (run / "checkpoint.bin").string() +
+                          " (after round 4), is kept"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << r.output;
+  EXPECT_FALSE(fs::exists(run / "summary.json"));
+  const std::string metrics = slurp(run / "metrics.csv");
+  EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 5);  // header and rounds 1-4
+  const std::string checkpoint = slurp(run / "checkpoint.bin");
+  EXPECT_NO_THROW(experiment::read_checkpoint(run / "checkpoint.bin"));
+
+  // A resume restores round 4 and diverges in round 5 again, the same way;
+  // the checkpoint stays as it was.
+  const auto again = test::run_command(test::dtec_binary() + " -q run --resume " + run.string());
+  EXPECT_EQ(again.exit_code, 3) << again.output;
+  EXPECT_EQ(again.output, r.output);
+  EXPECT_EQ(slurp(run / "checkpoint.bin"), checkpoint);
 }
 
 }  // namespace

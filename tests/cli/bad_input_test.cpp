@@ -1,0 +1,424 @@
+// Every reader of the dtec binary against a table of bad inputs: each ends
+// with exit code 2 and one message naming the file, the line or key, and
+// what was expected (tests/support/bad_input.hpp has the contract and the
+// pattern for a new reader). The readers' unit tests (tests/config,
+// tests/gaze, ...) cover finer cases; these check the program end to end.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "../support/bad_input.hpp"
+#include "../support/run_command.hpp"
+#include "../support/temp_dir.hpp"
+#include "dtec/config/config.hpp"
+#include "dtec/experiment/checkpoint.hpp"
+#include "dtec/gaze/gaze.hpp"
+#include "dtec/util/binary_io.hpp"
+
+namespace dtec {
+namespace {
+
+namespace fs = std::filesystem;
+using test::BadCommand;
+using test::BadInput;
+using test::Place;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write(const fs::path& p, const std::string& bytes) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << bytes;
+}
+
+std::string paper_toml() { return test::source_dir() + "/configs/paper.toml"; }
+
+/// Table III's first slot (tests/cli/eval_cli_test.cpp has its outputs).
+std::string good_slot() {
+  const double r = 4.0 / 9.0;
+  return nlohmann::json{{"tiles", {{0, 13, 3}, {4, 11, 1}, {7, 8, 1}, {11, 4, 1}}},
+                        {"resolution", {{r, r, r}, {r, r, r}, {r, r, r}, {r, r, r}}},
+                        {"bandwidth_hz", {2.5e6, 2.5e6, 2.5e6, 2.5e6}},
+                        {"cpu_hz", {3.75e9, 3.75e9, 3.75e9, 3.75e9}},
+                        {"channel_gain", {1, 1, 1, 1}},
+                        {"rate_bias_bps", {0, 0, 0, 0}},
+                        {"cpu_bias_hz", {0, 0, 0, 0}}}
+      .dump();
+}
+
+/// Four bytes little-endian at `at`.
+void put32(std::string& b, std::size_t at, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) b[at + i] = static_cast<char>((v >> (8 * i)) & 0xFF);
+}
+
+class BadInputs : public ::testing::Test {
+protected:
+  test::CommandResult dtec(const std::string& prefix, const std::string& args) {
+    return test::run_command(prefix + test::dtec_binary() + " -q " + args);
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  /// A finished short run of `algorithm` with a checkpoint after every round
+  /// but the last, made resumable again by removing its summary.
+  fs::path resumable_run(const std::string& name, const std::string& algorithm, int seed) {
+    write(dir_ / "small.toml",
+          "[system]\nslots_per_round = 10\n"
+          "[agent.paper]\nhidden_layers = 1\nhidden_units = 8\nbatch_size = 4\n"
+          "buffer_size = 50\nlearning_starts = 8\n");
+    const fs::path run = dir_ / name;
+    const auto r = dtec("", "run --config " + path("small.toml") + " --algorithm " + algorithm +
+                                " --profile paper --rounds 3 --seed " + std::to_string(seed) +
+                                " --checkpoint-every 1 --out " + run.string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    fs::remove(run / "summary.json");
+    test::world_writable(run);
+    return run;
+  }
+
+  void SetUp() override { test::world_writable(dir_.path()); }
+
+  test::TempDir dir_{"dtec-bad-input"};
+};
+
+TEST_F(BadInputs, ConfigFile) {
+  write(dir_ / "slot.json", good_slot());
+  const fs::path file = dir_ / "c.toml";
+  const std::string f = file.string();
+  const std::vector<BadInput> cases = {
+      {"missing", "", {f + ": no such file"}, Place::kMissing},
+      {"a directory", "", {f + ": is a directory"}, Place::kDirectory},
+      {"unreadable", "[system]\nusers = 4\n", {f + ": cannot open for reading"}, Place::kUnreadable},
+      {"empty", "", {f + ": empty configuration"}},
+      {"truncated inside a key", "[system]\nusers = 4\ndeadline_", {f + ":3: invalid TOML"}},
+      {"truncated inside a value", "[system]\ndeadline_s = ", {f + ":2: invalid TOML"}},
+      {"truncated table header", "[syst", {f + ":1: invalid TOML"}},
+      {"binary garbage", std::string("\x7f\x45\x4c\x46\x02\x00\xff\xfe", 8), {f + ":1: invalid TOML"}},
+      {"wrong type", "[system]\nusers = \"four\"\n",
+       {f + ":2: system.users: expected an integer in [1, 1024], got \"four\""}},
+      {"integer out of range", "[system]\nusers = 0\n", {f + ":2: system.users", "[1, 1024]"}},
+      {"number out of range", "[system]\ndeadline_s = -0.1\n",
+       {f + ":2: system.deadline_s: expected a number in (0, inf]"}},
+      {"NaN", "[system]\ndeadline_s = nan\n", {f + ":2: system.deadline_s", "nan"}},
+      {"Inf", "[system]\nbandwidth_max_hz = inf\n", {f + ":2: system.bandwidth_max_hz", "inf"}},
+      {"wrong length", "[system]\ncycles_per_bit = [800, 900]\n",
+       {f + ":2: system.cycles_per_bit: expected an array of 3 numbers"}},
+      {"unknown key", "[system]\nuserz = 4\n", {f + ":2: unknown key 'system.userz'"}},
+      {"unknown section", "[sytem]\nusers = 4\n", {f + ":1: unknown section or key 'sytem'"}},
+      {"key given twice", "[system]\nusers = 4\nusers = 3\n", {f + ":3: invalid TOML"}},
+      {"too few user positions", "[system]\nusers = 5\n",
+       {f + ": system.user_positions_m has 4 entries but system.users = 5"}},
+      {"nested too deep", "a = " + std::string(300, '[') + std::string(300, ']') + "\n",
+       {f + ":1: invalid TOML", "nested"}},
+  };
+  test::expect_all_rejected(cases, file, [&](const std::string& prefix) {
+    return dtec(prefix, "eval --config " + f + " --slot " + path("slot.json"));
+  });
+}
+
+TEST_F(BadInputs, SlotJsonOfEval) {
+  const fs::path file = dir_ / "slot.json";
+  const std::string f = file.string();
+  auto edited = [](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json s = nlohmann::json::parse(good_slot());
+    edit(s);
+    return s.dump();
+  };
+  const std::string good = good_slot();
+  const std::vector<BadInput> cases = {
+      {"missing", "", {f + ": no such file"}, Place::kMissing},
+      {"a directory", "", {f + ": is a directory"}, Place::kDirectory},
+      {"unreadable", good, {f + ": cannot open for reading"}, Place::kUnreadable},
+      {"empty", "", {f + ":1: invalid JSON"}},
+      {"truncated", good.substr(0, good.size() / 2), {f + ":1: invalid JSON"}},
+      {"truncated on line 3", "{\"tiles\": [\n[1, 2,\n", {f + ":3: invalid JSON"}},
+      {"not an object", "[1, 2]", {f + ": /: expected a JSON object"}},
+      {"missing key", edited([](auto& s) { s.erase("cpu_hz"); }), {f + ": /cpu_hz: missing"}},
+      {"unknown key", edited([](auto& s) { s["power_w"] = 1; }), {f + ": /power_w: unknown key"}},
+      {"key given twice", "{\"tiles\": 1, \"tiles\": 2}", {f + ": /tiles: duplicate key"}},
+      {"wrong length", edited([](auto& s) { s["bandwidth_hz"].erase(3); }),
+       {f + ": /bandwidth_hz: expected an array of 4 entries (system.users), got 3 entries"}},
+      {"wrong type", edited([](auto& s) { s["resolution"][0][0] = "high"; }),
+       {f + ": /resolution/0/0: expected a finite number > 0, got \"high\""}},
+      {"out of range", edited([](auto& s) { s["channel_gain"][2] = 0; }),
+       {f + ": /channel_gain/2: expected a finite number > 0, got 0"}},
+      {"tiles do not sum to N", edited([](auto& s) { s["tiles"][1] = {4, 11, 2}; }),
+       {f + ": /tiles/1: expected 3 non-negative integers", "got sum 17"}},
+      {"fractional tile count", edited([](auto& s) { s["tiles"][3][1] = 4.5; }),
+       {f + ": /tiles/3/1"}},
+      {"over the bandwidth budget", edited([](auto& s) { s["bandwidth_hz"][0] = 3e6; }),
+       {f + ": /bandwidth_hz: sum", "B_max"}},
+      {"NaN (null in JSON)", edited([](auto& s) { s["cpu_bias_hz"][1] = nullptr; }),
+       {f + ": /cpu_bias_hz/1: expected a finite number (Hz), got null"}},
+      {"Inf (overflowing literal)", [&] {
+         std::string s = good;
+         s.replace(s.find("3750000000.0"), 12, "1e999");
+         return s;
+       }(),
+       {f + ": invalid JSON: number overflow parsing '1e999'"}},
+  };
+  test::expect_all_rejected(cases, file, [&](const std::string& prefix) {
+    return dtec(prefix, "eval --config " + paper_toml() + " --slot " + f);
+  });
+}
+
+TEST_F(BadInputs, GazeTextFile) {
+  const fs::path data = dir_ / "data";
+  const fs::path file = data / "p001" / "v001.txt";
+  const std::string f = file.string();
+  const std::string line = "0,0,0,0.5,0.5,0,0.5,0.5\n";
+  const std::vector<BadInput> cases = {
+      {"missing (no gaze file left)", "", {data.string() + ": no gaze files"}, Place::kMissing},
+      {"a directory (not a gaze file)", "", {data.string() + ": no gaze files"}, Place::kDirectory},
+      {"unreadable", line, {f + ": cannot open for reading"}, Place::kUnreadable},
+      {"empty", "", {f + ": no gaze samples"}},
+      {"truncated line", line + "0,1,0,0.5", {f + ":2: expected at least 8 comma-separated columns, got 4"}},
+      {"ragged rows", line + "0,1,0,0.5,0.5,0,0.5,0.5,7\n",
+       {f + ":2: expected 8 comma-separated columns as on line 1, got 9 (ragged rows)"}},
+      {"non-numeric column", line + "0,1,0,left,0.5,0,0.5,0.5\n",
+       {f + ":2: column 3 (head x): expected a number in [0, 1], got \"left\""}},
+      {"NaN", "0,0,0,0.5,0.5,0,nan,0.5\n", {f + ":1: column 6 (gaze x)", "\"nan\""}},
+      {"Inf", "0,0,0,0.5,inf,0,0.5,0.5\n", {f + ":1: column 4 (head y)", "\"inf\""}},
+      {"out of range", "0,0,0,0.5,0.5,0,0.5,1.5\n", {f + ":1: column 7 (gaze y): expected a number in [0, 1]"}},
+      {"fractional frame", "0,2.5,0,0.5,0.5,0,0.5,0.5\n", {f + ":1: column 1 (frame)"}},
+      {"negative frame", "0,-1,0,0.5,0.5,0,0.5,0.5\n", {f + ":1: column 1 (frame)"}},
+      {"empty line between samples", line + "\n" + line, {f + ":2:", "empty line"}},
+      {"binary garbage", std::string("\x89PNG\r\n\x1a\n\0\0", 10), {f + ":1: expected at least 8"}},
+  };
+  test::expect_all_rejected(cases, file, [&](const std::string& prefix) {
+    return dtec(prefix, "gaze build --dataset " + data.string() +
+                            " --users 1 --frames 2 --slots 2 --seed 1 --out " + path("o.bin"));
+  });
+  EXPECT_FALSE(fs::exists(dir_ / "o.bin"));
+}
+
+TEST_F(BadInputs, GazeTraceCache) {
+  // A good cache for the paper's tiling: 4 users x 100 slots (one round).
+  Config c = default_config();
+  const gaze::AttentionTrace trace = gaze::build_synthetic_trace(c, 4, 100, 1, 1);
+  gaze::save_trace(dir_ / "good.bin", trace);
+  const std::string good = slurp(dir_ / "good.bin");
+  auto saved = [&](const std::function<void(gaze::AttentionTrace&)>& edit) {
+    gaze::AttentionTrace t = trace;
+    edit(t);
+    gaze::save_trace(dir_ / "edited.bin", t);
+    return slurp(dir_ / "edited.bin");
+  };
+  const fs::path file = dir_ / "cache.bin";
+  const std::string f = file.string();
+  write(dir_ / "cache.toml", "[gaze]\nsource = \"cache\"\ncache_file = \"" + f + "\"\n");
+  std::string flipped = good, version = good;
+  flipped[100] ^= 0x20;
+  put32(version, 8, 7);
+  const std::vector<BadInput> cases = {
+      {"missing", "", {f + ": no such file"}, Place::kMissing},
+      {"a directory", "", {f + ": is a directory"}, Place::kDirectory},
+      {"unreadable", good, {f + ": cannot open for reading"}, Place::kUnreadable},
+      {"empty", "", {f + ": truncated gaze cache (0 bytes"}},
+      {"truncated by one byte", good.substr(0, good.size() - 1), {f + ": truncated gaze cache"}},
+      {"truncated to its header", good.substr(0, 64), {f + ": truncated gaze cache"}},
+      {"padded", good + "x", {f + ": oversized gaze cache"}},
+      {"not a cache", "hello, this is not a gaze cache at all, but long enough to hold a header..",
+       {f + ": not a dtec gaze cache (bad magic bytes"}},
+      {"another version", version, {f + ": gaze cache format version 7, this build reads version 1"}},
+      {"bad checksum", flipped, {f + ": gaze cache checksum mismatch"}},
+      {"tiled otherwise", saved([](auto& t) { t.tiling.frames_per_gop = 8; }),
+       {f + ": the cache was tiled with other parameters"}},
+      {"too few slots", saved([](auto& t) {
+         t.slots = 50;
+         t.counts.resize(50 * 4);
+       }),
+       {f + ": holds 50 slots, the run needs 100"}},
+      {"too few users", saved([](auto& t) {
+         t.users = 2;
+         t.counts.resize(100 * 2);
+       }),
+       {f + ": holds 2 users, the configuration needs 4"}},
+  };
+  test::expect_all_rejected(cases, file, [&](const std::string& prefix) {
+    return dtec(prefix, "run --config " + path("cache.toml") +
+                            " --algorithm avg --rounds 1 --out " + path("run"));
+  });
+  // The cache is read before the output directory is created.
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
+}
+
+TEST_F(BadInputs, Checkpoint) {
+  const fs::path run = resumable_run("run", "fper-cddpg", 5);
+  const fs::path other = resumable_run("other", "fper-cddpg", 6);
+  const fs::path file = run / "checkpoint.bin";
+  const std::string f = file.string();
+  const std::string good = slurp(file);
+  const std::string payload = experiment::decode_checkpoint(good, "good");
+  std::string flipped = good, version = good;
+  flipped[flipped.size() / 2] ^= 0x5A;
+  put32(version, 8, 9);
+  const std::vector<BadInput> cases = {
+      {"a directory", "", {f + ": is a directory"}, Place::kDirectory},
+      {"unreadable", good, {f + ": cannot open for reading"}, Place::kUnreadable},
+      {"empty", "", {f + ": not a dtec checkpoint"}},
+      {"truncated", good.substr(0, good.size() - 100), {f + ": truncated or padded checkpoint"}},
+      {"truncated to 10 bytes", good.substr(0, 10), {f + ": not a dtec checkpoint"}},
+      {"padded", good + "x", {f + ": truncated or padded checkpoint"}},
+      {"not a checkpoint", "hello world, not a checkpoint at all", {f + ": not a dtec checkpoint"}},
+      {"another version", version, {f + ": checkpoint format version 9, this dtec reads version 1"}},
+      {"bad checksum", flipped, {f + ": checkpoint checksum mismatch"}},
+      {"another run's", slurp(other / "checkpoint.bin"), {f + ": written by another run", "seed 6"}},
+      // Sealed with a valid checksum: what only a bug or a hand-made file gives.
+      {"payload cut short", experiment::encode_checkpoint(payload.substr(0, payload.size() - 9)),
+       {f + ": ", "truncated"}},
+      {"payload with trailing data", experiment::encode_checkpoint(payload + "extra"),
+       {f + ": has trailing data"}},
+      {"payload of garbage", experiment::encode_checkpoint(std::string(64, '\xff')),
+       {f + ": checkpoint: algorithm has"}},
+  };
+  test::expect_all_rejected(cases, file, [&](const std::string& prefix) {
+    return dtec(prefix, "run --resume " + run.string());
+  });
+  EXPECT_FALSE(fs::exists(run / "summary.json"));
+}
+
+TEST_F(BadInputs, RunJsonOfResume) {
+  const fs::path run = resumable_run("run", "avg", 5);
+  const fs::path file = run / "run.json";
+  const std::string f = file.string();
+  const nlohmann::json good = nlohmann::json::parse(slurp(file));
+  auto edited = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json j = good;
+    edit(j);
+    return j.dump(2);
+  };
+  const std::vector<BadInput> cases = {
+      {"missing", "", {f + ": no such file"}, Place::kMissing},
+      {"a directory", "", {f + ": is a directory"}, Place::kDirectory},
+      {"unreadable", good.dump(), {f + ": cannot open for reading"}, Place::kUnreadable},
+      {"empty", "", {f + ":1: invalid JSON"}},
+      {"truncated", good.dump(2).substr(0, 40), {f + ":", "invalid JSON"}},
+      {"not an object", "[\"avg\"]", {f + ": /: expected a JSON object"}},
+      {"missing key", edited([](auto& j) { j.erase("rounds"); }), {f + ": /rounds: missing"}},
+      {"unknown key", edited([](auto& j) { j["colour"] = "red"; }), {f + ": /colour: unknown key"}},
+      {"key given twice", "{\"rounds\": 3, \"rounds\": 4}", {f + ": /rounds: duplicate key"}},
+      {"wrong type", edited([](auto& j) { j["rounds"] = "three"; }),
+       {f + ": /rounds: expected an integer in [1, 100000000], got \"three\""}},
+      {"out of range", edited([](auto& j) { j["rounds"] = 0; }), {f + ": /rounds: expected an integer"}},
+      {"negative", edited([](auto& j) { j["checkpoint_every"] = -1; }),
+       {f + ": /checkpoint_every: expected an integer in [0, 100000000], got -1"}},
+      {"fractional seed", edited([](auto& j) { j["seed"] = 1.5; }), {f + ": /seed: expected an integer"}},
+      {"NaN (not JSON)", "{\"rounds\": NaN}", {f + ":1: invalid JSON"}},
+      {"Inf (overflowing literal)", "{\"seed\": 1e999}", {f + ": invalid JSON: number overflow"}},
+      {"unknown algorithm", edited([](auto& j) { j["algorithm"] = "fper"; }),
+       {f + ": /algorithm: unknown algorithm 'fper'"}},
+      {"unknown profile", edited([](auto& j) { j["profile"] = "fast"; }),
+       {f + ": /profile: expected \"paper\" or \"tuned\", got \"fast\""}},
+      {"another dtec version", edited([](auto& j) { j["dtec_version"] = "0.0.9"; }),
+       {f + ": /dtec_version: expected \"0.1.0\"", "got \"0.0.9\""}},
+  };
+  test::expect_all_rejected(cases, file, [&](const std::string& prefix) {
+    return dtec(prefix, "run --resume " + run.string());
+  });
+  EXPECT_FALSE(fs::exists(run / "summary.json"));
+}
+
+TEST_F(BadInputs, CommandLineArguments) {
+  fs::create_directories(dir_ / "data");
+  const std::string run = "run --config " + paper_toml() + " --algorithm avg --out " + path("x");
+  const std::string build = "gaze build --dataset " + path("data") + " --out " + path("o.bin");
+  const std::vector<BadCommand> cases = {
+      {"unknown command", "frobnicate", {"unknown command 'frobnicate' for 'dtec'", "eval"}},
+      {"unknown gaze command", "gaze frob", {"unknown command 'frob' for 'dtec gaze'", "synth"}},
+      {"no gaze command", "gaze", {"'dtec gaze' needs a command", "build"}},
+      {"unknown option", run + " --rounds 2 --bogus", {"--bogus"}},
+      {"rounds zero", run + " --rounds 0", {"--rounds", "not in range 1 to 100000000"}},
+      {"rounds overflowing", run + " --rounds 99999999999", {"--rounds", "99999999999"}},
+      {"rounds not a number", run + " --rounds ten", {"--rounds", "ten"}},
+      {"rounds fractional", run + " --rounds 1.5", {"--rounds", "1.5"}},
+      {"rounds missing", run, {"--rounds is required"}},
+      {"seed negative", run + " --rounds 1 --seed -1", {"--seed: expected an integer in [0, 18446744073709551615], got \"-1\""}},
+      {"seed overflowing", run + " --rounds 1 --seed 18446744073709551616", {"--seed", "18446744073709551616"}},
+      {"seed in exponent form", run + " --rounds 1 --seed 1e3", {"--seed", "\"1e3\""}},
+      {"seed empty", run + " --rounds 1 --seed ''", {"--seed", "empty"}},
+      {"checkpoint-every negative", run + " --rounds 1 --checkpoint-every -1", {"--checkpoint-every"}},
+      {"unknown profile", run + " --rounds 1 --profile fast", {"--profile", "fast"}},
+      {"unknown algorithm", "run --config " + paper_toml() + " --algorithm fper --rounds 1",
+       {"unknown algorithm 'fper'"}},
+      {"empty --out", "run --config " + paper_toml() + " --algorithm avg --rounds 1 --out ''",
+       {"--out", "empty"}},
+      {"empty --config", "run --config '' --algorithm avg --rounds 1", {"--config", "empty"}},
+      {"no --config", "run --algorithm avg --rounds 1", {"--config is required"}},
+      {"--resume with --rounds", "run --resume " + path("x") + " --rounds 3", {"do not combine"}},
+      {"eval without --slot", "eval --config " + paper_toml(), {"--slot"}},
+      {"gaze slots zero", build + " --seed 1 --slots 0", {"--slots"}},
+      {"gaze seed missing", build, {"--seed"}},
+      {"gaze viewers zero", "gaze synth --out " + path("d") + " --viewers 0", {"--viewers"}},
+      {"gaze extra argument", "eval --config a --slot b extra", {"extra"}},
+  };
+  test::expect_commands_rejected(cases);
+  EXPECT_FALSE(fs::exists(dir_ / "x"));  // nothing created for rejected arguments
+  EXPECT_FALSE(fs::exists(dir_ / "d"));
+}
+
+TEST_F(BadInputs, OutputDirectories) {
+  // Directories that hold (part of) a run; a start must not touch them.
+  for (const char* name : {"run.json", "checkpoint.bin", "metrics.csv", "summary.json"}) {
+    write(dir_ / (std::string("holds-") + name) / name, "from another run\n");
+  }
+  write(dir_ / "file", "x");
+  fs::create_directories(dir_ / "locked");
+  fs::create_directories(dir_ / "locked-parent");
+  // A finished run whose directory became read-only: a resume cannot write.
+  const fs::path ro_run = resumable_run("ro-run", "avg", 5);
+  for (const fs::path& p : {dir_ / "locked", dir_ / "locked-parent", ro_run}) {
+    fs::permissions(p, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                           fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+  }
+  const std::string run = "run --config " + paper_toml() + " --algorithm avg --rounds 1 --out ";
+  write(dir_ / "ds" / "p001" / "v001.txt", "0,0,0,0.5,0.5,0,0.5,0.5\n");
+  const std::string build = "gaze build --dataset " + path("ds") + " --seed 1 --out ";
+  std::vector<BadCommand> cases = {
+      {"a file", run + path("file"), {path("file") + ": exists and is not a directory"}},
+      {"under a file", run + path("file") + "/out",
+       {path("file") + ": exists and is not a directory (on the way to output directory"}},
+      {"not writable", run + path("locked"),
+       {path("locked") + ": output directory is not writable"}, true},
+      {"parent not writable", run + path("locked-parent") + "/out",
+       {path("locked-parent") + ": parent of output directory " + path("locked-parent") +
+        "/out is not writable"},
+       true},
+      {"a kernel directory", run + "/proc/self/dtec-out", {"/proc/self: parent of output directory"}},
+      {"resume not writable", "run --resume " + ro_run.string(),
+       {ro_run.string() + ": run directory is not writable"}, true},
+      {"gaze cache into a directory", build + path("locked"), {"is a directory, expected the cache file"}},
+      {"gaze cache into a missing folder", build + path("nowhere") + "/c.bin",
+       {path("nowhere") + ": folder of the cache file (--out) is not writable"}},
+      {"gaze synth under a file", "gaze synth --viewers 1 --videos 1 --out " + path("file") + "/d",
+       {path("file") + ": exists and is not a directory"}},
+  };
+  for (const char* name : {"run.json", "checkpoint.bin", "metrics.csv", "summary.json"}) {
+    const std::string d = path(std::string("holds-") + name);
+    cases.push_back({std::string("holds ") + name, run + d,
+                     {d + "/" + name + ": the output directory already holds a run", "--resume",
+                      "--force"}});
+  }
+  test::expect_commands_rejected(cases);
+  for (const char* name : {"run.json", "checkpoint.bin", "metrics.csv", "summary.json"}) {
+    const fs::path d = dir_ / (std::string("holds-") + name);
+    EXPECT_EQ(slurp(d / name), "from another run\n") << name;
+    EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1) << name;
+  }
+  EXPECT_TRUE(fs::is_empty(dir_ / "locked-parent"));
+  EXPECT_FALSE(fs::exists(ro_run / "summary.json"));
+  // --force and --resume are the two ways into a directory that holds a run.
+  EXPECT_EQ(dtec("", run + path("holds-metrics.csv") + " --force").exit_code, 0);
+  for (const fs::path& p : {dir_ / "locked", dir_ / "locked-parent", ro_run}) {
+    fs::permissions(p, fs::perms::owner_all, fs::perm_options::add);
+  }
+}
+
+}  // namespace
+}  // namespace dtec
