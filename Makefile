@@ -1,11 +1,20 @@
 # Entry points. Each target installs missing Debian packages first
 # (scripts/install-deps.sh is idempotent and silent when nothing is missing).
+# docs/reliability.md describes test-sanitize.
 BUILD_DIR ?= build
 SAN_DIR   ?= build-sanitize
 JOBS      ?= $(shell nproc)
 RUN_OUT   ?= out/default
+CLANGXX   ?= clang++-14
 
-.PHONY: deps build run test bench clean
+# Sanitizer runtime options. Any report fails the run: UBSan stops at the
+# first finding (-fno-sanitize-recover in CMakeLists.txt), ASan always does.
+# The symbolizer turns reports into file:line.
+SAN_ENV = ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1 \
+          UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+          ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
+
+.PHONY: deps build run test test-sanitize bench clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -21,6 +30,15 @@ run: build
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# The whole test suite built with clang and AddressSanitizer +
+# UndefinedBehaviorSanitizer (the dtec binary the CLI tests run included).
+# RelWithDebInfo: optimised like the tests expect, with line numbers.
+test-sanitize: deps
+	@cmake -S . -B $(SAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=$(CLANGXX) \
+	  -DDTEC_SANITIZE=ON >/dev/null
+	@cmake --build $(SAN_DIR) -j $(JOBS)
+	@cd $(SAN_DIR) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS)
 
 bench: build
 	@$(BUILD_DIR)/dtec-bench

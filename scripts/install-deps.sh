@@ -13,6 +13,9 @@ packages=(
   libfmt-dev libspdlog-dev  # formatting and logging
   libgtest-dev libgmock-dev # tests
   libbenchmark-dev     # benchmarks
+  clang-14             # make test-sanitize, make fuzz (libFuzzer is clang's)
+  libclang-rt-14-dev   # ASan, UBSan and libFuzzer runtimes for clang 14
+  llvm-14              # llvm-symbolizer: file:line in sanitizer reports
 )
 
 missing=()

@@ -3,11 +3,11 @@
 /// Eigen allocates with std::malloc, not operator new, so counting operator
 /// new alone would miss exactly the allocations that matter (a product that
 /// needs a heap temporary). This binary therefore counts both, with
-/// tests/support/counting_new.hpp: a replacement global operator new, and,
-/// on glibc without a sanitizer, malloc/calloc/realloc themselves (glibc
-/// lets the executable replace them). EIGEN_RUNTIME_NO_MALLOC is not used: its
-/// check sits in inline code compiled into the library, and is an
-/// eigen_assert, which Release builds compile out.
+/// tests/support/counting_new.hpp (replacements of malloc and operator new
+/// on glibc, the allocator's hooks under AddressSanitizer).
+/// EIGEN_RUNTIME_NO_MALLOC is not used: its check sits in inline code
+/// compiled into the library, and is an eigen_assert, which Release builds
+/// compile out.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -40,16 +40,13 @@ TEST(NoAllocation, CounterSeesOperatorNewAndEigen) {
     delete p;
     EXPECT_GE(counter.count(), 1);
   }
-#ifdef DTEC_TEST_COUNTS_MALLOC
+  static_assert(DTEC_TEST_COUNTS_MALLOC, "counting_new.hpp counts malloc in every build");
   {
     AllocationCounter counter;
     Eigen::MatrixXf m(n, n);
     g_sink = m.data();
     EXPECT_GE(counter.count(), 1) << "Eigen's malloc went uncounted";
   }
-#else
-  GTEST_SKIP() << "malloc is not counted here (not glibc, or a sanitizer owns malloc)";
-#endif
 }
 
 void fill(Mlp::Matrix& m, Rng& rng) {

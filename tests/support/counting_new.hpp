@@ -1,9 +1,15 @@
 #pragma once
-// Counting replacement of the global allocation functions. Include it in
-// exactly one source file of a test binary; tests turn counting on around a
-// hot path and assert zero. Eigen allocates with std::malloc, not operator
-// new, so on glibc without a sanitizer malloc/calloc/realloc are counted too
-// (glibc lets the executable replace them; ours forward to glibc's).
+// Counting of every heap allocation. Include it in exactly one source file
+// of a test binary; tests turn counting on around a hot path and assert
+// zero. Eigen allocates with std::malloc, not operator new, so malloc is
+// counted too:
+// - without a sanitizer (glibc): malloc/calloc/realloc and the global
+//   operator new are replaced by counting ones that forward to glibc's
+//   (glibc lets the executable replace them);
+// - under AddressSanitizer, which owns malloc and operator new: nothing is
+//   replaced (ASan keeps checking new/delete pairs) and its allocator calls
+//   a hook on every allocation, malloc and new alike.
+// Either way the counter sees both, so no test needs to skip.
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -26,8 +32,20 @@ inline void note_allocation() {
 #endif
 #endif
 
-#if defined(__GLIBC__) && !defined(DTEC_TEST_SANITIZED)
+#if defined(DTEC_TEST_SANITIZED)
+#include <sanitizer/allocator_interface.h>
+
+namespace dtec::test {
+inline void count_malloc_hook(const volatile void*, std::size_t) { note_allocation(); }
+inline void ignore_free_hook(const volatile void*) {}
+// Installed before main; the sanitizer takes both hooks or neither.
+const int g_allocation_hooks =
+    __sanitizer_install_malloc_and_free_hooks(count_malloc_hook, ignore_free_hook);
+}  // namespace dtec::test
 #define DTEC_TEST_COUNTS_MALLOC 1
+#elif defined(__GLIBC__)
+#define DTEC_TEST_COUNTS_MALLOC 1
+#define DTEC_TEST_REPLACES_ALLOCATORS 1
 extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
@@ -47,8 +65,11 @@ void* realloc(void* pointer, std::size_t size) noexcept {
 }
 void free(void* pointer) noexcept { __libc_free(pointer); }
 }
+#else
+#error "counting_new.hpp counts malloc only on glibc or under a sanitizer's allocator hooks"
 #endif
 
+#if defined(DTEC_TEST_REPLACES_ALLOCATORS)
 namespace dtec::test {
 inline void* counted_new(std::size_t n) {
   note_allocation();
@@ -93,3 +114,4 @@ void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#endif  // DTEC_TEST_REPLACES_ALLOCATORS
