@@ -11,6 +11,13 @@ endif()
 
 option(DTEC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DTEC_WERROR "Treat warnings as errors" OFF)
+option(DTEC_FUZZ "Build the libFuzzer targets of fuzz/ (clang; implies DTEC_SANITIZE)" OFF)
+if(DTEC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DTEC_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  set(DTEC_SANITIZE ON)
+endif()
 # The network update is GEMM-bound: AVX2 + FMA make it ~2.5x faster than the
 # x86-64 baseline; Eigen's AVX-512 path is slower again for our shapes
 # (docs/performance.md). DTEC_ARCH=auto picks x86-64-v3 when the building
@@ -48,6 +55,11 @@ endif()
 if(DTEC_SANITIZE)
   target_compile_options(dtec_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(dtec_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(DTEC_FUZZ)
+  # Coverage instrumentation for libFuzzer in every library; only the fuzz
+  # targets link libFuzzer itself (fuzz/CMakeLists.txt).
+  target_compile_options(dtec_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 # One static library per concept. The DEPS lists are the architecture:
@@ -117,6 +129,10 @@ foreach(dir ${test_dirs})
     endif()
   endif()
 endforeach()
+
+if(DTEC_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
 if(bench_srcs)

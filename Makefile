@@ -1,11 +1,14 @@
 # Entry points. Each target installs missing Debian packages first
 # (scripts/install-deps.sh is idempotent and silent when nothing is missing).
-# docs/reliability.md describes test-sanitize.
+# docs/reliability.md describes test-sanitize and fuzz.
 BUILD_DIR ?= build
 SAN_DIR   ?= build-sanitize
+FUZZ_DIR  ?= build-fuzz
 JOBS      ?= $(shell nproc)
 RUN_OUT   ?= out/default
 CLANGXX   ?= clang++-14
+# Seconds each fuzzer runs in `make fuzz` (CI passes 10).
+FUZZ_SECONDS ?= 30
 
 # Sanitizer runtime options. Any report fails the run: UBSan stops at the
 # first finding (-fno-sanitize-recover in CMakeLists.txt), ASan always does.
@@ -14,7 +17,7 @@ SAN_ENV = ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initializatio
           UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
           ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
 
-.PHONY: deps build run test test-sanitize bench clean
+.PHONY: deps build run test test-sanitize fuzz bench clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -40,8 +43,17 @@ test-sanitize: deps
 	@cmake --build $(SAN_DIR) -j $(JOBS)
 	@cd $(SAN_DIR) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS)
 
+# libFuzzer targets (fuzz/), each for FUZZ_SECONDS from its committed seed
+# corpus. New inputs go to a scratch corpus in $(FUZZ_DIR), never into
+# fuzz/corpus; a crashing input is written to $(FUZZ_DIR)/findings/.
+fuzz: deps
+	@cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=$(CLANGXX) \
+	  -DDTEC_FUZZ=ON >/dev/null
+	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target dtec-fuzzers
+	@$(SAN_ENV) bash fuzz/run-fuzzers.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
+
 bench: build
 	@$(BUILD_DIR)/dtec-bench
 
 clean:
-	rm -rf $(BUILD_DIR) $(SAN_DIR)
+	rm -rf $(BUILD_DIR) $(SAN_DIR) $(FUZZ_DIR)

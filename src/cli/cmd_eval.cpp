@@ -22,17 +22,7 @@ json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr
 int run_eval(const std::string& config_path, const std::string& slot_path) {
   const Config config = load_config(config_path);
   const model::SystemParams params(config.system);
-  const SystemConfig& s = config.system;
-  const int users = s.users;
-  const SlotInput slot = read_slot(slot_path, s);
-
-  model::SlotOutcome out(users);
-  for (int k = 0; k < users; ++k) {
-    out.users[k] = model::evaluate_user(params, k, slot.tiles[k], slot.resolution[k],
-                                        slot.bandwidth_hz[k], slot.cpu_hz[k], slot.channel_gain[k],
-                                        slot.rate_bias_bps[k], slot.cpu_bias_hz[k]);
-  }
-  model::summarise(params, out);
+  const model::SlotOutcome out = evaluate_slot(params, read_slot(slot_path, config.system));
   json result;
   result["users"] = json::array();
   for (const model::UserOutcome& u : out.users) {

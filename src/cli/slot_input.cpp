@@ -130,4 +130,16 @@ SlotInput read_slot(const std::filesystem::path& path, const SystemConfig& syste
   return parse_slot(read_file(path), path.string(), system);
 }
 
+model::SlotOutcome evaluate_slot(const model::SystemParams& params, const SlotInput& slot) {
+  const int users = params.users();
+  model::SlotOutcome out(users);
+  for (int k = 0; k < users; ++k) {
+    out.users[k] = model::evaluate_user(params, k, slot.tiles[k], slot.resolution[k],
+                                        slot.bandwidth_hz[k], slot.cpu_hz[k], slot.channel_gain[k],
+                                        slot.rate_bias_bps[k], slot.cpu_bias_hz[k]);
+  }
+  model::summarise(params, out);
+  return out;
+}
+
 }  // namespace dtec::cli

@@ -9,6 +9,7 @@
 
 #include "dtec/config/config.hpp"
 #include "dtec/gaze/tile_counts.hpp"
+#include "dtec/model/system.hpp"
 
 namespace dtec::cli {
 
@@ -25,5 +26,8 @@ SlotInput parse_slot(std::string_view text, std::string_view name, const SystemC
 
 /// Reads and parses a slot file (missing, directory, unreadable: InputError).
 SlotInput read_slot(const std::filesystem::path& path, const SystemConfig& system);
+
+/// The model's outcome of a slot read by parse_slot (eqs. 2-8 per user, 14).
+model::SlotOutcome evaluate_slot(const model::SystemParams& params, const SlotInput& slot);
 
 }  // namespace dtec::cli
