@@ -234,11 +234,21 @@ private:
     if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
     return s;
   }
+  /// A TOML basic string: quote and backslash escaped, and the control
+  /// characters TOML forbids unescaped (all but tab, U+007F included) as
+  /// \uXXXX, so that a path read from an escaped string writes back as one.
   static std::string quoted(const std::string& s) {
     std::string q = "\"";
     for (char c : s) {
-      if (c == '"' || c == '\\') q += '\\';
-      q += c;
+      const auto u = static_cast<unsigned char>(c);
+      if (c == '"' || c == '\\') {
+        q += '\\';
+        q += c;
+      } else if ((u < 0x20 && c != '\t') || u == 0x7F) {
+        q += fmt::format("\\u{:04X}", u);
+      } else {
+        q += c;
+      }
     }
     return q + "\"";
   }

@@ -35,6 +35,19 @@ TEST(Config, ResolvedTomlRoundTrips) {
   EXPECT_EQ(back.system.hfqoe_horizon, FairnessHorizon::kWindow);
 }
 
+TEST(Config, ControlCharactersInStringsRoundTrip) {
+  // Fuzzer finding (config target): a path given with TOML escapes such as
+  // "\n" was written back raw into config.toml, which then did not read.
+  const Config c = parse_config("[gaze]\ncache_file = \"a\\nb\\u0001c\\td\\u007Fe\\\\f\"\n", "esc.toml");
+  EXPECT_EQ(c.gaze.cache_file, std::string("a\nb\x01" "c\td\x7F" "e\\f"));
+  const std::string text = to_toml(c);
+  EXPECT_NE(text.find("cache_file = \"a\\u000Ab\\u0001c\td\\u007Fe\\\\f\""), std::string::npos)
+      << text;
+  const Config back = parse_config(text, "resolved.toml");
+  EXPECT_EQ(back.gaze.cache_file, c.gaze.cache_file);
+  EXPECT_EQ(to_toml(back), text);
+}
+
 TEST(Config, PaperFileLoads) {
   const Config c = load_config(std::string(DTEC_SOURCE_DIR) + "/configs/paper.toml");
   EXPECT_EQ(to_toml(c), to_toml(default_config()));
