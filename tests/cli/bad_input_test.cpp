@@ -356,7 +356,7 @@ TEST_F(BadInputs, CommandLineArguments) {
       {"gaze slots zero", build + " --seed 1 --slots 0", {"--slots"}},
       {"gaze seed missing", build, {"--seed"}},
       {"gaze viewers zero", "gaze synth --out " + path("d") + " --viewers 0", {"--viewers"}},
-      {"gaze extra argument", "eval --config a --slot b extra", {"extra"}},
+      {"extra argument", "eval --config a --slot b extra", {"extra"}},
   };
   test::expect_commands_rejected(cases);
   EXPECT_FALSE(fs::exists(dir_ / "x"));  // nothing created for rejected arguments
