@@ -64,7 +64,9 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
 }
 
 void require_writable_dir(const std::filesystem::path& dir, std::string_view what) {
-  std::string probe = (dir / ".dtec-probe.XXXXXX").string();
+  // Named like write_file_atomic's temporaries, so that a run killed
+  // between the two calls leaves nothing a resume does not sweep.
+  std::string probe = (dir / ".dtec-probe.tmp.XXXXXX").string();
   const int fd = ::mkstemp(probe.data());
   if (fd < 0) {
     throw InputError(fmt::format("{}: {} is not writable ({})", dir.string(), what, errno_text()));
