@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "../support/run_command.hpp"
 #include "dtec/config/config.hpp"
@@ -65,15 +66,15 @@ protected:
   }
 
   /// Starts `command` through the shell and kills it with SIGKILL after
-  /// `delay_ms`; returns true if it was still running when killed.
-  static bool run_and_kill(const std::string& command, int delay_ms) {
+  /// `delay`; returns true if it was still running when killed.
+  static bool run_and_kill(const std::string& command, std::chrono::microseconds delay) {
     const pid_t pid = start(command);
     int status = 0;
     bool running = true;
-    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(delay_ms);
+    const auto until = std::chrono::steady_clock::now() + delay;
     while (running && std::chrono::steady_clock::now() < until) {
       running = ::waitpid(pid, &status, WNOHANG) == 0;
-      if (running) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      if (running) std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
     if (running) {
       ::kill(pid, SIGKILL);
@@ -82,26 +83,48 @@ protected:
     return running;
   }
 
-  /// Starts `command`, waits until the run in `dir` has written new
-  /// progress (metrics.csv grew), then kills it `jitter_ms` later, so that
-  /// each kill lands mid-run at a random point between or inside
-  /// checkpoint writes whatever the machine's speed. Returns true if killed.
-  static bool kill_after_progress(const std::string& command, const fs::path& dir, int jitter_ms) {
+  /// How fast a checkpointing run goes on this machine (disk, tmpfs, a
+  /// sanitizer build): from start to its first checkpoint round, and from
+  /// one round to the next. Kill moments are fractions of these, so that
+  /// they land where intended whatever the speed; nothing is asserted on
+  /// them.
+  struct Pace {
+    std::chrono::microseconds startup{0}, round{0};
+  };
+
+  /// Starts `command`, waits until the run in `dir` has written new progress
+  /// (metrics.csv grew; twice the first time, to measure `pace`), then kills
+  /// it `fraction` of a round later: a random point between or inside the
+  /// writes of metrics.csv and checkpoint.bin. Returns true if killed.
+  static bool kill_in_round(const std::string& command, const fs::path& dir, double fraction,
+                            Pace& pace) {
     std::error_code ec;
     const auto size_now = [&] {
       const auto n = fs::file_size(dir / "metrics.csv", ec);
       return ec ? std::uintmax_t{0} : n;
     };
-    const std::uintmax_t before = size_now();
+    const auto t0 = std::chrono::steady_clock::now();
     const pid_t pid = start(command);
     int status = 0;
-    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (std::chrono::steady_clock::now() < give_up) {
+    const bool measure = pace.round.count() == 0;
+    std::vector<std::chrono::steady_clock::time_point> growths;
+    std::uintmax_t seen = size_now();
+    const auto give_up = t0 + std::chrono::seconds(60);
+    while (growths.size() < (measure ? 2u : 1u) && std::chrono::steady_clock::now() < give_up) {
       if (::waitpid(pid, &status, WNOHANG) != 0) return false;  // finished first
-      if (size_now() > before) break;
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      if (const auto now = size_now(); now > seen) {
+        seen = now;
+        growths.push_back(std::chrono::steady_clock::now());
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(jitter_ms));
+    if (measure && growths.size() == 2) {
+      using std::chrono::duration_cast;
+      pace.startup = duration_cast<std::chrono::microseconds>(growths[0] - t0);
+      pace.round = duration_cast<std::chrono::microseconds>(growths[1] - growths[0]);
+    }
+    std::this_thread::sleep_for(
+        std::chrono::microseconds(static_cast<long long>(fraction * pace.round.count())));
     const bool running = ::waitpid(pid, &status, WNOHANG) == 0;
     if (running) {
       ::kill(pid, SIGKILL);
@@ -159,41 +182,51 @@ TEST_F(Resume, KilledAtRandomMomentsRunsResumeToTheUninterruptedResult) {
     const std::string expected = slurp(whole / "metrics.csv");
     ASSERT_EQ(std::count(expected.begin(), expected.end(), '\n'), 61);
 
-    const fs::path killed = dir_ / (algorithm + "-killed");
     Rng rng(algorithm.size());
+    Pace pace;
     int kills = 0;
-    for (int attempt = 0; attempt < 200 && !fs::exists(killed / "summary.json"); ++attempt) {
-      // A fresh start until run.json exists (a kill may land before it is
-      // written), then --resume.
-      const std::string command =
-          fs::exists(killed / "run.json")
-              ? test::dtec_binary() + " -q run --resume " + killed.string()
-              : run_args(algorithm, killed, 1);
-      if (kills < kKills) {
-        // Every third kill at a random moment of the start (configuration,
-        // attention data, the first checkpoint's writes); the others at a
-        // random moment of the round after progress was seen, which often
-        // falls inside the fsync'd writes of metrics.csv and checkpoint.bin.
-        const bool early = attempt % 3 == 0;
-        const int delay_ms = static_cast<int>(rng.uniform_index(early ? 40 : 25));
-        kills += (early ? run_and_kill(command, delay_ms)
-                        : kill_after_progress(command, killed, delay_ms))
-                     ? 1
-                     : 0;
-      } else {
-        run_and_kill(command, 120000);  // let it finish
+    // Usually one run takes all the kills. On a machine where rounds are
+    // much faster than starting a process (tmpfs, where fsync is free) a
+    // run may finish first; then another run takes the rest, and each run
+    // must end as the uninterrupted one did.
+    for (int run = 0; kills < kKills; ++run) {
+      ASSERT_LT(run, 10) << "runs finish before they can be killed";
+      const fs::path killed = dir_ / (algorithm + "-killed-" + std::to_string(run));
+      for (int attempt = 0; attempt < 200 && !fs::exists(killed / "summary.json"); ++attempt) {
+        // A fresh start until run.json exists (a kill may land before it is
+        // written), then --resume.
+        const std::string command =
+            fs::exists(killed / "run.json")
+                ? test::dtec_binary() + " -q run --resume " + killed.string()
+                : run_args(algorithm, killed, 1);
+        if (kills < kKills) {
+          // Every third kill (once the pace is known) at a random moment of
+          // the start: configuration, attention data, the first
+          // checkpoint's writes. The others at a random point of the round
+          // after progress was seen, which often falls inside the fsync'd
+          // writes of metrics.csv and checkpoint.bin.
+          const double fraction = rng.uniform01();
+          const auto start_and_round = (pace.startup + pace.round).count();
+          const bool killed_it =
+              pace.round.count() > 0 && attempt % 3 == 2
+                  ? run_and_kill(command, std::chrono::microseconds(
+                                              static_cast<long long>(fraction * start_and_round)))
+                  : kill_in_round(command, killed, fraction, pace);
+          kills += killed_it ? 1 : 0;
+        } else {
+          run_and_kill(command, std::chrono::minutes(2));  // let it finish
+        }
+        if (fs::exists(killed)) expect_only_valid_files(killed, whole);
       }
-      if (fs::exists(killed)) expect_only_valid_files(killed, whole);
+      ASSERT_TRUE(fs::exists(killed / "summary.json"));
+      for (const auto& entry : fs::directory_iterator(killed)) {  // stale temporaries are swept
+        EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos)
+            << entry.path();
+      }
+      EXPECT_EQ(slurp(killed / "metrics.csv"), expected);
+      EXPECT_EQ(summary_without_wall_time(killed / "summary.json"),
+                summary_without_wall_time(whole / "summary.json"));
     }
-    ASSERT_TRUE(fs::exists(killed / "summary.json"));
-    for (const auto& entry : fs::directory_iterator(killed)) {  // stale temporaries are swept
-      EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos)
-          << entry.path();
-    }
-    EXPECT_EQ(slurp(killed / "metrics.csv"), expected);
-    EXPECT_EQ(summary_without_wall_time(killed / "summary.json"),
-              summary_without_wall_time(whole / "summary.json"));
-    EXPECT_EQ(kills, kKills) << "the run finished before it could be killed " << kKills << " times";
   }
 }
 
