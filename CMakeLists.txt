@@ -11,6 +11,13 @@ endif()
 
 option(DTEC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DTEC_WERROR "Treat warnings as errors" OFF)
+option(DTEC_FUZZ "Build the libFuzzer targets of fuzz/ (clang; implies DTEC_SANITIZE)" OFF)
+if(DTEC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DTEC_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  set(DTEC_SANITIZE ON)
+endif()
 # The network update is GEMM-bound: the wider the vectors, the faster
 # (docs/performance.md: one update 7.5 ms with SSE2, 2.9 ms with AVX2 + FMA,
 # 2.2 ms with AVX-512 on the development machine). DTEC_ARCH=auto picks the
@@ -62,6 +69,11 @@ if(DTEC_SANITIZE)
   target_compile_options(dtec_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(dtec_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(DTEC_FUZZ)
+  # Coverage instrumentation for libFuzzer in every library; only the fuzz
+  # targets link libFuzzer itself (fuzz/CMakeLists.txt).
+  target_compile_options(dtec_options INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 
 # One static library per concept. The DEPS lists are the architecture:
 # dependencies point one way (model knows nothing of RL, nn nothing of the
@@ -83,7 +95,7 @@ function(dtec_module name)
   endforeach()
 endfunction()
 
-dtec_module(util     EXTERNAL fmt::fmt)
+dtec_module(util     EXTERNAL fmt::fmt nlohmann_json::nlohmann_json)
 dtec_module(config   DEPS util EXTERNAL PkgConfig::TOMLPP)
 dtec_module(model    DEPS util config)
 dtec_module(gaze     DEPS util config)
@@ -133,6 +145,10 @@ foreach(dir ${test_dirs})
     endif()
   endif()
 endforeach()
+
+if(DTEC_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
 if(bench_srcs)

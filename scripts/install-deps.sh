@@ -18,6 +18,9 @@ packages=(
   libgtest-dev libgmock-dev # tests
   libbenchmark-dev     # benchmarks
   gnuplot-nox          # figures of `dtec reproduce` (PNG via cairo, SVG)
+  clang-14             # make test-sanitize, make fuzz (libFuzzer is clang's)
+  libclang-rt-14-dev   # ASan, UBSan and libFuzzer runtimes for clang 14
+  llvm-14              # llvm-symbolizer: file:line in sanitizer reports
 )
 if [ $# -gt 0 ]; then
   packages=("$@")

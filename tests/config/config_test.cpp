@@ -35,6 +35,19 @@ TEST(Config, ResolvedTomlRoundTrips) {
   EXPECT_EQ(back.system.hfqoe_horizon, FairnessHorizon::kWindow);
 }
 
+TEST(Config, ControlCharactersInStringsRoundTrip) {
+  // Fuzzer finding (config target): a path given with TOML escapes such as
+  // "\n" was written back raw into config.toml, which then did not read.
+  const Config c = parse_config("[gaze]\ncache_file = \"a\\nb\\u0001c\\td\\u007Fe\\\\f\"\n", "esc.toml");
+  EXPECT_EQ(c.gaze.cache_file, std::string("a\nb\x01" "c\td\x7F" "e\\f"));
+  const std::string text = to_toml(c);
+  EXPECT_NE(text.find("cache_file = \"a\\u000Ab\\u0001c\td\\u007Fe\\\\f\""), std::string::npos)
+      << text;
+  const Config back = parse_config(text, "resolved.toml");
+  EXPECT_EQ(back.gaze.cache_file, c.gaze.cache_file);
+  EXPECT_EQ(to_toml(back), text);
+}
+
 TEST(Config, PaperFileLoads) {
   const Config c = load_config(std::string(DTEC_SOURCE_DIR) + "/configs/paper.toml");
   EXPECT_EQ(to_toml(c), to_toml(default_config()));
@@ -82,7 +95,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"[agent.tuned]\nlearnig_rate = 1\n", "unknown key 'agent.tuned.learnig_rate'"},
         BadCase{"[agent]\ndefault_profile = \"fast\"\n", "agent.default_profile"},
         BadCase{"[agent.paper]\ngamma = 1.0\n", "agent.paper.gamma: expected a number in [0, 1)"},
-        BadCase{"[agent.other]\ngamma = 0.5\n", "unknown key 'agent.other'"}));
+        BadCase{"[agent.other]\ngamma = 0.5\n", "unknown key 'agent.other'"},
+        BadCase{"", "bad.toml: empty configuration"},
+        BadCase{"# nothing but a comment\n\n", "bad.toml: empty configuration"}));
 
 TEST(Config, MissingFileIsInputError) {
   EXPECT_THROW(load_config("/nonexistent/dtec.toml"), InputError);
