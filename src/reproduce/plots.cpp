@@ -33,6 +33,16 @@ Style style_of(const std::string& algorithm) {
   return it != styles.end() ? it->second : Style{"?", "#777777", 1};
 }
 
+/// A label in gnuplot's enhanced text: subscripts braced (f_max, not f_m ax).
+std::string gp_label(std::string s) {
+  for (const char* sub : {"_max", "_th"}) {
+    for (std::size_t at = s.find(sub); at != std::string::npos; at = s.find(sub, at + 3)) {
+      s.replace(at, std::string(sub).size(), std::string("_{") + (sub + 1) + "}");
+    }
+  }
+  return s;
+}
+
 std::string num(double v) { return std::isnan(v) ? "NaN" : fmt::format("{:.9g}", v); }
 
 /// The terminal-independent part of a script is written once and drawn
@@ -264,11 +274,22 @@ void draw_sweep_figure(const Aggregates& a, const fs::path& dir, const std::stri
     }
     if (!std::isnan(p.threshold)) means.push_back(p.threshold);
     const bool rate = p.metric == &Tail::delivery_rate || p.metric == &Tail::hfqoe;
-    body += yrange_of(means, p.metric == &Tail::reward ? -1e300 : 0.0, rate ? 1.005 : 1e300);
+    double lo = 1e300, hi = 0;
+    for (double m : means) {
+      if (!std::isnan(m) && m > 0) lo = std::min(lo, m), hi = std::max(hi, m);
+    }
+    if (p.metric == &Tail::latency_ms && lo < hi && hi / lo > 30) {
+      // Starved users' latencies span orders of magnitude: a log axis keeps
+      // the threshold and the well-served settings readable.
+      body += fmt::format("set logscale y\nset yrange [{}:{}]\n", num(lo / 1.5), num(hi * 1.5));
+    } else {
+      body += "unset logscale y\n";
+      body += yrange_of(means, p.metric == &Tail::reward ? -1e300 : 0.0, rate ? 1.005 : 1e300);
+    }
     // One legend for the figure, on its first panel.
     body += i == 0 ? "set key top left box opaque\n" : "unset key\n";
     body += fmt::format("set title '({}) {}'\nset xlabel '{}'\nset ylabel '{}'\n", letters[i],
-                        p.ylabel, sweep_label(p.parameter), p.ylabel);
+                        p.ylabel, gp_label(sweep_label(p.parameter)), p.ylabel);
     body += p.parameter == SweepParameter::kUsers ? "set logscale x 2\nset xtics 2\n"
                                                   : "unset logscale x\nset xtics autofreq\n";
     body += "set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08\n";
