@@ -26,12 +26,6 @@ using test::BadCommand;
 using test::BadInput;
 using test::Place;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 void write(const fs::path& p, const std::string& bytes) {
   fs::create_directories(p.parent_path());
@@ -203,12 +197,12 @@ TEST_F(BadInputs, GazeTraceCache) {
   Config c = default_config();
   const gaze::AttentionTrace trace = gaze::build_synthetic_trace(c, 4, 100, 1, 1);
   gaze::save_trace(dir_ / "good.bin", trace);
-  const std::string good = slurp(dir_ / "good.bin");
+  const std::string good = test::slurp(dir_ / "good.bin");
   auto saved = [&](const std::function<void(gaze::AttentionTrace&)>& edit) {
     gaze::AttentionTrace t = trace;
     edit(t);
     gaze::save_trace(dir_ / "edited.bin", t);
-    return slurp(dir_ / "edited.bin");
+    return test::slurp(dir_ / "edited.bin");
   };
   const fs::path file = dir_ / "cache.bin";
   const std::string f = file.string();
@@ -254,7 +248,7 @@ TEST_F(BadInputs, Checkpoint) {
   const fs::path other = resumable_run("other", "fper-cddpg", 6);
   const fs::path file = run / "checkpoint.bin";
   const std::string f = file.string();
-  const std::string good = slurp(file);
+  const std::string good = test::slurp(file);
   const std::string payload = experiment::decode_checkpoint(good, "good");
   std::string flipped = good, version = good;
   flipped[flipped.size() / 2] ^= 0x5A;
@@ -269,7 +263,7 @@ TEST_F(BadInputs, Checkpoint) {
       {"not a checkpoint", "hello world, not a checkpoint at all", {f + ": not a dtec checkpoint"}},
       {"another version", version, {f + ": checkpoint format version 9, this dtec reads version 1"}},
       {"bad checksum", flipped, {f + ": checkpoint checksum mismatch"}},
-      {"another run's", slurp(other / "checkpoint.bin"), {f + ": written by another run", "seed 6"}},
+      {"another run's", test::slurp(other / "checkpoint.bin"), {f + ": written by another run", "seed 6"}},
       // Sealed with a valid checksum: what only a bug or a hand-made file gives.
       {"payload cut short", experiment::encode_checkpoint(payload.substr(0, payload.size() - 9)),
        {f + ": ", "truncated"}},
@@ -288,7 +282,7 @@ TEST_F(BadInputs, RunJsonOfResume) {
   const fs::path run = resumable_run("run", "avg", 5);
   const fs::path file = run / "run.json";
   const std::string f = file.string();
-  const nlohmann::json good = nlohmann::json::parse(slurp(file));
+  const nlohmann::json good = nlohmann::json::parse(test::slurp(file));
   auto edited = [&](const std::function<void(nlohmann::json&)>& edit) {
     nlohmann::json j = good;
     edit(j);
@@ -408,7 +402,7 @@ TEST_F(BadInputs, OutputDirectories) {
   test::expect_commands_rejected(cases);
   for (const char* name : {"run.json", "checkpoint.bin", "metrics.csv", "summary.json"}) {
     const fs::path d = dir_ / (std::string("holds-") + name);
-    EXPECT_EQ(slurp(d / name), "from another run\n") << name;
+    EXPECT_EQ(test::slurp(d / name), "from another run\n") << name;
     EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1) << name;
   }
   EXPECT_TRUE(fs::is_empty(dir_ / "locked-parent"));

@@ -21,12 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 const std::string kTiny = test::source_dir() + "/tests/data/reproduce/tiny.toml";
 
@@ -37,7 +31,7 @@ std::map<std::string, std::string> figure_csvs(const fs::path& dir) {
     const std::string rel = fs::relative(e.path(), dir).string();
     if (rel.starts_with("runs") || e.path().extension() != ".csv") continue;
     if (rel == "table4/table4.csv") continue;  // timings differ between measurements
-    out[rel] = slurp(e.path());
+    out[rel] = test::slurp(e.path());
   }
   return out;
 }
@@ -77,7 +71,7 @@ TEST_F(Reproduce, WritesEveryFigureAndTheReport) {
                           "fig8/fig8.png", "fig10/fig10.png", "fig4/fig4.svg"}) {
     EXPECT_GT(fs::file_size(dir_ / "ref" / png), 1000u) << png;
   }
-  const std::string report = slurp(dir_ / "ref" / "REPORT.md");
+  const std::string report = test::slurp(dir_ / "ref" / "REPORT.md");
   for (const char* s : {"![Fig. 4](fig4/fig4.png)", "## Gap to the oracle", "## Table IV",
                         "Fig. 9: CPU capacity f_max\n\nNot in this profile", "**agrees**"}) {
     EXPECT_NE(report.find(s), std::string::npos) << s;
@@ -174,7 +168,7 @@ TEST_F(Reproduce, BadInputsExitTwoNamingTheProblem) {
   std::ofstream(fs::path(wrong_format) / "shard.json") << "{\"format\": \"other\", \"version\": 1}";
   const std::string missing_key = copy("missingkey");
   {
-    std::string j = slurp(fs::path(missing_key) / "shard.json");
+    std::string j = test::slurp(fs::path(missing_key) / "shard.json");
     j.replace(j.find("\"complete\""), 10, "\"finished\"");
     std::ofstream(fs::path(missing_key) / "shard.json") << j;
   }
@@ -182,18 +176,18 @@ TEST_F(Reproduce, BadInputsExitTwoNamingTheProblem) {
   {
     const fs::path runs = fs::path(damaged) / "runs";
     const fs::path one = fs::directory_iterator(runs)->path() / "metrics.csv";
-    std::string m = slurp(one);
+    std::string m = test::slurp(one);
     std::ofstream(one) << m.substr(0, m.size() / 2);
   }
   const std::string unfinished = copy("unfinished");
   {
-    std::string j = slurp(fs::path(unfinished) / "shard.json");
+    std::string j = test::slurp(fs::path(unfinished) / "shard.json");
     j.replace(j.find("\"complete\": true"), 16, "\"complete\": false");
     std::ofstream(fs::path(unfinished) / "shard.json") << j;
   }
   const std::string other_profile = dir_ / "other.toml";
   {
-    std::string p = slurp(kTiny);
+    std::string p = test::slurp(kTiny);
     p.replace(p.find("rounds = 6"), 10, "rounds = 5");
     p.replace(p.find("../../../configs/paper.toml"), 27, test::source_dir() + "/configs/paper.toml");
     std::ofstream(other_profile) << p;

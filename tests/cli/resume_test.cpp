@@ -27,12 +27,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 class Resume : public ::testing::Test {
 protected:
@@ -139,7 +133,7 @@ protected:
 /// summary.json without its wall_s, the one field that differs between a
 /// run and its resumed twin (it is the time the last process took).
 std::string summary_without_wall_time(const fs::path& file) {
-  nlohmann::json j = nlohmann::json::parse(slurp(file));
+  nlohmann::json j = nlohmann::json::parse(test::slurp(file));
   j.erase("wall_s");
   return j.dump();
 }
@@ -155,14 +149,14 @@ void expect_only_valid_files(const fs::path& dir, const fs::path& whole) {
     if (name.starts_with(".") && name.find(".tmp.") != std::string::npos) continue;
     if (name == "config.toml") {
       EXPECT_NO_THROW(load_config(entry.path().string()));
-      EXPECT_EQ(slurp(entry.path()), slurp(whole / name));
+      EXPECT_EQ(test::slurp(entry.path()), test::slurp(whole / name));
     } else if (name == "run.json") {
       EXPECT_NO_THROW(experiment::read_run_spec(dir));
     } else if (name == "checkpoint.bin") {
       EXPECT_NO_THROW(experiment::read_checkpoint(entry.path()));
     } else if (name == "metrics.csv") {
-      const std::string partial = slurp(entry.path());
-      const std::string expected = slurp(whole / name);
+      const std::string partial = test::slurp(entry.path());
+      const std::string expected = test::slurp(whole / name);
       EXPECT_EQ(expected.compare(0, partial.size(), partial), 0) << "a torn metrics.csv";
       EXPECT_TRUE(!partial.empty() && partial.back() == '\n') << "a row cut short";
     } else if (name == "summary.json") {
@@ -179,7 +173,7 @@ TEST_F(Resume, KilledAtRandomMomentsRunsResumeToTheUninterruptedResult) {
     SCOPED_TRACE(algorithm);
     const fs::path whole = dir_ / (algorithm + "-whole");
     ASSERT_EQ(test::run_command(run_args(algorithm, whole, 0)).exit_code, 0);
-    const std::string expected = slurp(whole / "metrics.csv");
+    const std::string expected = test::slurp(whole / "metrics.csv");
     ASSERT_EQ(std::count(expected.begin(), expected.end(), '\n'), 61);
 
     Rng rng(algorithm.size());
@@ -223,7 +217,7 @@ TEST_F(Resume, KilledAtRandomMomentsRunsResumeToTheUninterruptedResult) {
         EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos)
             << entry.path();
       }
-      EXPECT_EQ(slurp(killed / "metrics.csv"), expected);
+      EXPECT_EQ(test::slurp(killed / "metrics.csv"), expected);
       EXPECT_EQ(summary_without_wall_time(killed / "summary.json"),
                 summary_without_wall_time(whole / "summary.json"));
     }
@@ -238,7 +232,7 @@ TEST_F(Resume, ResumeWithoutCheckpointStartsFromTheBeginning) {
   fs::remove(b / "metrics.csv");
   const auto r = test::run_command(test::dtec_binary() + " -q run --resume " + b.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(slurp(a / "metrics.csv"), slurp(b / "metrics.csv"));
+  EXPECT_EQ(test::slurp(a / "metrics.csv"), test::slurp(b / "metrics.csv"));
   const auto again = test::run_command(test::dtec_binary() + " -q run --resume " + b.string());
   EXPECT_EQ(again.exit_code, 0);
   EXPECT_NE(again.output.find("already finished"), std::string::npos) << again.output;
@@ -269,9 +263,9 @@ TEST_F(Resume, DivergedTrainingStopsWithExitThreeAndKeepsTheLastCheckpoint) {
       << r.output;
   EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << r.output;
   EXPECT_FALSE(fs::exists(run / "summary.json"));
-  const std::string metrics = slurp(run / "metrics.csv");
+  const std::string metrics = test::slurp(run / "metrics.csv");
   EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 5);  // header and rounds 1-4
-  const std::string checkpoint = slurp(run / "checkpoint.bin");
+  const std::string checkpoint = test::slurp(run / "checkpoint.bin");
   EXPECT_NO_THROW(experiment::read_checkpoint(run / "checkpoint.bin"));
 
   // A resume restores round 4 and diverges in round 5 again, the same way;
@@ -279,7 +273,7 @@ TEST_F(Resume, DivergedTrainingStopsWithExitThreeAndKeepsTheLastCheckpoint) {
   const auto again = test::run_command(test::dtec_binary() + " -q run --resume " + run.string());
   EXPECT_EQ(again.exit_code, 3) << again.output;
   EXPECT_EQ(again.output, r.output);
-  EXPECT_EQ(slurp(run / "checkpoint.bin"), checkpoint);
+  EXPECT_EQ(test::slurp(run / "checkpoint.bin"), checkpoint);
 }
 
 }  // namespace

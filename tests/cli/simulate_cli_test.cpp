@@ -13,12 +13,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 class SimulateCli : public ::testing::Test {
 protected:
@@ -38,7 +32,7 @@ TEST_F(SimulateCli, WritesMetricsSummaryAndResolvedConfig) {
   const auto r = sim("--policy avg --rounds 3 --seed 2 --out " + (dir_ / "a").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("outputs: "), std::string::npos);
-  const auto summary = nlohmann::json::parse(slurp(dir_ / "a" / "summary.json"));
+  const auto summary = nlohmann::json::parse(test::slurp(dir_ / "a" / "summary.json"));
   EXPECT_EQ(summary["rounds"].get<int>(), 3);
   EXPECT_EQ(summary["algorithm"].get<std::string>(), "avg");
   EXPECT_TRUE(fs::exists(dir_ / "a" / "config.toml"));
@@ -47,7 +41,7 @@ TEST_F(SimulateCli, WritesMetricsSummaryAndResolvedConfig) {
                                     "/configs/paper.toml --algorithm avg --rounds 3 --seed 2 --out " +
                                     (dir_ / "b").string());
   ASSERT_EQ(r2.exit_code, 0) << r2.output;
-  EXPECT_EQ(slurp(dir_ / "a" / "metrics.csv"), slurp(dir_ / "b" / "metrics.csv"));
+  EXPECT_EQ(test::slurp(dir_ / "a" / "metrics.csv"), test::slurp(dir_ / "b" / "metrics.csv"));
 }
 
 TEST_F(SimulateCli, BadArgumentsExitTwo) {
