@@ -68,7 +68,7 @@ void gemm(Index m, Index n, Index k, const Scalar* a, Index lda, const Scalar* b
 }  // namespace
 
 template <typename Scalar>
-void add_product(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const MatrixX<Scalar>>& a, Op op_a,
+void add_product_impl(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const MatrixX<Scalar>>& a, Op op_a,
                  const Eigen::Ref<const MatrixX<Scalar>>& b, Op op_b) {
   const bool ta = op_a == Op::kTransposed, tb = op_b == Op::kTransposed;
   const Index m = c.rows(), n = c.cols();
@@ -101,9 +101,14 @@ void add_product(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const MatrixX<S
   else gemm<Scalar, kRow, kRow>(m, n, k, pa, a.outerStride(), pb, b.outerStride(), pc, c.outerStride());
 }
 
-template void add_product<float>(Eigen::Ref<MatrixX<float>>, const Eigen::Ref<const MatrixX<float>>&, Op,
-                                 const Eigen::Ref<const MatrixX<float>>&, Op);
-template void add_product<double>(Eigen::Ref<MatrixX<double>>, const Eigen::Ref<const MatrixX<double>>&,
-                                  Op, const Eigen::Ref<const MatrixX<double>>&, Op);
+void gemm_add(Eigen::Ref<MatrixX<float>> c, const Eigen::Ref<const MatrixX<float>>& a, Op op_a,
+              const Eigen::Ref<const MatrixX<float>>& b, Op op_b) {
+  add_product_impl<float>(c, a, op_a, b, op_b);
+}
+
+void gemm_add(Eigen::Ref<MatrixX<double>> c, const Eigen::Ref<const MatrixX<double>>& a, Op op_a,
+              const Eigen::Ref<const MatrixX<double>>& b, Op op_b) {
+  add_product_impl<double>(c, a, op_a, b, op_b);
+}
 
 }  // namespace dtec::nn::detail

@@ -31,9 +31,20 @@ enum class Op { kPlain, kTransposed };
 /// (matrix-vector kernels, no packing), which needs no heap for these shapes.
 /// Uses Eigen 3.4 internals (general_matrix_matrix_product,
 /// level3_blocking); the static_assert in gemm.cpp names the version.
+void gemm_add(Eigen::Ref<MatrixX<float>> c, const Eigen::Ref<const MatrixX<float>>& a, Op op_a,
+              const Eigen::Ref<const MatrixX<float>>& b, Op op_b);
+void gemm_add(Eigen::Ref<MatrixX<double>> c, const Eigen::Ref<const MatrixX<double>>& a, Op op_a,
+              const Eigen::Ref<const MatrixX<double>>& b, Op op_b);
+
+/// The same for a template's Scalar. (An inline forwarder to plain
+/// overloads rather than an explicitly instantiated template: clang 14
+/// mangles the Ref parameters' dependent default stride differently at the
+/// instantiation and at the call, and the sanitizer build did not link.)
 template <typename Scalar>
 void add_product(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const MatrixX<Scalar>>& a, Op op_a,
-                 const Eigen::Ref<const MatrixX<Scalar>>& b, Op op_b);
+                 const Eigen::Ref<const MatrixX<Scalar>>& b, Op op_b) {
+  gemm_add(c, a, op_a, b, op_b);
+}
 
 /// c = op_a(a) · op_b(b): zero fill, then add_product.
 template <typename Scalar>
@@ -42,10 +53,5 @@ void assign_product(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const Matrix
   c.setZero();
   add_product<Scalar>(c, a, op_a, b, op_b);
 }
-
-extern template void add_product<float>(Eigen::Ref<MatrixX<float>>, const Eigen::Ref<const MatrixX<float>>&,
-                                        Op, const Eigen::Ref<const MatrixX<float>>&, Op);
-extern template void add_product<double>(Eigen::Ref<MatrixX<double>>, const Eigen::Ref<const MatrixX<double>>&,
-                                         Op, const Eigen::Ref<const MatrixX<double>>&, Op);
 
 }  // namespace dtec::nn::detail
