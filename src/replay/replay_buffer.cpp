@@ -76,18 +76,36 @@ void ReplayBuffer::sample(std::size_t batch_size, Rng& rng, SampleBatch& out) {
     // every weight in (0, 1] so that it only ever scales updates down.
     const double max_weight = importance_weight(min_.min() / total, m, beta2);
     const double segment = total / static_cast<double>(batch_size);
+    if (queries_.size() < batch_size) {  // grows once (first sample of this size)
+      queries_.resize(batch_size);
+      slots_.resize(batch_size);
+    }
+    const std::span<double> u(queries_.data(), batch_size);
+    const std::span<std::size_t> slots(slots_.data(), batch_size);
     for (std::size_t b = 0; b < batch_size; ++b) {
-      const double u = config_.stratified
-                           ? (static_cast<double>(b) + rng.uniform01()) * segment
-                           : rng.uniform01() * total;
-      const std::size_t slot = sum_.find_prefix(u);
-      out.indices[b] = static_cast<std::uint32_t>(slot);
+      u[b] = config_.stratified ? (static_cast<double>(b) + rng.uniform01()) * segment
+                                : rng.uniform01() * total;
+    }
+    sum_.find_prefixes(u, slots);  // all descents at once: their cache misses overlap
+    for (std::size_t b = 0; b < batch_size; ++b) {
+      out.indices[b] = static_cast<std::uint32_t>(slots[b]);
       out.weights[b] =
-          static_cast<float>(importance_weight(sum_.get(slot) / total, m, beta2) / max_weight);
+          static_cast<float>(importance_weight(sum_.get(slots[b]) / total, m, beta2) / max_weight);
     }
   }
 
+  // Rows are gathered with the rows kGatherAhead draws later already
+  // requested from memory: in a large buffer every row is a cache miss, and
+  // this keeps several in flight instead of waiting for each in turn.
+  constexpr std::size_t kGatherAhead = 8;
+  const std::size_t row_bytes = store_.row_width() * sizeof(float);
+  const auto prefetch_row = [&](std::size_t slot) {
+    const char* p = reinterpret_cast<const char*>(store_.row(slot).data());
+    for (std::size_t off = 0; off < row_bytes; off += 64) __builtin_prefetch(p + off);
+  };
+  for (std::size_t b = 0; b < std::min(kGatherAhead, batch_size); ++b) prefetch_row(out.indices[b]);
   for (std::size_t b = 0; b < batch_size; ++b) {
+    if (b + kGatherAhead < batch_size) prefetch_row(out.indices[b + kGatherAhead]);
     const std::size_t slot = out.indices[b];
     const auto state = store_.state(slot);
     const auto action = store_.action(slot);

@@ -14,7 +14,10 @@
 namespace dtec::replay {
 namespace {
 
-const std::vector<std::size_t> kSizes = {1, 2, 3, 5, 7, 8, 9, 16, 17, 31, 100, 1000, 1023, 1024, 1025};
+// Powers of two and of eight (the tree's arity) and their neighbours.
+const std::vector<std::size_t> kSizes = {1,   2,   3,   5,   7,    8,    9,    16,   17,  31,
+                                         63,  64,  65,  100, 511,  512,  513,  1000, 1023, 1024,
+                                         1025, 4095, 4096, 4097};
 
 // Smallest i with prefix[i+1] > u, where prefix is the sequential sum.
 std::size_t brute_force_find(const std::vector<double>& values, double u) {
@@ -115,6 +118,31 @@ TEST(SumTree, NeverReturnsAZeroLeafOrAPaddedIndex) {
       ASSERT_GT(values[i], 0.0);
     }
   }
+}
+
+TEST(SumTree, BatchedLookupsEqualSingleOnes) {
+  Rng rng(15);
+  for (const std::size_t m : kSizes) {
+    SumTree tree(m);
+    std::vector<double> values(m, 0.0);
+    for (std::size_t i = 0; i < m; ++i) values[i] = rng.bernoulli(0.3) ? 0.0 : rng.uniform(1e-6, 3.0);
+    values[m - 1] = 0.5;
+    for (std::size_t i = 0; i < m; ++i) tree.set(i, values[i]);
+    const double total = tree.total();
+    std::vector<double> u = {0.0, -1.0, std::nan(""), total, std::nextafter(total, 0.0),
+                             std::numeric_limits<double>::infinity()};
+    for (int q = 0; q < 200; ++q) u.push_back(rng.uniform01() * total);
+    std::vector<std::size_t> expected;
+    for (const double x : u) expected.push_back(tree.find_prefix(x));
+    std::vector<std::size_t> got(u.size());
+    tree.find_prefixes(u, got);
+    ASSERT_EQ(got, expected) << "m = " << m;
+  }
+  SumTree tree(4);
+  tree.set(0, 1.0);
+  std::vector<double> u(3);
+  std::vector<std::size_t> out(2);
+  EXPECT_THROW(tree.find_prefixes(u, out), std::invalid_argument);
 }
 
 TEST(SumTree, ClampsOutOfRangeQueriesToTheEnds) {

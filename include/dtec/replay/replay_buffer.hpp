@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <span>
+#include <vector>
 
 #include "dtec/replay/min_tree.hpp"
 #include "dtec/replay/replay_config.hpp"
@@ -90,6 +91,10 @@ private:
   MinTree min_;  // empty for kUniform
   double max_priority_ = 1.0;
   std::uint64_t sample_calls_ = 0;
+  // sample()'s scratch for the prioritised descents (sized by the first
+  // sample of a batch size; not state: never saved).
+  std::vector<double> queries_;
+  std::vector<std::size_t> slots_;
 };
 
 }  // namespace dtec::replay

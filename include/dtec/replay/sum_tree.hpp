@@ -36,6 +36,21 @@ public:
   /// positive value and an index < capacity. Throws std::logic_error when
   /// total() is not positive (nothing to sample).
   std::size_t find_prefix(double u) const;
+
+  /// leaves[b] = find_prefix(u[b]) for every b, with the same results, the
+  /// descents interleaved level by level so that their cache misses overlap
+  /// (a batch of B lookups in a tree larger than the caches costs about one
+  /// lookup's latency per level instead of B). Overwrites u (scratch).
+  /// Throws std::invalid_argument when the sizes differ, std::logic_error
+  /// as find_prefix does.
+  void find_prefixes(std::span<double> u, std::span<std::size_t> leaves) const;
+
+private:
+  /// u clamped into [0, total) (NaN → 0); throws when total ≤ 0.
+  double clamp_query(double u) const;
+  /// One level of a descent: from node j of level − 1 to its child that
+  /// holds u (u relative to node j's range on entry, to the child's after).
+  void descend(std::size_t level, std::size_t& j, double& u) const;
 };
 
 }  // namespace dtec::replay
