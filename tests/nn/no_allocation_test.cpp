@@ -133,5 +133,36 @@ TEST(NoAllocation, DdpgShapedStepAfterWarmUp) {
   }
 }
 
+/// The agent's path: backward_step (backward, Adam and the soft update fused,
+/// gradients in a per-thread scratch) and ∂Q/∂a alone from backward_input.
+TEST(NoAllocation, FusedStepAfterWarmUp) {
+  constexpr Eigen::Index kState = 57, kAction = 16, kBatch = 64;
+  Rng rng(2);
+  Mlp actor({kState, 256, 256, 256, kAction}, Activation::kTanh, rng);
+  Mlp critic({kState + kAction, 256, 256, 256, 1}, Activation::kIdentity, rng);
+  Mlp actor_target = actor, critic_target = critic;
+  MlpWorkspace actor_ws(actor, kBatch), critic_ws(critic, kBatch);
+  MlpGradients actor_grads(actor), critic_grads(critic);
+  Adam actor_adam(actor, AdamConfig{.learning_rate = 1e-4});
+  Adam critic_adam(critic, AdamConfig{.learning_rate = 1e-3});
+  Mlp::Matrix input(kState + kAction, kBatch), states(kState, kBatch);
+  fill(input, rng);
+  fill(states, rng);
+  Mlp::Matrix d_q = Mlp::Matrix::Constant(1, kBatch, 0.01f), d_action(kAction, kBatch);
+  const auto step = [&] {
+    critic.forward(input, critic_ws);
+    critic.backward_step(critic_ws, d_q, critic_grads, critic_adam, &critic_target, 0.01);
+    input.bottomRows(kAction) = actor.forward(states, actor_ws);
+    critic.forward(input, critic_ws);
+    critic.backward_input(critic_ws, d_q, d_action, kState);
+    actor.backward_step(actor_ws, d_action, actor_grads, actor_adam, &actor_target, 0.01);
+    return all_finite(actor) && all_finite(critic);
+  };
+  ASSERT_TRUE(step());  // warm-up: the per-thread scratch and packing buffers
+  AllocationCounter counter;
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(step());
+  EXPECT_EQ(counter.count(), 0) << "allocations in three fused steps";
+}
+
 }  // namespace
 }  // namespace dtec::nn
