@@ -117,6 +117,37 @@ void BM_Mlp_DdpgShapedUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_Mlp_DdpgShapedUpdate)->Unit(benchmark::kMicrosecond);
 
+/// The same update the way the agent runs it: backward, Adam and the soft
+/// update fused per network (backward_step), ∂Q/∂a alone from the critic,
+/// one workspace per network.
+void BM_Mlp_DdpgShapedUpdateFused(benchmark::State& state) {
+  Rng rng(1);
+  Mlp actor = make_net(0, rng), critic = make_net(1, rng);
+  Mlp actor_target = actor, critic_target = critic;
+  MlpWorkspace aws(actor, kBatch), cws(critic, kBatch);
+  MlpGradients ag(actor), cg(critic);
+  Adam aadam(actor, AdamConfig{.learning_rate = 1e-4}), cadam(critic, AdamConfig{.learning_rate = 1e-3});
+  const Mlp::Matrix s = random_matrix(kState, kBatch, rng), s2 = random_matrix(kState, kBatch, rng);
+  const Mlp::Matrix a = random_matrix(kAction, kBatch, rng), y = random_matrix(1, kBatch, rng);
+  const Mlp::Vector w = Mlp::Vector::Ones(kBatch);
+  Mlp::Matrix cin(kState + kAction, kBatch), dq(1, kBatch), da(kAction, kBatch);
+  for (auto _ : state) {
+    cin.topRows(kState) = s2;
+    cin.bottomRows(kAction) = actor_target.forward(s2, aws);
+    critic_target.forward(cin, cws);
+    cin.topRows(kState) = s;
+    cin.bottomRows(kAction) = a;
+    weighted_squared_error<float>(critic.forward(cin, cws), y, w, dq);
+    critic.backward_step(cws, dq, cg, cadam, &critic_target, 0.01);
+    cin.bottomRows(kAction) = actor.forward(s, aws);
+    critic.forward(cin, cws);
+    dq.setConstant(-1.0f / kBatch);
+    critic.backward_input(cws, dq, da, kState);
+    actor.backward_step(aws, da, ag, aadam, &actor_target, 0.01);
+  }
+}
+BENCHMARK(BM_Mlp_DdpgShapedUpdateFused)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace dtec::nn
 
