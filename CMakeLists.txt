@@ -56,6 +56,9 @@ if(dtec_march)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13
      AND dtec_march MATCHES "v4|native|avx512|sapphirerapids|icelake|skylake-avx512|cascadelake|tigerlake|znver4")
     target_compile_options(dtec_options INTERFACE -Wno-maybe-uninitialized)
+    if(DTEC_SANITIZE)  # the same bug, reported as definite under the sanitizers
+      target_compile_options(dtec_options INTERFACE -Wno-uninitialized)
+    endif()
   endif()
 endif()
 if(DTEC_SANITIZE)
