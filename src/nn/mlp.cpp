@@ -91,6 +91,8 @@ auto grads_of(BasicMlpGradients<Scalar>& grads) {
 /// One layer's weight and bias gradients, for backward_step: a buffer of
 /// this thread that grows to the largest layer it has seen (allocation in
 /// warm-up only). The bias starts on a 64-byte boundary after the weight.
+/// It is all zero between uses: zero when it grows, and Adam zeroes what it
+/// reads (nothing between the gradient product and Adam can throw).
 template <typename Scalar>
 class GradientScratch {
 public:
@@ -345,9 +347,13 @@ void BasicMlp<Scalar>::backward_step(Workspace& ws, const Eigen::Ref<const Matri
       },
       d_input, 0,
       [&](std::size_t l) {
-        adam.update_layer(l, layers_[l], scratch.weight(), scratch.bias(layers_[l].weight.size()), c,
-                          target != nullptr ? &target->layers_[l] : nullptr, tau);
-      });
+        // Adam leaves the scratch zero, so the next layer's gradient
+        // product adds into it without a zero fill.
+        adam.template update_layer<true>(l, layers_[l], scratch.weight(),
+                                         scratch.bias(layers_[l].weight.size()), c,
+                                         target != nullptr ? &target->layers_[l] : nullptr, tau);
+      },
+      /*gradients_zeroed=*/true);
 }
 
 template <typename Scalar>
@@ -368,7 +374,8 @@ template <typename Scalar>
 template <typename GradientsOf, typename AfterLayer>
 void BasicMlp<Scalar>::backward_impl(Workspace& ws, const Eigen::Ref<const Matrix>& d_output,
                                      GradientsOf&& gradients_of, Matrix* d_input,
-                                     Eigen::Index first_input, AfterLayer&& after_layer) const {
+                                     Eigen::Index first_input, AfterLayer&& after_layer,
+                                     bool gradients_zeroed) const {
   const Eigen::Index n = check_backward(ws, d_output);
   const detail::FlushDenormalsScope flush;
   const std::size_t num = layers_.size();
@@ -395,8 +402,9 @@ void BasicMlp<Scalar>::backward_impl(Workspace& ws, const Eigen::Ref<const Matri
     if constexpr (!std::is_same_v<std::decay_t<GradientsOf>, NoGradients>) {
       // ∂W_l = δ_l · x_lᵀ and ∂b_l = Σ_samples δ_l (summed over columns).
       auto [g_weight, g_bias] = gradients_of(l);
-      detail::assign_product<Scalar>(g_weight, delta, detail::Op::kPlain,
-                                     ws.activations_[l].leftCols(n), detail::Op::kTransposed);
+      if (!gradients_zeroed) g_weight.setZero();
+      detail::add_product<Scalar>(g_weight, delta, detail::Op::kPlain,
+                                  ws.activations_[l].leftCols(n), detail::Op::kTransposed);
       g_bias = delta.col(0);
       for (Eigen::Index j = 1; j < n; ++j) g_bias += delta.col(j);
     }
