@@ -68,10 +68,8 @@ detail::AdamCoefficients<Scalar> BasicAdam<Scalar>::begin_step(double scale) {
 }
 
 template <typename Scalar>
-template <bool kZeroGradient>
-void BasicAdam<Scalar>::update_layer(std::size_t l, Layer& params,
-                                     GradientPtr<kZeroGradient> grad_weight,
-                                     GradientPtr<kZeroGradient> grad_bias,
+void BasicAdam<Scalar>::update_layer(std::size_t l, Layer& params, const Scalar* grad_weight,
+                                     const Scalar* grad_bias,
                                      const detail::AdamCoefficients<Scalar>& c, Layer* target,
                                      double tau) {
   // θ' ← τθ + (1 − τ)θ' in the same pass for 0 < τ < 1; the end points are
@@ -79,10 +77,10 @@ void BasicAdam<Scalar>::update_layer(std::size_t l, Layer& params,
   const bool blend = target != nullptr && tau > 0.0 && tau < 1.0;
   const detail::PolyakCoefficients<Scalar> p{static_cast<Scalar>(tau),
                                              static_cast<Scalar>(1.0 - tau)};
-  detail::adam_kernel<Scalar, kZeroGradient>(params.weight.data(), grad_weight, m_[l].weight.data(),
+  detail::adam_kernel<Scalar>(params.weight.data(), grad_weight, m_[l].weight.data(),
                                              v_[l].weight.data(), params.weight.size(), c,
                                              blend ? target->weight.data() : nullptr, p);
-  detail::adam_kernel<Scalar, kZeroGradient>(params.bias.data(), grad_bias, m_[l].bias.data(),
+  detail::adam_kernel<Scalar>(params.bias.data(), grad_bias, m_[l].bias.data(),
                                              v_[l].bias.data(), params.bias.size(), c,
                                              blend ? target->bias.data() : nullptr, p);
   if (target != nullptr && tau == 1.0) {
@@ -104,7 +102,7 @@ void BasicAdam<Scalar>::step(BasicMlp<Scalar>& net, const BasicMlpGradients<Scal
   }
   const detail::AdamCoefficients<Scalar> c = begin_step(scale);
   for (std::size_t l = 0; l < m_.size(); ++l) {
-    update_layer<false>(l, net.layer(l), grads.layers[l].weight.data(), grads.layers[l].bias.data(),
+    update_layer(l, net.layer(l), grads.layers[l].weight.data(), grads.layers[l].bias.data(),
                         c, nullptr, 0.0);
   }
 }
@@ -124,11 +122,5 @@ void BasicAdam<Scalar>::set_state(std::uint64_t steps, std::vector<Layer> first_
 
 template class BasicAdam<float>;
 template class BasicAdam<double>;
-template void BasicAdam<float>::update_layer<true>(std::size_t, Layer&, float*, float*,
-                                                   const detail::AdamCoefficients<float>&, Layer*,
-                                                   double);
-template void BasicAdam<double>::update_layer<true>(std::size_t, Layer&, double*, double*,
-                                                    const detail::AdamCoefficients<double>&,
-                                                    Layer*, double);
 
 }  // namespace dtec::nn

@@ -1,8 +1,11 @@
 #include "gemm.hpp"
 
+#include "gemm_avx512.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 static_assert(EIGEN_VERSION_AT_LEAST(3, 4, 0) && !EIGEN_VERSION_AT_LEAST(3, 4, 90),
               "nn/gemm.cpp drives Eigen 3.4's internal GEMM; check level3_blocking and "
@@ -65,12 +68,14 @@ void gemm(Index m, Index n, Index k, const Scalar* a, Index lda, const Scalar* b
       m, n, k, a, lda, b, ldb, c, 1, ldc, Scalar(1), blocking, nullptr);
 }
 
-}  // namespace
+struct Shape {
+  Index m, n, k;
+};
 
+/// m, n, k of c += op_a(a)·op_b(b); a mismatch is a bug of the caller.
 template <typename Scalar>
-void add_product_impl(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const MatrixX<Scalar>>& a, Op op_a,
-                 const Eigen::Ref<const MatrixX<Scalar>>& b, Op op_b) {
-  const bool ta = op_a == Op::kTransposed, tb = op_b == Op::kTransposed;
+Shape product_shape(const Eigen::Ref<MatrixX<Scalar>>& c, const Eigen::Ref<const MatrixX<Scalar>>& a,
+                    bool ta, const Eigen::Ref<const MatrixX<Scalar>>& b, bool tb) {
   const Index m = c.rows(), n = c.cols();
   const Index k = ta ? a.rows() : a.cols();
   if ((ta ? a.cols() : a.rows()) != m || (tb ? b.cols() : b.rows()) != k ||
@@ -80,16 +85,35 @@ void add_product_impl(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const Matr
                            std::to_string(a.cols()) + ") op(" + std::to_string(b.rows()) + "x" +
                            std::to_string(b.cols()) + "))");
   }
+  return {m, n, k};
+}
+
+/// Vectors and tiny products go to Eigen's matrix-vector and coefficient-wise
+/// kernels (what its own product picks for these shapes).
+bool tiny(const Shape& s) { return s.m == 1 || s.n == 1 || s.m + s.n + s.k < 20; }
+
+template <typename Scalar>
+void add_product_impl(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const MatrixX<Scalar>>& a, Op op_a,
+                      const Eigen::Ref<const MatrixX<Scalar>>& b, Op op_b) {
+  const bool ta = op_a == Op::kTransposed, tb = op_b == Op::kTransposed;
+  const Shape shape = product_shape<Scalar>(c, a, ta, b, tb);
+  const Index m = shape.m, n = shape.n, k = shape.k;
   if (m == 0 || n == 0 || k == 0) return;
-  // Vectors and tiny products: Eigen's matrix-vector and coefficient-wise
-  // kernels (what its own product picks for these shapes).
-  if (m == 1 || n == 1 || m + n + k < 20) {
+  if (tiny(shape)) {
     if (!ta && !tb) c.noalias() += a * b;
     else if (ta && !tb) c.noalias() += a.transpose() * b;
     else if (!ta && tb) c.noalias() += a * b.transpose();
     else c.noalias() += a.transpose() * b.transpose();
     return;
   }
+#if defined(__AVX512F__)
+  if constexpr (std::is_same_v<Scalar, float>) {
+    // Our kernels read the weight operand in place (gemm_avx512.hpp).
+    if (!ta && !tb) return avx512::gemm_nn(m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride());
+    if (!ta && tb) return avx512::gemm_nt(m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride());
+    if (ta && !tb) return avx512::gemm_tn(m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride());
+  }
+#endif
   // A transposed column-major operand is the same memory read row-major.
   constexpr int kCol = Eigen::ColMajor, kRow = Eigen::RowMajor;
   const Scalar* pa = a.data();
@@ -101,6 +125,81 @@ void add_product_impl(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const Matr
   else gemm<Scalar, kRow, kRow>(m, n, k, pa, a.outerStride(), pb, b.outerStride(), pc, c.outerStride());
 }
 
+template <typename Scalar>
+void assign_product_impl(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const MatrixX<Scalar>>& a,
+                         Op op_a, const Eigen::Ref<const MatrixX<Scalar>>& b, Op op_b) {
+#if defined(__AVX512F__)
+  if constexpr (std::is_same_v<Scalar, float>) {
+    // The weight-gradient and transposed-weight products store without
+    // the zero fill.
+    const bool ta = op_a == Op::kTransposed, tb = op_b == Op::kTransposed;
+    if (ta != tb) {
+      const Shape s = product_shape<Scalar>(c, a, ta, b, tb);
+      if (s.m > 0 && s.n > 0 && s.k > 0 && !tiny(s)) {
+        if (ta) {
+          return avx512::gemm_tn(s.m, s.n, s.k, a.data(), a.outerStride(), b.data(),
+                                 b.outerStride(), c.data(), c.outerStride(), avx512::TnOut::kAssign);
+        }
+        return avx512::gemm_nt(s.m, s.n, s.k, a.data(), a.outerStride(), b.data(), b.outerStride(),
+                               c.data(), c.outerStride(), /*accumulate=*/false);
+      }
+    }
+  }
+#endif
+  c.setZero();
+  add_product_impl<Scalar>(c, a, op_a, b, op_b);
+}
+
+template <typename Scalar>
+void dense_forward_impl(Eigen::Ref<MatrixX<Scalar>> z, const Eigen::Ref<const MatrixX<Scalar>>& w,
+                        const Eigen::Ref<const MatrixX<Scalar>>& x, const VectorX<Scalar>& b,
+                        bool relu) {
+  if (b.size() != z.rows()) {
+    throw std::logic_error("nn dense_forward: bias of " + std::to_string(b.size()) + " for " +
+                           std::to_string(z.rows()) + " outputs");
+  }
+  const Shape s = product_shape<Scalar>(z, w, false, x, false);
+#if defined(__AVX512F__)
+  if constexpr (std::is_same_v<Scalar, float>) {
+    if (s.m > 0 && s.n > 0 && s.k > 0 && !tiny(s) && !avx512::few_rows(s.m, s.n)) {
+      return avx512::dense_forward(s.m, s.n, s.k, w.data(), w.outerStride(), x.data(),
+                                   x.outerStride(), b.data(), relu, z.data(), z.outerStride());
+    }
+  }
+#endif
+  // z ← b in every column, then the product adds into it (no zero fill).
+  for (Index j = 0; j < z.cols(); ++j) z.col(j) = b;
+  add_product_impl<Scalar>(z, w, Op::kPlain, x, Op::kPlain);
+  if (relu) z = z.cwiseMax(Scalar(0));
+}
+
+template <typename Scalar>
+void backward_delta_relu_impl(Eigen::Ref<MatrixX<Scalar>> d, const Eigen::Ref<const MatrixX<Scalar>>& w,
+                              const Eigen::Ref<const MatrixX<Scalar>>& delta,
+                              const Eigen::Ref<const MatrixX<Scalar>>& y) {
+  if (y.rows() != d.rows() || y.cols() != d.cols()) {
+    throw std::logic_error("nn backward_delta_relu: y is " + std::to_string(y.rows()) + "x" +
+                           std::to_string(y.cols()) + ", d " + std::to_string(d.rows()) + "x" +
+                           std::to_string(d.cols()));
+  }
+  const Shape s = product_shape<Scalar>(d, w, true, delta, false);
+#if defined(__AVX512F__)
+  if constexpr (std::is_same_v<Scalar, float>) {
+    if (s.m > 0 && s.n > 0 && s.k > 0 && !tiny(s)) {
+      return avx512::gemm_tn(s.m, s.n, s.k, w.data(), w.outerStride(), delta.data(),
+                             delta.outerStride(), d.data(), d.outerStride(),
+                             avx512::TnOut::kAssignReluMasked, y.data(), y.outerStride());
+    }
+  }
+#endif
+  (void)s;
+  assign_product_impl<Scalar>(d, w, Op::kTransposed, delta, Op::kPlain);
+  // δ ← δ ⊙ 1[y > 0]: the ReLU derivative read from the layer's output.
+  d = (y.array() > Scalar(0)).select(d, Scalar(0));
+}
+
+}  // namespace
+
 void gemm_add(Eigen::Ref<MatrixX<float>> c, const Eigen::Ref<const MatrixX<float>>& a, Op op_a,
               const Eigen::Ref<const MatrixX<float>>& b, Op op_b) {
   add_product_impl<float>(c, a, op_a, b, op_b);
@@ -109,6 +208,38 @@ void gemm_add(Eigen::Ref<MatrixX<float>> c, const Eigen::Ref<const MatrixX<float
 void gemm_add(Eigen::Ref<MatrixX<double>> c, const Eigen::Ref<const MatrixX<double>>& a, Op op_a,
               const Eigen::Ref<const MatrixX<double>>& b, Op op_b) {
   add_product_impl<double>(c, a, op_a, b, op_b);
+}
+
+void gemm_assign(Eigen::Ref<MatrixX<float>> c, const Eigen::Ref<const MatrixX<float>>& a, Op op_a,
+                 const Eigen::Ref<const MatrixX<float>>& b, Op op_b) {
+  assign_product_impl<float>(c, a, op_a, b, op_b);
+}
+
+void gemm_assign(Eigen::Ref<MatrixX<double>> c, const Eigen::Ref<const MatrixX<double>>& a, Op op_a,
+                 const Eigen::Ref<const MatrixX<double>>& b, Op op_b) {
+  assign_product_impl<double>(c, a, op_a, b, op_b);
+}
+
+void dense_forward(Eigen::Ref<MatrixX<float>> z, const Eigen::Ref<const MatrixX<float>>& w,
+                   const Eigen::Ref<const MatrixX<float>>& x, const VectorX<float>& b, bool relu) {
+  dense_forward_impl<float>(z, w, x, b, relu);
+}
+
+void dense_forward(Eigen::Ref<MatrixX<double>> z, const Eigen::Ref<const MatrixX<double>>& w,
+                   const Eigen::Ref<const MatrixX<double>>& x, const VectorX<double>& b, bool relu) {
+  dense_forward_impl<double>(z, w, x, b, relu);
+}
+
+void backward_delta_relu(Eigen::Ref<MatrixX<float>> d, const Eigen::Ref<const MatrixX<float>>& w,
+                         const Eigen::Ref<const MatrixX<float>>& delta,
+                         const Eigen::Ref<const MatrixX<float>>& y) {
+  backward_delta_relu_impl<float>(d, w, delta, y);
+}
+
+void backward_delta_relu(Eigen::Ref<MatrixX<double>> d, const Eigen::Ref<const MatrixX<double>>& w,
+                         const Eigen::Ref<const MatrixX<double>>& delta,
+                         const Eigen::Ref<const MatrixX<double>>& y) {
+  backward_delta_relu_impl<double>(d, w, delta, y);
 }
 
 }  // namespace dtec::nn::detail

@@ -1,5 +1,8 @@
 #pragma once
-/// The module's matrix product (internal): C += op(A)·op(B) on Eigen's GEMM
+/// The module's matrix products (internal): C += op(A)·op(B) and the fused
+/// forward and backward forms of a dense layer. Single precision on an
+/// AVX-512 build runs our kernels (gemm_avx512.hpp), which read the weights
+/// in place instead of packing them; everything else runs Eigen's GEMM
 /// kernel with fixed blocking and packing buffers that belong to the thread.
 #include <Eigen/Core>
 
@@ -13,7 +16,7 @@ enum class Op { kPlain, kTransposed };
 /// c += op_a(a) · op_b(b) for column-major c, a, b (blocks of column-major
 /// matrices bind without a copy); c must not alias a or b.
 ///
-/// Why not `c.noalias() += a * b`: Eigen's GEMM packs panels of both operands
+/// On the Eigen path (double, or a build without AVX-512): why not `c.noalias() += a * b`: Eigen's GEMM packs panels of both operands
 /// into scratch buffers and takes them from the heap once they exceed
 /// EIGEN_STACK_ALLOCATION_LIMIT (128 KiB): a 256×256 by 256×64 float product
 /// wants 320 KiB. Here the buffers are allocated once per thread and scalar
@@ -46,12 +49,36 @@ void add_product(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const MatrixX<S
   gemm_add(c, a, op_a, b, op_b);
 }
 
-/// c = op_a(a) · op_b(b): zero fill, then add_product.
+/// c = op_a(a) · op_b(b) (on AVX-512 a product with one operand transposed
+/// without the zero fill).
+void gemm_assign(Eigen::Ref<MatrixX<float>> c, const Eigen::Ref<const MatrixX<float>>& a, Op op_a,
+                 const Eigen::Ref<const MatrixX<float>>& b, Op op_b);
+void gemm_assign(Eigen::Ref<MatrixX<double>> c, const Eigen::Ref<const MatrixX<double>>& a, Op op_a,
+                 const Eigen::Ref<const MatrixX<double>>& b, Op op_b);
+
 template <typename Scalar>
 void assign_product(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const MatrixX<Scalar>>& a,
                     Op op_a, const Eigen::Ref<const MatrixX<Scalar>>& b, Op op_b) {
-  c.setZero();
-  add_product<Scalar>(c, a, op_a, b, op_b);
+  gemm_assign(c, a, op_a, b, op_b);
 }
+
+/// A hidden or output layer's forward product: z = w·x + b in every column,
+/// then ReLU if `relu` (a NaN stays NaN). On AVX-512 one pass of the
+/// kernel, which starts at the bias and applies the ReLU as it stores; else
+/// the bias fill, add_product and a ReLU pass. The same rounding either way:
+/// b first, then the products in index order.
+void dense_forward(Eigen::Ref<MatrixX<float>> z, const Eigen::Ref<const MatrixX<float>>& w,
+                   const Eigen::Ref<const MatrixX<float>>& x, const VectorX<float>& b, bool relu);
+void dense_forward(Eigen::Ref<MatrixX<double>> z, const Eigen::Ref<const MatrixX<double>>& w,
+                   const Eigen::Ref<const MatrixX<double>>& x, const VectorX<double>& b, bool relu);
+
+/// The δ of the layer below: d = (wᵀ·δ) ⊙ 1[y > 0], y the ReLU output that
+/// d belongs to (d's shape; d and y whole leading columns).
+void backward_delta_relu(Eigen::Ref<MatrixX<float>> d, const Eigen::Ref<const MatrixX<float>>& w,
+                         const Eigen::Ref<const MatrixX<float>>& delta,
+                         const Eigen::Ref<const MatrixX<float>>& y);
+void backward_delta_relu(Eigen::Ref<MatrixX<double>> d, const Eigen::Ref<const MatrixX<double>>& w,
+                         const Eigen::Ref<const MatrixX<double>>& delta,
+                         const Eigen::Ref<const MatrixX<double>>& y);
 
 }  // namespace dtec::nn::detail

@@ -11,10 +11,12 @@
 #include "dtec/nn/adam.hpp"
 #include "dtec/nn/polyak.hpp"
 #include "gemm.hpp"
+#include "gemm_avx512.hpp"
 #include "internal.hpp"
 #include "update_kernels.hpp"
 
 namespace dtec::nn {
+namespace avx512 = detail::avx512;
 
 const char* to_string(Activation activation) {
   switch (activation) {
@@ -59,21 +61,6 @@ void activate(Dst&& z, LayerActivation f) {
   }
 }
 
-/// z ← b in every column: the product then adds W·x into it (add_product),
-/// which gives exactly the rounding of (W·x) + b, without a zero fill and
-/// without a separate bias pass.
-template <typename Dst, typename Scalar>
-void broadcast_bias(Dst&& z, const VectorX<Scalar>& b) {
-  for (Eigen::Index j = 0; j < z.cols(); ++j) z.col(j) = b;
-}
-
-/// δ ← δ ⊙ 1[y > 0]: the ReLU derivative read from the layer's output.
-/// Both blocks are whole leading columns, hence one contiguous run each.
-template <typename Scalar>
-void relu_mask(Scalar* delta, const Scalar* y, Eigen::Index count) {
-  for (Eigen::Index i = 0; i < count; ++i) delta[i] = y[i] > Scalar(0) ? delta[i] : Scalar(0);
-}
-
 /// backward_impl's "no weight gradients" (backward_input).
 struct NoGradients {};
 NoGradients no_gradients() { return {}; }
@@ -91,8 +78,8 @@ auto grads_of(BasicMlpGradients<Scalar>& grads) {
 /// One layer's weight and bias gradients, for backward_step: a buffer of
 /// this thread that grows to the largest layer it has seen (allocation in
 /// warm-up only). The bias starts on a 64-byte boundary after the weight.
-/// It is all zero between uses: zero when it grows, and Adam zeroes what it
-/// reads (nothing between the gradient product and Adam can throw).
+/// The gradient product stores into it (assign_product), so its contents
+/// between uses do not matter.
 template <typename Scalar>
 class GradientScratch {
 public:
@@ -244,10 +231,10 @@ Eigen::Ref<const typename BasicMlp<Scalar>::Matrix> BasicMlp<Scalar>::forward(
   const LayerActivation last = layer_activation(output_activation_);
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     auto z = ws.activations_[l + 1].leftCols(n);
-    broadcast_bias(z, layers_[l].bias);
-    detail::add_product<Scalar>(z, layers_[l].weight, detail::Op::kPlain,
-                                ws.activations_[l].leftCols(n), detail::Op::kPlain);
-    activate(z, l + 1 == layers_.size() ? last : LayerActivation::kRelu);
+    const bool hidden = l + 1 < layers_.size();
+    detail::dense_forward(z, layers_[l].weight, ws.activations_[l].leftCols(n), layers_[l].bias,
+                          /*relu=*/hidden);
+    if (!hidden) activate(z, last);
   }
   ws.batch_ = n;
   return ws.output();
@@ -342,18 +329,24 @@ void BasicMlp<Scalar>::backward_step(Workspace& ws, const Eigen::Ref<const Matri
       ws, d_output,
       [&](std::size_t l) {
         const Layer& p = layers_[l];
+        // The products before Adam pull in what Adam then reads cold: the
+        // layer's moments and its target (the weights are read by them).
+        avx512::PrefetchQueue& queue = avx512::prefetch_queue();
+        queue.clear();
+        const std::size_t bytes = sizeof(Scalar) * static_cast<std::size_t>(p.weight.size());
+        queue.add(adam.m_[l].weight.data(), bytes);
+        queue.add(adam.v_[l].weight.data(), bytes);
+        if (target != nullptr) queue.add(target->layers_[l].weight.data(), bytes);
         return std::pair{Eigen::Map<Matrix>(scratch.weight(), p.weight.rows(), p.weight.cols()),
                          Eigen::Map<Vector>(scratch.bias(p.weight.size()), p.bias.size())};
       },
       d_input, 0,
       [&](std::size_t l) {
-        // Adam leaves the scratch zero, so the next layer's gradient
-        // product adds into it without a zero fill.
-        adam.template update_layer<true>(l, layers_[l], scratch.weight(),
+        adam.update_layer(l, layers_[l], scratch.weight(),
                                          scratch.bias(layers_[l].weight.size()), c,
                                          target != nullptr ? &target->layers_[l] : nullptr, tau);
-      },
-      /*gradients_zeroed=*/true);
+        avx512::prefetch_queue().clear();
+      });
 }
 
 template <typename Scalar>
@@ -374,8 +367,7 @@ template <typename Scalar>
 template <typename GradientsOf, typename AfterLayer>
 void BasicMlp<Scalar>::backward_impl(Workspace& ws, const Eigen::Ref<const Matrix>& d_output,
                                      GradientsOf&& gradients_of, Matrix* d_input,
-                                     Eigen::Index first_input, AfterLayer&& after_layer,
-                                     bool gradients_zeroed) const {
+                                     Eigen::Index first_input, AfterLayer&& after_layer) const {
   const Eigen::Index n = check_backward(ws, d_output);
   const detail::FlushDenormalsScope flush;
   const std::size_t num = layers_.size();
@@ -402,17 +394,15 @@ void BasicMlp<Scalar>::backward_impl(Workspace& ws, const Eigen::Ref<const Matri
     if constexpr (!std::is_same_v<std::decay_t<GradientsOf>, NoGradients>) {
       // ∂W_l = δ_l · x_lᵀ and ∂b_l = Σ_samples δ_l (summed over columns).
       auto [g_weight, g_bias] = gradients_of(l);
-      if (!gradients_zeroed) g_weight.setZero();
-      detail::add_product<Scalar>(g_weight, delta, detail::Op::kPlain,
-                                  ws.activations_[l].leftCols(n), detail::Op::kTransposed);
+      detail::assign_product<Scalar>(g_weight, delta, detail::Op::kPlain,
+                                     ws.activations_[l].leftCols(n), detail::Op::kTransposed);
       g_bias = delta.col(0);
       for (Eigen::Index j = 1; j < n; ++j) g_bias += delta.col(j);
     }
     if (l > 0) {
       // δ_{l−1} = (W_lᵀ δ_l) ⊙ ReLU'(z_{l−1}).
-      detail::assign_product<Scalar>(ws.deltas_[l - 1].leftCols(n), layers_[l].weight,
-                                     detail::Op::kTransposed, delta, detail::Op::kPlain);
-      relu_mask(ws.deltas_[l - 1].data(), ws.activations_[l].data(), sizes_[l] * n);
+      detail::backward_delta_relu(ws.deltas_[l - 1].leftCols(n), layers_[l].weight, delta,
+                                  ws.activations_[l].leftCols(n));
     } else if (d_input != nullptr) {
       const Eigen::Index rows = input_size() - first_input;
       d_input->resize(rows, n);

@@ -67,8 +67,8 @@ void polyak_kernel(Scalar* target, const Scalar* source, Eigen::Index n,
 /// would read m, v and θ again. The step is bound by memory traffic: the
 /// parameters, moments and targets of the update's nets are several times
 /// the L2 cache.
-template <typename Scalar, bool kZeroGradient = false>
-void adam_kernel(Scalar* theta, std::conditional_t<kZeroGradient, Scalar*, const Scalar*> g,
+template <typename Scalar>
+void adam_kernel(Scalar* theta, const Scalar* g,
                  Scalar* m, Scalar* v, Eigen::Index n, const AdamCoefficients<Scalar>& c,
                  Scalar* target, const PolyakCoefficients<Scalar>& p) {
   namespace ei = Eigen::internal;
@@ -82,7 +82,6 @@ void adam_kernel(Scalar* theta, std::conditional_t<kZeroGradient, Scalar*, const
   const Eigen::Index packed = n / kSize * kSize;
   for (Eigen::Index i = 0; i < packed; i += kSize) {
     const Packet gr = ei::ploadu<Packet>(g + i);
-    if constexpr (kZeroGradient) ei::pstoreu(g + i, ei::pzero(gr));
     // m ← β₁m + (1−β₁)g, v ← β₂v + (1−β₂)g², θ ← θ − α̂·m / (√v·c₂ + ε).
     const Packet mm = ei::pmadd(b1, ei::ploadu<Packet>(m + i), ei::pmul(g1, gr));
     const Packet vv = ei::pmadd(b2, ei::ploadu<Packet>(v + i), ei::pmul(g2, ei::pmul(gr, gr)));
@@ -97,7 +96,6 @@ void adam_kernel(Scalar* theta, std::conditional_t<kZeroGradient, Scalar*, const
   }
   for (Eigen::Index i = packed; i < n; ++i) {
     const Scalar gr = g[i];
-    if constexpr (kZeroGradient) g[i] = Scalar(0);
     m[i] = std::fma(c.beta1, m[i], c.g1 * gr);
     v[i] = std::fma(c.beta2, v[i], c.g2 * (gr * gr));
     theta[i] -= c.step_size * m[i] / std::fma(std::sqrt(v[i]), c.inv_sqrt_bc2, c.epsilon);

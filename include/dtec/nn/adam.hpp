@@ -76,17 +76,11 @@ private:
   /// Starts step t + 1 with gradient scale `scale` (clipping): t ← t + 1 and
   /// the step's coefficients.
   detail::AdamCoefficients<Scalar> begin_step(double scale);
-  /// Gradient pointer of update_layer: writable when it zeroes them.
-  template <bool kZeroGradient>
-  using GradientPtr = std::conditional_t<kZeroGradient, Scalar*, const Scalar*>;
   /// The update of layer l's tensors (and the soft update of the target's,
   /// if not null) with the coefficients of begin_step; the gradients are
-  /// shaped like the layer's weight and bias, and set to zero as they are
-  /// read when kZeroGradient (backward_step's scratch, which the next
-  /// layer's product then adds into without a zero fill).
-  template <bool kZeroGradient>
-  void update_layer(std::size_t l, Layer& params, GradientPtr<kZeroGradient> grad_weight,
-                    GradientPtr<kZeroGradient> grad_bias, const detail::AdamCoefficients<Scalar>& c,
+  /// shaped like the layer's weight and bias.
+  void update_layer(std::size_t l, Layer& params, const Scalar* grad_weight,
+                    const Scalar* grad_bias, const detail::AdamCoefficients<Scalar>& c,
                     Layer* target, double tau);
 
   AdamConfig config_;

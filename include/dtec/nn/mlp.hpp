@@ -144,12 +144,10 @@ private:
   /// [first_input, n_0) of ∂loss/∂input to d_input when it is not null;
   /// after_layer(l) runs once layer l's gradients and the δ of the layer
   /// below are computed (layer l's parameters are not read after that).
-  /// gradients_zeroed: the weight gradient destinations already hold zeros
-  /// (backward_step's scratch), so the product adds into them directly.
   template <typename GradientsOf, typename AfterLayer>
   void backward_impl(Workspace& ws, const Eigen::Ref<const Matrix>& d_output,
                      GradientsOf&& gradients_of, Matrix* d_input, Eigen::Index first_input,
-                     AfterLayer&& after_layer, bool gradients_zeroed = false) const;
+                     AfterLayer&& after_layer) const;
 
   std::vector<Eigen::Index> sizes_;
   Activation output_activation_;

@@ -1,0 +1,339 @@
+#include "gemm_avx512.hpp"
+
+#include <algorithm>
+
+namespace dtec::nn::detail::avx512 {
+
+void PrefetchQueue::add(const void* p, std::size_t bytes) {
+  if (count_ == kMaxRanges || bytes == 0) return;
+  const char* begin = static_cast<const char*>(p);
+  ranges_[count_++] = {begin, begin + bytes};
+}
+
+Index PrefetchQueue::lines_left() const {
+  Index lines = 0;
+  for (int r = next_; r < count_; ++r) lines += (ranges_[r].end - ranges_[r].begin + 63) / 64;
+  return lines;
+}
+
+const char* PrefetchQueue::take(Index lines, Index* got) {
+  while (next_ < count_ && ranges_[next_].begin >= ranges_[next_].end) ++next_;
+  if (next_ == count_ || lines <= 0) {
+    *got = 0;
+    return nullptr;
+  }
+  Range& r = ranges_[next_];
+  const Index have = (r.end - r.begin + 63) / 64;
+  *got = std::min(lines, have);
+  const char* p = r.begin;
+  r.begin += *got * 64;
+  return p;
+}
+
+PrefetchQueue& prefetch_queue() {
+  thread_local PrefetchQueue queue;
+  return queue;
+}
+
+}  // namespace dtec::nn::detail::avx512
+
+#if defined(__AVX512F__)
+
+#include <immintrin.h>
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace dtec::nn::detail::avx512 {
+
+namespace {
+
+constexpr Index kLanes = 16;
+
+/// Lanes [0, rows) of the last vector of a panel (rows in 1..16).
+__mmask16 tail_mask(Index rows) {
+  return rows >= kLanes ? static_cast<__mmask16>(0xFFFF)
+                        : static_cast<__mmask16>((1u << static_cast<unsigned>(rows)) - 1u);
+}
+
+/// How a register tile starts: from c, from zero, or from a bias per row.
+enum class Start { kC, kZero, kBias };
+
+/// One register tile: c(16·MV × NR) = start + Σ_p a(:, p) · b(p, :), over p
+/// in [0, k) in order, then ReLU if kRelu. Vector v of a's column p is at
+/// a + p·lda + 16v (the last one masked); b(p, j) is at b + p·sp + j·sj,
+/// broadcast. MV·NR accumulators, MV vectors of a and one broadcast stay in
+/// the 32 registers. Each step also pulls one line of the prefetch queue's
+/// share (pf, pf_lines) towards L2.
+template <int MV, int NR, Start S, bool kRelu>
+void tile(Index k, const float* a, Index lda, const float* b, Index sp, Index sj, float* c,
+          Index ldc, __mmask16 mask, const float* bias, const char* pf, Index pf_lines) {
+  __m512 acc[MV][NR];
+#pragma GCC unroll 8
+  for (int j = 0; j < NR; ++j) {
+#pragma GCC unroll 4
+    for (int v = 0; v < MV; ++v) {
+      if constexpr (S == Start::kC) {
+        const float* src = c + v * kLanes + j * ldc;
+        acc[v][j] = v + 1 == MV ? _mm512_maskz_loadu_ps(mask, src) : _mm512_loadu_ps(src);
+      } else if constexpr (S == Start::kBias) {
+        const float* src = bias + v * kLanes;
+        acc[v][j] = v + 1 == MV ? _mm512_maskz_loadu_ps(mask, src) : _mm512_loadu_ps(src);
+      } else {
+        acc[v][j] = _mm512_setzero_ps();
+      }
+    }
+  }
+  for (Index p = 0; p < k; ++p) {
+    if (p < pf_lines) _mm_prefetch(pf + 64 * p, _MM_HINT_T1);
+    const float* ap = a + p * lda;
+    __m512 av[MV];
+#pragma GCC unroll 4
+    for (int v = 0; v < MV; ++v) {
+      av[v] = v + 1 == MV ? _mm512_maskz_loadu_ps(mask, ap + v * kLanes) : _mm512_loadu_ps(ap + v * kLanes);
+    }
+    const float* bp = b + p * sp;
+#pragma GCC unroll 8
+    for (int j = 0; j < NR; ++j) {
+      const __m512 bj = _mm512_set1_ps(bp[j * sj]);
+#pragma GCC unroll 4
+      for (int v = 0; v < MV; ++v) acc[v][j] = _mm512_fmadd_ps(av[v], bj, acc[v][j]);
+    }
+  }
+#pragma GCC unroll 8
+  for (int j = 0; j < NR; ++j) {
+#pragma GCC unroll 4
+    for (int v = 0; v < MV; ++v) {
+      float* dst = c + v * kLanes + j * ldc;
+      // max(0, x) keeps a NaN x (and −0), as Eigen's cwiseMax(0) does. (The
+      // masked form: GCC 12's unmasked one reads an "undefined" vector.)
+      const __m512 out = kRelu ? _mm512_mask_max_ps(acc[v][j], static_cast<__mmask16>(0xFFFF),
+                                                    _mm512_setzero_ps(), acc[v][j])
+                               : acc[v][j];
+      if (v + 1 == MV) _mm512_mask_storeu_ps(dst, mask, out);
+      else _mm512_storeu_ps(dst, out);
+    }
+  }
+}
+
+using TileFn = void (*)(Index, const float*, Index, const float*, Index, Index, float*, Index,
+                        __mmask16, const float*, const char*, Index);
+
+/// tile<MV, NR, S, kRelu> for MV in 1..kMv, NR in 1..kNr, indexed [MV−1][NR−1].
+template <int kMv, int kNr, Start S, bool kRelu>
+struct TileTable {
+  std::array<std::array<TileFn, kNr>, kMv> fn{};
+  constexpr TileTable() { fill<1>(); }
+
+private:
+  template <int MV>
+  constexpr void fill() {
+    fill_row<MV, 1>();
+    if constexpr (MV < kMv) fill<MV + 1>();
+  }
+  template <int MV, int NR>
+  constexpr void fill_row() {
+    fn[MV - 1][NR - 1] = &tile<MV, NR, S, kRelu>;
+    if constexpr (NR < kNr) fill_row<MV, NR + 1>();
+  }
+};
+
+/// c(m×n) = start + a(m×k) · b, b(p, j) at b + p·sp + j·sj: column tiles of
+/// kNr outside, row panels of 16·kMv inside (the b tile stays in L1 while
+/// the panels of a stream through).
+template <int kMv, int kNr, Start S, bool kRelu = false>
+void drive(Index m, Index n, Index k, const float* a, Index lda, const float* b, Index sp,
+           Index sj, float* c, Index ldc, const float* bias = nullptr) {
+  static constexpr TileTable<kMv, kNr, S, kRelu> table;
+  constexpr Index kPanel = kLanes * kMv;
+  PrefetchQueue& queue = prefetch_queue();
+  Index tiles_left = ((n + kNr - 1) / kNr) * ((m + kPanel - 1) / kPanel);
+  for (Index j = 0; j < n; j += kNr) {
+    const Index nr = std::min<Index>(kNr, n - j);
+    for (Index i = 0; i < m; i += kPanel) {
+      const Index rows = std::min(kPanel, m - i);
+      const Index mv = (rows + kLanes - 1) / kLanes;
+      // Spread what is queued evenly over the tiles left, a line per step.
+      Index pf_lines = 0;
+      const char* pf = nullptr;
+      if (const Index left = queue.lines_left(); left > 0) {
+        pf = queue.take(std::min(k, (left + tiles_left - 1) / tiles_left), &pf_lines);
+      }
+      --tiles_left;
+      table.fn[mv - 1][nr - 1](k, a + i, lda, b + j * sj, sp, sj, c + i + j * ldc, ldc,
+                               tail_mask(rows - (mv - 1) * kLanes),
+                               bias != nullptr ? bias + i : nullptr, pf, pf_lines);
+    }
+  }
+}
+
+/// Rows r[0..15] of a 16×16 block become its columns, in place.
+[[gnu::always_inline]] inline void transpose16(__m512 r[16]) {
+  __m512 t[16];
+  for (int i = 0; i < 8; ++i) {
+    t[2 * i] = _mm512_unpacklo_ps(r[2 * i], r[2 * i + 1]);
+    t[2 * i + 1] = _mm512_unpackhi_ps(r[2 * i], r[2 * i + 1]);
+  }
+  for (int i = 0; i < 4; ++i) {
+    const __m512d a0 = _mm512_castps_pd(t[4 * i]), a1 = _mm512_castps_pd(t[4 * i + 1]);
+    const __m512d a2 = _mm512_castps_pd(t[4 * i + 2]), a3 = _mm512_castps_pd(t[4 * i + 3]);
+    r[4 * i] = _mm512_castpd_ps(_mm512_unpacklo_pd(a0, a2));
+    r[4 * i + 1] = _mm512_castpd_ps(_mm512_unpackhi_pd(a0, a2));
+    r[4 * i + 2] = _mm512_castpd_ps(_mm512_unpacklo_pd(a1, a3));
+    r[4 * i + 3] = _mm512_castpd_ps(_mm512_unpackhi_pd(a1, a3));
+  }
+  for (int i = 0; i < 4; ++i) {
+    t[i] = _mm512_shuffle_f32x4(r[i], r[i + 4], 0x88);
+    t[i + 4] = _mm512_shuffle_f32x4(r[i], r[i + 4], 0xdd);
+    t[i + 8] = _mm512_shuffle_f32x4(r[i + 8], r[i + 12], 0x88);
+    t[i + 12] = _mm512_shuffle_f32x4(r[i + 8], r[i + 12], 0xdd);
+  }
+  for (int i = 0; i < 8; ++i) {
+    r[i] = _mm512_shuffle_f32x4(t[i], t[i + 8], 0x88);
+    r[i + 8] = _mm512_shuffle_f32x4(t[i], t[i + 8], 0xdd);
+  }
+}
+
+/// What a transposition does with dst: store, add, or store where the ReLU
+/// output y (shaped like dst) is positive and zero elsewhere.
+enum class Out { kStore, kAdd, kReluMask };
+
+template <Out O>
+inline __m512 combine(const float* d, const float* y, __m512 x) {
+  if constexpr (O == Out::kAdd) return _mm512_add_ps(_mm512_loadu_ps(d), x);
+  if constexpr (O == Out::kReluMask) {
+    return _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(_mm512_loadu_ps(y), _mm512_setzero_ps(), _CMP_GT_OQ), x);
+  }
+  return x;
+}
+
+template <Out O>
+inline float combine(float d, float y, float x) {
+  if constexpr (O == Out::kAdd) return d + x;
+  if constexpr (O == Out::kReluMask) return y > 0.0f ? x : 0.0f;
+  return x;
+}
+
+/// dst(j, i) = src(i, j), combined per O, for src rows×cols (lds); y(j, i)
+/// at y + j + i·ldy (only kReluMask reads it).
+template <Out O>
+void transpose(Index rows, Index cols, const float* src, Index lds, float* dst, Index ldd,
+               const float* y = nullptr, Index ldy = 0) {
+  Index j0 = 0;
+  for (; j0 + kLanes <= cols; j0 += kLanes) {
+    Index i0 = 0;
+    for (; i0 + kLanes <= rows; i0 += kLanes) {
+      __m512 r[16];
+      for (int j = 0; j < 16; ++j) r[j] = _mm512_loadu_ps(src + i0 + (j0 + j) * lds);
+      transpose16(r);
+      for (int i = 0; i < 16; ++i) {
+        float* d = dst + j0 + (i0 + i) * ldd;
+        _mm512_storeu_ps(d, combine<O>(d, y + j0 + (i0 + i) * ldy, r[i]));
+      }
+    }
+    for (; i0 < rows; ++i0) {
+      for (Index j = j0; j < j0 + kLanes; ++j) {
+        float& d = dst[j + i0 * ldd];
+        d = combine<O>(d, O == Out::kReluMask ? y[j + i0 * ldy] : 0.0f, src[i0 + j * lds]);
+      }
+    }
+  }
+  for (; j0 < cols; ++j0) {
+    for (Index i = 0; i < rows; ++i) {
+      float& d = dst[j0 + i * ldd];
+      d = combine<O>(d, O == Out::kReluMask ? y[j0 + i * ldy] : 0.0f, src[i + j0 * lds]);
+    }
+  }
+}
+
+/// Scratch of this thread for the transposed products: an operand and a
+/// result. Grows to the largest product seen (allocation in warm-up only).
+struct Scratch {
+  std::vector<float, Eigen::aligned_allocator<float>> operand, result;
+  static float* ensure(std::vector<float, Eigen::aligned_allocator<float>>& v, Index size) {
+    if (static_cast<Index>(v.size()) < size) v.resize(static_cast<std::size_t>(size));
+    return v.data();
+  }
+};
+
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
+Index round_to_lanes(Index n) { return (n + kLanes - 1) / kLanes * kLanes; }
+
+/// drive() with the panel height that wastes least: 64 rows × 6 columns
+/// (10 loads per 24 FMAs) unless the rows split into whole 48-row panels
+/// (3 × 8); 256 rows as 5 panels of 48 would leave a 16-row panel that runs
+/// at half speed.
+template <Start S, bool kRelu = false>
+void drive_rows(Index m, Index n, Index k, const float* a, Index lda, const float* b, Index sp,
+                Index sj, float* c, Index ldc, const float* bias = nullptr) {
+  if (m % 48 == 0) drive<3, 8, S, kRelu>(m, n, k, a, lda, b, sp, sj, c, ldc, bias);
+  else drive<4, 6, S, kRelu>(m, n, k, a, lda, b, sp, sj, c, ldc, bias);
+}
+
+}  // namespace
+
+void gemm_nn(Index m, Index n, Index k, const float* a, Index lda, const float* b, Index ldb,
+             float* c, Index ldc) {
+  if (few_rows(m, n)) {
+    // cᵀ(n×m) = bᵀ · aᵀ: b transposed (small), a(j, p) broadcast in place.
+    Scratch& s = scratch();
+    const Index ldt = round_to_lanes(n);
+    float* bt = Scratch::ensure(s.operand, ldt * k);
+    float* ct = Scratch::ensure(s.result, ldt * m);
+    transpose<Out::kStore>(k, n, b, ldb, bt, ldt);
+    drive<4, 6, Start::kZero>(n, m, k, bt, ldt, a, /*sp=*/lda, /*sj=*/1, ct, ldt);
+    transpose<Out::kAdd>(n, m, ct, ldt, c, ldc);
+    return;
+  }
+  drive_rows<Start::kC>(m, n, k, a, lda, b, /*sp=*/1, /*sj=*/ldb, c, ldc);
+}
+
+void dense_forward(Index m, Index n, Index k, const float* w, Index ldw, const float* x, Index ldx,
+                   const float* bias, bool relu, float* z, Index ldz) {
+  if (relu) drive_rows<Start::kBias, true>(m, n, k, w, ldw, x, 1, ldx, z, ldz, bias);
+  else drive_rows<Start::kBias, false>(m, n, k, w, ldw, x, 1, ldx, z, ldz, bias);
+}
+
+void gemm_nt(Index m, Index n, Index k, const float* a, Index lda, const float* b, Index ldb,
+             float* c, Index ldc, bool accumulate) {
+  if (few_rows(m, n)) {
+    // cᵀ(n×m) = b · aᵀ: the same kernel with the operands swapped.
+    Scratch& s = scratch();
+    const Index ldt = round_to_lanes(n);
+    float* ct = Scratch::ensure(s.result, ldt * m);
+    drive_rows<Start::kZero>(n, m, k, b, ldb, a, /*sp=*/lda, /*sj=*/1, ct, ldt);
+    if (accumulate) transpose<Out::kAdd>(n, m, ct, ldt, c, ldc);
+    else transpose<Out::kStore>(n, m, ct, ldt, c, ldc);
+    return;
+  }
+  if (accumulate) drive_rows<Start::kC>(m, n, k, a, lda, b, /*sp=*/ldb, /*sj=*/1, c, ldc);
+  else drive_rows<Start::kZero>(m, n, k, a, lda, b, /*sp=*/ldb, /*sj=*/1, c, ldc);
+}
+
+void gemm_tn(Index m, Index n, Index k, const float* a, Index lda, const float* b, Index ldb,
+             float* c, Index ldc, TnOut out, const float* y, Index ldy) {
+  Scratch& s = scratch();
+  // bᵀ (n×k) and cᵀ (n×m), leading dimension n rounded up to whole vectors.
+  const Index ldt = round_to_lanes(n);
+  float* bt = Scratch::ensure(s.operand, ldt * k);
+  float* ct = Scratch::ensure(s.result, ldt * m);
+  transpose<Out::kStore>(k, n, b, ldb, bt, ldt);
+  // cᵀ = bᵀ · a: vectors along the batch (n), a(p, i) broadcast in place.
+  drive<4, 6, Start::kZero>(n, m, k, bt, ldt, a, /*sp=*/1, /*sj=*/lda, ct, ldt);
+  switch (out) {
+    case TnOut::kAdd: transpose<Out::kAdd>(n, m, ct, ldt, c, ldc); break;
+    case TnOut::kAssign: transpose<Out::kStore>(n, m, ct, ldt, c, ldc); break;
+    case TnOut::kAssignReluMasked: transpose<Out::kReluMask>(n, m, ct, ldt, c, ldc, y, ldy); break;
+  }
+}
+
+}  // namespace dtec::nn::detail::avx512
+
+#endif  // __AVX512F__
