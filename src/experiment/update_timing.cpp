@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -45,40 +47,79 @@ std::unique_ptr<agent::DdpgAgent> make_update_ready_agent(const AgentConfig& con
   return agent;
 }
 
-double median_update_ms(const AgentConfig& config, replay::ReplayKind kind, int users,
-                        const UpdateTimingOptions& options) {
-  options.validate();
-  const auto agent = make_update_ready_agent(config, kind, users, options.seed);
-  for (int i = 0; i < options.warmup; ++i) agent->update();
-  std::vector<double> ms(static_cast<std::size_t>(options.repetitions));
-  for (double& t : ms) {
-    const auto start = std::chrono::steady_clock::now();
-    const agent::UpdateStats u = agent->update();
-    const auto stop = std::chrono::steady_clock::now();
-    if (!u.updated) throw std::logic_error("median_update_ms: the agent did not train");
-    t = std::chrono::duration<double, std::milli>(stop - start).count();
-  }
+namespace {
+
+/// Wall time of one update in milliseconds.
+double timed_update_ms(agent::DdpgAgent& agent) {
+  const auto start = std::chrono::steady_clock::now();
+  const agent::UpdateStats u = agent.update();
+  const auto stop = std::chrono::steady_clock::now();
+  if (!u.updated) throw std::logic_error("update timing: the agent did not train");
+  return std::chrono::duration<double, std::milli>(stop - start).count();
+}
+
+double median(std::vector<double> ms) {
   const auto mid = ms.begin() + static_cast<std::ptrdiff_t>(ms.size() / 2);
   std::nth_element(ms.begin(), mid, ms.end());
   if (ms.size() % 2 == 1) return *mid;
   return 0.5 * (*mid + *std::max_element(ms.begin(), mid));
 }
 
+/// Updates timed in a row before the next entry's turn (table_iv_timings).
+constexpr int kBlock = 10;
+
+}  // namespace
+
+double median_update_ms(const AgentConfig& config, replay::ReplayKind kind, int users,
+                        const UpdateTimingOptions& options) {
+  options.validate();
+  const auto agent = make_update_ready_agent(config, kind, users, options.seed);
+  for (int i = 0; i < options.warmup; ++i) agent->update();
+  std::vector<double> ms(static_cast<std::size_t>(options.repetitions));
+  for (double& t : ms) t = timed_update_ms(*agent);
+  return median(std::move(ms));
+}
+
 nlohmann::json table_iv_timings(const Config& config, const UpdateTimingOptions& options) {
   options.validate();
   const AgentConfig& agent = config.agent.profile(options.profile);
   using replay::ReplayKind;
-  const double fper4 = median_update_ms(agent, ReplayKind::kFreshness, 4, options);
+  // The six entries take turns, kBlock updates each, until each has
+  // `repetitions`: a busy spell of the machine then falls on all of them
+  // alike instead of on whichever entry was running, which keeps the ratios
+  // between entries (PER vs uniform, K = 16 vs 2) meaningful on a shared
+  // machine. Within a block the agent's data stays in cache as in a run.
+  struct Entry {
+    ReplayKind kind;
+    int users;
+    std::unique_ptr<agent::DdpgAgent> agent;
+    std::vector<double> ms;
+  };
+  std::vector<Entry> entries;
+  for (const auto& [kind, users] : {std::pair{ReplayKind::kUniform, 4}, {ReplayKind::kPrioritized, 4},
+                                    {ReplayKind::kFreshness, 4}, {ReplayKind::kFreshness, 2},
+                                    {ReplayKind::kFreshness, 8}, {ReplayKind::kFreshness, 16}}) {
+    entries.push_back({kind, users, make_update_ready_agent(agent, kind, users, options.seed), {}});
+    entries.back().ms.reserve(static_cast<std::size_t>(options.repetitions));
+  }
+  for (Entry& e : entries) {
+    for (int i = 0; i < options.warmup; ++i) e.agent->update();
+  }
+  for (int done = 0; done < options.repetitions; done += kBlock) {
+    const int block = std::min(kBlock, options.repetitions - done);
+    for (Entry& e : entries) {
+      for (int i = 0; i < block; ++i) e.ms.push_back(timed_update_ms(*e.agent));
+    }
+  }
   nlohmann::json out;
   out["update_ms"] = {
-      {"cddpg", median_update_ms(agent, ReplayKind::kUniform, 4, options)},
-      {"per-cddpg", median_update_ms(agent, ReplayKind::kPrioritized, 4, options)},
-      {"fper-cddpg", fper4},
+      {"cddpg", median(entries[0].ms)},
+      {"per-cddpg", median(entries[1].ms)},
+      {"fper-cddpg", median(entries[2].ms)},
   };
   nlohmann::json by_users = nlohmann::json::object();
-  for (const int k : {2, 4, 8, 16}) {
-    by_users[std::to_string(k)] =
-        k == 4 ? fper4 : median_update_ms(agent, ReplayKind::kFreshness, k, options);
+  for (const Entry& e : entries) {
+    if (e.kind == ReplayKind::kFreshness) by_users[std::to_string(e.users)] = median(e.ms);
   }
   out["fper_cddpg_update_ms_by_users"] = by_users;
   out["settings"] = {
@@ -92,6 +133,7 @@ nlohmann::json table_iv_timings(const Config& config, const UpdateTimingOptions&
       {"warmup", options.warmup},
       {"threads", 1},
       {"statistic", "median"},
+      {"interleaved_block", kBlock},
   };
   return out;
 }

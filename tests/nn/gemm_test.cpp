@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../../src/nn/gemm.hpp"
+#include "../../src/nn/gemm_avx512.hpp"
 
 namespace dtec::nn {
 namespace {
@@ -178,6 +179,28 @@ TYPED_TEST(GemmTest, ResultDependsOnTheShapesOnly) {
       }
     }
   }
+}
+
+TEST(PrefetchQueue, HandsOutEveryLineOfItsRangesOnceInOrder) {
+  detail::avx512::PrefetchQueue queue;
+  alignas(64) static char a[64 * 5], b[64 * 2 + 1];
+  queue.add(a, sizeof a);
+  queue.add(b, sizeof b);  // 2 lines and a byte: 3 lines
+  queue.add(b, 0);         // empty ranges are ignored
+  EXPECT_EQ(queue.lines_left(), 8);
+  Index got = 0;
+  EXPECT_EQ(queue.take(3, &got), a);
+  EXPECT_EQ(got, 3);
+  EXPECT_EQ(queue.take(10, &got), a + 3 * 64);  // the rest of a, not into b
+  EXPECT_EQ(got, 2);
+  EXPECT_EQ(queue.lines_left(), 3);
+  EXPECT_EQ(queue.take(3, &got), b);
+  EXPECT_EQ(got, 3);
+  EXPECT_EQ(queue.take(1, &got), nullptr);
+  EXPECT_EQ(got, 0);
+  queue.add(a, 64);
+  queue.clear();
+  EXPECT_EQ(queue.lines_left(), 0);
 }
 
 }  // namespace

@@ -57,7 +57,9 @@ double median_update_ms(const AgentConfig& config, replay::ReplayKind kind, int 
 /// first object is at K = 4 (the paper's table), whatever
 /// config.system.users says: the configuration gives the profile's network
 /// sizes and hyper-parameters, the user counts are the table's. The FPER
-/// entry at K = 4 is one measurement, reported in both objects.
+/// entry at K = 4 is one measurement, reported in both objects. The entries
+/// are timed in turns of 10 updates each (settings.interleaved_block), so
+/// that a busy spell of a shared machine falls on all of them alike.
 nlohmann::json table_iv_timings(const Config& config, const UpdateTimingOptions& options);
 
 }  // namespace dtec::experiment
