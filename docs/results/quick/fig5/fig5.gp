@@ -27,7 +27,7 @@ set title '(b) QoE and horizon-fairness QoE'
 set ylabel 'average QoE per user'
 set y2label 'hfQoE'
 set yrange [0:18.5329366]
-set y2range [0.95:1.005]
+set y2range [0.9:1.005]
 plot 'fig5.dat' using 6:7:xtic(1) lc rgb '#009E73' title 'QoE', '' using 0:8:9 axes x1y2 with yerrorbars pt 7 ps 1.3 lc rgb '#D00000' title 'hfQoE'
 unset multiplot
 set output
@@ -59,7 +59,7 @@ set title '(b) QoE and horizon-fairness QoE'
 set ylabel 'average QoE per user'
 set y2label 'hfQoE'
 set yrange [0:18.5329366]
-set y2range [0.95:1.005]
+set y2range [0.9:1.005]
 plot 'fig5.dat' using 6:7:xtic(1) lc rgb '#009E73' title 'QoE', '' using 0:8:9 axes x1y2 with yerrorbars pt 7 ps 1.3 lc rgb '#D00000' title 'hfQoE'
 unset multiplot
 set output
