@@ -167,6 +167,7 @@ void dense_forward_impl(Eigen::Ref<MatrixX<Scalar>> z, const Eigen::Ref<const Ma
     }
   }
 #endif
+  (void)s;  // the shape check alone without AVX-512
   // z ← b in every column, then the product adds into it (no zero fill).
   for (Index j = 0; j < z.cols(); ++j) z.col(j) = b;
   add_product_impl<Scalar>(z, w, Op::kPlain, x, Op::kPlain);
@@ -192,7 +193,7 @@ void backward_delta_relu_impl(Eigen::Ref<MatrixX<Scalar>> d, const Eigen::Ref<co
     }
   }
 #endif
-  (void)s;
+  (void)s;  // the shape check alone without AVX-512
   assign_product_impl<Scalar>(d, w, Op::kTransposed, delta, Op::kPlain);
   // δ ← δ ⊙ 1[y > 0]: the ReLU derivative read from the layer's output.
   d = (y.array() > Scalar(0)).select(d, Scalar(0));
