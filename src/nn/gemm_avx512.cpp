@@ -231,7 +231,9 @@ void transpose(Index rows, Index cols, const float* src, Index lds, float* dst, 
       transpose16(r);
       for (int i = 0; i < 16; ++i) {
         float* d = dst + j0 + (i0 + i) * ldd;
-        _mm512_storeu_ps(d, combine<O>(d, y + j0 + (i0 + i) * ldy, r[i]));
+        // y exists only for kReluMask (no pointer arithmetic on a null y).
+        const float* yi = O == Out::kReluMask ? y + j0 + (i0 + i) * ldy : nullptr;
+        _mm512_storeu_ps(d, combine<O>(d, yi, r[i]));
       }
     }
     for (; i0 < rows; ++i0) {
