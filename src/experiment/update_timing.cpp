@@ -58,7 +58,7 @@ double timed_update_ms(agent::DdpgAgent& agent) {
   return std::chrono::duration<double, std::milli>(stop - start).count();
 }
 
-double median(std::vector<double> ms) {
+double median(std::vector<double> ms) {  // by value: nth_element reorders
   const auto mid = ms.begin() + static_cast<std::ptrdiff_t>(ms.size() / 2);
   std::nth_element(ms.begin(), mid, ms.end());
   if (ms.size() % 2 == 1) return *mid;
@@ -69,16 +69,6 @@ double median(std::vector<double> ms) {
 constexpr int kBlock = 10;
 
 }  // namespace
-
-double median_update_ms(const AgentConfig& config, replay::ReplayKind kind, int users,
-                        const UpdateTimingOptions& options) {
-  options.validate();
-  const auto agent = make_update_ready_agent(config, kind, users, options.seed);
-  for (int i = 0; i < options.warmup; ++i) agent->update();
-  std::vector<double> ms(static_cast<std::size_t>(options.repetitions));
-  for (double& t : ms) t = timed_update_ms(*agent);
-  return median(std::move(ms));
-}
 
 nlohmann::json table_iv_timings(const Config& config, const UpdateTimingOptions& options) {
   options.validate();

@@ -92,6 +92,12 @@ Shape product_shape(const Eigen::Ref<MatrixX<Scalar>>& c, const Eigen::Ref<const
 /// kernels (what its own product picks for these shapes).
 bool tiny(const Shape& s) { return s.m == 1 || s.n == 1 || s.m + s.n + s.k < 20; }
 
+/// Whether a single-precision product of this shape runs on our AVX-512
+/// kernels (not empty, not tiny).
+[[maybe_unused]] bool on_kernels(const Shape& s) {
+  return s.m > 0 && s.n > 0 && s.k > 0 && !tiny(s);
+}
+
 template <typename Scalar>
 void add_product_impl(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const MatrixX<Scalar>>& a, Op op_a,
                       const Eigen::Ref<const MatrixX<Scalar>>& b, Op op_b) {
@@ -135,7 +141,7 @@ void assign_product_impl(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const M
     const bool ta = op_a == Op::kTransposed, tb = op_b == Op::kTransposed;
     if (ta != tb) {
       const Shape s = product_shape<Scalar>(c, a, ta, b, tb);
-      if (s.m > 0 && s.n > 0 && s.k > 0 && !tiny(s)) {
+      if (on_kernels(s)) {
         if (ta) {
           return avx512::gemm_tn(s.m, s.n, s.k, a.data(), a.outerStride(), b.data(),
                                  b.outerStride(), c.data(), c.outerStride(), avx512::TnOut::kAssign);
@@ -161,7 +167,7 @@ void dense_forward_impl(Eigen::Ref<MatrixX<Scalar>> z, const Eigen::Ref<const Ma
   const Shape s = product_shape<Scalar>(z, w, false, x, false);
 #if defined(__AVX512F__)
   if constexpr (std::is_same_v<Scalar, float>) {
-    if (s.m > 0 && s.n > 0 && s.k > 0 && !tiny(s) && !avx512::few_rows(s.m, s.n)) {
+    if (on_kernels(s) && !avx512::few_rows(s.m, s.n)) {
       return avx512::dense_forward(s.m, s.n, s.k, w.data(), w.outerStride(), x.data(),
                                    x.outerStride(), b.data(), relu, z.data(), z.outerStride());
     }
@@ -186,7 +192,7 @@ void backward_delta_relu_impl(Eigen::Ref<MatrixX<Scalar>> d, const Eigen::Ref<co
   const Shape s = product_shape<Scalar>(d, w, true, delta, false);
 #if defined(__AVX512F__)
   if constexpr (std::is_same_v<Scalar, float>) {
-    if (s.m > 0 && s.n > 0 && s.k > 0 && !tiny(s)) {
+    if (on_kernels(s)) {
       return avx512::gemm_tn(s.m, s.n, s.k, w.data(), w.outerStride(), delta.data(),
                              delta.outerStride(), d.data(), d.outerStride(),
                              avx512::TnOut::kAssignReluMasked, y.data(), y.outerStride());

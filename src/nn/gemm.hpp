@@ -16,7 +16,8 @@ enum class Op { kPlain, kTransposed };
 /// c += op_a(a) · op_b(b) for column-major c, a, b (blocks of column-major
 /// matrices bind without a copy); c must not alias a or b.
 ///
-/// On the Eigen path (double, or a build without AVX-512): why not `c.noalias() += a * b`: Eigen's GEMM packs panels of both operands
+/// On the Eigen path (double, or a build without AVX-512), why not
+/// `c.noalias() += a * b`: Eigen's GEMM packs panels of both operands
 /// into scratch buffers and takes them from the heap once they exceed
 /// EIGEN_STACK_ALLOCATION_LIMIT (128 KiB): a 256×256 by 256×64 float product
 /// wants 320 KiB. Here the buffers are allocated once per thread and scalar
@@ -65,8 +66,8 @@ void assign_product(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const Matrix
 /// A hidden or output layer's forward product: z = w·x + b in every column,
 /// then ReLU if `relu` (a NaN stays NaN). On AVX-512 one pass of the
 /// kernel, which starts at the bias and applies the ReLU as it stores; else
-/// the bias fill, add_product and a ReLU pass. The same rounding either way:
-/// b first, then the products in index order.
+/// the bias fill, add_product and a ReLU pass (which round differently:
+/// each path is deterministic for its shapes).
 void dense_forward(Eigen::Ref<MatrixX<float>> z, const Eigen::Ref<const MatrixX<float>>& w,
                    const Eigen::Ref<const MatrixX<float>>& x, const VectorX<float>& b, bool relu);
 void dense_forward(Eigen::Ref<MatrixX<double>> z, const Eigen::Ref<const MatrixX<double>>& w,

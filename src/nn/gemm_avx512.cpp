@@ -26,7 +26,8 @@ const char* PrefetchQueue::take(Index lines, Index* got) {
   const Index have = (r.end - r.begin + 63) / 64;
   *got = std::min(lines, have);
   const char* p = r.begin;
-  r.begin += *got * 64;
+  // The last line may be partial: stop at the range's end, not past it.
+  r.begin = *got == have ? r.end : r.begin + *got * 64;
   return p;
 }
 

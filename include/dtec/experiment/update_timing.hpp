@@ -43,12 +43,6 @@ std::unique_ptr<agent::DdpgAgent> make_update_ready_agent(const AgentConfig& con
                                                           replay::ReplayKind kind, int users,
                                                           std::uint64_t seed);
 
-/// Median wall time in milliseconds of one update() of a
-/// make_update_ready_agent(config, kind, users, seed) agent, over
-/// options.repetitions updates after options.warmup untimed ones.
-double median_update_ms(const AgentConfig& config, replay::ReplayKind kind, int users,
-                        const UpdateTimingOptions& options);
-
 /// Table IV's rows as measured here:
 ///   {"update_ms": {"cddpg": x, "per-cddpg": x, "fper-cddpg": x},   // K = 4
 ///    "fper_cddpg_update_ms_by_users": {"2": x, "4": x, "8": x, "16": x},
