@@ -1,5 +1,5 @@
 // `dtec eval --config FILE --slot FILE`: one slot of the model, JSON in and
-// out (SPEC section 7). The slot reader is src/cli/slot_input.cpp.
+// out (docs/eval.md). The slot reader is src/cli/slot_input.cpp.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -48,7 +48,7 @@ void add_eval_command(CLI::App& app) {
   auto config = std::make_shared<std::string>();
   auto slot = std::make_shared<std::string>();
   cmd->add_option("--config", *config, "configuration file (TOML)")->required()->check(non_empty());
-  cmd->add_option("--slot", *slot, "slot description (JSON, SPEC section 7)")
+  cmd->add_option("--slot", *slot, "slot description (JSON; docs/eval.md)")
       ->required()
       ->check(non_empty());
   cmd->callback([config, slot] { run_eval(*config, *slot); });

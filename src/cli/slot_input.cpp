@@ -1,4 +1,4 @@
-// The slot JSON reader of `dtec eval` (SPEC section 7). Every field is
+// The slot JSON reader of `dtec eval` (docs/eval.md). Every field is
 // validated and a bad one is named by its JSON path.
 #include "dtec/cli/slot_input.hpp"
 

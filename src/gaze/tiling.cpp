@@ -1,4 +1,4 @@
-// Gaze → FoV tile → attention levels of a GoP (SPEC section 3).
+// Gaze → FoV tile → attention levels of a GoP (docs/gaze.md, "Tiling").
 #include <algorithm>
 #include <bit>
 #include <cmath>

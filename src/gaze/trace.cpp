@@ -1,5 +1,5 @@
 // Long attention traces: random concatenation of (viewer, video) files per
-// user, cut into GoPs, each GoP turned into N_{k,a} (SPEC section 3).
+// user, cut into GoPs, each GoP turned into N_{k,a} (docs/gaze.md).
 #include <algorithm>
 #include <string>
 

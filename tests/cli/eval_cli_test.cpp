@@ -1,4 +1,4 @@
-// `dtec eval` (SPEC section 7): the documented output, and one clear
+// `dtec eval` (docs/eval.md): the documented output, and one clear
 // message with exit code 2 for every kind of bad input.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "../support/run_command.hpp"
 
@@ -14,6 +15,17 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+/// `s` as one word for /bin/sh, whatever it holds (spaces, quotes, `$`).
+std::string shell_quoted(const std::string& s) {
+  std::string out = "'";
+  for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+/// The binary and the paper's configuration, quoted for the shell.
+std::string dtec_command() { return shell_quoted(test::dtec_binary()); }
+std::string paper_toml() { return shell_quoted(test::source_dir() + "/configs/paper.toml"); }
 
 class EvalCli : public ::testing::Test {
 protected:
@@ -36,8 +48,8 @@ protected:
   test::CommandResult eval_text(const std::string& text) {
     const fs::path f = dir_ / "slot.json";
     std::ofstream(f) << text;
-    return test::run_command(test::dtec_binary() + " eval --config " + test::source_dir() +
-                             "/configs/paper.toml --slot " + f.string());
+    return test::run_command(dtec_command() + " eval --config " + paper_toml() + " --slot " +
+                             shell_quoted(f.string()));
   }
   fs::path dir_;
 };
@@ -56,6 +68,37 @@ TEST_F(EvalCli, TableIIIFirstSlot) {
                 u["t_download_s"].get<double>() + u["t_render_s"].get<double>(), 1e-12);
     for (const char* key : {"rate_bps", "gop_bits", "qoe"}) EXPECT_TRUE(u.contains(key));
   }
+}
+
+// The example of docs/eval.md, run as the doc shows it: the committed file
+// is Table III's first slot at 2K with uniform shares, and its output is
+// the one printed there.
+TEST_F(EvalCli, CommittedExampleMatchesTheDocs) {
+  const fs::path example = fs::path(test::source_dir()) / "configs/examples/slot-table3.json";
+  EXPECT_EQ(json::parse(test::slurp(example)), table3_slot());
+  const auto r = test::run_command(dtec_command() + " eval --config " + paper_toml() +
+                                   " --slot " + shell_quoted(example.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json out = json::parse(r.output);
+  EXPECT_EQ(out.size(), 3u) << out.dump();
+  EXPECT_NEAR(out["qoe_sum"].get<double>(), 52.36, 0.005);
+  EXPECT_EQ(out["qoe_penalties"].get<int>(), 0);
+  // docs/eval.md: per user T_k (ms) and QoE_k, to the digits it discusses.
+  const double t_total_ms[4] = {129.9, 125.5, 121.3, 120.2};
+  const double qoe[4] = {16.363, 13.558, 12.156, 10.285};
+  ASSERT_EQ(out["users"].size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const json& u = out["users"][k];
+    EXPECT_EQ(u.size(), 8u) << u.dump();
+    EXPECT_TRUE(u["delivered"].get<bool>()) << k;
+    EXPECT_NEAR(u["gop_bits"].get<double>(), 1415577600.0, 1e-3) << k;
+    EXPECT_NEAR(u["t_total_s"].get<double>() * 1e3, t_total_ms[k], 0.05) << k;
+    EXPECT_NEAR(u["qoe"].get<double>(), qoe[k], 5e-4) << k;
+    EXPECT_NEAR(u["psnr_db"].get<double>(), 3.0103, 1e-4) << k;
+  }
+  EXPECT_NEAR(out["users"][0]["t_download_s"].get<double>(), 0.0380, 5e-5);
+  EXPECT_NEAR(out["users"][0]["t_render_s"].get<double>(), 0.0919, 5e-5);
+  EXPECT_NEAR(out["users"][0]["rate_bps"].get<double>(), 1.2417e8, 1e4);
 }
 
 TEST_F(EvalCli, RateBelowBiasGivesNullLatencyAndNoDelivery) {
@@ -120,14 +163,14 @@ TEST_F(EvalCli, BrokenFilesExitTwo) {
   EXPECT_NE(r.output.find("slot.json:3: invalid JSON"), std::string::npos) << r.output;
   r = eval_text("");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  r = test::run_command(test::dtec_binary() + " eval --config " + test::source_dir() +
-                        "/configs/paper.toml --slot " + dir_.string());
+  r = test::run_command(dtec_command() + " eval --config " + paper_toml() + " --slot " +
+                        shell_quoted(dir_.string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("is a directory"), std::string::npos) << r.output;
-  r = test::run_command(test::dtec_binary() + " eval --config /nonexistent.toml --slot x.json");
+  r = test::run_command(dtec_command() + " eval --config /nonexistent.toml --slot x.json");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("/nonexistent.toml: no such file"), std::string::npos) << r.output;
-  r = test::run_command(test::dtec_binary() + " eval --slot x.json");
+  r = test::run_command(dtec_command() + " eval --slot x.json");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("--config"), std::string::npos) << r.output;
 }

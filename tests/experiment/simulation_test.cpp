@@ -42,8 +42,8 @@ TEST(Simulation, DeterministicForASeed) {
 }
 
 TEST(Simulation, TwoKBaselineDeliversAndMatchesThePapersLevel) {
-  // SPEC: the 2K baseline's reward "fluctuates around 53" (Fig. 4 text),
-  // with delivery ≥ 0.99 under the default calibration.
+  // The paper's Fig. 4 text: the 2K baseline's reward "fluctuates around
+  // 53"; our calibration target: delivery ≥ 0.99 (docs/model.md).
   const Config c = default_config();
   const auto r = run_policy(c, "avg2k", 20, 1);
   double reward = 0, delivery = 0;

@@ -196,8 +196,8 @@ void print(const char* label, const Stats& s) {
   std::printf("; 1<=N3<=3 and 4<=N2<=13 in %.1f%%\n", 100.0 * in_range / s.gops);
 }
 
-// The default tiling must give Table III-like distributions (SPEC section
-// 3): 1–3 tiles at level 3, roughly 4–13 at level 2. 4 users × 5000 slots =
+// The default tiling must give Table III-like distributions (docs/gaze.md):
+// 1–3 tiles at level 3, roughly 4–13 at level 2. 4 users × 5000 slots =
 // 20000 GoPs of the default configuration.
 TEST(SyntheticDistribution, DefaultChebyshevMatchesTableIII) {
   const Config c = default_config();

@@ -1,4 +1,4 @@
-// The rendering calibration of SPEC section 2 (numbers in docs/model.md):
+// The rendering calibration (docs/model.md, "Rendering calibration"):
 // on Table III's first slot with uniform allocation, mean gain and no bias,
 // the 2K baseline's worst user sits at 125–135 ms and the top resolutions
 // miss T_th for the farthest user, so the deadline binds.

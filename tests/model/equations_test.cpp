@@ -1,4 +1,4 @@
-// Each equation against values worked out by hand here (SPEC section 2).
+// Each equation against values worked out by hand here (docs/equations.md).
 #include "dtec/model/equations.hpp"
 
 #include <gtest/gtest.h>
@@ -38,7 +38,7 @@ TEST(Qoe, HandValue) {
 }
 
 TEST(Qoe, TableIIIFirstSlotTwoKBaselineSumsTo5236) {
-  // SPEC section 2's calibration anchor: Σ_k QoE_k = 52.36.
+  // The calibration anchor (docs/model.md): Σ_k QoE_k = 52.36.
   const gaze::TileCounts users[4] = {{0, 13, 3}, {4, 11, 1}, {7, 8, 1}, {11, 4, 1}};
   const double b = tile_bits(4.0 / 9.0, kBmax);
   double sum = 0;

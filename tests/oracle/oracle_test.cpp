@@ -179,9 +179,9 @@ TEST(Oracle, UserThatCannotMeetTheDeadlineGetsNothing) {
 }
 
 TEST(Oracle, TableIIIFirstSlotPutsEveryUserAtTheTop) {
-  // SPEC section 5: mean gain and no bias, the best possible allocation
-  // gives a QoE sum of about 54.3 (all users at the top of their ranges,
-  // bandwidth and CPU moved to the heavy users).
+  // Our validation target (docs/oracle.md): with mean gain and no bias, the
+  // best possible allocation (all users at the top of their ranges,
+  // bandwidth and CPU moved to the heavy users) gives a QoE sum of about 54.3.
   const Config c = test::oracle_config(4);
   const model::SystemParams p(c.system);
   SlotTruth t(4);

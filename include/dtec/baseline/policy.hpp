@@ -1,6 +1,6 @@
 #pragma once
 /// Policies that choose an allocation from what the twin knows, and the two
-/// baselines of Section IV-C / SPEC section 5.
+/// baselines of Section IV-C (docs/model.md, "Baselines").
 #include <iosfwd>
 #include <memory>
 #include <string_view>

@@ -1,5 +1,5 @@
 #pragma once
-/// The slot JSON of `dtec eval` (SPEC section 7): one slot's inputs per user.
+/// The slot JSON of `dtec eval` (docs/eval.md): one slot's inputs per user.
 /// Read strictly: every field is validated against the configuration and a
 /// bad one is an InputError naming the file and the JSON path (or line).
 #include <array>

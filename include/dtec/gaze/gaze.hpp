@@ -1,5 +1,5 @@
 #pragma once
-/// Gaze data → attention levels (SPEC section 3): the Xu et al. (CVPR 2018)
+/// Gaze data → attention levels (docs/gaze.md): the Xu et al. (CVPR 2018)
 /// text format, a synthetic generator writing that format, long-trace
 /// assembly by random concatenation, tiling to N_{k,a} per GoP, and a binary
 /// cache of the result. Knows nothing of the network model or of RL.

@@ -88,8 +88,8 @@ struct OracleOptions {
   int max_hfqoe_evaluations = 1000;
   /// Also allow a user the 2K baseline's stream (r = twok_resolution at every
   /// level, outside the adaptive ranges at levels 1 and 3), so that the
-  /// oracle bounds avg2k slot by slot too. Off: the problem, the
-  /// resolution ranges only (what a learner's action space covers).
+  /// oracle bounds avg2k slot by slot too. Off: the resolution ranges
+  /// only (what a learner's action space covers).
   bool twok_stream = false;
   /// The 2K stream's resolution (baseline.twok_resolution; OraclePolicy sets it).
   double twok_resolution = 4.0 / 9.0;

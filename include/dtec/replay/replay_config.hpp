@@ -21,7 +21,7 @@ struct ReplayConfig {
   ReplayKind kind = ReplayKind::kFreshness;  ///< variant; the paper's proposal is FPER
   double beta1 = 0.9;                    ///< β1, degree of prioritisation ∈ [0, 1] (config: alpha)
   double beta2 = 0.8;                    ///< β2, importance-sampling correction ∈ [0, 1] (config: beta)
-  double beta2_final = 0.8;              ///< β2 after annealing ∈ [0, 1] (config: beta_final)
+  double beta2_final = 0.8;              ///< β2 after annealing ∈ [0, 1] (no config key: = beta)
   /// Sample calls over which β2 moves linearly from beta2 to beta2_final and
   /// then stays there; 0 = no annealing (the paper: constant β2).
   std::uint64_t beta2_anneal_steps = 0;

@@ -1,5 +1,5 @@
 #pragma once
-/// The digital twins (SPEC section 4): the users' DTs D_k = {N_{k,a}, QoE_k}
+/// The digital twins (docs/model.md): the users' DTs D_k = {N_{k,a}, QoE_k}
 /// and the DTEC D_e = {R_k, f_k, hfQoE} with its bias estimates. What the
 /// twin cannot know: the current slot's fading gain and the current true
 /// biases. It predicts with a gain estimate (E[h] = 1 by default) and the

@@ -25,9 +25,9 @@ public:
   explicit RunFailure(const std::string& message) : std::runtime_error(message) {}
 };
 
-/// Exit codes shared by every command: SPEC section 7's 0, 1 and 2, and 3
-/// for a run that failed (docs/reliability.md), so that a sweep can tell
-/// "this setting diverged" from "fix the input" and "report a bug".
+/// Exit codes shared by every command: 0 success, 1 internal error, 2 bad
+/// input, 3 a run that failed (docs/reliability.md), so that a sweep can
+/// tell "this setting diverged" from "fix the input" and "report a bug".
 enum ExitCode : int { kExitOk = 0, kExitInternal = 1, kExitBadInput = 2, kExitRunFailed = 3 };
 
 }  // namespace dtec

@@ -1,6 +1,6 @@
 #pragma once
-/// The physical world: the ground truth the twins drift away from (SPEC
-/// section 4). True attention data, a fresh Rayleigh power gain every slot,
+/// The physical world: the ground truth the twins drift away from
+/// (docs/model.md). True attention data, a fresh Rayleigh power gain every slot,
 /// and true biases that drift: the real rate is (1 − ρ_R,k)·R_k (eq. 5) and
 /// the real CPU (1 − ρ_f,k)·f_k. Drift model: docs/model.md.
 #include <cstdint>
