@@ -5,8 +5,10 @@
 #   scripts/slurm-local.sh up       install slurm-wlm if missing, write a
 #                                   configuration, start munged, slurmctld and
 #                                   slurmd, wait until the node is idle
-#   scripts/slurm-local.sh down     stop exactly what `up` started (by PID) and
-#                                   remove everything it created
+#   scripts/slurm-local.sh down     stop exactly what `up` started (by PID and
+#                                   start time), wait until those processes
+#                                   have exited and been reaped, and remove
+#                                   everything `up` created
 #   scripts/slurm-local.sh status   exit 0 and print the node if up, 3 if not
 #   scripts/slurm-local.sh env      print `export SLURM_CONF=...` for callers:
 #                                   eval "$(scripts/slurm-local.sh env)"
@@ -21,6 +23,14 @@
 # The only lasting change is the installed packages (and the users munge and
 # slurm that they create); `down` leaves those.
 #
+# Each daemon runs in the foreground (munged -F, slurmctld -D, slurmd -D) as
+# the child of a small keeper shell of its own (in its own session, so the
+# caller's terminal signals reach neither) that waits on it: the daemon is
+# reaped the moment it exits, whatever PID 1 does with orphans. `down` returns
+# only once each daemon's PID is gone from /proc (a zombie still counts as
+# there, as it does for pgrep); it then waits a few seconds at most for the
+# keepers, which PID 1 reaps (a note, not a failure, if it has not).
+#
 # Both `up` and `down` are idempotent. Must run as root (it installs
 # packages, runs munged as the munge user and the Slurm daemons as root).
 #
@@ -30,7 +40,7 @@
 #   DTEC_SLURM_PORT     slurmctld port; slurmd uses PORT+1 [6817]
 set -euo pipefail
 
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+here=$(cd -- "$(dirname -- "${BASH_SOURCE[0]}")" && pwd)
 state_dir=${DTEC_SLURM_STATE:-/tmp/dtec-slurm}
 state_file=$state_dir/state
 timeout=${DTEC_SLURM_TIMEOUT:-60}
@@ -46,32 +56,62 @@ usage() {
 }
 
 # --- state ------------------------------------------------------------------
-# The state file holds KEY=VALUE lines: DIR, then MUNGED_PID, SLURMCTLD_PID,
-# SLURMD_PID as each daemon starts. It is parsed, never sourced.
-DIR='' MUNGED_PID='' SLURMCTLD_PID='' SLURMD_PID=''
+# The state file holds KEY=VALUE lines: DIR, then for each daemon D (MUNGED,
+# SLURMCTLD, SLURMD) as it starts D_PID, D_START (its start time, field 22 of
+# /proc/PID/stat: with the PID it names one process, zombie or not, and never a
+# recycled PID), D_KEEPER and D_KEEPER_START (its keeper shell). It is parsed,
+# never sourced.
+DIR=''
+declare -A S=()
 
 load_state() {
-  DIR='' MUNGED_PID='' SLURMCTLD_PID='' SLURMD_PID=''
+  DIR=''
+  S=()
   [ -f "$state_file" ] || return 1
   local k v
   while IFS='=' read -r k v; do
     case $k in
       DIR) DIR=$v ;;
-      MUNGED_PID) MUNGED_PID=$v ;;
-      SLURMCTLD_PID) SLURMCTLD_PID=$v ;;
-      SLURMD_PID) SLURMD_PID=$v ;;
+      MUNGED_* | SLURMCTLD_* | SLURMD_*) S[$k]=$v ;;
     esac
   done <"$state_file"
   return 0
 }
 
-record() { echo "$1=$2" >>"$state_file"; }
+record() { S[$1]=$2; echo "$1=$2" >>"$state_file"; }
 
-# ours PID NAME: PID is alive, is NAME, and was started on our directory (its
-# command line names a file in $DIR), so a recycled PID is never mistaken.
+# recorded NAME FIELD: the recorded FIELD (PID, START, KEEPER, KEEPER_START)
+# of the daemon NAME, or empty.
+recorded() { echo "${S[${1^^}_$2]:-}"; }
+
+# proc_stat PID: ps_state, ps_ppid and ps_start of PID from /proc/PID/stat
+# (fails if there is no such process, not even a zombie).
+ps_state='' ps_ppid='' ps_start=''
+proc_stat() {
+  local line f
+  [ -n "$1" ] || return 1
+  read -r line 2>/dev/null <"/proc/$1/stat" || return 1
+  read -r -a f <<<"${line##*) }"
+  ps_state=${f[0]} ps_ppid=${f[1]} ps_start=${f[19]}
+}
+
+# exists PID START: that very process is still in /proc (running, exiting or a
+# zombie not yet reaped).
+exists() { [ -n "$2" ] && proc_stat "$1" && [ "$ps_start" = "$2" ]; }
+
+# running PID START: exists and is not a zombie.
+running() { exists "$1" "$2" && [ "$ps_state" != Z ]; }
+
+# ours NAME: the daemon NAME is running, is NAME, is the process we started
+# (start time) and was started on our directory (its command line names a file
+# in $DIR). (A state file of an older slurm-local.sh has no start time: then
+# the name and the command line alone.)
 ours() {
-  local pid=$1 name=$2 comm cmdline
+  local name=$1 pid start comm cmdline
+  pid=$(recorded "$name" PID) start=$(recorded "$name" START)
   [ -n "$pid" ] && [ -n "$DIR" ] || return 1
+  proc_stat "$pid" && [ "$ps_state" != Z ] || return 1
+  [ -z "$start" ] || [ "$ps_start" = "$start" ] || return 1
   comm=$(cat "/proc/$pid/comm" 2>/dev/null) || return 1
   [ "$comm" = "$name" ] || return 1
   cmdline=$(tr '\0' ' ' <"/proc/$pid/cmdline" 2>/dev/null) || return 1
@@ -79,35 +119,66 @@ ours() {
   return 1
 }
 
-all_up() {
-  ours "$MUNGED_PID" munged && ours "$SLURMCTLD_PID" slurmctld && ours "$SLURMD_PID" slurmd
-}
+all_up() { ours munged && ours slurmctld && ours slurmd; }
 
 slurm() { SLURM_CONF=$DIR/slurm.conf "$@"; }
 
 # --- stopping ---------------------------------------------------------------
-# stop PID NAME: TERM, wait up to 15 s, then KILL.
+# wait_gone SECONDS PID START: poll until that process has left /proc.
+wait_gone() {
+  local n=$(($1 * 10)) i
+  for ((i = 0; i < n; i++)); do
+    exists "$2" "$3" || return 0
+    sleep 0.1
+  done
+  ! exists "$2" "$3"
+}
+
+# stop NAME: TERM, wait up to 15 s, then KILL; return once the process is gone
+# from /proc, reaped, not merely exiting or a zombie.
 stop() {
-  local pid=$1 name=$2 i
-  ours "$pid" "$name" || return 0
+  local name=$1 pid start
+  pid=$(recorded "$name" PID) start=$(recorded "$name" START)
+  [ -n "$pid" ] || return 0
+  if [ -z "$start" ]; then
+    # An older state file: identify it the old way, then by its start time.
+    ours "$name" || return 0
+    proc_stat "$pid" || return 0
+    start=$ps_start
+  fi
+  exists "$pid" "$start" || return 0
   kill -TERM "$pid" 2>/dev/null || true
-  for ((i = 0; i < 150; i++)); do
-    ours "$pid" "$name" || { say "stopped $name (pid $pid)"; return 0; }
-    sleep 0.1
-  done
-  say "$name (pid $pid) did not stop after TERM within 15 s; sending KILL"
-  kill -KILL "$pid" 2>/dev/null || true
-  for ((i = 0; i < 50; i++)); do
-    ours "$pid" "$name" || return 0
-    sleep 0.1
-  done
+  if wait_gone 15 "$pid" "$start"; then say "stopped $name (pid $pid)"; return 0; fi
+  if [ "$ps_state" != Z ]; then
+    say "$name (pid $pid) did not stop after TERM within 15 s; sending KILL"
+    kill -KILL "$pid" 2>/dev/null || true
+    if wait_gone 5 "$pid" "$start"; then say "killed $name (pid $pid)"; return 0; fi
+  fi
+  if [ "$ps_state" = Z ]; then
+    die "$name (pid $pid) has exited but is still a zombie: its parent (pid $ps_ppid, $(cat "/proc/$ps_ppid/comm" 2>/dev/null || echo '?')) has not reaped it"
+  fi
   die "could not stop $name (pid $pid)"
+}
+
+# wait_reaped PID:START...: wait up to 5 s until those processes (already
+# stopped: keepers, leftovers) are gone from /proc. PID 1 reaps what was
+# orphaned, on this kind of machine up to about a second late; one it never
+# reaps is only noted, since nothing of ours can reap it.
+wait_reaped() {
+  local i x left
+  for ((i = 0; i <= 50; i++)); do
+    left=''
+    for x in "$@"; do exists "${x%%:*}" "${x#*:}" && left+=" ${x%%:*}"; done
+    [ -n "$left" ] || return 0
+    [ "$i" -lt 50 ] && sleep 0.1
+  done
+  say "note: not yet reaped by their parent after 5 s (zombies, harmless):$left"
 }
 
 # Job steps (slurmstepd) outlive slurmd, so cancel every job first and wait
 # until none is left on the node.
 cancel_jobs() {
-  ours "$SLURMCTLD_PID" slurmctld || return 0
+  ours slurmctld || return 0
   local jobs i
   jobs=$(slurm squeue -h -o %i 2>/dev/null || true)
   [ -n "$jobs" ] || return 0
@@ -115,7 +186,7 @@ cancel_jobs() {
   # shellcheck disable=SC2086
   slurm scancel $jobs 2>/dev/null || true
   # Without slurmd the jobs cannot finish: stop_leftovers ends their steps.
-  ours "$SLURMD_PID" slurmd || return 0
+  ours slurmd || return 0
   for ((i = 0; i < timeout * 10; i++)); do
     [ -z "$(slurm squeue -h -o %i 2>/dev/null || true)" ] && return 0
     sleep 0.1
@@ -183,6 +254,9 @@ alive() {
   [ "${st%% *}" != Z ]
 }
 
+# What down has stopped and waits on at the end (wait_reaped): PID:START.
+stopped=()
+
 stop_leftovers() {
   local pids pid i left
   pids=$(leftovers)
@@ -191,6 +265,7 @@ stop_leftovers() {
   pids=$(with_descendants $pids)
   for pid in $pids; do
     say "stopping leftover $(cat "/proc/$pid/comm" 2>/dev/null || echo process) (pid $pid)"
+    if proc_stat "$pid"; then stopped+=("$pid:$ps_start"); fi
     kill -TERM "$pid" 2>/dev/null || true
   done
   for ((i = 0; i < 50; i++)); do
@@ -224,10 +299,21 @@ do_down() {
     return 0
   fi
   cancel_jobs
-  stop "$SLURMD_PID" slurmd
-  stop "$SLURMCTLD_PID" slurmctld
-  stop "$MUNGED_PID" munged
+  stop slurmd
+  stop slurmctld
+  stop munged
+  # Each keeper exits as soon as it has reaped its daemon (so it is no
+  # leftover); PID 1 reaps the keeper.
+  local name kpid kstart i
+  stopped=()
+  for name in slurmd slurmctld munged; do
+    kpid=$(recorded "$name" KEEPER) kstart=$(recorded "$name" KEEPER_START)
+    if [ -z "$kpid" ] || [ -z "$kstart" ]; then continue; fi
+    stopped+=("$kpid:$kstart")
+    for ((i = 0; i < 50; i++)); do running "$kpid" "$kstart" || break; sleep 0.1; done
+  done
   stop_leftovers
+  wait_reaped "${stopped[@]}"
   remove_dir
   rm -f -- "$state_file"
   rmdir -- "$state_dir" 2>/dev/null || true
@@ -262,15 +348,15 @@ fail_up() {
 # wait_for WHAT CMD...: poll CMD every 0.1 s until it succeeds; fail with the
 # logs after $timeout s, or as soon as a daemon we started has died.
 wait_for() {
-  local what=$1 i
+  local what=$1 i name pid
   shift
   for ((i = 0; i < timeout * 10; i++)); do
     if "$@" >/dev/null 2>&1; then return 0; fi
-    # (kill -0: our own children, just started; `ours` would fail until
-    # they have exec'd.)
-    if [ -n "$MUNGED_PID" ] && ! kill -0 "$MUNGED_PID" 2>/dev/null; then fail_up "munged exited while waiting for $what"; fi
-    if [ -n "$SLURMCTLD_PID" ] && ! kill -0 "$SLURMCTLD_PID" 2>/dev/null; then fail_up "slurmctld exited while waiting for $what"; fi
-    if [ -n "$SLURMD_PID" ] && ! kill -0 "$SLURMD_PID" 2>/dev/null; then fail_up "slurmd exited while waiting for $what"; fi
+    # (running, not ours: a daemon may not have exec'd yet.)
+    for name in munged slurmctld slurmd; do
+      pid=$(recorded "$name" PID)
+      [ -z "$pid" ] || running "$pid" "$(recorded "$name" START)" || fail_up "$name exited while waiting for $what"
+    done
     sleep 0.1
   done
   fail_up "timed out after ${timeout} s waiting for $what"
@@ -337,6 +423,39 @@ EOF
   : >"$DIR/plugstack.conf"
 }
 
+# The keeper shell, run as `setsid bash -c "$keeper" dtec-keeper OUT CMD...`
+# (OUT and CMD are arguments, never part of the script). In a session of its
+# own and with none of the caller's files open (so no caller's pipe stays
+# open), it starts CMD, a daemon in the foreground, in / with stdout and
+# stderr to OUT; then, deaf to HUP, INT, TERM and PIPE (the daemon keeps the
+# default actions), it prints "KEEPER_PID DAEMON_PID" and waits on the daemon:
+# the daemon is reaped the moment it exits, and the keeper exits with it.
+# shellcheck disable=SC2016  # expanded by the keeper, not here
+keeper='out=$1
+shift
+for f in /proc/self/fd/*; do n=${f##*/}; [ "$n" -gt 2 ] && exec {n}>&-; done
+cd / || exit 1
+"$@" </dev/null >"$out" 2>&1 &
+trap "" HUP INT TERM PIPE
+echo "$$ $!"
+exec >/dev/null
+wait "$!"'
+
+# start_daemon NAME CMD...: start CMD under its keeper; record both.
+start_daemon() {
+  local name=$1 key=${1^^} kpid='' pid=''
+  shift
+  read -r kpid pid < <(setsid bash -c "$keeper" dtec-keeper "$DIR/$name.out" "$@" </dev/null 2>/dev/null) || true
+  if [ -z "$pid" ] || [ -z "$kpid" ]; then fail_up "could not start $name"; fi
+  record "${key}_PID" "$pid"
+  # (A start time read fails only if it is gone already: wait_for says so.)
+  if proc_stat "$pid"; then record "${key}_START" "$ps_start"; fi
+  if proc_stat "$kpid"; then
+    record "${key}_KEEPER" "$kpid"
+    record "${key}_KEEPER_START" "$ps_start"
+  fi
+}
+
 do_up() {
   [ "$(id -u)" -eq 0 ] || die "must run as root (munged runs as the munge user, the slurm daemons as root)"
   if load_state; then
@@ -346,7 +465,8 @@ do_up() {
     fi
     say "stale state in $state_file (a daemon is gone); cleaning it up first"
     do_down
-    DIR='' MUNGED_PID='' SLURMCTLD_PID='' SLURMD_PID=''
+    DIR=''
+    S=()
   fi
 
   install_slurm
@@ -379,36 +499,26 @@ do_up() {
   chmod 0400 "$DIR/munge/munge.key"
   write_conf "$host"
 
-  # Each daemon gets a session of its own (setsid), so that the caller's
-  # terminal signals do not reach it: only `down` stops it. setsid and
-  # setpriv both exec, so $! is the daemon's own PID.
-  setsid setpriv --reuid=munge --regid=munge --init-groups \
+  start_daemon munged setpriv --reuid=munge --regid=munge --init-groups \
     munged -F --socket="$DIR/munge/munge.socket.2" --key-file="$DIR/munge/munge.key" \
     --pid-file="$DIR/munge/munged.pid" --log-file="$DIR/munged.log" \
-    --seed-file="$DIR/munge/munged.seed" \
-    </dev/null >"$DIR/munged.out" 2>&1 &
-  MUNGED_PID=$!
-  record MUNGED_PID "$MUNGED_PID"
+    --seed-file="$DIR/munge/munged.seed"
   wait_for "munged's socket" munge_works
 
-  setsid slurmctld -D -f "$DIR/slurm.conf" </dev/null >"$DIR/slurmctld.out" 2>&1 &
-  SLURMCTLD_PID=$!
-  record SLURMCTLD_PID "$SLURMCTLD_PID"
+  start_daemon slurmctld slurmctld -D -f "$DIR/slurm.conf"
   wait_for "slurmctld to answer" slurm sinfo -h
 
-  setsid slurmd -D -f "$DIR/slurm.conf" -N "$host" </dev/null >"$DIR/slurmd.out" 2>&1 &
-  SLURMD_PID=$!
-  record SLURMD_PID "$SLURMD_PID"
+  start_daemon slurmd slurmd -D -f "$DIR/slurm.conf" -N "$host"
   wait_for "node $host to be idle" node_idle
   trap - INT TERM
 
   say "up: node $host idle, $(slurm sinfo -h -o '%c CPUs, %m MB') ($DIR)"
-  say "SLURM_CONF=$DIR/slurm.conf  (eval \"\$($0 env)\")"
+  say "SLURM_CONF=$DIR/slurm.conf  (eval \"\$($(printf %q "$0") env)\")"
 }
 
 do_status() {
   if load_state && all_up; then
-    say "up ($DIR): munged $MUNGED_PID, slurmctld $SLURMCTLD_PID, slurmd $SLURMD_PID"
+    say "up ($DIR): munged $(recorded munged PID), slurmctld $(recorded slurmctld PID), slurmd $(recorded slurmd PID)"
     slurm sinfo
     return 0
   fi
@@ -421,8 +531,8 @@ do_status() {
 }
 
 do_env() {
-  if ! load_state || ! all_up; then die "not up (run: $0 up)"; fi
-  echo "export SLURM_CONF=$DIR/slurm.conf"
+  if ! load_state || ! all_up; then die "not up (run: $(printf %q "$0") up)"; fi
+  printf 'export SLURM_CONF=%q\n' "$DIR/slurm.conf"
 }
 
 [ $# -eq 1 ] || usage

@@ -33,10 +33,10 @@ say() { echo "test-slurm: $*"; }
 die() { echo "test-slurm: error: $*" >&2; exit 1; }
 
 [ $# -eq 1 ] || { echo "usage: $0 BUILD_DIR" >&2; exit 2; }
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+here=$(cd -- "$(dirname -- "${BASH_SOURCE[0]}")" && pwd)
 slurm_local=$here/slurm-local.sh
 [ -d "$1" ] || die "build directory $1 does not exist (run make build)"
-build=$(cd "$1" && pwd)
+build=$(cd -- "$1" && pwd)
 dtec=${DTEC:-$build/dtec}
 case $dtec in /*) ;; *) dtec=$PWD/$dtec ;; esac
 profile=${TEST_SLURM_PROFILE:-smoke}
@@ -44,6 +44,8 @@ shards=${TEST_SLURM_SHARDS:-2}
 pattern=${TEST_SLURM_PATTERN:-aggregate*.csv}
 limit=${TEST_SLURM_TIMEOUT:-3600}
 work=$build/test-slurm
+# $work in an sbatch --output pattern: a literal % is %% there.
+work_pat=${work//[%]/%%}
 
 [ -x "$dtec" ] || die "$dtec is not an executable (run make build)"
 # (`dtec NOSUCH --help` prints the main help and exits 0: look for the
@@ -144,13 +146,13 @@ per_task=$((cpus / shards))
 t=$(now)
 export DTEC=$dtec PROFILE=$profile OUT=$work/shards SHARDS=$shards MERGED=$work/merged
 array_job=$(sbatch --parsable --array=0-$((shards - 1)) --cpus-per-task="$per_task" \
-  --job-name=dtec-test-sweep --chdir="$work" --output="$work/logs/sweep-%A_%a.out" \
+  --job-name=dtec-test-sweep --chdir="$work" --output="$work_pat/logs/sweep-%A_%a.out" \
   "$here/sweep.sbatch")
 array_job=${array_job%%;*}
 say "submitted the $profile sweep as array job $array_job ($shards tasks, $per_task CPUs each)"
 merge_rc=0
 in_bg timeout "$limit" sbatch --wait --parsable --dependency=afterok:"$array_job" \
-  --job-name=dtec-test-merge --chdir="$work" --output="$work/logs/merge-%j.out" \
+  --job-name=dtec-test-merge --chdir="$work" --output="$work_pat/logs/merge-%j.out" \
   "$here/merge.sbatch" >"$work/logs/merge-job-id" || merge_rc=$?
 merge_job=$(cat "$work/logs/merge-job-id")
 merge_job=${merge_job%%;*}
