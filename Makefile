@@ -18,21 +18,28 @@ SAN_ENV = ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initializatio
           UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
           ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
 
-.PHONY: deps build run test test-sanitize fuzz test-slurm bench clean
+.PHONY: deps configure build dtec run test test-sanitize fuzz test-slurm bench clean
 
 deps:
 	@bash scripts/install-deps.sh
 
-build: deps
-	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Everything: the library, the dtec binary, the tests and the benchmarks.
+build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
+
+configure: deps
+	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release >/dev/null
+
+# The dtec binary alone (what `make run` needs; no test binaries).
+dtec: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS) --target dtec
 
 # The default job: the paper's figures and Table IV at reduced scale
 # (configs/reproduce/quick.toml, under 15 minutes on 2 cores), with plots and
 # $(RUN_OUT)/REPORT.md. `make run PROFILE=smoke` takes a minute; PROFILE=full
 # is the paper's scale (docs/cluster.md). Rerunning resumes: finished runs
 # are not repeated.
-run: build
+run: dtec
 	@$(BUILD_DIR)/dtec reproduce --profile $(PROFILE) --out $(RUN_OUT)
 
 test: build
@@ -41,7 +48,7 @@ test: build
 # The sharded smoke reproduction as a 2-task job array on a real local
 # single-node Slurm (scripts/slurm-local.sh), merged, must equal an unsharded
 # run byte for byte (docs/cluster.md). Installs slurm-wlm if missing.
-test-slurm: build
+test-slurm: dtec
 	@bash scripts/test-slurm.sh $(BUILD_DIR)
 
 # The whole test suite built with clang and AddressSanitizer +
