@@ -1,7 +1,12 @@
 #include "dtec/reproduce/plots.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -64,11 +69,34 @@ std::string both_terminals(const std::string& name, const std::string& body, int
       name, width, height, common, body);
 }
 
+/// Runs `gnuplot SCRIPT` in `dir` with its output in dir/gnuplot.log, without
+/// a shell (a directory name may hold any character). Returns its exit
+/// status (127: could not be started, e.g. not installed).
+int spawn_gnuplot(const fs::path& dir, const std::string& script_name) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "gnuplot.log",
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  std::string program = "gnuplot";
+  std::string arg = script_name;
+  char* argv[] = {program.data(), arg.data(), nullptr};
+  pid_t pid = 0;
+  const int err = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (err != 0) return 127;
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return 127;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
 void run_gnuplot(const fs::path& dir, const std::string& name, const std::string& script) {
   write_file_atomic(dir / (name + ".gp"), script);
-  const std::string cmd = fmt::format("cd '{}' && gnuplot {}.gp > gnuplot.log 2>&1", dir.string(),
-                                      name);
-  const int rc = std::system(cmd.c_str());
+  const int rc = spawn_gnuplot(dir, name + ".gp");
   if (rc != 0) {
     std::string log;
     try {
