@@ -99,6 +99,27 @@ function(dtec_module name)
 endfunction()
 
 dtec_module(util     EXTERNAL fmt::fmt nlohmann_json::nlohmann_json)
+# Provenance that runs record (include/dtec/util/build_info.hpp): generated
+# at every build, since the commit changes without a reconfigure.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" dtec_build_type)
+set(dtec_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${dtec_build_type}}")
+if(dtec_march)
+  string(APPEND dtec_flags " -march=${dtec_march}")
+endif()
+if(DTEC_SANITIZE)
+  string(APPEND dtec_flags " -fsanitize=address,undefined")
+endif()
+string(STRIP "${dtec_flags}" dtec_flags)
+set(dtec_build_info_cpp ${PROJECT_BINARY_DIR}/generated/build_info.cpp)
+add_custom_target(dtec_build_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${dtec_build_info_cpp}
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          "-DFLAGS=${dtec_flags}" -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${dtec_build_info_cpp}
+  COMMENT "build provenance"
+  VERBATIM)
+target_sources(dtec_util PRIVATE ${dtec_build_info_cpp})
+add_dependencies(dtec_util dtec_build_info)
 dtec_module(config   DEPS util EXTERNAL PkgConfig::TOMLPP)
 dtec_module(model    DEPS util config)
 dtec_module(gaze     DEPS util config)

@@ -61,6 +61,33 @@ replay::ReplayConfig replay_config(const AgentConfig& c, replay::ReplayKind kind
   return r;
 }
 
+std::size_t DdpgAgent::bytes_for(const AgentConfig& config, replay::ReplayKind kind,
+                                 int state_dim, int action_dim) {
+  auto parameters = [&](int in, int out) {
+    const std::vector<Eigen::Index> sizes = layer_sizes(in, out, config);
+    std::size_t n = 0;
+    for (std::size_t l = 1; l < sizes.size(); ++l) {
+      n += static_cast<std::size_t>(sizes[l - 1] + 1) * static_cast<std::size_t>(sizes[l]);
+    }
+    return n;
+  };
+  const std::size_t params =
+      parameters(state_dim, action_dim) + parameters(state_dim + action_dim, 1);
+  // Weights, targets, two Adam moments, gradients (and slack for the fused paths).
+  const std::size_t networks = params * 6 * sizeof(float);
+  // Activations and deltas of every layer for a mini-batch, for the actor
+  // and the critic, forward and backward.
+  const std::size_t widest =
+      static_cast<std::size_t>(std::max({config.hidden_units, state_dim + action_dim, 1}));
+  const std::size_t workspaces = static_cast<std::size_t>(config.batch_size) * widest *
+                                 static_cast<std::size_t>(config.hidden_layers + 2) * 8 *
+                                 sizeof(float);
+  return replay::ReplayBuffer::bytes_for(replay_config(config, kind),
+                                         static_cast<std::size_t>(state_dim),
+                                         static_cast<std::size_t>(action_dim)) +
+         networks + workspaces;
+}
+
 TrainingBuffers::TrainingBuffers(const nn::Mlp& actor, const nn::Mlp& critic, int batch,
                                  int state_dim, int action_dim)
     : critic_input(state_dim + action_dim, batch),

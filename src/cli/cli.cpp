@@ -33,6 +33,20 @@ CLI::Validator non_empty(const char* type) {
       type);
 }
 
+void add_set_option(CLI::App* cmd, std::vector<std::string>& sets) {
+  cmd->add_option("--set", sets,
+                  "override a configuration key, checked like the same key in the file, e.g. "
+                  "--set system.users=8 (repeatable; the resolved config.toml shows the result)")
+      ->type_name("SECTION.KEY=VALUE")
+      ->allow_extra_args(false);
+}
+
+void add_progress_option(CLI::App* cmd, double& seconds) {
+  cmd->add_option("--progress-every", seconds,
+                  "seconds between progress lines when stderr is not a terminal (0: none)")
+      ->check(CLI::Range(0.0, 86400.0));
+}
+
 namespace {
 
 /// CLI11 says only "A subcommand is required" for `dtec frobnicate` or a
@@ -73,7 +87,8 @@ int run_cli(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("dtec ") + kDtecVersion);
   bool quiet = false;
-  app.add_flag("-q,--quiet", quiet, "log warnings and errors only");
+  app.add_flag("-q,--quiet", quiet, "log warnings and errors only (progress included)");
+  app.fallthrough();  // `dtec run ... --quiet` as well as `dtec -q run ...`
   app.parse_complete_callback([&quiet] {
     spdlog::set_level(quiet ? spdlog::level::warn : spdlog::level::info);
   });

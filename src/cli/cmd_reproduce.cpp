@@ -23,6 +23,8 @@ struct ReproduceArgs {
   int jobs = 0;
   std::string shard = "1/1";
   bool force = false;
+  std::vector<std::string> sets;
+  double progress_every_s = 30;
 };
 
 struct MergeArgs {
@@ -55,9 +57,12 @@ void add_reproduce_commands(CLI::App& app) {
   rep->add_flag("--force", ra->force,
                 "reuse an output directory that holds another reproduction (its differing runs "
                 "are run again)");
+  add_set_option(rep, ra->sets);
+  add_progress_option(rep, ra->progress_every_s);
   rep->callback([ra] {
     reproduce::ReproduceOptions o;
     o.profile = ra->profile;
+    o.overrides = ra->sets;
     o.out = ra->out.empty() ? "out/reproduce-" + ra->profile : ra->out;
     if (ra->out.empty() && ra->profile.find('/') != std::string::npos) {
       throw InputError("--out is required when --profile is a path");
@@ -65,7 +70,8 @@ void add_reproduce_commands(CLI::App& app) {
     o.jobs = ra->jobs > 0 ? ra->jobs : default_jobs();
     o.shard = reproduce::parse_shard(ra->shard);
     o.force = ra->force;
-    o.terminal = ::isatty(STDERR_FILENO) != 0;
+    o.terminal = ::isatty(STDERR_FILENO) != 0 && spdlog::should_log(spdlog::level::info);
+    o.progress_every_s = ::isatty(STDERR_FILENO) != 0 ? 0 : ra->progress_every_s;
     const auto report = reproduce::reproduce(o);
     if (report.empty()) {
       std::printf("shard %d/%d done in %s; combine the shards with `dtec merge --out DIR "

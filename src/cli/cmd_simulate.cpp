@@ -5,9 +5,13 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "dtec/cli/cli.hpp"
 #include "dtec/config/config.hpp"
@@ -15,6 +19,7 @@
 #include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/run.hpp"
 #include "dtec/util/error.hpp"
+#include "dtec/util/progress_ticker.hpp"
 
 namespace dtec::cli {
 namespace {
@@ -29,6 +34,46 @@ struct RunArgs {
   int checkpoint_every = 0;
   std::string resume;
   bool force = false;
+  std::vector<std::string> sets;  ///< --set section.key=value, in order
+  double progress_every_s = 30;
+};
+
+/// Progress of `dtec run` when stderr is not a terminal: a log line every
+/// `every_s` (rounds done, rounds/s, ETA) from a ticker thread, fed by the
+/// run's round observer. Silent under --quiet (spdlog's level).
+class LogProgress {
+public:
+  LogProgress(std::string name, int rounds, double every_s) : name_(std::move(name)), rounds_(rounds) {
+    if (every_s > 0 && spdlog::should_log(spdlog::level::info)) {
+      ticker_.emplace(std::chrono::duration<double>(every_s), [this] { log(); });
+    }
+  }
+  experiment::RoundObserver observer() {
+    return [this](int round) {
+      done_ = round + 1;
+      ++new_rounds_;
+    };
+  }
+
+private:
+  void log() const {
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const int fresh = new_rounds_;
+    if (fresh == 0) {
+      spdlog::info("{}: no round finished yet ({:.0f} s)", name_, s);
+      return;
+    }
+    const int done = done_;
+    const double rate = fresh / s;
+    spdlog::info("{}: round {}/{}, {:.2f} rounds/s, ETA {:.0f} s", name_, done, rounds_, rate,
+                 (rounds_ - done) / rate);
+  }
+  std::string name_;
+  int rounds_;
+  std::atomic<int> done_{0}, new_rounds_{0};
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::optional<ProgressTicker> ticker_;  // last: stops before the counters go
 };
 
 void print_summary(const experiment::RunSpec& spec, const Config& config,
@@ -49,18 +94,22 @@ void print_summary(const experiment::RunSpec& spec, const Config& config,
 }
 
 void run_command(const RunArgs& a, const char* algorithm_flag) {
-  const bool progress = ::isatty(STDERR_FILENO) != 0;
+  // A live line on a terminal; log lines from a ticker elsewhere (a Slurm log).
+  const bool progress = ::isatty(STDERR_FILENO) != 0 && spdlog::should_log(spdlog::level::info);
+  const double log_every_s = ::isatty(STDERR_FILENO) != 0 ? 0 : a.progress_every_s;
   if (!a.resume.empty()) {
     if (!a.config.empty() || !a.algorithm.empty() || a.rounds != 0 || !a.out.empty() ||
-        !a.profile.empty() || a.checkpoint_every != 0 || !a.seed.empty() || a.force) {
+        !a.profile.empty() || a.checkpoint_every != 0 || !a.seed.empty() || a.force ||
+        !a.sets.empty()) {
       throw InputError("--resume DIR takes the run's stored config.toml and run.json; do not "
-                       "combine it with --config, --algorithm, --rounds, --seed, --profile, "
-                       "--checkpoint-every, --out or --force");
+                       "combine it with --config, --set, --algorithm, --rounds, --seed, "
+                       "--profile, --checkpoint-every, --out or --force");
     }
     bool finished = false;
     const experiment::RunSpec spec = experiment::read_run_spec(a.resume);
     spdlog::info("{}: resuming the run in {}", spec.algorithm, a.resume);
-    const auto result = experiment::resume_run(a.resume, progress, &finished);
+    LogProgress log(spec.algorithm, spec.rounds, log_every_s);
+    const auto result = experiment::resume_run(a.resume, progress, &finished, log.observer());
     if (finished) {
       std::printf("%s: the run is already finished (summary.json)\n", a.resume.c_str());
       return;
@@ -74,7 +123,7 @@ void run_command(const RunArgs& a, const char* algorithm_flag) {
   }
   if (a.rounds < 1) throw InputError("--rounds is required: a positive number of rounds");
   experiment::check_policy_name(a.algorithm);
-  const Config config = load_config(a.config);
+  const Config config = apply_overrides(load_config(a.config), a.sets);
   experiment::RunSpec spec;
   spec.algorithm = a.algorithm;
   spec.profile = a.profile.empty() ? config.agent.default_profile : a.profile;
@@ -89,7 +138,8 @@ void run_command(const RunArgs& a, const char* algorithm_flag) {
   }
   spdlog::info("{}: {} rounds of {} slots, {} users, seed {}", a.algorithm, a.rounds,
                config.system.slots_per_round, config.system.users, spec.seed);
-  const auto result = experiment::start_run(config, spec, dir, a.force, progress);
+  LogProgress log(a.algorithm, a.rounds, log_every_s);
+  const auto result = experiment::start_run(config, spec, dir, a.force, progress, log.observer());
   spdlog::info("{}: {} rounds done in {:.2f} s", a.algorithm, a.rounds, result.wall_s);
   print_summary(spec, config, result, dir);
 }
@@ -110,6 +160,8 @@ void add_common(CLI::App* cmd, const std::shared_ptr<RunArgs>& a) {
       ->check(CLI::Range(0, 100000000));
   cmd->add_option("--resume", a->resume, "continue the run stored in DIR")
       ->check(non_empty());
+  add_set_option(cmd, a->sets);
+  add_progress_option(cmd, a->progress_every_s);
 }
 
 }  // namespace

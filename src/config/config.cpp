@@ -46,8 +46,11 @@ using Choices = std::vector<std::string_view>;
 /// rejects what was not consumed.
 class Reader {
 public:
-  Reader(const toml::table* table, std::string section, std::string file)
-      : table_(table), section_(std::move(section)), file_(std::move(file)) {}
+  /// `with_lines`: messages name file:line (a file); else only `file` (a
+  /// `--set` override, whose one-line document has no lines worth naming).
+  Reader(const toml::table* table, std::string section, std::string file, bool with_lines)
+      : table_(table), section_(std::move(section)), file_(std::move(file)),
+        with_lines_(with_lines) {}
 
   template <class Int>
     requires(std::is_integral_v<Int> && !std::is_same_v<Int, bool>)
@@ -135,8 +138,7 @@ public:
     if (!table_) return;
     for (const auto& [k, node] : *table_) {
       if (!used_.contains(std::string(k.str()))) {
-        throw InputError(fmt::format("{}:{}: unknown key '{}.{}'", file_, node.source().begin.line,
-                                     section_, k.str()));
+        throw InputError(fmt::format("{}: unknown key '{}.{}'", where(&node), section_, k.str()));
       }
     }
   }
@@ -158,9 +160,12 @@ private:
   }
   [[noreturn]] void fail(const toml::node* node, std::string_view key, const std::string& expected,
                          const std::string& got) const {
-    const auto line = node ? node->source().begin.line : 0;
-    throw InputError(fmt::format("{}:{}: {}.{}: expected {}, got {}", file_, line, section_, key,
-                                 expected, got));
+    throw InputError(
+        fmt::format("{}: {}.{}: expected {}, got {}", where(node), section_, key, expected, got));
+  }
+  std::string where(const toml::node* node) const {
+    if (!with_lines_) return file_;
+    return fmt::format("{}:{}", file_, node ? node->source().begin.line : 0);
   }
   static std::string describe(const toml::node& node) {
     std::ostringstream ss;
@@ -184,6 +189,7 @@ private:
   const toml::table* table_;
   std::string section_;
   std::string file_;
+  bool with_lines_;
   std::set<std::string> used_;
 };
 
@@ -469,15 +475,20 @@ Config parse_config(std::string_view text, std::string_view name) {
   return parse_config_over(default_config(), text, name, {});
 }
 
-Config parse_config_over(Config config, std::string_view text, std::string_view name,
-                         std::string_view foreign_section) {
-  config.source_name = std::string(name);
+namespace {
+
+/// Sets the keys that `text` names in `config`, checking each as its
+/// section describes it; no cross-field validation (that runs once, after
+/// every layer). `with_lines`: see Reader.
+void overlay(Config& config, std::string_view text, std::string_view name,
+             std::string_view foreign_section, bool with_lines) {
   toml::table root;
   try {
     root = toml::parse(text, std::string(name));
   } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("{}:{}: invalid TOML: {}", name, e.source().begin.line,
-                                 e.description()));
+    throw InputError(with_lines ? fmt::format("{}:{}: invalid TOML: {}", name,
+                                              e.source().begin.line, e.description())
+                                : fmt::format("{}: invalid TOML value: {}", name, e.description()));
   }
   // An empty file is far more often a failed copy or a wrong path than a
   // wish for every default; configs/paper.toml states the defaults.
@@ -489,14 +500,17 @@ Config parse_config_over(Config config, std::string_view text, std::string_view 
   std::set<std::string> known;
   std::vector<std::string> sections;
   for_each_section([&](std::string_view section, auto) { sections.emplace_back(section); });
+  auto where = [&](const toml::node& node) {
+    return with_lines ? fmt::format("{}:{}", name, node.source().begin.line) : std::string(name);
+  };
   for_each_section([&](std::string_view section, auto describe) {
     known.insert(std::string(section.substr(0, section.find('.'))));
     const toml::node* node = root.at_path(section).node();
     if (node && !node->is_table()) {
-      throw InputError(fmt::format("{}:{}: [{}] must be a table", name, node->source().begin.line,
-                                   section));
+      throw InputError(fmt::format("{}: [{}] must be a table", where(*node), section));
     }
-    Reader reader(node ? node->as_table() : nullptr, std::string(section), std::string(name));
+    Reader reader(node ? node->as_table() : nullptr, std::string(section), std::string(name),
+                  with_lines);
     for (const std::string& child : sections) {
       if (child.size() > section.size() && child.starts_with(section) &&
           child[section.size()] == '.') {
@@ -509,11 +523,58 @@ Config parse_config_over(Config config, std::string_view text, std::string_view 
   for (const auto& [k, node] : root) {
     if (!foreign_section.empty() && k.str() == foreign_section) continue;
     if (!known.contains(std::string(k.str()))) {
-      throw InputError(fmt::format("{}:{}: unknown section or key '{}'", name,
-                                   node.source().begin.line, k.str()));
+      throw InputError(fmt::format("{}: unknown section or key '{}'", where(node), k.str()));
     }
   }
+}
+
+/// A `--set` value as a TOML value: itself where it is one (numbers,
+/// booleans, arrays, quoted strings, nan, inf), else a bare word taken as a
+/// string (`--set gaze.source=dataset`).
+std::string toml_value(std::string_view value) {
+  try {
+    const toml::table t = toml::parse("v = " + std::string(value));
+    if (t.size() == 1 && t.contains("v")) return std::string(value);
+  } catch (const toml::parse_error&) {
+  }
+  std::ostringstream q;
+  q << toml::value<std::string>(std::string(value));
+  return q.str();
+}
+
+}  // namespace
+
+Config parse_config_over(Config config, std::string_view text, std::string_view name,
+                         std::string_view foreign_section) {
+  config.source_name = std::string(name);
+  overlay(config, text, name, foreign_section, true);
   validate(config);
+  return config;
+}
+
+Config apply_overrides(Config config, const std::vector<std::string>& overrides) {
+  for (const std::string& item : overrides) {
+    const std::string name = "--set " + item;
+    const std::size_t eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    const std::size_t dot = key.rfind('.');
+    const bool bare = key.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                            "0123456789_.") == std::string::npos;
+    if (eq == std::string::npos || !bare || dot == std::string::npos || dot == 0 ||
+        dot + 1 == key.size() || key.starts_with('.') || key.find("..") != std::string::npos) {
+      throw InputError(fmt::format("{}: expected section.key=value (e.g. system.users=8)", name));
+    }
+    const std::string value = item.substr(eq + 1);
+    if (value.empty()) throw InputError(fmt::format("{}: {}: expected a value after '='", name, key));
+    overlay(config,
+            fmt::format("[{}]\n{} = {}\n", key.substr(0, dot), key.substr(dot + 1),
+                        toml_value(value)),
+            name, {}, false);
+  }
+  if (!overrides.empty()) {
+    config.source_name += " with --set";
+    validate(config);
+  }
   return config;
 }
 

@@ -39,7 +39,7 @@ DtecEnv::DtecEnv(const Config& config, std::shared_ptr<const gaze::AttentionTrac
       physical_(config.system.users),
       twin_outcome_(config.system.users) {
   const int users = params_.users();
-  state_dim_ = kFeaturesPerUser * users + 1;
+  state_dim_ = state_dim_for(users);
   state_.assign(static_cast<std::size_t>(state_dim_), 0.0f);
   qoe_scratch_.assign(static_cast<std::size_t>(users), 0.0);
   previous_tiles_.assign(static_cast<std::size_t>(users), {0, 0, 0});
@@ -68,6 +68,8 @@ std::span<const float> DtecEnv::reset(std::uint64_t seed) {
   write_state();
   return state_;
 }
+
+int DtecEnv::state_dim_for(int users) { return kFeaturesPerUser * users + 1; }
 
 void DtecEnv::map_action(std::span<const float> action, model::Allocation& out) const {
   const int users = params_.users();

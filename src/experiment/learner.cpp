@@ -8,8 +8,6 @@
 #include "dtec/util/error.hpp"
 
 namespace dtec::experiment {
-namespace {
-
 replay::ReplayKind replay_of(LearnerKind k) {
   switch (k) {
     case LearnerKind::kPerCddpg: return replay::ReplayKind::kPrioritized;
@@ -17,8 +15,6 @@ replay::ReplayKind replay_of(LearnerKind k) {
     default: return replay::ReplayKind::kUniform;
   }
 }
-
-}  // namespace
 
 std::optional<LearnerKind> learner_kind(std::string_view name) {
   if (name == "cddpg") return LearnerKind::kCddpg;

@@ -11,9 +11,13 @@
 #include "dtec/env/dtec_env.hpp"
 #include "dtec/experiment/checkpoint.hpp"
 #include "dtec/experiment/policies.hpp"
+#include "dtec/nn/kernels.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/binary_io.hpp"
+#include "dtec/util/build_info.hpp"
+#include "dtec/util/dir_lock.hpp"
 #include "dtec/util/error.hpp"
+#include "dtec/util/memory.hpp"
 #include "dtec/util/strict_json.hpp"
 #include "dtec/util/version.hpp"
 
@@ -29,8 +33,48 @@ void write_run_spec(const fs::path& dir, const RunSpec& spec) {
   const nlohmann::json j = {{"algorithm", spec.algorithm},   {"profile", spec.profile},
                             {"rounds", spec.rounds},         {"seed", spec.seed},
                             {"checkpoint_every", spec.checkpoint_every},
-                            {"dtec_version", kDtecVersion}};
+                            {"dtec_version", kDtecVersion},
+                            {"provenance", provenance_json(nn::product_kernels())}};
   write_file_atomic(dir / kRunFile, j.dump(2) + "\n");
+}
+
+/// The memory pre-flight: refuses (InputError, before any allocation) a
+/// run whose estimated memory exceeds what the machine or its cgroup has
+/// available, naming the keys that drive it. Without the check such a run
+/// dies of std::bad_alloc, or is killed by the kernel mid-run.
+void check_memory(const Config& config, const RunSpec& spec, long long slots,
+                  const PolicyOptions& po) {
+  const auto available = available_memory();
+  if (!available) return;  // no figure to check against (not Linux)
+  const double trace = static_cast<double>(slots) * config.system.users * sizeof(gaze::TileCounts);
+  const double policy = static_cast<double>(policy_bytes(spec.algorithm, config, po));
+  // Per round: its metrics row, and twice its metrics.csv line as text.
+  const double metrics = static_cast<double>(spec.rounds) * (sizeof(RoundMetrics) + 2 * 200);
+  const double fixed = 64e6;  // program, libraries, per-user scratch
+  const double total = trace + policy + metrics + fixed;
+  if (total <= static_cast<double>(available->bytes)) return;
+  std::string parts;
+  auto part = [&](double bytes, const std::string& what) {
+    if (bytes < 0.1 * total) return;
+    parts += fmt::format("{}{} for {}", parts.empty() ? "" : "; ", bytes_text(bytes), what);
+  };
+  if (policy > 0) {
+    const AgentConfig& a = config.agent.profile(spec.profile);
+    part(policy, fmt::format("the replay and networks (agent.{}.buffer_size = {} rows; the run "
+                             "stores {} transitions; system.users = {})",
+                             spec.profile, a.buffer_size, po.max_transitions,
+                             config.system.users));
+  }
+  part(trace, fmt::format("the attention data (system.users = {} x {} slots: --rounds {} x "
+                          "system.slots_per_round = {})",
+                          config.system.users, slots, spec.rounds,
+                          config.system.slots_per_round));
+  part(metrics, fmt::format("the per-round metrics (--rounds {})", spec.rounds));
+  throw InputError(fmt::format("{}: the run needs about {} of memory but {} are available ({}): "
+                               "{}; lower these",
+                               spec.algorithm, bytes_text(total),
+                               bytes_text(static_cast<double>(available->bytes)),
+                               available->source, parts));
 }
 
 /// Everything a run needs in memory, built before anything is written so
@@ -58,10 +102,14 @@ Prepared prepare(const Config& config, const RunSpec& spec, const fs::path& dir,
                                  "(at most 2e9 slots)",
                                  spec.rounds, slots, config.system.slots_per_round));
   }
+  const int users = config.system.users;
+  PolicyOptions po{spec.profile, spec.seed, env::DtecEnv::state_dim_for(users),
+                   env::DtecEnv::action_dim_for(users),
+                   transitions_stored(spec.algorithm, config, spec.profile, spec.rounds)};
+  check_memory(config, spec, slots, po);
   p.trace = make_attention_trace(config, static_cast<int>(slots), spec.seed);
   p.env = std::make_unique<env::DtecEnv>(config, p.trace);
-  p.policy = make_policy(spec.algorithm, config,
-                         {spec.profile, spec.seed, p.env->state_dim(), p.env->action_dim()});
+  p.policy = make_policy(spec.algorithm, config, po);
   return p;
 }
 
@@ -213,8 +261,8 @@ RunSpec read_run_spec(const fs::path& dir) {
   const nlohmann::json j = parse_json_strict(read_file(file), file.string());
   SpecReader in(j, file.string());
   if (!j.is_object()) in.fail("", "expected a JSON object, as `dtec run` writes");
-  const std::set<std::string> known{"algorithm",        "profile",     "rounds", "seed",
-                                    "checkpoint_every", "dtec_version"};
+  const std::set<std::string> known{"algorithm",        "profile",      "rounds",    "seed",
+                                    "checkpoint_every", "dtec_version", "provenance"};
   for (const auto& [key, value] : j.items()) {
     if (!known.contains(key)) in.fail(key, "unknown key");
   }
@@ -232,6 +280,10 @@ RunSpec read_run_spec(const fs::path& dir) {
   spec.checkpoint_every = static_cast<int>(in.integer("checkpoint_every", 0, kMaxRounds));
   // Another version may simulate differently: resuming with it would splice
   // two programs' results into one run.
+  // Provenance is a record, not an input: only its shape is checked.
+  if (j.contains("provenance") && !j["provenance"].is_object()) {
+    in.fail("provenance", "expected a JSON object, got " + j["provenance"].dump());
+  }
   in.text("dtec_version", {kDtecVersion},
           fmt::format("\"{}\" (this dtec; resume a run with the version that started it)",
                       kDtecVersion));
@@ -247,6 +299,8 @@ RunResult start_run(const Config& config, const RunSpec& spec, const fs::path& d
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create output directory (" + ec.message() + ")");
+  const DirLock lock(dir, "output directory");
+  check_output_dir(dir, force);  // again, under the lock: another run may have started there
   sweep_temporaries(dir);
   // A forced restart must not resume or report the old run: its run.json
   // goes first, so a kill in between leaves no run.json beside old results.
@@ -269,6 +323,11 @@ RunResult resume_run(const fs::path& dir, bool progress, bool* finished,
   }
   if (finished) *finished = false;
   require_writable_dir(dir, "run directory");
+  const DirLock lock(dir, "run directory");
+  if (fs::exists(dir / "summary.json")) {  // finished by another process meanwhile
+    if (finished) *finished = true;
+    return {};
+  }
   Prepared p = prepare(config, spec, dir, progress);
   RunResult result;
   const fs::path checkpoint = dir / kCheckpointFile;

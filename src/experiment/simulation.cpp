@@ -9,7 +9,9 @@
 #include <cstdio>
 
 #include "dtec/experiment/learner.hpp"
+#include "dtec/nn/kernels.hpp"
 #include "dtec/util/atomic_file.hpp"
+#include "dtec/util/build_info.hpp"
 #include "dtec/util/error.hpp"
 #include "dtec/util/version.hpp"
 
@@ -322,6 +324,9 @@ nlohmann::json summary_json(const Config& config, const RunOptions& options,
   j["last_100_rounds"] = means(n > 100 ? n - 100 : 0);
   j["wall_s"] = result.wall_s;
   j["dtec_version"] = kDtecVersion;
+  // The binary that finished the run (a resumed run's run.json names the one
+  // that started it).
+  j["provenance"] = provenance_json(nn::product_kernels());
   return j;
 }
 

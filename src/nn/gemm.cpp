@@ -1,6 +1,7 @@
 #include "gemm.hpp"
 
 #include "gemm_avx512.hpp"
+#include "dtec/nn/kernels.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -250,3 +251,15 @@ void backward_delta_relu(Eigen::Ref<MatrixX<double>> d, const Eigen::Ref<const M
 }
 
 }  // namespace dtec::nn::detail
+
+namespace dtec::nn {
+
+std::string_view product_kernels() {
+#if defined(__AVX512F__)
+  return "dtec-avx512";
+#else
+  return "eigen";
+#endif
+}
+
+}  // namespace dtec::nn

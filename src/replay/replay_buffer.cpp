@@ -32,6 +32,17 @@ ReplayBuffer::ReplayBuffer(const ReplayConfig& config, std::size_t state_dim,
   }
 }
 
+std::size_t ReplayBuffer::bytes_for(const ReplayConfig& config, std::size_t state_dim,
+                                    std::size_t action_dim) {
+  const std::size_t m = config.capacity;
+  const std::size_t row_floats = 2 * state_dim + action_dim + 2;  // TransitionStore's row
+  std::size_t bytes = m * (row_floats * sizeof(float) + sizeof(std::uint32_t));
+  if (config.kind != ReplayKind::kUniform) {
+    bytes += SumTree::bytes_for(m) + MinTree::bytes_for(m);
+  }
+  return bytes;
+}
+
 void ReplayBuffer::set_priority(std::size_t slot, double priority) {
   const double leaf = sampling_weight(priority, config_.beta1);
   sum_.set(slot, leaf);

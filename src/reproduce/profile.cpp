@@ -167,7 +167,7 @@ fs::path find_profile(const std::string& name_or_path) {
       name_or_path, relative.string(), DTEC_SOURCE_DIR));
 }
 
-Profile load_profile(const std::string& name_or_path) {
+Profile load_profile(const std::string& name_or_path, const std::vector<std::string>& overrides) {
   const fs::path path = find_profile(name_or_path);
   const std::string text = read_file(path);
   // base_config is relative to the profile file; read it before parsing fully.
@@ -186,11 +186,12 @@ Profile load_profile(const std::string& name_or_path) {
   }
   const fs::path base_path = path.parent_path() / *base;
   return parse_profile(name_or_path, path.string(), text, base_path.lexically_normal().string(),
-                       read_file(base_path));
+                       read_file(base_path), overrides);
 }
 
 Profile parse_profile(const std::string& name, const std::string& path, const std::string& text,
-                      const std::string& base_config_path, const std::string& base_config_text) {
+                      const std::string& base_config_path, const std::string& base_config_text,
+                      const std::vector<std::string>& overrides) {
   Profile p;
   p.name = name;
   p.path = path;
@@ -199,6 +200,8 @@ Profile parse_profile(const std::string& name, const std::string& path, const st
   p.base_config_text = base_config_text;
   p.config = parse_config_over(parse_config(base_config_text, base_config_path), text, path,
                                "reproduce");
+  p.overrides = overrides;
+  p.config = apply_overrides(std::move(p.config), overrides);
   const toml::table root = toml::parse(text, path);  // parsed above already: cannot fail here
   const toml::node* node = root.get("reproduce");
   if (!node || !node->is_table()) {

@@ -330,6 +330,29 @@ std::string claims_table(const std::vector<Claim>& claims, const std::string& fi
   return any ? t : "";
 }
 
+/// Which builds made the runs, and on which CPU: learner results depend on
+/// the compiler, its flags, the product kernels and the code.
+std::string provenance_markdown(
+    const std::vector<std::pair<nlohmann::json, std::vector<std::string>>>& made_by) {
+  if (made_by.empty()) return "";
+  auto field = [](const nlohmann::json& j, const char* key) {
+    if (!j.contains(key)) return std::string("?");
+    return j[key].is_string() ? j[key].get<std::string>() : j[key].dump();
+  };
+  std::string md = "Provenance of the runs (from their run.json):\n\n"
+                   "| runs | commit | tree | compiler | flags | kernels | CPU |\n"
+                   "|---|---|---|---|---|---|---|\n";
+  for (const auto& [p, ids] : made_by) {
+    const bool dirty = p.value("git_dirty", false);
+    md += fmt::format("| {} | `{}` | {} | {} | `{}` | {} | {} |\n",
+                      made_by.size() == 1 ? std::string("all") : fmt::format("{}", ids.size()),
+                      field(p, "git_commit"), p.contains("git_dirty") ? (dirty ? "modified" : "clean") : "?",
+                      field(p, "compiler"), field(p, "build_flags"), field(p, "product_kernels"),
+                      field(p, "cpu_model"));
+  }
+  return md + "\n";
+}
+
 std::string seeds_text(const std::vector<std::uint64_t>& seeds) {
   std::string s;
   for (std::size_t i = 0; i < seeds.size(); ++i) s += (i ? ", " : "") + std::to_string(seeds[i]);
@@ -346,11 +369,23 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
     (c.verdict == "agrees" ? agrees : c.verdict == "differs" ? differs : none)++;
   }
   std::string md = fmt::format("# Reproduction of the paper: profile `{}`\n\n", p.name);
+  std::string time = fmt::format("wall time of the runs {:.0f} s", ctx.wall_s);
+  if (ctx.shards > 0) {
+    time += fmt::format(" (summed over {} shards, {} invocations)", ctx.shards, ctx.invocations);
+  } else if (ctx.invocations > 1) {
+    time += fmt::format(
+        " over {} invocations (the last resumed the reproduction: {} of {} runs were already "
+        "finished, {} continued from a checkpoint)",
+        ctx.invocations, ctx.runs_already_finished, plan.runs.size(), ctx.runs_resumed);
+  }
+  std::string overrides;
+  for (const std::string& o : p.overrides) overrides += fmt::format(" `--set {}`", o);
   md += fmt::format(
-      "{}\n\nMade by {}. {} runs; wall time of the runs {:.0f} s. Agent profile `{}`; base "
-      "configuration `{}` with the profile's overrides (`{}`).\n\n",
-      p.description, ctx.how, plan.runs.size(), ctx.wall_s, p.agent_profile, p.base_config_path,
-      p.path);
+      "{}\n\nMade by {}. {} runs; {}. Agent profile `{}`; base configuration `{}` with the "
+      "profile's overrides (`{}`){}.\n\n",
+      p.description, ctx.how, plan.runs.size(), time, p.agent_profile, p.base_config_path, p.path,
+      overrides.empty() ? "" : " and" + overrides);
+  md += provenance_markdown(ctx.provenance);
   md += fmt::format(
       "- Figs. 4 and 5 and the oracle gap: {} rounds of {} slots, seeds {}; per-run means over the "
       "last {} rounds.\n- Figs. 6-10: {} rounds, seeds {}; per-run means over the last {} "

@@ -4,7 +4,9 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include "dtec/experiment/simulation.hpp"
 #include "dtec/reproduce/aggregate.hpp"
@@ -12,6 +14,7 @@
 #include "dtec/reproduce/report.hpp"
 #include "dtec/reproduce/runner.hpp"
 #include "dtec/util/atomic_file.hpp"
+#include "dtec/util/dir_lock.hpp"
 #include "dtec/util/error.hpp"
 
 namespace dtec::reproduce {
@@ -21,8 +24,10 @@ namespace {
 constexpr const char* kManifest = "shard.json";
 constexpr const char* kTimings = "table4/timings.json";
 
+/// `wall_s`: the runs' wall time over all `invocations` of `dtec reproduce`
+/// on this directory (an interrupted one counts up to its last finished run).
 nlohmann::json manifest(const Plan& plan, Shard shard, const std::vector<const RunItem*>& runs,
-                        bool complete, double wall_s) {
+                        bool complete, double wall_s, int invocations) {
   const Profile& p = plan.profile;
   nlohmann::json ids = nlohmann::json::array();
   for (const RunItem* r : runs) ids.push_back(r->id);
@@ -30,11 +35,13 @@ nlohmann::json manifest(const Plan& plan, Shard shard, const std::vector<const R
           {"version", 1},
           {"profile", {{"name", p.name}, {"path", p.path}, {"text", p.text}}},
           {"base_config", {{"path", p.base_config_path}, {"text", p.base_config_text}}},
+          {"overrides", p.overrides},
           {"shard", {{"index", shard.index}, {"count", shard.count}}},
           {"runs", ids},
           {"timing", shard_has_timing(plan, shard)},
           {"complete", complete},
-          {"wall_s", wall_s}};
+          {"wall_s", wall_s},
+          {"invocations", invocations}};
 }
 
 /// A shard directory's manifest, checked. InputError naming the file and key.
@@ -45,6 +52,7 @@ struct Manifest {
   bool timing = false;
   bool complete = false;
   double wall_s = 0;
+  int invocations = 1;
 };
 
 Manifest read_manifest(const fs::path& dir) {
@@ -79,6 +87,9 @@ Manifest read_manifest(const fs::path& dir) {
     const std::string text = at(prof, "text").get<std::string>();
     const std::string base_path = at(base, "path").get<std::string>();
     const std::string base_text = at(base, "text").get<std::string>();
+    // Absent in manifests written before `--set` existed: none.
+    std::vector<std::string> overrides;
+    if (j.contains("overrides")) overrides = at(j, "overrides").get<std::vector<std::string>>();
     const auto& shard = at(j, "shard");
     m.shard.index = at(shard, "index").get<int>();
     m.shard.count = at(shard, "count").get<int>();
@@ -86,12 +97,13 @@ Manifest read_manifest(const fs::path& dir) {
     m.timing = at(j, "timing").get<bool>();
     m.complete = at(j, "complete").get<bool>();
     m.wall_s = at(j, "wall_s").get<double>();
+    if (j.contains("invocations")) m.invocations = at(j, "invocations").get<int>();
     key.clear();
     if (m.shard.count < 1 || m.shard.index < 1 || m.shard.index > m.shard.count) {
       throw InputError(fmt::format("{}: shard {}/{} is not I/N with 1 <= I <= N", file.string(),
                                    m.shard.index, m.shard.count));
     }
-    m.profile = parse_profile(name, path, text, base_path, base_text);
+    m.profile = parse_profile(name, path, text, base_path, base_text, overrides);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("{}: {}{}", file.string(), key.empty() ? "" : "key '" + key + "': ",
                                  e.what()));
@@ -111,22 +123,54 @@ void check_output_dir(const fs::path& out) {
   }
 }
 
-/// Refuses a directory that holds another profile's reproduction.
-void check_same_reproduction(const fs::path& out, const Profile& p, bool force) {
+/// Refuses a directory that holds another profile's reproduction. Returns
+/// the manifest of the same reproduction found there (its time so far), if
+/// any.
+std::optional<Manifest> check_same_reproduction(const fs::path& out, const Profile& p,
+                                                bool force) {
   std::error_code ec;
-  if (force || !fs::exists(out / kManifest, ec)) return;
-  const Manifest old = read_manifest(out);
-  if (old.profile.text != p.text || old.profile.base_config_text != p.base_config_text) {
-    throw InputError(fmt::format(
-        "{}: holds a reproduction of another profile or configuration ({}); use another --out, or "
-        "--force to reuse it",
-        (out / kManifest).string(), old.profile.path));
+  if (!fs::exists(out / kManifest, ec)) return std::nullopt;
+  std::optional<Manifest> old;
+  try {
+    old = read_manifest(out);
+  } catch (const InputError&) {
+    if (!force) throw;
+    return std::nullopt;  // --force: whatever it was is replaced
   }
+  const bool same = old->profile.text == p.text &&
+                    old->profile.base_config_text == p.base_config_text &&
+                    old->profile.overrides == p.overrides;
+  if (same) return old;
+  if (force) return std::nullopt;
+  throw InputError(fmt::format(
+      "{}: holds a reproduction of another profile or configuration ({}); use another --out, or "
+      "--force to reuse it",
+      (out / kManifest).string(), old->profile.path));
 }
 
 /// Aggregates, plots and REPORT.md from a complete set of runs in out/runs.
-fs::path finish(const Plan& plan, const fs::path& out, const std::string& how, double wall_s) {
+/// The distinct provenance records of the plan's runs (run.json), in the
+/// plan's order; runs written before provenance existed are left out.
+std::vector<std::pair<nlohmann::json, std::vector<std::string>>> runs_provenance(
+    const Plan& plan, const fs::path& runs_dir) {
+  std::vector<std::pair<nlohmann::json, std::vector<std::string>>> out;
+  for (const RunItem& run : plan.runs) {
+    const nlohmann::json j = nlohmann::json::parse(read_file(runs_dir / run.id / "run.json"));
+    if (!j.contains("provenance")) continue;
+    const nlohmann::json& p = j["provenance"];
+    auto it = std::find_if(out.begin(), out.end(), [&](const auto& e) { return e.first == p; });
+    if (it == out.end()) {
+      out.push_back({p, {}});
+      it = out.end() - 1;
+    }
+    it->second.push_back(run.id);
+  }
+  return out;
+}
+
+fs::path finish(const Plan& plan, const fs::path& out, ReportContext context) {
   const RunData data = load_runs(plan, out / "runs");
+  context.provenance = runs_provenance(plan, out / "runs");
   Aggregates a = aggregate(plan, data);
   if (plan.timing) {
     const fs::path file = out / kTimings;
@@ -157,25 +201,40 @@ fs::path finish(const Plan& plan, const fs::path& out, const std::string& how, d
   }
   draw_figures(a, plan, out);
   const fs::path report = out / "REPORT.md";
-  write_file_atomic(report, report_markdown(a, plan, {wall_s, how}));
+  write_file_atomic(report, report_markdown(a, plan, context));
   return report;
 }
 
 }  // namespace
 
 fs::path reproduce(const ReproduceOptions& o) {
-  const Profile profile = load_profile(o.profile);
+  const Profile profile = load_profile(o.profile, o.overrides);
   const Plan plan = build_plan(profile);
   const std::vector<const RunItem*> runs = shard_runs(plan, o.shard);
   check_output_dir(o.out);
-  check_same_reproduction(o.out, profile, o.force);
-  write_file_atomic(o.out / kManifest, manifest(plan, o.shard, runs, false, 0).dump(2) + "\n");
+  const DirLock lock(o.out, "output directory");
+  const std::optional<Manifest> before = check_same_reproduction(o.out, profile, o.force);
+  const double wall_before = before ? before->wall_s : 0;
+  const int invocations = before ? before->invocations + 1 : 1;
+  const auto start = std::chrono::steady_clock::now();
+  auto write_manifest = [&](bool complete, double wall) {
+    write_file_atomic(o.out / kManifest,
+                      manifest(plan, o.shard, runs, complete, wall, invocations).dump(2) + "\n");
+  };
+  write_manifest(false, wall_before);
   spdlog::info("reproduce {}: {} runs{} into {}, {} worker{}", profile.name, runs.size(),
                o.shard.count > 1 ? fmt::format(" (shard {}/{} of {})", o.shard.index,
                                                o.shard.count, plan.runs.size())
                                  : "",
                o.out.string(), o.jobs, o.jobs == 1 ? "" : "s");
-  const RunnerSummary s = run_all(runs, o.out / "runs", plan, {o.jobs, o.force, o.terminal});
+  RunnerOptions ro{o.jobs, o.force, o.terminal, o.progress_every_s, {}};
+  // The time so far survives an interrupted invocation.
+  ro.after_run = [&] {
+    write_manifest(false, wall_before + std::chrono::duration<double>(
+                                            std::chrono::steady_clock::now() - start)
+                                            .count());
+  };
+  const RunnerSummary s = run_all(runs, o.out / "runs", plan, ro);
   spdlog::info("reproduce {}: {} runs started, {} resumed, {} already finished ({:.1f} s)",
                profile.name, s.started, s.resumed, s.skipped, s.wall_s);
   if (shard_has_timing(plan, o.shard)) {
@@ -184,20 +243,25 @@ fs::path reproduce(const ReproduceOptions& o) {
     if (!fs::exists(o.out / kTimings, ec)) {
       spdlog::info("reproduce {}: timing Table IV ({} updates per row)", profile.name,
                    profile.timing_repetitions);
-      const auto start = std::chrono::steady_clock::now();
+      const auto timing_start = std::chrono::steady_clock::now();
       const nlohmann::json t = measure_table_iv(plan);
       fs::create_directories(o.out / "table4");
       write_file_atomic(o.out / kTimings, t.dump(2) + "\n");
       spdlog::info("reproduce {}: Table IV timed in {:.1f} s", profile.name,
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - timing_start)
+                       .count());
     }
   }
-  double wall = s.wall_s;
-  std::error_code ec;
-  write_file_atomic(o.out / kManifest, manifest(plan, o.shard, runs, true, wall).dump(2) + "\n");
+  const double wall = wall_before + s.wall_s;
+  write_manifest(true, wall);
   if (o.shard.count > 1) return {};
-  const std::string how = fmt::format("`dtec reproduce --profile {} --jobs {}`", profile.name, o.jobs);
-  return finish(plan, o.out, how, wall);
+  ReportContext context;
+  context.how = fmt::format("`dtec reproduce --profile {} --jobs {}`", profile.name, o.jobs);
+  context.wall_s = wall;
+  context.invocations = invocations;
+  context.runs_already_finished = s.skipped;
+  context.runs_resumed = s.resumed;
+  return finish(plan, o.out, context);
 }
 
 fs::path merge(const fs::path& out, const std::vector<fs::path>& shards, bool force) {
@@ -208,7 +272,8 @@ fs::path merge(const fs::path& out, const std::vector<fs::path>& shards, bool fo
   for (std::size_t i = 1; i < manifests.size(); ++i) {
     const Manifest& m = manifests[i];
     if (m.profile.text != first.profile.text ||
-        m.profile.base_config_text != first.profile.base_config_text) {
+        m.profile.base_config_text != first.profile.base_config_text ||
+        m.profile.overrides != first.profile.overrides) {
       throw InputError(fmt::format("{}: a shard of another profile or configuration than {}",
                                    (shards[i] / kManifest).string(),
                                    (shards[0] / kManifest).string()));
@@ -219,6 +284,7 @@ fs::path merge(const fs::path& out, const std::vector<fs::path>& shards, bool fo
   std::map<std::string, std::size_t> holder;
   std::optional<std::size_t> timing;
   double wall = 0;
+  int invocations = 0;
   for (std::size_t i = 0; i < manifests.size(); ++i) {
     if (!manifests[i].complete) {
       throw InputError(fmt::format("{}: shard {}/{} did not finish (rerun its `dtec reproduce` "
@@ -227,6 +293,7 @@ fs::path merge(const fs::path& out, const std::vector<fs::path>& shards, bool fo
                                    manifests[i].shard.count));
     }
     wall += manifests[i].wall_s;
+    invocations += manifests[i].invocations;
     for (const std::string& id : manifests[i].runs) holder.emplace(id, i);
     if (manifests[i].timing) timing = i;
   }
@@ -241,7 +308,8 @@ fs::path merge(const fs::path& out, const std::vector<fs::path>& shards, bool fo
     throw InputError("dtec merge: no shard holds Table IV's timings (shard 1 measures them)");
   }
   check_output_dir(out);
-  check_same_reproduction(out, first.profile, force);
+  const DirLock lock(out, "output directory");
+  (void)check_same_reproduction(out, first.profile, force);
   for (const RunItem& run : plan.runs) {
     const fs::path from = shards[holder.at(run.id)] / "runs" / run.id;
     const fs::path to = out / "runs" / run.id;
@@ -265,10 +333,15 @@ fs::path merge(const fs::path& out, const std::vector<fs::path>& shards, bool fo
   }
   std::vector<const RunItem*> all;
   for (const RunItem& r : plan.runs) all.push_back(&r);
-  write_file_atomic(out / kManifest, manifest(plan, Shard{1, 1}, all, true, wall).dump(2) + "\n");
-  const std::string how = fmt::format("`dtec merge` of {} shards of `dtec reproduce --profile {}`",
-                                      shards.size(), plan.profile.name);
-  return finish(plan, out, how, wall);
+  write_file_atomic(out / kManifest,
+                    manifest(plan, Shard{1, 1}, all, true, wall, invocations).dump(2) + "\n");
+  ReportContext context;
+  context.how = fmt::format("`dtec merge` of {} shards of `dtec reproduce --profile {}`",
+                            shards.size(), plan.profile.name);
+  context.wall_s = wall;
+  context.invocations = invocations;
+  context.shards = static_cast<int>(shards.size());
+  return finish(plan, out, context);
 }
 
 }  // namespace dtec::reproduce

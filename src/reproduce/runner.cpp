@@ -8,11 +8,14 @@
 #include <cstdio>
 #include <exception>
 #include <mutex>
+#include <optional>
+#include <string>
 #include <thread>
 
 #include "dtec/experiment/run.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
+#include "dtec/util/progress_ticker.hpp"
 
 namespace dtec::reproduce {
 namespace fs = std::filesystem;
@@ -100,6 +103,19 @@ private:
     const auto now = Clock::now();
     if (!force && now - last_draw_ < std::chrono::milliseconds(500)) return;
     last_draw_ = now;
+    std::fprintf(stderr, "\r%s   ", line(now).c_str());
+    std::fflush(stderr);
+  }
+
+public:
+  /// For the log (not a terminal): the same line, from the ticker.
+  void log() {
+    std::lock_guard lock(mutex_);
+    spdlog::info("{}", line(Clock::now()));
+  }
+
+private:
+  std::string line(Clock::time_point now) const {
     const double s = std::chrono::duration<double>(now - start_).count();
     const double rate = s > 0 ? rounds_ / s : 0;
     std::string eta = "--";
@@ -107,10 +123,9 @@ private:
       const double left = std::max(0.0, (total_cost_ - done_cost_) * s / done_cost_);
       eta = fmt::format("{}m{:02}s", static_cast<int>(left) / 60, static_cast<int>(left) % 60);
     }
-    std::fprintf(stderr, "\rreproduce: runs %d/%d done, %.1f rounds/s, elapsed %dm%02ds, ETA %s   ",
-                 done_runs_, total_runs_, rate, static_cast<int>(s) / 60,
-                 static_cast<int>(s) % 60, eta.c_str());
-    std::fflush(stderr);
+    return fmt::format("reproduce: runs {}/{} done, {:.1f} rounds/s, elapsed {}m{:02}s, ETA {}",
+                       done_runs_, total_runs_, rate, static_cast<int>(s) / 60,
+                       static_cast<int>(s) % 60, eta);
   }
 
   std::mutex mutex_;
@@ -154,6 +169,13 @@ RunnerSummary run_all(const std::vector<const RunItem*>& runs, const fs::path& r
     }
   }
   Progress progress(runs, options.terminal);
+  std::optional<ProgressTicker> ticker;
+  if (!options.terminal && options.progress_every_s > 0 &&
+      spdlog::should_log(spdlog::level::info)) {
+    ticker.emplace(std::chrono::duration<double>(options.progress_every_s),
+                   [&progress] { progress.log(); });
+  }
+  std::mutex after_run_mutex;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   std::mutex error_mutex;
@@ -194,6 +216,10 @@ RunnerSummary run_all(const std::vector<const RunItem*>& runs, const fs::path& r
         // The run's whole time, offline training included (result.wall_s is its rounds').
         progress.finished(run, tail_reward(result),
                           std::chrono::duration<double>(Clock::now() - run_start).count(), resume);
+        if (options.after_run) {
+          std::lock_guard lock(after_run_mutex);
+          options.after_run();
+        }
       } catch (const Cancelled&) {
         return;
       } catch (...) {

@@ -3,6 +3,7 @@
 // what was expected (tests/support/bad_input.hpp has the contract and the
 // pattern for a new reader). The readers' unit tests (tests/config,
 // tests/gaze, ...) cover finer cases; these check the program end to end.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -32,7 +33,6 @@ void write(const fs::path& p, const std::string& bytes) {
   std::ofstream(p, std::ios::binary) << bytes;
 }
 
-std::string paper_toml() { return test::source_dir() + "/configs/paper.toml"; }
 
 /// Table III's first slot (tests/cli/eval_cli_test.cpp has its outputs).
 std::string good_slot() {
@@ -54,9 +54,14 @@ void put32(std::string& b, std::size_t at, std::uint32_t v) {
 
 class BadInputs : public ::testing::Test {
 protected:
+  /// `dtec -q ARGS`, run unprivileged (on a copy of the binary) when
+  /// `prefix` is test::unprivileged().
   test::CommandResult dtec(const std::string& prefix, const std::string& args) {
-    return test::run_command(prefix + test::dtec_binary() + " -q " + args);
+    const std::string binary = prefix.empty() ? test::dtec_binary() : test::runnable_copy(dir_.path());
+    return test::run_command(prefix + binary + " -q " + args);
   }
+  /// configs/paper.toml, copied where an unprivileged run can read it.
+  std::string paper_toml() const { return path("paper.toml"); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
   /// A finished short run of `algorithm` with a checkpoint after every round
@@ -76,7 +81,10 @@ protected:
     return run;
   }
 
-  void SetUp() override { test::world_writable(dir_.path()); }
+  void SetUp() override {
+    test::world_writable(dir_.path());
+    fs::copy_file(test::source_dir() + "/configs/paper.toml", dir_ / "paper.toml");
+  }
 
   test::TempDir dir_{"dtec-bad-input"};
 };
@@ -352,9 +360,75 @@ TEST_F(BadInputs, CommandLineArguments) {
       {"gaze viewers zero", "gaze synth --out " + path("d") + " --viewers 0", {"--viewers"}},
       {"extra argument", "eval --config a --slot b extra", {"extra"}},
   };
-  test::expect_commands_rejected(cases);
+  test::expect_commands_rejected(cases, dir_.path());
   EXPECT_FALSE(fs::exists(dir_ / "x"));  // nothing created for rejected arguments
   EXPECT_FALSE(fs::exists(dir_ / "d"));
+}
+
+TEST_F(BadInputs, SetOverrides) {
+  const std::string run = "run --config " + paper_toml() + " --algorithm avg --rounds 1 --out " +
+                          path("x") + " --set ";
+  const std::string reproduce = "reproduce --profile smoke --out " + path("r") + " --set ";
+  const std::vector<BadCommand> cases = {
+      {"unknown key", run + "system.userz=4", {"--set system.userz=4: unknown key 'system.userz'"}},
+      {"unknown section", run + "sytem.users=4",
+       {"--set sytem.users=4: unknown section or key 'sytem'"}},
+      {"bad type", run + "system.users=four",
+       {"--set system.users=four: system.users: expected an integer in [1, 1024], got \"four\""}},
+      {"out of range", run + "system.deadline_s=-0.1",
+       {"--set system.deadline_s=-0.1: system.deadline_s: expected a number in (0, inf]"}},
+      {"NaN", run + "system.deadline_s=nan", {"--set system.deadline_s=nan: system.deadline_s", "nan"}},
+      {"Inf", run + "system.bandwidth_max_hz=inf", {"system.bandwidth_max_hz", "inf"}},
+      {"fractional integer", run + "system.users=4.5", {"system.users: expected an integer"}},
+      {"wrong array length", run + "'system.cycles_per_bit=[800, 900]'",
+       {"system.cycles_per_bit: expected an array of 3 numbers"}},
+      {"a string for a choice", run + "system.hfqoe_horizon=forever",
+       {"system.hfqoe_horizon: expected one of \"run\", \"window\", \"round\""}},
+      {"no value", run + "system.users=", {"--set system.users=: system.users: expected a value"}},
+      {"no '='", run + "system.users", {"--set system.users: expected section.key=value"}},
+      {"no section", run + "users=4", {"--set users=4: expected section.key=value"}},
+      {"a whole section", run + "'system={}'", {"--set system={}: expected section.key=value"}},
+      {"cross-field", run + "system.users=5",
+       {"with --set: system.user_positions_m has 4 entries but system.users = 5"}},
+      {"an agent profile key", run + "agent.tuned.gamma=1.5", {"agent.tuned.gamma", "[0, 1)"}},
+      {"reproduce: unknown key", reproduce + "system.userz=4", {"unknown key 'system.userz'"}},
+      {"reproduce: a profile key", reproduce + "reproduce.curves.rounds=5",
+       {"unknown section or key 'reproduce'"}},
+      {"with --resume", "run --resume " + path("x") + " --set system.users=4", {"do not combine"}},
+  };
+  test::expect_commands_rejected(cases, dir_.path());
+  EXPECT_FALSE(fs::exists(dir_ / "x"));  // nothing created for rejected overrides
+  EXPECT_FALSE(fs::exists(dir_ / "r" / "runs" / "fig4-avg-s1"));
+}
+
+TEST_F(BadInputs, RunsThatCannotFitInMemory) {
+  // 1024 users (the most a config takes) and a replay of 1e8 rows: about 13
+  // TB, more than any machine this runs on. Refused before any allocation,
+  // naming the keys; nothing is written.
+  std::string positions;
+  for (int k = 0; k < 1024; ++k) positions += fmt::format("{}[{}.0, 1.0]", k ? ", " : "", 10 + k % 20);
+  write(dir_ / "k1024.toml", "[system]\nusers = 1024\nuser_positions_m = [" + positions + "]\n");
+  const std::string run = "run --config " + path("k1024.toml") + " --out " + path("x");
+  const std::vector<BadCommand> cases = {
+      {"replay of 1e8 rows at K = 1024",
+       run + " --algorithm fper-cddpg --rounds 1000000 --set agent.tuned.buffer_size=100000000",
+       {"fper-cddpg: the run needs about", "TB of memory but", "are available",
+        "agent.tuned.buffer_size = 100000000 rows", "system.users = 1024"}},
+      {"the same, uniform replay", run + " --algorithm cddpg --rounds 1000000 "
+                                         "--set agent.tuned.buffer_size=100000000",
+       {"cddpg: the run needs about", "agent.tuned.buffer_size"}},
+      {"offline DDPG's training data",
+       run + " --algorithm ddpg --rounds 1 --set agent.tuned.buffer_size=100000000 "
+             "--set agent.tuned.offline_rounds=1000000",
+       {"ddpg: the run needs about", "agent.tuned.buffer_size"}},
+      {"attention data of 2e9 slots x 1024 users", run + " --algorithm avg --rounds 20000000",
+       {"avg: the run needs about", "the attention data (system.users = 1024 x 2000000000 slots"}},
+  };
+  for (const BadCommand& c : cases) {
+    SCOPED_TRACE(c.name);
+    test::expect_bad_input(dtec("", c.args), c.says);
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
 }
 
 TEST_F(BadInputs, OutputDirectories) {
@@ -399,7 +473,7 @@ TEST_F(BadInputs, OutputDirectories) {
                      {d + "/" + name + ": the output directory already holds a run", "--resume",
                       "--force"}});
   }
-  test::expect_commands_rejected(cases);
+  test::expect_commands_rejected(cases, dir_.path());
   for (const char* name : {"run.json", "checkpoint.bin", "metrics.csv", "summary.json"}) {
     const fs::path d = dir_ / (std::string("holds-") + name);
     EXPECT_EQ(test::slurp(d / name), "from another run\n") << name;

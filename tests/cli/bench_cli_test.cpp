@@ -15,8 +15,8 @@ namespace {
 using nlohmann::json;
 
 std::string bench(const std::string& args) {
-  return test::dtec_binary() + " --quiet bench --config " + test::source_dir() +
-         "/configs/paper.toml " + args;
+  return test::dtec_binary() + " --quiet bench --config " +
+         test::source_file("configs/paper.toml") + " " + args;
 }
 
 void expect_positive_finite(const json& v, const std::string& what) {

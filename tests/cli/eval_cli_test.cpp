@@ -16,16 +16,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-/// `s` as one word for /bin/sh, whatever it holds (spaces, quotes, `$`).
-std::string shell_quoted(const std::string& s) {
-  std::string out = "'";
-  for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 /// The binary and the paper's configuration, quoted for the shell.
-std::string dtec_command() { return shell_quoted(test::dtec_binary()); }
-std::string paper_toml() { return shell_quoted(test::source_dir() + "/configs/paper.toml"); }
+std::string dtec_command() { return test::dtec_binary(); }
+std::string paper_toml() { return test::source_file("configs/paper.toml"); }
 
 class EvalCli : public ::testing::Test {
 protected:
@@ -49,7 +42,7 @@ protected:
     const fs::path f = dir_ / "slot.json";
     std::ofstream(f) << text;
     return test::run_command(dtec_command() + " eval --config " + paper_toml() + " --slot " +
-                             shell_quoted(f.string()));
+                             test::quoted(f.string()));
   }
   fs::path dir_;
 };
@@ -77,7 +70,7 @@ TEST_F(EvalCli, CommittedExampleMatchesTheDocs) {
   const fs::path example = fs::path(test::source_dir()) / "configs/examples/slot-table3.json";
   EXPECT_EQ(json::parse(test::slurp(example)), table3_slot());
   const auto r = test::run_command(dtec_command() + " eval --config " + paper_toml() +
-                                   " --slot " + shell_quoted(example.string()));
+                                   " --slot " + test::quoted(example.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const json out = json::parse(r.output);
   EXPECT_EQ(out.size(), 3u) << out.dump();
@@ -164,7 +157,7 @@ TEST_F(EvalCli, BrokenFilesExitTwo) {
   r = eval_text("");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   r = test::run_command(dtec_command() + " eval --config " + paper_toml() + " --slot " +
-                        shell_quoted(dir_.string()));
+                        test::quoted(dir_.string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("is a directory"), std::string::npos) << r.output;
   r = test::run_command(dtec_command() + " eval --config /nonexistent.toml --slot x.json");

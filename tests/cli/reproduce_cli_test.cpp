@@ -3,6 +3,8 @@
 // reproduction resumes to the same results, and bad inputs exit 2 naming
 // what is wrong.
 #include <gtest/gtest.h>
+#include <fmt/format.h>
+#include <regex>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
@@ -22,7 +25,8 @@ namespace {
 namespace fs = std::filesystem;
 
 
-const std::string kTiny = test::source_dir() + "/tests/data/reproduce/tiny.toml";
+const std::string kTinyPath = test::source_dir() + "/tests/data/reproduce/tiny.toml";
+const std::string kTiny = test::quoted(kTinyPath);  // as a shell word
 
 /// Every aggregated and raw CSV of a reproduction, by path relative to it.
 std::map<std::string, std::string> figure_csvs(const fs::path& dir) {
@@ -79,6 +83,55 @@ TEST_F(Reproduce, WritesEveryFigureAndTheReport) {
   // The aggregate is the mean of the raw runs: check one cell by hand.
   const std::string agg = ref.at("fig5/aggregate.csv");
   EXPECT_NE(agg.find("\navg2k,2,"), std::string::npos) << agg;
+}
+
+TEST_F(Reproduce, ARerunReportsTheTimeOfTheRunsNotOfItself) {
+  (void)reference();
+  const std::string first = test::slurp(dir_ / "ref" / "REPORT.md");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(first, m, std::regex(R"(wall time of the runs (\d+) s\.)")))
+      << first;
+  const int seconds = std::stoi(m[1]);
+  // Everything is finished: the second call runs nothing, and its report
+  // says so instead of "0 s".
+  const auto r = reproduce("--jobs 1 --out " + (dir_ / "ref").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string again = test::slurp(dir_ / "ref" / "REPORT.md");
+  EXPECT_NE(again.find(fmt::format("wall time of the runs {} s over 2 invocations (the last "
+                                   "resumed the reproduction: 22 of 22 runs were already "
+                                   "finished, 0 continued from a checkpoint)",
+                                   seconds)),
+            std::string::npos)
+      << again;
+  // Provenance of the runs, from their run.json.
+  EXPECT_NE(again.find("Provenance of the runs"), std::string::npos) << again;
+  EXPECT_NE(again.find("| all | `"), std::string::npos) << again;
+}
+
+TEST_F(Reproduce, SetOverridesAreRecordedAndMustMatchToResume) {
+  const fs::path out = dir_ / "set";
+  const auto r = reproduce("--jobs 2 --out " + test::quoted(out.string()) +
+                           " --set system.deadline_s=0.16");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto manifest = nlohmann::json::parse(test::slurp(out / "shard.json"));
+  EXPECT_EQ(manifest["overrides"], nlohmann::json::array({"system.deadline_s=0.16"}));
+  // Every run has it, but the T_th sweep's, which sets its own value.
+  int runs = 0;
+  for (const auto& e : fs::directory_iterator(out / "runs")) {
+    if (e.path().filename().string().find("deadline") != std::string::npos) continue;
+    ++runs;
+    EXPECT_NE(test::slurp(e.path() / "config.toml").find("deadline_s = 0.16  #"), std::string::npos)
+        << e.path();
+  }
+  EXPECT_GT(runs, 10);
+  EXPECT_NE(test::slurp(out / "REPORT.md").find("`--set system.deadline_s=0.16`"),
+            std::string::npos);
+  // Without the same --set it is another reproduction: refused.
+  const auto other = reproduce("--jobs 2 --out " + test::quoted(out.string()));
+  EXPECT_EQ(other.exit_code, 2) << other.output;
+  EXPECT_NE(other.output.find("holds a reproduction of another profile or configuration"),
+            std::string::npos)
+      << other.output;
 }
 
 TEST_F(Reproduce, ResultsDoNotDependOnJobs) {
@@ -187,7 +240,7 @@ TEST_F(Reproduce, BadInputsExitTwoNamingTheProblem) {
   }
   const std::string other_profile = dir_ / "other.toml";
   {
-    std::string p = test::slurp(kTiny);
+    std::string p = test::slurp(kTinyPath);
     p.replace(p.find("rounds = 6"), 10, "rounds = 5");
     p.replace(p.find("../../../configs/paper.toml"), 27, test::source_dir() + "/configs/paper.toml");
     std::ofstream(other_profile) << p;

@@ -16,10 +16,12 @@
 #include <thread>
 #include <vector>
 
+#include "../support/lock.hpp"
 #include "../support/run_command.hpp"
 #include "dtec/config/config.hpp"
 #include "dtec/experiment/checkpoint.hpp"
 #include "dtec/experiment/run.hpp"
+#include "dtec/util/dir_lock.hpp"
 #include "dtec/util/rng.hpp"
 
 namespace dtec {
@@ -161,6 +163,9 @@ void expect_only_valid_files(const fs::path& dir, const fs::path& whole) {
       EXPECT_TRUE(!partial.empty() && partial.back() == '\n') << "a row cut short";
     } else if (name == "summary.json") {
       EXPECT_EQ(summary_without_wall_time(entry.path()), summary_without_wall_time(whole / name));
+    } else if (name == DirLock::kFileName) {
+      // The killed process's lock file: the kernel dropped its lock with it.
+      EXPECT_FALSE(test::is_locked(entry.path())) << "a lock that outlived its process";
     } else {
       ADD_FAILURE() << "an unexpected file";
     }

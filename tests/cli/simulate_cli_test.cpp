@@ -22,8 +22,8 @@ protected:
   }
   void TearDown() override { fs::remove_all(dir_); }
   test::CommandResult sim(const std::string& args) {
-    return test::run_command(test::dtec_binary() + " simulate --config " + test::source_dir() +
-                             "/configs/paper.toml " + args);
+    return test::run_command(test::dtec_binary() + " simulate --config " +
+                             test::source_file("configs/paper.toml") + " " + args);
   }
   fs::path dir_;
 };
@@ -37,8 +37,8 @@ TEST_F(SimulateCli, WritesMetricsSummaryAndResolvedConfig) {
   EXPECT_EQ(summary["algorithm"].get<std::string>(), "avg");
   EXPECT_TRUE(fs::exists(dir_ / "a" / "config.toml"));
   // `run` is the same code path: identical metrics for the same seed.
-  const auto r2 = test::run_command(test::dtec_binary() + " run --config " + test::source_dir() +
-                                    "/configs/paper.toml --algorithm avg --rounds 3 --seed 2 --out " +
+  const auto r2 = test::run_command(test::dtec_binary() + " run --config " +
+                                    test::source_file("configs/paper.toml") + " --algorithm avg --rounds 3 --seed 2 --out " +
                                     (dir_ / "b").string());
   ASSERT_EQ(r2.exit_code, 0) << r2.output;
   EXPECT_EQ(test::slurp(dir_ / "a" / "metrics.csv"), test::slurp(dir_ / "b" / "metrics.csv"));

@@ -57,6 +57,24 @@ inline std::string unprivileged() {
   return ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
 }
 
+/// The dtec binary as the unprivileged user can run it, quoted for the
+/// shell: a copy in `dir` (world-readable, see world_writable), made once.
+/// The clone itself may sit where only root can enter (a 0700 home
+/// directory, a `mktemp -d`), so the binary under test cannot be used.
+inline std::string runnable_copy(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  const fs::path bin = dir / "unprivileged-bin" / "dtec";
+  if (!fs::exists(bin)) {
+    fs::create_directories(bin.parent_path());
+    fs::copy_file(dtec_binary_path(), bin);
+    const auto rx = fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                    fs::perms::others_read | fs::perms::others_exec;
+    fs::permissions(bin.parent_path(), rx);
+    fs::permissions(bin, rx);
+  }
+  return quoted(bin.string());
+}
+
 /// Opens `dir` to every user, for commands run unprivileged().
 inline void world_writable(const std::filesystem::path& dir) {
   std::filesystem::permissions(dir, std::filesystem::perms::all, std::filesystem::perm_options::add);
@@ -110,14 +128,17 @@ inline void expect_all_rejected(const std::vector<BadInput>& cases,
 }
 
 /// The same for command lines: `dtec -q ARGS` for each case (-q: progress
-/// logs would make the one message several lines).
-inline void expect_commands_rejected(const std::vector<BadCommand>& cases) {
+/// logs would make the one message several lines). Unprivileged cases run
+/// runnable_copy(`scratch`), so whatever they read must be readable there too.
+inline void expect_commands_rejected(const std::vector<BadCommand>& cases,
+                                     const std::filesystem::path& scratch) {
   EXPECT_GE(cases.size(), 10u) << "a table holds at least 10 bad cases";
   for (const BadCommand& c : cases) {
     SCOPED_TRACE(c.name + ": dtec " + c.args);
-    expect_bad_input(
-        run_command((c.unprivileged ? unprivileged() : "") + dtec_binary() + " -q " + c.args),
-        c.says);
+    const std::string binary =
+        c.unprivileged && !unprivileged().empty() ? runnable_copy(scratch) : dtec_binary();
+    expect_bad_input(run_command((c.unprivileged ? unprivileged() : "") + binary + " -q " + c.args),
+                     c.says);
   }
 }
 

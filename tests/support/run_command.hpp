@@ -37,7 +37,23 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-inline std::string dtec_binary() { return DTEC_BINARY; }
+/// `s` as one word for /bin/sh, whatever it holds (spaces, quotes, `$`):
+/// the clone, and so the binary and the configs, may live at any path.
+inline std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+/// The dtec binary under test, quoted as one shell word (for commands).
+inline std::string dtec_binary() { return quoted(DTEC_BINARY); }
+/// Its path, unquoted (for file operations).
+inline std::string dtec_binary_path() { return DTEC_BINARY; }
+/// The source tree, unquoted (for file operations; quote it in commands).
 inline std::string source_dir() { return DTEC_SOURCE_DIR; }
+/// A file of the source tree, quoted as one shell word.
+inline std::string source_file(const std::string& relative) {
+  return quoted(source_dir() + "/" + relative);
+}
 
 }  // namespace dtec::test

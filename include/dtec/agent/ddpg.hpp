@@ -61,6 +61,12 @@ public:
   DdpgAgent(const AgentConfig& config, replay::ReplayKind kind, int state_dim, int action_dim,
             std::uint64_t seed);
 
+  /// Bytes an agent of this configuration allocates, estimated without
+  /// allocating: the replay buffer exactly, the networks with their targets,
+  /// Adam moments and gradients, and the mini-batch workspaces.
+  static std::size_t bytes_for(const AgentConfig& config, replay::ReplayKind kind, int state_dim,
+                               int action_dim);
+
   /// μ(s), the deterministic policy, into `action`.
   void act(std::span<const float> state, std::span<float> action);
 

@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace dtec::cli {
 
@@ -22,6 +23,14 @@ std::uint64_t parse_seed(const std::string& text, std::string_view flag);
 /// since it would otherwise select a default silently. `type` is shown in
 /// the help.
 CLI::Validator non_empty(const char* type = "PATH");
+
+/// `--set section.key=value`, repeatable, one override per flag (see
+/// dtec::apply_overrides), shared by `run` and `reproduce`.
+void add_set_option(CLI::App* cmd, std::vector<std::string>& sets);
+
+/// `--progress-every SECONDS`: the interval of progress log lines when
+/// stderr is not a terminal (default 30; 0: none).
+void add_progress_option(CLI::App* cmd, double& seconds);
 
 /// Each command group registers its subcommands; the callback it sets runs
 /// after parsing succeeded.

@@ -1,6 +1,6 @@
 #pragma once
 /// Configuration: one struct per component, each holding the paper's
-/// defaults (Table II, Section IV-A) and the decisions of SPEC/docs where the
+/// defaults (Table II, Section IV-A) and our decisions (docs/model.md) where the
 /// paper is silent. Loaded strictly from TOML (unknown keys, wrong types and
 /// out-of-range values are InputErrors naming file, line and key) and written
 /// back, fully resolved, next to every run's outputs.
@@ -55,7 +55,7 @@ struct SystemConfig {
   int tiles() const { return tile_rows * tile_cols; }  ///< N
 };
 
-/// Gaze data and tiling (SPEC section 3).
+/// Gaze data and tiling (docs/gaze.md).
 struct GazeConfig {
   std::string source = "synthetic";     ///< synthetic | dataset | cache
   std::string dataset_dir;              ///< Xu et al. layout (Gaze_txt_files/pNNN/*.txt)
@@ -80,7 +80,7 @@ struct GazeConfig {
   std::array<double, 2> synthetic_head_turn_rate_hz = {0.02, 0.15};
 };
 
-/// The physical world's drift (SPEC section 4; docs/model.md). Biases are
+/// The physical world's drift (docs/model.md). Biases are
 /// fractions: real rate = (1 − ρ_R)·R_k (eq. 5), real CPU = (1 − ρ_f)·f_k.
 struct WorldConfig {
   double rate_bias_mean = 0.05;          ///< initial regime mean of ρ_R
@@ -96,7 +96,7 @@ struct WorldConfig {
   double bias_max = 0.9;                 ///< cap on either fraction
 };
 
-/// The digital twins (SPEC section 4).
+/// The digital twins (docs/model.md).
 struct TwinConfig {
   std::string attention_prediction = "perfect";  ///< perfect | lag
   int attention_lag_slots = 1;           ///< for "lag": the twin sees N_{k,a}(t − lag)
@@ -104,7 +104,7 @@ struct TwinConfig {
   double channel_gain_estimate = 1.0;    ///< twin's h_k: E[h] = 1 for Rayleigh power gain
 };
 
-/// Baseline policies (SPEC section 5).
+/// Baseline policies (docs/model.md).
 struct BaselineConfig {
   double twok_resolution = 4.0 / 9.0;    ///< 2560·1440 / (3840·2160)
   double adaptive_margin = 0.10;         ///< avg: twin latency ≤ (1 − margin)·T_th
@@ -177,6 +177,12 @@ Config parse_config(std::string_view text, std::string_view name);
 /// table in a file that is otherwise a configuration).
 Config parse_config_over(Config base, std::string_view text, std::string_view name,
                          std::string_view foreign_section);
+
+/// Applies command-line overrides "section.key=value" (`--set`, in order;
+/// a later one wins) over `base`, each checked exactly like the same key in
+/// a file, then validates the whole. A value that is not a TOML value is
+/// taken as a string. Throws InputError naming the override and the key.
+Config apply_overrides(Config base, const std::vector<std::string>& overrides);
 
 /// Cross-field checks (positions per user, ranges ordered, ...).
 void validate(const Config& config);

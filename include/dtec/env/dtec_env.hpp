@@ -63,6 +63,9 @@ public:
 
   int state_dim() const { return state_dim_; }
   int action_dim() const { return 4 * params_.users(); }
+  /// The same for `users` users, before an environment exists.
+  static int state_dim_for(int users);
+  static int action_dim_for(int users) { return 4 * users; }
   int slot() const { return slot_; }    ///< the slot the next step executes
   int round() const { return slot_ / params_.config.slots_per_round; }
   int total_slots() const { return world_.slots_available(); }

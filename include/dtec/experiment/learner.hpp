@@ -19,6 +19,9 @@ enum class LearnerKind { kCddpg, kPerCddpg, kFperCddpg, kOfflineDdpg };
 /// The learner called `name` (cddpg, per-cddpg, fper-cddpg, ddpg), if any.
 std::optional<LearnerKind> learner_kind(std::string_view name);
 
+/// The replay each learner uses (uniform for CDDPG and offline DDPG).
+replay::ReplayKind replay_of(LearnerKind kind);
+
 class LearnerPolicy final : public baseline::Policy {
 public:
   LearnerPolicy(LearnerKind kind, const AgentConfig& config, int state_dim, int action_dim,

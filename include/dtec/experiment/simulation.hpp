@@ -1,7 +1,7 @@
 #pragma once
 /// The continual loop of Algorithm 1 on the execution side: every round a
 /// DT update, then ΔT slots of decide / execute in twin and physical world /
-/// record. One code path for every policy; per-round metrics (SPEC section 4)
+/// record. One code path for every policy; per-round metrics (docs/model.md)
 /// go to metrics.csv, the run's summary to summary.json, and the resolved
 /// configuration to config.toml.
 #include <cstdint>

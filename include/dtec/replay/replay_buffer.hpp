@@ -28,6 +28,12 @@ public:
   /// action dimension `action_dim`.
   ReplayBuffer(const ReplayConfig& config, std::size_t state_dim, std::size_t action_dim);
 
+  /// Bytes a buffer of this configuration and these dimensions allocates
+  /// (rows, replay counters, and the two trees of the prioritised kinds),
+  /// without allocating them: what a run checks before it starts.
+  static std::size_t bytes_for(const ReplayConfig& config, std::size_t state_dim,
+                               std::size_t action_dim);
+
   /// The configuration in use.
   const ReplayConfig& config() const { return config_; }
   /// Stored transitions, at most capacity().

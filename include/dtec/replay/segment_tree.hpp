@@ -48,6 +48,19 @@ public:
     nodes_.assign(offset, Combine::identity());
   }
 
+  /// Bytes the nodes of a tree of `capacity` leaves take (the memory
+  /// pre-flight of a run): the same levels the constructor lays out.
+  static std::size_t bytes_for(std::size_t capacity) {
+    if (capacity == 0) return 0;
+    std::size_t width = 1, nodes = 0, levels = 0;
+    do {
+      nodes += width;
+      width *= kArity;
+      ++levels;
+    } while (width / kArity < capacity || levels < 2);
+    return nodes * sizeof(double);
+  }
+
   /// Number of usable leaves.
   std::size_t capacity() const { return capacity_; }
 

@@ -40,7 +40,8 @@ struct Profile {
   std::string text;              ///< its contents (stored with shard outputs)
   std::string base_config_path;  ///< as resolved when the profile was read
   std::string base_config_text;
-  Config config;                 ///< base configuration with the profile's overrides
+  std::vector<std::string> overrides;  ///< `--set` keys, applied after the profile's own
+  Config config;                 ///< base configuration with the profile's and --set's keys
   std::string description;
   std::string agent_profile;     ///< [agent.NAME] every learner uses
   int checkpoint_every = 0;
@@ -65,12 +66,15 @@ struct Profile {
 /// path (anything ending in .toml). InputError if there is none.
 std::filesystem::path find_profile(const std::string& name_or_path);
 
-/// Reads a profile file and its base configuration. InputError naming the
-/// file, line and key.
-Profile load_profile(const std::string& name_or_path);
+/// Reads a profile file and its base configuration, then applies
+/// `overrides` (`--set section.key=value`, configuration keys only; a sweep
+/// still sets its own parameter). InputError naming the file, line and key.
+Profile load_profile(const std::string& name_or_path,
+                     const std::vector<std::string>& overrides = {});
 
 /// The same from stored texts (what `dtec merge` reads from shard outputs).
 Profile parse_profile(const std::string& name, const std::string& path, const std::string& text,
-                      const std::string& base_config_path, const std::string& base_config_text);
+                      const std::string& base_config_path, const std::string& base_config_text,
+                      const std::vector<std::string>& overrides = {});
 
 }  // namespace dtec::reproduce

@@ -22,11 +22,13 @@ namespace dtec::reproduce {
 
 struct ReproduceOptions {
   std::string profile;            ///< name or path (find_profile)
+  std::vector<std::string> overrides;  ///< `--set section.key=value`, over the profile's config
   std::filesystem::path out;
   int jobs = 1;
   Shard shard;
   bool force = false;             ///< reuse a directory that holds another reproduction
   bool terminal = false;          ///< live progress line
+  double progress_every_s = 0;    ///< else a progress log line this often (0: none)
 };
 
 /// Runs the plan's runs of this shard (skipping finished ones, resuming

@@ -6,6 +6,7 @@
 /// is deterministic for its seed, so the results do not depend on the number
 /// of workers or on the order in which they finish.
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "dtec/reproduce/plan.hpp"
@@ -16,6 +17,9 @@ struct RunnerOptions {
   int jobs = 1;            ///< worker threads
   bool force = false;      ///< restart runs whose stored run differs from the plan's
   bool terminal = false;   ///< a live progress line (else one log line per finished run)
+  double progress_every_s = 0;  ///< not terminal: also a progress log line this often (0: none)
+  /// Called after each finished run (under a lock: one at a time).
+  std::function<void()> after_run;
 };
 
 struct RunnerSummary {
