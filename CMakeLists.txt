@@ -126,16 +126,20 @@ dtec_module(gaze     DEPS util config)
 dtec_module(world    DEPS util config model gaze)
 dtec_module(twin     DEPS util config model world)
 dtec_module(env      DEPS util config model world twin)
-dtec_module(baseline DEPS util config model env)
-dtec_module(oracle   DEPS util config model env baseline)
 dtec_module(nn       DEPS util EXTERNAL Eigen3::Eigen)
 dtec_module(replay   DEPS util)
+# The interface of every controller and its registry row (the table itself
+# is experiment's): below the baselines, the oracle and the learners.
+dtec_module(policy   DEPS util config model gaze env replay)
+dtec_module(baseline DEPS util config model env policy)
+# baseline: the oracle's header still names the interface baseline::Policy.
+dtec_module(oracle   DEPS util config model env policy baseline)
 dtec_module(agent    DEPS util config nn replay)
-dtec_module(experiment DEPS util config env baseline oracle agent EXTERNAL nlohmann_json::nlohmann_json)
-dtec_module(reproduce DEPS util config experiment
+dtec_module(experiment DEPS util config env policy baseline oracle agent EXTERNAL nlohmann_json::nlohmann_json)
+dtec_module(reproduce DEPS util config policy experiment
                      EXTERNAL nlohmann_json::nlohmann_json PkgConfig::TOMLPP spdlog::spdlog)
 target_compile_definitions(dtec_reproduce PRIVATE DTEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-dtec_module(cli      DEPS util config model gaze env baseline experiment reproduce
+dtec_module(cli      DEPS util config model gaze env policy baseline experiment reproduce
                      EXTERNAL nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)
 
 add_executable(dtec apps/dtec_main.cpp)

@@ -12,6 +12,8 @@
 #include "dtec/config/config.hpp"
 #include "dtec/env/dtec_env.hpp"
 #include "dtec/experiment/learner.hpp"
+#include "dtec/experiment/policy_registry.hpp"
+#include "dtec/policy/names.hpp"
 #include "dtec/experiment/update_timing.hpp"
 #include "dtec/util/rng.hpp"
 
@@ -67,7 +69,7 @@ void BM_Algorithm1_Round(benchmark::State& state) {
   const auto trace = dtec::bench::trace_for(users, rounds * per_round + 1);
   dtec::env::DtecEnv env(c, trace);
   env.reset(1);
-  dtec::experiment::LearnerPolicy policy(dtec::experiment::LearnerKind::kFperCddpg,
+  dtec::experiment::LearnerPolicy policy(dtec::experiment::policy_info(dtec::policy::kFperCddpg),
                                          c.agent.paper, env.state_dim(), env.action_dim(), 1);
   auto run_round = [&] {
     for (int i = 0; i < per_round; ++i) benchmark::DoNotOptimize(policy.step(env));

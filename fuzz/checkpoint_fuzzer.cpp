@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "dtec/experiment/attention_trace.hpp"
 #include "dtec/experiment/checkpoint.hpp"
 #include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/run.hpp"

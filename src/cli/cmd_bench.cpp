@@ -5,14 +5,20 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "dtec/cli/cli.hpp"
 #include "dtec/config/config.hpp"
+#include "dtec/experiment/policy_registry.hpp"
+#include "dtec/experiment/table_iv.hpp"
 #include "dtec/experiment/update_timing.hpp"
+#include "dtec/policy/names.hpp"
 
 namespace dtec::cli {
 namespace {
@@ -44,15 +50,26 @@ void run_bench(const BenchArgs& a) {
   spdlog::info("bench: median of {} updates each, profile {}, one thread", o.repetitions,
                o.profile);
   const nlohmann::json t = experiment::table_iv_timings(config, o);
+  // FPER-CDDPG's rows by users ascending (Table IV lists K = 4 first).
+  std::vector<int> users;
+  for (const experiment::TableIvRow& row : experiment::kTableIv) {
+    if (std::string_view(row.algorithm) == policy::kFperCddpg) users.push_back(row.users);
+  }
+  std::sort(users.begin(), users.end());
   if (a.json) {
     // Table IV's order (nlohmann::json sorts keys): the two objects first,
     // users ascending, then the settings.
     nlohmann::ordered_json out;
     out["update_ms"] = nlohmann::ordered_json::object();
-    for (const char* k : {"cddpg", "per-cddpg", "fper-cddpg"}) out["update_ms"][k] = t["update_ms"][k];
+    for (const experiment::TableIvRow& row : experiment::kTableIv) {
+      if (row.users == experiment::kTableIvUsers) {
+        out["update_ms"][row.algorithm] = t["update_ms"][row.algorithm];
+      }
+    }
     out["fper_cddpg_update_ms_by_users"] = nlohmann::ordered_json::object();
-    for (const char* k : {"2", "4", "8", "16"}) {
-      out["fper_cddpg_update_ms_by_users"][k] = t["fper_cddpg_update_ms_by_users"][k];
+    for (int k : users) {
+      const std::string key = std::to_string(k);
+      out["fper_cddpg_update_ms_by_users"][key] = t["fper_cddpg_update_ms_by_users"][key];
     }
     for (const auto& [key, value] : t.items()) {
       if (!out.contains(key)) out[key] = nlohmann::ordered_json::parse(value.dump());
@@ -60,14 +77,20 @@ void run_bench(const BenchArgs& a) {
     std::printf("%s\n", out.dump(2).c_str());
     return;
   }
-  const auto& u = t["update_ms"];
-  const auto& k = t["fper_cddpg_update_ms_by_users"];
-  std::printf("one update (ms, median), K = 4:  CDDPG %.3f   PER-CDDPG %.3f   FPER-CDDPG %.3f\n",
-              u["cddpg"].get<double>(), u["per-cddpg"].get<double>(),
-              u["fper-cddpg"].get<double>());
-  std::printf("FPER-CDDPG by users (ms, median): K=2 %.3f   K=4 %.3f   K=8 %.3f   K=16 %.3f\n",
-              k["2"].get<double>(), k["4"].get<double>(), k["8"].get<double>(),
-              k["16"].get<double>());
+  std::string line = fmt::format("one update (ms, median), K = {}:", experiment::kTableIvUsers);
+  for (const experiment::TableIvRow& row : experiment::kTableIv) {
+    if (row.users != experiment::kTableIvUsers) continue;
+    line += fmt::format("  {} {:.3f} ", experiment::policy_info(row.algorithm).display_name,
+                        experiment::measured_ms(t, row));
+  }
+  std::printf("%s\n", line.substr(0, line.size() - 1).c_str());
+  line = fmt::format("{} by users (ms, median):",
+                     experiment::policy_info(policy::kFperCddpg).display_name);
+  for (int k : users) {
+    line += fmt::format(" K={} {:.3f}  ", k,
+                        experiment::measured_ms(t, experiment::table_iv_row(policy::kFperCddpg, k)));
+  }
+  std::printf("%s\n", line.substr(0, line.size() - 2).c_str());
 }
 
 }  // namespace

@@ -15,9 +15,9 @@
 
 #include "dtec/cli/cli.hpp"
 #include "dtec/config/config.hpp"
-#include "dtec/experiment/learner.hpp"
 #include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/run.hpp"
+#include "dtec/experiment/summary.hpp"
 #include "dtec/util/error.hpp"
 #include "dtec/util/progress_ticker.hpp"
 
@@ -132,9 +132,9 @@ void run_command(const RunArgs& a, const char* algorithm_flag) {
   spec.checkpoint_every = a.checkpoint_every;
   const std::string dir =
       a.out.empty() ? fmt::format("out/{}-seed{}", a.algorithm, spec.seed) : a.out;
-  if (experiment::learner_kind(a.algorithm) == experiment::LearnerKind::kOfflineDdpg) {
-    spdlog::info("ddpg: offline training on {} rounds of twin data, then frozen",
-                 config.agent.profile(spec.profile).offline_rounds);
+  if (experiment::policy_info(a.algorithm).training == policy::Training::kOffline) {
+    spdlog::info("{}: offline training on {} rounds of twin data, then frozen",
+                 a.algorithm, config.agent.profile(spec.profile).offline_rounds);
   }
   spdlog::info("{}: {} rounds of {} slots, {} users, seed {}", a.algorithm, a.rounds,
                config.system.slots_per_round, config.system.users, spec.seed);

@@ -3,43 +3,29 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "dtec/util/binary_io.hpp"
 #include "dtec/util/error.hpp"
 
 namespace dtec::experiment {
-replay::ReplayKind replay_of(LearnerKind k) {
-  switch (k) {
-    case LearnerKind::kPerCddpg: return replay::ReplayKind::kPrioritized;
-    case LearnerKind::kFperCddpg: return replay::ReplayKind::kFreshness;
-    default: return replay::ReplayKind::kUniform;
-  }
+namespace {
+
+/// A learner row's replay (a row without one is a registry bug).
+replay::ReplayKind replay_of(const policy::PolicyInfo& info) {
+  if (!info.replay) throw std::logic_error("policy " + info.name + ": a learner without a replay");
+  return *info.replay;
 }
 
-std::optional<LearnerKind> learner_kind(std::string_view name) {
-  if (name == "cddpg") return LearnerKind::kCddpg;
-  if (name == "per-cddpg") return LearnerKind::kPerCddpg;
-  if (name == "fper-cddpg") return LearnerKind::kFperCddpg;
-  if (name == "ddpg") return LearnerKind::kOfflineDdpg;
-  return std::nullopt;
-}
+}  // namespace
 
-LearnerPolicy::LearnerPolicy(LearnerKind kind, const AgentConfig& config, int state_dim,
-                             int action_dim, std::uint64_t seed)
-    : kind_(kind),
-      agent_(config, replay_of(kind), state_dim, action_dim, seed),
+LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const AgentConfig& config,
+                             int state_dim, int action_dim, std::uint64_t seed)
+    : name_(info.name),
+      offline_(info.training == policy::Training::kOffline),
+      agent_(config, replay_of(info), state_dim, action_dim, seed),
       state_(static_cast<std::size_t>(state_dim)),
       action_(static_cast<std::size_t>(action_dim)) {}
-
-std::string_view LearnerPolicy::name() const {
-  switch (kind_) {
-    case LearnerKind::kCddpg: return "cddpg";
-    case LearnerKind::kPerCddpg: return "per-cddpg";
-    case LearnerKind::kFperCddpg: return "fper-cddpg";
-    case LearnerKind::kOfflineDdpg: return "ddpg";
-  }
-  return "?";
-}
 
 void LearnerPolicy::decide(const env::DtecEnv& env, model::Allocation& out) {
   const auto obs = env.observation();
@@ -80,7 +66,7 @@ env::StepResult LearnerPolicy::step(env::DtecEnv& env) {
 void LearnerPolicy::prepare(const Config& config,
                             std::shared_ptr<const gaze::AttentionTrace> trace,
                             std::uint64_t seed) {
-  if (kind_ != LearnerKind::kOfflineDdpg) return;
+  if (!offline_) return;
   const int rounds = agent_.config().offline_rounds;
   const long long slots = static_cast<long long>(rounds) * config.system.slots_per_round;
   if (trace->slots < slots) {
@@ -102,7 +88,7 @@ void LearnerPolicy::prepare(const Config& config,
                                  rounds, e.what()));
   }
   training_ = false;
-  stats_ = Stats{};
+  stats_ = policy::RoundStats{};
 }
 
 void LearnerPolicy::save(std::ostream& out) const {
@@ -114,7 +100,7 @@ void LearnerPolicy::load(std::istream& in) {
   // Online learners train throughout; offline DDPG is frozen from its first
   // round on (checkpoints are written only after prepare()).
   const auto training = bin::read<std::uint8_t>(in, "learner");
-  if (training != (kind_ == LearnerKind::kOfflineDdpg ? 0 : 1)) {
+  if (training != (offline_ ? 0 : 1)) {
     throw std::runtime_error("checkpoint: learner training flag " + std::to_string(training) +
                              " does not fit " + std::string(name()));
   }
@@ -122,15 +108,44 @@ void LearnerPolicy::load(std::istream& in) {
   agent_.load(in);
 }
 
-LearnerPolicy::Stats LearnerPolicy::take_stats() {
-  Stats s = stats_;
+policy::RoundStats LearnerPolicy::on_round_end() {
+  agent_.check_finite();
+  policy::RoundStats s = stats_;
   if (s.updates > 0) {
     s.critic_loss /= static_cast<double>(s.updates);
     s.mean_abs_td /= static_cast<double>(s.updates);
     s.actor_q /= static_cast<double>(s.updates);
   }
-  stats_ = Stats{};
+  stats_ = policy::RoundStats{};
   return s;
+}
+
+namespace {
+
+/// The agent profile with the replay sized to what the run can fill. Rows
+/// that are never written change nothing: sampling and weights use the
+/// number of stored rows, and the trees' unused leaves are zeros.
+AgentConfig sized_agent(const Config& config, const policy::PolicyOptions& options) {
+  AgentConfig a = config.agent.profile(options.profile);
+  if (options.max_transitions > 0 && options.max_transitions < a.buffer_size) {
+    a.buffer_size = static_cast<int>(options.max_transitions);
+  }
+  return a;
+}
+
+}  // namespace
+
+std::unique_ptr<policy::Policy> LearnerPolicy::make(const policy::PolicyInfo& info,
+                                                    const Config& config,
+                                                    const policy::PolicyOptions& options) {
+  return std::make_unique<LearnerPolicy>(info, sized_agent(config, options), options.state_dim,
+                                         options.action_dim, options.seed);
+}
+
+std::size_t LearnerPolicy::bytes(const policy::PolicyInfo& info, const Config& config,
+                                 const policy::PolicyOptions& options) {
+  return agent::DdpgAgent::bytes_for(sized_agent(config, options), replay_of(info),
+                                     options.state_dim, options.action_dim);
 }
 
 }  // namespace dtec::experiment

@@ -1,75 +1,35 @@
 #include "dtec/experiment/policies.hpp"
 
 #include <algorithm>
-#include <stdexcept>
-#include <string>
-
-#include "dtec/experiment/learner.hpp"
-#include "dtec/oracle/oracle.hpp"
-#include "dtec/util/error.hpp"
 
 namespace dtec::experiment {
 
-std::string_view policy_names() {
-  return "fper-cddpg, per-cddpg, cddpg, ddpg, avg, avg2k, oracle";
-}
-
-void check_policy_name(std::string_view name) {
-  if (baseline::make_baseline(name, default_config()) || learner_kind(name) || name == "oracle") {
-    return;
-  }
-  throw InputError("--algorithm: unknown algorithm '" + std::string(name) +
-                   "' (expected one of: " + std::string(policy_names()) + ")");
-}
-
-namespace {
-
-/// The agent profile with the replay sized to what the run can fill. Rows
-/// that are never written change nothing: sampling and weights use the
-/// number of stored rows, and the trees' unused leaves are zeros.
-AgentConfig sized_agent(const Config& config, const PolicyOptions& options) {
-  AgentConfig a = config.agent.profile(options.profile);
-  if (options.max_transitions > 0 && options.max_transitions < a.buffer_size) {
-    a.buffer_size = static_cast<int>(options.max_transitions);
-  }
-  return a;
-}
-
-}  // namespace
+using policy::Training;
 
 long long transitions_stored(std::string_view name, const Config& config,
                              const std::string& profile, int rounds) {
-  const auto kind = learner_kind(name);
-  if (!kind) return 0;
+  const policy::PolicyInfo& row = policy_info(name);
+  if (row.training == Training::kNone) return 0;
   const long long learning_rounds =
-      *kind == LearnerKind::kOfflineDdpg ? config.agent.profile(profile).offline_rounds : rounds;
+      row.training == Training::kOffline ? config.agent.profile(profile).offline_rounds : rounds;
   return learning_rounds * config.system.slots_per_round;
 }
 
 std::size_t policy_bytes(std::string_view name, const Config& config,
                          const PolicyOptions& options) {
-  const auto kind = learner_kind(name);
-  if (!kind) return 0;  // baselines and the oracle keep per-user scratch only
-  return agent::DdpgAgent::bytes_for(sized_agent(config, options), replay_of(*kind),
-                                     options.state_dim, options.action_dim);
+  const policy::PolicyInfo& row = policy_info(name);
+  return row.bytes ? row.bytes(row, config, options) : 0;  // else per-user scratch only
 }
 
-std::unique_ptr<baseline::Policy> make_policy(std::string_view name, const Config& config,
-                                              const PolicyOptions& options) {
-  if (auto p = baseline::make_baseline(name, config)) return p;
-  // The full-knowledge per-slot upper bound (docs/oracle.md); not deployable.
-  if (name == "oracle") return std::make_unique<oracle::OraclePolicy>(config);
-  if (auto kind = learner_kind(name)) {
-    return std::make_unique<LearnerPolicy>(*kind, sized_agent(config, options), options.state_dim,
-                                           options.action_dim, options.seed);
-  }
-  check_policy_name(name);
-  throw std::logic_error("make_policy: '" + std::string(name) + "' is accepted but not built");
+std::unique_ptr<policy::Policy> make_policy(std::string_view name, const Config& config,
+                                            const PolicyOptions& options) {
+  const policy::PolicyInfo& row = policy_info(name);
+  return row.make(row, config, options);
 }
 
 int rounds_of_data(std::string_view name, const Config& config, const std::string& profile,
                    int rounds) {
-  if (learner_kind(name) == LearnerKind::kOfflineDdpg) {
+  if (policy_info(name).training == Training::kOffline) {
     return std::max(rounds, config.agent.profile(profile).offline_rounds);
   }
   return rounds;

@@ -9,8 +9,11 @@
 #include <sstream>
 
 #include "dtec/env/dtec_env.hpp"
+#include "dtec/experiment/attention_trace.hpp"
 #include "dtec/experiment/checkpoint.hpp"
+#include "dtec/experiment/output_dir.hpp"
 #include "dtec/experiment/policies.hpp"
+#include "dtec/experiment/summary.hpp"
 #include "dtec/nn/kernels.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/binary_io.hpp"
@@ -83,7 +86,7 @@ struct Prepared {
   RunOptions options;
   std::shared_ptr<const gaze::AttentionTrace> trace;
   std::unique_ptr<env::DtecEnv> env;
-  std::unique_ptr<baseline::Policy> policy;
+  std::unique_ptr<policy::Policy> policy;
 };
 
 Prepared prepare(const Config& config, const RunSpec& spec, const fs::path& dir, bool progress) {
@@ -203,7 +206,7 @@ private:
 }  // namespace
 
 std::string checkpoint_payload(const RunSpec& spec, const RunResult& result,
-                               const env::DtecEnv& env, const baseline::Policy& policy) {
+                               const env::DtecEnv& env, const policy::Policy& policy) {
   std::ostringstream out;
   bin::write_string(out, spec.algorithm);
   bin::write_string(out, spec.profile);
@@ -217,7 +220,7 @@ std::string checkpoint_payload(const RunSpec& spec, const RunResult& result,
 
 void restore_checkpoint(std::string_view payload, std::string_view name, const RunSpec& spec,
                         const Config& config, RunResult& result, env::DtecEnv& env,
-                        baseline::Policy& policy) {
+                        policy::Policy& policy) {
   std::istringstream in{std::string(payload)};
   try {
     const std::string algorithm = bin::read_string(in, "algorithm");

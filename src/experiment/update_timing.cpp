@@ -5,8 +5,11 @@
 #include <stdexcept>
 #include <utility>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "dtec/experiment/policy_registry.hpp"
+#include "dtec/experiment/table_iv.hpp"
 #include "dtec/util/error.hpp"
 #include "dtec/util/rng.hpp"
 
@@ -86,10 +89,10 @@ nlohmann::json table_iv_timings(const Config& config, const UpdateTimingOptions&
     std::vector<double> ms;
   };
   std::vector<Entry> entries;
-  for (const auto& [kind, users] : {std::pair{ReplayKind::kUniform, 4}, {ReplayKind::kPrioritized, 4},
-                                    {ReplayKind::kFreshness, 4}, {ReplayKind::kFreshness, 2},
-                                    {ReplayKind::kFreshness, 8}, {ReplayKind::kFreshness, 16}}) {
-    entries.push_back({kind, users, make_update_ready_agent(agent, kind, users, options.seed), {}});
+  for (const TableIvRow& row : kTableIv) {
+    const ReplayKind kind = policy_info(row.algorithm).replay.value();
+    entries.push_back({kind, row.users,
+                       make_update_ready_agent(agent, kind, row.users, options.seed), {}});
     entries.back().ms.reserve(static_cast<std::size_t>(options.repetitions));
   }
   for (Entry& e : entries) {
@@ -101,20 +104,23 @@ nlohmann::json table_iv_timings(const Config& config, const UpdateTimingOptions&
       for (int i = 0; i < block; ++i) e.ms.push_back(timed_update_ms(*e.agent));
     }
   }
+  // The layout measured_ms() reads: every algorithm at K = 4, FPER-CDDPG at
+  // every K (its K = 4 entry in both).
   nlohmann::json out;
-  out["update_ms"] = {
-      {"cddpg", median(entries[0].ms)},
-      {"per-cddpg", median(entries[1].ms)},
-      {"fper-cddpg", median(entries[2].ms)},
-  };
+  out["update_ms"] = nlohmann::json::object();
   nlohmann::json by_users = nlohmann::json::object();
-  for (const Entry& e : entries) {
-    if (e.kind == ReplayKind::kFreshness) by_users[std::to_string(e.users)] = median(e.ms);
+  for (std::size_t i = 0; i < kTableIv.size(); ++i) {
+    const TableIvRow& row = kTableIv[i];
+    const double ms = median(entries[i].ms);
+    if (row.users == kTableIvUsers) out["update_ms"][row.algorithm] = ms;
+    if (std::string_view(row.algorithm) == policy::kFperCddpg) {
+      by_users[std::to_string(row.users)] = ms;
+    }
   }
   out["fper_cddpg_update_ms_by_users"] = by_users;
   out["settings"] = {
       {"profile", options.profile},
-      {"users", 4},
+      {"users", kTableIvUsers},
       {"batch_size", agent.batch_size},
       {"hidden_layers", agent.hidden_layers},
       {"hidden_units", agent.hidden_units},

@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
+#include <string_view>
 
+#include "dtec/policy/names.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
 
@@ -12,9 +15,24 @@ namespace fs = std::filesystem;
 using experiment::RoundMetrics;
 namespace {
 
-/// The five per-run quantities the figures show.
+/// The five per-round quantities the figures show: each a metrics.csv
+/// column and a field of Tail, in Tail's order.
+struct TailMetric {
+  double RoundMetrics::*column;
+  MeanCi Tail::*tail;
+};
+constexpr std::array<TailMetric, 5> kTailMetrics = {{
+    {&RoundMetrics::reward, &Tail::reward},
+    {&RoundMetrics::latency_ms, &Tail::latency_ms},
+    {&RoundMetrics::delivery_rate, &Tail::delivery_rate},
+    {&RoundMetrics::qoe, &Tail::qoe},
+    {&RoundMetrics::hfqoe, &Tail::hfqoe},
+}};
+
+/// One run's means of kTailMetrics over its last rounds.
 struct RunTail {
-  double reward = 0, latency_ms = 0, delivery_rate = 0, qoe = 0, hfqoe = 0;
+  std::array<double, kTailMetrics.size()> mean{};
+  double reward() const { return mean[0]; }
 };
 
 RunTail run_tail(const std::vector<RoundMetrics>& rounds, int tail_rounds, int rounds_used) {
@@ -22,29 +40,31 @@ RunTail run_tail(const std::vector<RoundMetrics>& rounds, int tail_rounds, int r
   const int from = rounds_used - tail_rounds;
   for (int i = from; i < rounds_used; ++i) {
     const RoundMetrics& m = rounds[static_cast<std::size_t>(i)];
-    t.reward += m.reward;
-    t.latency_ms += m.latency_ms;
-    t.delivery_rate += m.delivery_rate;
-    t.qoe += m.qoe;
-    t.hfqoe += m.hfqoe;
+    for (std::size_t f = 0; f < kTailMetrics.size(); ++f) t.mean[f] += m.*kTailMetrics[f].column;
   }
   const double n = tail_rounds;
-  t.reward /= n;
-  t.latency_ms /= n;
-  t.delivery_rate /= n;
-  t.qoe /= n;
-  t.hfqoe /= n;
+  for (double& x : t.mean) x /= n;
   return t;
 }
 
 Tail over_seeds(const std::vector<RunTail>& runs) {
-  auto field = [&](double RunTail::*f) {
-    std::vector<double> x;
-    for (const RunTail& r : runs) x.push_back(r.*f);
-    return mean_ci95(x);
-  };
-  return {field(&RunTail::reward), field(&RunTail::latency_ms), field(&RunTail::delivery_rate),
-          field(&RunTail::qoe), field(&RunTail::hfqoe)};
+  Tail out;
+  std::vector<double> x(runs.size());
+  for (std::size_t f = 0; f < kTailMetrics.size(); ++f) {
+    for (std::size_t s = 0; s < runs.size(); ++s) x[s] = runs[s].mean[f];
+    out.*kTailMetrics[f].tail = mean_ci95(x);
+  }
+  return out;
+}
+
+/// The tail metrics' column names, comma-separated.
+std::string tail_names() {
+  std::string names;
+  for (const TailMetric& f : kTailMetrics) {
+    names += fmt::format("{}{}", names.empty() ? "" : ",",
+                         experiment::metric_column(f.column).name);
+  }
+  return names;
 }
 
 std::vector<MeanCi> reward_curve(const std::vector<const std::vector<RoundMetrics>*>& runs,
@@ -65,16 +85,18 @@ std::string num(double v) {
 
 std::string tail_header() {
   std::string h;
-  for (const char* f : {"reward", "latency_ms", "delivery_rate", "qoe", "hfqoe"}) {
-    h += fmt::format(",{}_mean,{}_ci95", f, f);
+  for (const TailMetric& f : kTailMetrics) {
+    const std::string_view name = experiment::metric_column(f.column).name;
+    h += fmt::format(",{}_mean,{}_ci95", name, name);
   }
   return h;
 }
 
 std::string tail_cells(const Tail& t) {
   std::string s;
-  for (const MeanCi* m : {&t.reward, &t.latency_ms, &t.delivery_rate, &t.qoe, &t.hfqoe}) {
-    s += fmt::format(",{},{}", num(m->mean), num(m->ci95));
+  for (const TailMetric& f : kTailMetrics) {
+    const MeanCi& m = t.*f.tail;
+    s += fmt::format(",{},{}", num(m.mean), num(m.ci95));
   }
   return s;
 }
@@ -163,13 +185,13 @@ Aggregates aggregate(const Plan& plan, const RunData& data) {
       const auto& r = rows(alg, "base", p.curve_rounds, s);
       runs.push_back(&r);
       tails.push_back(run_tail(r, p.curve_tail_rounds, p.curve_rounds));
-      rewards.push_back(tails.back().reward);
+      rewards.push_back(tails.back().reward());
     }
     a.fig4.push_back(reward_curve(runs, p.curve_rounds));
     a.fig5.push_back(over_seeds(tails));
     tail_rewards.push_back(rewards);
   }
-  if (const int o = a.curve_index("oracle"); o >= 0) {
+  if (const int o = a.curve_index(policy::kOracle); o >= 0) {
     for (std::size_t i = 0; i < p.curve_algorithms.size(); ++i) {
       if (static_cast<int>(i) == o) continue;
       std::vector<double> gap;
@@ -199,7 +221,7 @@ Aggregates aggregate(const Plan& plan, const RunData& data) {
           const auto& m = rows(alg, setting, p.sweep_rounds, s);
           runs.push_back(&m);
           tails.push_back(run_tail(m, p.sweep_tail_rounds, p.sweep_rounds));
-          rewards.push_back(tails.back().reward);
+          rewards.push_back(tails.back().reward());
         }
         per_value.push_back(over_seeds(tails));
         raw.push_back(rewards);
@@ -233,13 +255,14 @@ void write_aggregate_csvs(const Aggregates& a, const Plan& plan, const RunData& 
       agg += "\n";
     }
     write(out / "fig4" / "aggregate.csv", agg);
-    std::string raw = "algorithm,seed,round,reward,latency_ms,delivery_rate,qoe,hfqoe\n";
+    std::string raw = "algorithm,seed,round," + tail_names() + "\n";
     for (const std::string& alg : a.curve_algorithms) {
       for (std::uint64_t s : p.curve_seeds) {
         const auto& rows = data.at(plan.find(alg, "base", p.curve_rounds, s).id);
         for (const RoundMetrics& m : rows) {
-          raw += fmt::format("{},{},{},{},{},{},{},{}\n", alg, s, m.round + 1, num(m.reward),
-                             num(m.latency_ms), num(m.delivery_rate), num(m.qoe), num(m.hfqoe));
+          raw += fmt::format("{},{},{}", alg, s, m.round + 1);
+          for (const TailMetric& f : kTailMetrics) raw += fmt::format(",{}", num(m.*f.column));
+          raw += "\n";
         }
       }
     }
@@ -252,13 +275,14 @@ void write_aggregate_csvs(const Aggregates& a, const Plan& plan, const RunData& 
              tail_cells(a.fig5[i]) + "\n";
     }
     write(out / "fig5" / "aggregate.csv", agg);
-    std::string raw = "algorithm,seed,reward,latency_ms,delivery_rate,qoe,hfqoe\n";
+    std::string raw = "algorithm,seed," + tail_names() + "\n";
     for (const std::string& alg : a.curve_algorithms) {
       for (std::uint64_t s : p.curve_seeds) {
         const auto& rows = data.at(plan.find(alg, "base", p.curve_rounds, s).id);
         const RunTail t = run_tail(rows, p.curve_tail_rounds, p.curve_rounds);
-        raw += fmt::format("{},{},{},{},{},{},{}\n", alg, s, num(t.reward), num(t.latency_ms),
-                           num(t.delivery_rate), num(t.qoe), num(t.hfqoe));
+        raw += fmt::format("{},{}", alg, s);
+        for (double x : t.mean) raw += fmt::format(",{}", num(x));
+        raw += "\n";
       }
     }
     write(out / "fig5" / "raw.csv", raw);

@@ -6,7 +6,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "dtec/experiment/learner.hpp"
+#include "dtec/experiment/policy_registry.hpp"
 #include "dtec/util/error.hpp"
 
 namespace dtec::reproduce {
@@ -66,19 +66,14 @@ std::string sweep_toml(const Profile& p, SweepParameter param, double value) {
 }
 
 /// Expected run time in units of one base-setting uniform-replay learner
-/// round; only the order of the run list depends on it.
+/// round (the registry's round cost); only the order of the run list
+/// depends on it.
 double run_cost(const std::string& algorithm, const Config& c, const std::string& agent_profile,
                 int rounds) {
-  const double users = c.system.users;
-  const auto kind = experiment::learner_kind(algorithm);
-  if (!kind) {
-    const double per_round = algorithm == "oracle" ? 0.02 * std::pow(users / 4.0, 1.5) : 0.005;
-    return rounds * per_round;
-  }
-  const double network = 1.0 + users / 16.0;  // wider input and output layers
+  const policy::PolicyInfo& row = experiment::policy_info(algorithm);
   double r = rounds;
-  if (kind == experiment::LearnerKind::kOfflineDdpg) r += c.agent.profile(agent_profile).offline_rounds;
-  return r * network;
+  if (row.training == policy::Training::kOffline) r += c.agent.profile(agent_profile).offline_rounds;
+  return r * row.round_cost(c.system.users);
 }
 
 }  // namespace

@@ -9,8 +9,8 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <map>
 
+#include "dtec/experiment/policy_registry.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
 
@@ -18,24 +18,9 @@ namespace dtec::reproduce {
 namespace fs = std::filesystem;
 namespace {
 
-struct Style {
-  const char* name;
-  const char* color;  ///< Okabe-Ito: distinguishable in colour-blind vision and in grey
-  int dash;           ///< gnuplot dashtype
-};
-
-Style style_of(const std::string& algorithm) {
-  static const std::map<std::string, Style> styles = {
-      {"fper-cddpg", {"FPER-CDDPG", "#D55E00", 1}},
-      {"per-cddpg", {"PER-CDDPG", "#0072B2", 1}},
-      {"cddpg", {"CDDPG", "#009E73", 1}},
-      {"ddpg", {"offline DDPG", "#CC79A7", 1}},
-      {"avg", {"Average Allocation", "#E69F00", 2}},
-      {"avg2k", {"2K + Average Allocation", "#56B4E9", 2}},
-      {"oracle", {"Oracle (myopic)", "#000000", 3}},
-  };
-  const auto it = styles.find(algorithm);
-  return it != styles.end() ? it->second : Style{"?", "#777777", 1};
+/// An algorithm's look, from its registry row.
+const policy::PlotStyle& style_of(const std::string& algorithm) {
+  return experiment::policy_info(algorithm).style;
 }
 
 /// A label in gnuplot's enhanced text: subscripts braced (f_max, not f_m ax).
@@ -159,7 +144,9 @@ std::string curves_plot(const fs::path& dir, const std::string& data_name,
 
 }  // namespace
 
-std::string display_name(const std::string& algorithm) { return style_of(algorithm).name; }
+std::string display_name(const std::string& algorithm) {
+  return experiment::policy_info(algorithm).display_name;
+}
 
 namespace {
 
@@ -167,8 +154,8 @@ void draw_fig4(const Aggregates& a, const fs::path& dir) {
   std::vector<std::string> titles, colors;
   std::vector<int> dashes;
   for (const std::string& alg : a.curve_algorithms) {
-    const Style s = style_of(alg);
-    titles.push_back(s.name);
+    const policy::PlotStyle& s = style_of(alg);
+    titles.push_back(display_name(alg));
     colors.push_back(s.color);
     dashes.push_back(s.dash);
   }
@@ -191,7 +178,7 @@ void draw_fig5(const Aggregates& a, const fs::path& dir) {
   for (std::size_t i = 0; i < a.curve_algorithms.size(); ++i) {
     const Tail& t = a.fig5[i];
     auto ci = [](const MeanCi& m) { return std::isnan(m.ci95) ? 0.0 : m.ci95; };
-    dat += fmt::format("\"{}\" {} {} {} {} {} {} {} {}\n", style_of(a.curve_algorithms[i]).name,
+    dat += fmt::format("\"{}\" {} {} {} {} {} {} {} {}\n", display_name(a.curve_algorithms[i]),
                        num(t.latency_ms.mean), num(ci(t.latency_ms)), num(t.delivery_rate.mean),
                        num(ci(t.delivery_rate)), num(t.qoe.mean), num(ci(t.qoe)),
                        num(t.hfqoe.mean), num(ci(t.hfqoe)));
@@ -328,10 +315,11 @@ void draw_sweep_figure(const Aggregates& a, const fs::path& dir, const std::stri
                           num(p.threshold));
     }
     for (std::size_t al = 0; al < r.algorithms.size(); ++al) {
-      const Style s = style_of(r.algorithms[al]);
-      plot += fmt::format("{}'{}' index {} using 1:2:3:4 with yerrorlines lw 1.6 dt {} pt 7 ps 0.9 "
+      const policy::PlotStyle& s = style_of(r.algorithms[al]);
+      plot += fmt::format("{}'{}' index {} using 1:2:3:4 with yerrorlines lw 1.6 dt {} pt {} ps 0.9 "
                           "lc rgb '{}' title '{}'",
-                          al ? ", " : "", data, al, s.dash, s.color, s.name);
+                          al ? ", " : "", data, al, s.dash, s.point, s.color,
+                          display_name(r.algorithms[al]));
     }
     body += plot + "\n";
   }

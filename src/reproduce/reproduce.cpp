@@ -8,7 +8,7 @@
 #include <chrono>
 #include <optional>
 
-#include "dtec/experiment/simulation.hpp"
+#include "dtec/experiment/table_iv.hpp"
 #include "dtec/reproduce/aggregate.hpp"
 #include "dtec/reproduce/plots.hpp"
 #include "dtec/reproduce/report.hpp"
@@ -176,11 +176,8 @@ fs::path finish(const Plan& plan, const fs::path& out, ReportContext context) {
     const fs::path file = out / kTimings;
     try {
       a.timing = nlohmann::json::parse(read_file(file));
-      for (const char* alg : {"cddpg", "per-cddpg", "fper-cddpg"}) {
-        (void)a.timing->at("update_ms").at(alg).get<double>();
-      }
-      for (const char* k : {"2", "4", "8", "16"}) {
-        (void)a.timing->at("fper_cddpg_update_ms_by_users").at(k).get<double>();
+      for (const experiment::TableIvRow& row : experiment::kTableIv) {
+        (void)experiment::measured_ms(*a.timing, row);
       }
     } catch (const nlohmann::json::exception& e) {
       throw InputError(fmt::format("{}: not Table IV timings: {}", file.string(), e.what()));
@@ -188,16 +185,12 @@ fs::path finish(const Plan& plan, const fs::path& out, ReportContext context) {
   }
   write_aggregate_csvs(a, plan, data, out);
   if (a.timing) {
-    const auto& u = (*a.timing)["update_ms"];
-    const auto& k = (*a.timing)["fper_cddpg_update_ms_by_users"];
-    write_file_atomic(out / "table4" / "table4.csv",
-                      fmt::format("algorithm,users,paper_ms,ours_ms\ncddpg,4,0.96,{}\n"
-                                  "per-cddpg,4,6.61,{}\nfper-cddpg,4,10.28,{}\n"
-                                  "fper-cddpg,2,10.05,{}\nfper-cddpg,8,11.57,{}\n"
-                                  "fper-cddpg,16,12.21,{}\n",
-                                  u["cddpg"].get<double>(), u["per-cddpg"].get<double>(),
-                                  u["fper-cddpg"].get<double>(), k["2"].get<double>(),
-                                  k["8"].get<double>(), k["16"].get<double>()));
+    std::string csv = "algorithm,users,paper_ms,ours_ms\n";
+    for (const experiment::TableIvRow& row : experiment::kTableIv) {
+      csv += fmt::format("{},{},{},{}\n", row.algorithm, row.users, row.paper_ms,
+                         experiment::measured_ms(*a.timing, row));
+    }
+    write_file_atomic(out / "table4" / "table4.csv", csv);
   }
   draw_figures(a, plan, out);
   const fs::path report = out / "REPORT.md";

@@ -49,11 +49,22 @@ TEST(Baseline, AdaptiveAverageMeetsItsMarginInTheTwin) {
   EXPECT_GT(at_top, 0);  // light users get the top of their ranges
 }
 
-TEST(Baseline, Factory) {
-  const Config c = default_config();
-  EXPECT_EQ(make_baseline("avg2k", c)->name(), "avg2k");
-  EXPECT_EQ(make_baseline("avg", c)->name(), "avg");
-  EXPECT_EQ(make_baseline("fper-cddpg", c), nullptr);
+TEST(Baseline, BuiltFromTheConfigurationAsFromItsSection) {
+  // The registry builds the baselines from the whole configuration
+  // (tests/experiment/policy_registry_test.cpp checks their names there).
+  Config c = default_config();
+  c.system.slots_per_round = 5;
+  env::DtecEnv env(c, test::table3_trace(4, 10));
+  env.reset(2);
+  model::Allocation from_config(4), from_section(4);
+  AdaptiveAverage(c).decide(env, from_config);
+  AdaptiveAverage(c.baseline).decide(env, from_section);
+  EXPECT_EQ(from_config.resolution, from_section.resolution);
+  TwoKAverage(c).decide(env, from_config);
+  TwoKAverage(c.baseline).decide(env, from_section);
+  EXPECT_EQ(from_config.resolution, from_section.resolution);
+  EXPECT_EQ(TwoKAverage(c).name(), "avg2k");
+  EXPECT_EQ(AdaptiveAverage(c).name(), "avg");
 }
 
 }  // namespace

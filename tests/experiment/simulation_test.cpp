@@ -6,6 +6,10 @@
 #include <fstream>
 
 #include "../support/trace_fixture.hpp"
+#include "dtec/experiment/attention_trace.hpp"
+#include "dtec/experiment/output_dir.hpp"
+#include "dtec/experiment/policies.hpp"
+#include "dtec/experiment/summary.hpp"
 #include "dtec/util/error.hpp"
 
 namespace dtec::experiment {
@@ -23,7 +27,7 @@ fs::path temp_dir(const std::string& name) {
 RunResult run_policy(const Config& c, const std::string& name, int rounds, std::uint64_t seed) {
   auto trace = make_attention_trace(c, rounds * c.system.slots_per_round, seed);
   env::DtecEnv env(c, trace);
-  auto policy = baseline::make_baseline(name, c);
+  auto policy = make_policy(name, c, {});
   RunOptions o;
   o.algorithm = name;
   o.rounds = rounds;

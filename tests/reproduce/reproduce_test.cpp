@@ -8,7 +8,7 @@
 #include <set>
 #include <vector>
 
-#include "dtec/experiment/simulation.hpp"
+#include "dtec/experiment/round_metrics.hpp"
 #include "dtec/reproduce/plan.hpp"
 #include "dtec/reproduce/profile.hpp"
 #include "dtec/reproduce/stats.hpp"

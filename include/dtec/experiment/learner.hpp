@@ -3,31 +3,35 @@
 /// FPER-CDDPG learn continually (every slot of Algorithm 1: act with
 /// exploration, execute, store, update), offline DDPG trains on the twin
 /// data of the first rounds and then executes frozen.
+#include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "dtec/agent/ddpg.hpp"
-#include "dtec/baseline/policy.hpp"
+#include "dtec/policy/policy.hpp"
+#include "dtec/policy/policy_info.hpp"
 
 namespace dtec::experiment {
 
-enum class LearnerKind { kCddpg, kPerCddpg, kFperCddpg, kOfflineDdpg };
-
-/// The learner called `name` (cddpg, per-cddpg, fper-cddpg, ddpg), if any.
-std::optional<LearnerKind> learner_kind(std::string_view name);
-
-/// The replay each learner uses (uniform for CDDPG and offline DDPG).
-replay::ReplayKind replay_of(LearnerKind kind);
-
-class LearnerPolicy final : public baseline::Policy {
+/// A DDPG agent on the DTEC environment; which learner (its name, replay and
+/// whether it trains offline) comes from its registry row.
+class LearnerPolicy final : public policy::Policy {
 public:
-  LearnerPolicy(LearnerKind kind, const AgentConfig& config, int state_dim, int action_dim,
-                std::uint64_t seed);
+  LearnerPolicy(const policy::PolicyInfo& info, const AgentConfig& config, int state_dim,
+                int action_dim, std::uint64_t seed);
 
-  std::string_view name() const override;
+  /// The registry's factory of every learner row: the agent profile with
+  /// its replay sized to what the run can fill.
+  static std::unique_ptr<policy::Policy> make(const policy::PolicyInfo& info, const Config& config,
+                                              const policy::PolicyOptions& options);
+  /// The registry's memory estimate of every learner row (replay and networks).
+  static std::size_t bytes(const policy::PolicyInfo& info, const Config& config,
+                           const policy::PolicyOptions& options);
+
+  std::string_view name() const override { return name_; }
   /// μ(s) of the current observation, mapped to an allocation.
   void decide(const env::DtecEnv& env, model::Allocation& out) override;
   /// Algorithm 1, lines 6–22 for one slot (only act and execute once frozen).
@@ -43,21 +47,19 @@ public:
   agent::DdpgAgent& agent() { return agent_; }
   const agent::DdpgAgent& agent() const { return agent_; }
 
-  /// Mean critic loss and |δ| since the last call (0 if no update ran).
-  struct Stats {
-    double critic_loss = 0, mean_abs_td = 0, actor_q = 0;
-    std::uint64_t updates = 0;
-  };
-  Stats take_stats();
+  /// Checks the networks are finite (agent::DivergenceError if not), then
+  /// the mean critic loss and |δ| since the last call (0 if no update ran).
+  policy::RoundStats on_round_end() override;
 
 private:
   env::StepResult learn_step(env::DtecEnv& env);
 
-  LearnerKind kind_;
+  std::string name_;
+  bool offline_;
   agent::DdpgAgent agent_;
   bool training_ = true;
   std::vector<float> state_, action_;
-  Stats stats_;
+  policy::RoundStats stats_;
 };
 
 }  // namespace dtec::experiment

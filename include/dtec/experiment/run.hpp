@@ -9,7 +9,9 @@
 #include <string_view>
 
 #include "dtec/config/config.hpp"
+#include "dtec/env/dtec_env.hpp"
 #include "dtec/experiment/simulation.hpp"
+#include "dtec/policy/policy.hpp"
 
 namespace dtec::experiment {
 
@@ -50,13 +52,13 @@ RunSpec read_run_spec(const std::filesystem::path& dir);
 /// A checkpoint's payload: the run's identity, its metric rows so far, the
 /// environment's and the policy's full state.
 std::string checkpoint_payload(const RunSpec& spec, const RunResult& result,
-                               const env::DtecEnv& env, const baseline::Policy& policy);
+                               const env::DtecEnv& env, const policy::Policy& policy);
 
 /// Restores a payload written by checkpoint_payload into an environment and
 /// policy built from `spec` and `config`, as a resume does. InputError
 /// naming `name` unless the payload is exactly such a state, of this run.
 void restore_checkpoint(std::string_view payload, std::string_view name, const RunSpec& spec,
                         const Config& config, RunResult& result, env::DtecEnv& env,
-                        baseline::Policy& policy);
+                        policy::Policy& policy);
 
 }  // namespace dtec::experiment

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dtec/experiment/simulation.hpp"
+#include "dtec/experiment/round_metrics.hpp"
 #include "dtec/reproduce/plan.hpp"
 #include "dtec/reproduce/stats.hpp"
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dtec/config/config.hpp"
+#include "dtec/policy/names.hpp"
 #include "dtec/reproduce/profile.hpp"
 
 namespace dtec::reproduce {
@@ -59,7 +60,7 @@ bool shard_has_timing(const Plan& plan, Shard shard);
 /// Parses "I/N". InputError naming --shard.
 Shard parse_shard(const std::string& text);
 
-/// Algorithms of Fig. 6 (the paper sweeps its own algorithm's parameters).
-inline constexpr const char* kProposedAlgorithm = "fper-cddpg";
+/// Algorithm of Fig. 6 (the paper sweeps its own algorithm's parameters).
+inline constexpr const char* kProposedAlgorithm = policy::kFperCddpg;
 
 }  // namespace dtec::reproduce

@@ -8,20 +8,9 @@
 #include <vector>
 
 #include "dtec/reproduce/aggregate.hpp"
+#include "dtec/reproduce/claims.hpp"
 
 namespace dtec::reproduce {
-
-/// One statement of the paper checked against our numbers.
-struct Claim {
-  std::string figure;     ///< "Fig. 4", "Table IV"
-  std::string statement;  ///< what the paper says
-  std::string ours;       ///< what we measured
-  std::string verdict;    ///< "agrees", "differs" or "no claim to check"
-  std::string by;         ///< how far, where it differs
-};
-
-/// The paper's statements, checked. Figures absent from the profile are left out.
-std::vector<Claim> check_claims(const Aggregates& a, const Plan& plan);
 
 struct ReportContext {
   double wall_s = 0;      ///< of the runs, over every invocation (summed over shards for a merge)
@@ -35,6 +24,7 @@ struct ReportContext {
   std::vector<std::pair<nlohmann::json, std::vector<std::string>>> provenance;
 };
 
+/// REPORT.md's text.
 std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportContext& ctx);
 
 }  // namespace dtec::reproduce

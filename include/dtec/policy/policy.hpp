@@ -1,0 +1,57 @@
+#pragma once
+/// The interface every controller implements: baselines, the oracle, the
+/// learners and whatever comes next. The run loop (experiment::run_rounds)
+/// knows only this; a new policy is one class of this kind plus one row of
+/// the registry (docs/extending.md).
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <string_view>
+
+#include "dtec/config/config.hpp"
+#include "dtec/env/dtec_env.hpp"
+#include "dtec/gaze/gaze.hpp"
+#include "dtec/model/system.hpp"
+
+namespace dtec::policy {
+
+/// What a policy learned in one round: the learner columns of metrics.csv
+/// (zeros for a policy that does not train).
+struct RoundStats {
+  double critic_loss = 0;    ///< mean critic loss of the round's updates
+  double mean_abs_td = 0;    ///< mean |δ| of those updates
+  double actor_q = 0;        ///< mean Q(s, μ(s)) of those updates
+  std::uint64_t updates = 0; ///< gradient updates in the round
+};
+
+/// Chooses the allocation of the slot the environment executes next.
+class Policy {
+public:
+  virtual ~Policy() = default;
+  /// The `--algorithm` value of the policy (its registry row's name).
+  virtual std::string_view name() const = 0;
+  /// Fills `out` (sized for the env's users). Must not allocate.
+  virtual void decide(const env::DtecEnv& env, model::Allocation& out) = 0;
+  /// Runs one slot: decide, then execute in the env. Learning policies
+  /// override it (act, execute, store the transition, train).
+  virtual env::StepResult step(env::DtecEnv& env);
+  /// Called once before a run's first slot with the run's attention data
+  /// (offline training happens here). Default: nothing.
+  virtual void prepare(const Config& config, std::shared_ptr<const gaze::AttentionTrace> trace,
+                       std::uint64_t seed);
+  /// Called after each round's last slot, before its metrics row and any
+  /// checkpoint: returns what the policy learned in the round and resets
+  /// that count. A learner checks here that its networks are finite and
+  /// throws agent::DivergenceError if not, so that only finite states are
+  /// kept. Default: zeros.
+  virtual RoundStats on_round_end();
+  /// Full learning state, for checkpoints (stateless policies write nothing).
+  virtual void save(std::ostream& out) const;
+  /// Restores what save() wrote.
+  virtual void load(std::istream& in);
+
+private:
+  model::Allocation allocation_;
+};
+
+}  // namespace dtec::policy

@@ -1,0 +1,163 @@
+#include "dtec/experiment/round_metrics.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <iterator>
+#include <stdexcept>
+#include <type_traits>
+
+#include "dtec/util/error.hpp"
+
+namespace dtec::experiment {
+namespace {
+
+using M = RoundMetrics;
+using F = MetricColumn::Format;
+
+constexpr std::array<MetricColumn, 19> kColumns = {{
+    {"round", &M::round, F::kRound, false},
+    {"reward", &M::reward, F::kFixed, true},
+    {"latency_ms", &M::latency_ms, F::kFixed, true},
+    {"delivery_rate", &M::delivery_rate, F::kFixed, true},
+    {"qoe", &M::qoe, F::kFixed, true},
+    {"hfqoe", &M::hfqoe, F::kFixed, true},
+    {"twin_reward", &M::twin_reward, F::kFixed, true},
+    {"desync_ms", &M::desync_ms, F::kFixed, true},
+    {"twin_latency_ms", &M::twin_latency_ms, F::kFixed, false},
+    {"qoe_penalty_rate", &M::qoe_penalty_rate, F::kFixed, true},
+    {"hfqoe_penalty_rate", &M::hfqoe_penalty_rate, F::kFixed, true},
+    {"rate_bias_true", &M::rate_bias_true, F::kFixed, false},
+    {"rate_bias_est", &M::rate_bias_est, F::kFixed, false},
+    {"cpu_bias_true", &M::cpu_bias_true, F::kFixed, false},
+    {"cpu_bias_est", &M::cpu_bias_est, F::kFixed, false},
+    {"infinite_latencies", &M::infinite_latencies, F::kCount, false},
+    {"critic_loss", &M::critic_loss, F::kGeneral, false},
+    {"mean_abs_td", &M::mean_abs_td, F::kGeneral, false},
+    {"updates", &M::updates, F::kCount, false},
+}};
+
+void append_cell(std::string& out, const MetricColumn& c, const RoundMetrics& m) {
+  std::visit(
+      [&](auto member) {
+        const auto v = m.*member;
+        auto it = std::back_inserter(out);
+        if constexpr (std::is_floating_point_v<decltype(v)>) {
+          if (c.format == F::kGeneral) {
+            fmt::format_to(it, "{:.6g}", v);
+          } else {
+            fmt::format_to(it, "{:.6f}", v);
+          }
+        } else {
+          fmt::format_to(it, "{}", c.format == F::kRound ? v + 1 : v);
+        }
+      },
+      c.member);
+}
+
+/// One field of a metrics.csv row; InputError naming the file, line and column.
+template <class T>
+T parse_field(std::string_view cell, std::string_view name, int line, std::string_view column) {
+  T value{};
+  const char* end = cell.data() + cell.size();
+  const auto [ptr, ec] = std::from_chars(cell.data(), end, value);
+  bool ok = ec == std::errc() && ptr == end;
+  if constexpr (std::is_floating_point_v<T>) ok = ok && std::isfinite(value);
+  if (!ok) {
+    throw InputError(fmt::format("{}:{}: column {}: expected a finite number, got '{}'", name,
+                                 line, column, cell));
+  }
+  return value;
+}
+
+}  // namespace
+
+std::span<const MetricColumn> metric_columns() { return kColumns; }
+
+const MetricColumn& metric_column(double RoundMetrics::*member) {
+  for (const MetricColumn& c : kColumns) {
+    const auto* d = std::get_if<double RoundMetrics::*>(&c.member);
+    if (d && *d == member) return c;
+  }
+  throw std::logic_error("metric_column: a member without a column");
+}
+
+std::string metrics_csv(const std::vector<RoundMetrics>& rounds) {
+  std::string out;
+  for (const MetricColumn& c : kColumns) {
+    if (!out.empty()) out += ',';
+    out += c.name;
+  }
+  out += '\n';
+  for (const RoundMetrics& m : rounds) {
+    for (std::size_t i = 0; i < kColumns.size(); ++i) {
+      if (i > 0) out += ',';
+      append_cell(out, kColumns[i], m);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::vector<RoundMetrics> parse_metrics_csv(std::string_view text, std::string_view name) {
+  std::vector<RoundMetrics> rows;
+  std::array<std::string_view, kColumns.size()> cells;
+  int line = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t eol = text.find('\n', pos);
+    if (eol == std::string_view::npos) {
+      throw InputError(fmt::format("{}:{}: truncated: the last line has no newline", name,
+                                   line + 1));
+    }
+    const std::string_view row = text.substr(pos, eol - pos);
+    pos = eol + 1;
+    ++line;
+    std::size_t n = 0, start = 0;
+    for (;;) {
+      const std::size_t comma = row.find(',', start);
+      if (n < cells.size()) cells[n] = row.substr(start, comma - start);
+      ++n;
+      if (comma == std::string_view::npos) break;
+      start = comma + 1;
+    }
+    if (n != cells.size()) {
+      throw InputError(fmt::format("{}:{}: expected {} columns, got {}", name, line,
+                                   cells.size(), n));
+    }
+    if (line == 1) {
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        if (cells[c] != kColumns[c].name) {
+          throw InputError(fmt::format("{}:1: not a dtec metrics.csv: column {} is '{}', "
+                                       "expected '{}'",
+                                       name, c + 1, cells[c], kColumns[c].name));
+        }
+      }
+      continue;
+    }
+    RoundMetrics m;
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const MetricColumn& col = kColumns[c];
+      std::visit(
+          [&](auto member) {
+            using T = std::remove_reference_t<decltype(m.*member)>;
+            m.*member = parse_field<T>(cells[c], name, line, col.name);
+          },
+          col.member);
+      if (col.format == F::kRound) {
+        int& round = m.*std::get<int RoundMetrics::*>(col.member);
+        if (--round != static_cast<int>(rows.size())) {
+          throw InputError(fmt::format("{}:{}: expected round {}, got {}", name, line,
+                                       rows.size() + 1, cells[c]));
+        }
+      }
+    }
+    rows.push_back(m);
+  }
+  if (line == 0) throw InputError(fmt::format("{}: empty file, expected a metrics.csv", name));
+  return rows;
+}
+
+}  // namespace dtec::experiment
