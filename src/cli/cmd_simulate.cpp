@@ -132,7 +132,12 @@ void run_command(const RunArgs& a, const char* algorithm_flag) {
   spec.checkpoint_every = a.checkpoint_every;
   const std::string dir =
       a.out.empty() ? fmt::format("out/{}-seed{}", a.algorithm, spec.seed) : a.out;
-  if (experiment::policy_info(a.algorithm).training == policy::Training::kOffline) {
+  const policy::PolicyInfo& row = experiment::policy_info(a.algorithm);
+  if (!row.deployable) {
+    spdlog::info("{}: not deployable (it reads what the DTEC cannot know): a reference bound",
+                 a.algorithm);
+  }
+  if (row.training == policy::Training::kOffline) {
     spdlog::info("{}: offline training on {} rounds of twin data, then frozen",
                  a.algorithm, config.agent.profile(spec.profile).offline_rounds);
   }
