@@ -97,12 +97,16 @@ TEST_F(Reproduce, ARerunReportsTheTimeOfTheRunsNotOfItself) {
   const auto r = reproduce("--jobs 1 --out " + (dir_ / "ref").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string again = test::slurp(dir_ / "ref" / "REPORT.md");
-  EXPECT_NE(again.find(fmt::format("wall time of the runs {} s over 2 invocations (the last "
-                                   "resumed the reproduction: 22 of 22 runs were already "
-                                   "finished, 0 continued from a checkpoint)",
-                                   seconds)),
-            std::string::npos)
+  ASSERT_TRUE(std::regex_search(
+      again, m,
+      std::regex(R"(wall time of the runs (\d+) s over 2 invocations \(the last resumed the )"
+                 R"(reproduction: 22 of 22 runs were already finished, 0 continued from a )"
+                 R"(checkpoint\))")))
       << again;
+  // The first call's time plus the second's few milliseconds: the same
+  // whole seconds, or one more where the sum crosses a rounding boundary.
+  EXPECT_GE(std::stoi(m[1]), seconds);
+  EXPECT_LE(std::stoi(m[1]), seconds + 1);
   // Provenance of the runs, from their run.json.
   EXPECT_NE(again.find("Provenance of the runs"), std::string::npos) << again;
   EXPECT_NE(again.find("| all | `"), std::string::npos) << again;
