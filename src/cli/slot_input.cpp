@@ -73,8 +73,10 @@ SlotInput parse_slot(std::string_view text, std::string_view name, const SystemC
     if (!known.contains(key)) in.fail("/" + key, "unknown key");
   }
 
-  SlotInput slot;
-  slot.tiles.resize(static_cast<std::size_t>(users));
+  SlotInput slot{model::SlotConditions(users), model::Allocation(users)};
+  model::SlotConditions& c = slot.conditions;
+  model::Allocation& alloc = slot.allocation;
+  c.bias_unit = model::BiasUnit::kAbsolute;
   const json& jt = in.array_of_users(root, "tiles");
   for (int k = 0; k < users; ++k) {
     const std::string path = fmt::format("/tiles/{}", k);
@@ -87,12 +89,11 @@ SlotInput parse_slot(std::string_view text, std::string_view name, const SystemC
       if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > s.tiles()) {
         in.fail(fmt::format("{}/{}", path, a), "expected " + expected + ", got " + v.dump());
       }
-      slot.tiles[k][a] = static_cast<std::uint16_t>(v.get<long long>());
-      sum += slot.tiles[k][a];
+      c.tiles[k][a] = static_cast<std::uint16_t>(v.get<long long>());
+      sum += c.tiles[k][a];
     }
     if (sum != s.tiles()) in.fail(path, fmt::format("expected {}, got sum {}", expected, sum));
   }
-  slot.resolution.resize(static_cast<std::size_t>(users));
   const json& jr = in.array_of_users(root, "resolution");
   for (int k = 0; k < users; ++k) {
     const std::string path = fmt::format("/resolution/{}", k);
@@ -101,18 +102,18 @@ SlotInput parse_slot(std::string_view text, std::string_view name, const SystemC
       const std::string p = fmt::format("{}/{}", path, a);
       const double r = in.number(jr[k][a], p, "a finite number > 0");
       if (!(r > 0)) in.fail(p, "expected a finite number > 0, got " + jr[k][a].dump());
-      slot.resolution[k][a] = r;
+      alloc.resolution[k][a] = r;
     }
   }
-  slot.bandwidth_hz = in.numbers(root, "bandwidth_hz", 0, false, "a finite number >= 0 (Hz)");
-  slot.cpu_hz = in.numbers(root, "cpu_hz", 0, false, "a finite number >= 0 (Hz)");
-  slot.channel_gain = in.numbers(root, "channel_gain", 0, true, "a finite number > 0");
-  slot.rate_bias_bps = in.numbers(root, "rate_bias_bps", -1e300, false, "a finite number (bit/s)");
-  slot.cpu_bias_hz = in.numbers(root, "cpu_bias_hz", -1e300, false, "a finite number (Hz)");
+  alloc.bandwidth_hz = in.numbers(root, "bandwidth_hz", 0, false, "a finite number >= 0 (Hz)");
+  alloc.cpu_hz = in.numbers(root, "cpu_hz", 0, false, "a finite number >= 0 (Hz)");
+  c.channel_gain = in.numbers(root, "channel_gain", 0, true, "a finite number > 0");
+  c.rate_bias = in.numbers(root, "rate_bias_bps", -1e300, false, "a finite number (bit/s)");
+  c.cpu_bias = in.numbers(root, "cpu_bias_hz", -1e300, false, "a finite number (Hz)");
   double b_sum = 0, f_sum = 0;
   for (int k = 0; k < users; ++k) {
-    b_sum += slot.bandwidth_hz[k];
-    f_sum += slot.cpu_hz[k];
+    b_sum += alloc.bandwidth_hz[k];
+    f_sum += alloc.cpu_hz[k];
   }
   // Relative slack for decimal round-off in hand-written inputs.
   if (b_sum > s.bandwidth_max_hz * (1 + 1e-9)) {
@@ -131,14 +132,8 @@ SlotInput read_slot(const std::filesystem::path& path, const SystemConfig& syste
 }
 
 model::SlotOutcome evaluate_slot(const model::SystemParams& params, const SlotInput& slot) {
-  const int users = params.users();
-  model::SlotOutcome out(users);
-  for (int k = 0; k < users; ++k) {
-    out.users[k] = model::evaluate_user(params, k, slot.tiles[k], slot.resolution[k],
-                                        slot.bandwidth_hz[k], slot.cpu_hz[k], slot.channel_gain[k],
-                                        slot.rate_bias_bps[k], slot.cpu_bias_hz[k]);
-  }
-  model::summarise(params, out);
+  model::SlotOutcome out(params.users());
+  model::evaluate_slot(params, slot.conditions, slot.allocation, out);
   return out;
 }
 

@@ -40,6 +40,10 @@ double rate_bps(double bandwidth_hz, double tx_power_w, double channel_gain, dou
   return bandwidth_hz * std::log2(1.0 + received_w / (interference_w + noise_w));
 }
 
+double effective_amount(double nominal, double bias_fraction) {
+  return (1.0 - bias_fraction) * nominal;
+}
+
 double download_latency_s(double gop_bits, double compression_ratio, double rate_bps,
                           double rate_bias_bps) {
   const double effective = rate_bps - rate_bias_bps;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace dtec::model {
 
@@ -35,10 +37,12 @@ double user_rate_bps(const SystemParams& p, int k, double bandwidth_hz, double c
                   c.path_loss_exponent, c.interference_w, p.noise_w_for(bandwidth_hz));
 }
 
-UserOutcome evaluate_user(const SystemParams& p, int k, const gaze::TileCounts& tiles,
-                          const std::array<double, kLevels>& resolution, double bandwidth_hz,
-                          double cpu_hz, double channel_gain, double rate_bias_bps,
-                          double cpu_bias_hz) {
+namespace {
+
+/// Eqs. (2)–(4), (6)–(8) for one user whose rate R_k (eq. 5) is known.
+UserOutcome user_outcome(const SystemParams& p, const gaze::TileCounts& tiles,
+                         const std::array<double, kLevels>& resolution, double rate,
+                         double cpu_hz, double rate_bias_bps, double cpu_bias_hz) {
   const SystemConfig& c = p.config;
   std::array<double, kLevels> bits{};
   std::array<double, kLevels> level_bits{};
@@ -48,7 +52,7 @@ UserOutcome evaluate_user(const SystemParams& p, int k, const gaze::TileCounts& 
   }
   UserOutcome o;
   o.gop_bits = gop_bits(level_bits);
-  o.rate_bps = user_rate_bps(p, k, bandwidth_hz, channel_gain);
+  o.rate_bps = rate;
   o.t_download_s = download_latency_s(o.gop_bits, c.compression_ratio, o.rate_bps, rate_bias_bps);
   o.t_render_s = render_latency_s(
       render_workload_cycles(level_bits, c.cycles_per_bit, c.render_workload_scale), cpu_hz,
@@ -60,6 +64,16 @@ UserOutcome evaluate_user(const SystemParams& p, int k, const gaze::TileCounts& 
   return o;
 }
 
+}  // namespace
+
+UserOutcome evaluate_user(const SystemParams& p, int k, const gaze::TileCounts& tiles,
+                          const std::array<double, kLevels>& resolution, double bandwidth_hz,
+                          double cpu_hz, double channel_gain, double rate_bias_bps,
+                          double cpu_bias_hz) {
+  return user_outcome(p, tiles, resolution, user_rate_bps(p, k, bandwidth_hz, channel_gain),
+                      cpu_hz, rate_bias_bps, cpu_bias_hz);
+}
+
 void summarise(const SystemParams& p, SlotOutcome& out) {
   out.qoe_sum = 0;
   out.qoe_penalties = 0;
@@ -69,18 +83,50 @@ void summarise(const SystemParams& p, SlotOutcome& out) {
   }
 }
 
+void evaluate_slot(const SystemParams& p, const SlotConditions& conditions,
+                   const Allocation& allocation, SlotOutcome& out) {
+  const int users = p.users();
+  if (conditions.users() != users || allocation.users() != users) {
+    throw std::invalid_argument("model::evaluate_slot: conditions or allocation not for " +
+                                std::to_string(users) + " users");
+  }
+  if (static_cast<int>(out.users.size()) != users) out.users.resize(static_cast<std::size_t>(users));
+  const bool fraction = conditions.bias_unit == BiasUnit::kFraction;
+  for (int k = 0; k < users; ++k) {
+    const double rate =
+        user_rate_bps(p, k, allocation.bandwidth_hz[k], conditions.channel_gain[k]);
+    const double cpu = allocation.cpu_hz[k];
+    // A fraction becomes ΔR_k = ρ·R_k and Δf_k = ρ·f_k of this allocation.
+    const double rate_bias = fraction ? conditions.rate_bias[k] * rate : conditions.rate_bias[k];
+    const double cpu_bias = fraction ? conditions.cpu_bias[k] * cpu : conditions.cpu_bias[k];
+    out.users[k] = user_outcome(p, conditions.tiles[k], allocation.resolution[k], rate, cpu,
+                                rate_bias, cpu_bias);
+  }
+  summarise(p, out);
+}
+
+LatencyCoefficients latency_coefficients(const SystemParams& p, const gaze::TileCounts& tiles) {
+  const SystemConfig& c = p.config;
+  LatencyCoefficients l;
+  for (int a = 0; a < kLevels; ++a) {
+    // One unit of r at level a: its bits (eq. 6's G_k before ω) and their
+    // cycles (eq. 7's workload with the calibration κ).
+    l.bits_per_r[a] = level_gop_bits(tiles[a], c.tile_bits_max, c.frames_per_gop);
+    l.cycles_per_r[a] = l.bits_per_r[a] * c.cycles_per_bit[a] * c.render_workload_scale;
+  }
+  return l;
+}
+
 std::array<double, kLevels> latency_per_resolution(const SystemParams& p,
                                                    const gaze::TileCounts& tiles,
                                                    double effective_rate_bps,
                                                    double effective_cpu_hz) {
   const SystemConfig& c = p.config;
+  const LatencyCoefficients l = latency_coefficients(p, tiles);
   std::array<double, kLevels> coef{};
   for (int a = 0; a < kLevels; ++a) {
-    // Latency of one unit of r at level a: its bits over the link (eq. 6)
-    // plus its cycles on the CPU (eq. 7).
-    const double bits_per_r = level_gop_bits(tiles[a], c.tile_bits_max, c.frames_per_gop);
-    coef[a] = bits_per_r / (c.compression_ratio * effective_rate_bps) +
-              bits_per_r * c.cycles_per_bit[a] * c.render_workload_scale / effective_cpu_hz;
+    coef[a] = l.bits_per_r[a] / (c.compression_ratio * effective_rate_bps) +
+              l.cycles_per_r[a] / effective_cpu_hz;
   }
   return coef;
 }

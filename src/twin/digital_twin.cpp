@@ -13,6 +13,7 @@ DigitalTwin::DigitalTwin(const model::SystemParams& params, const TwinConfig& co
   cpu_bias_.assign(k, 0.0);
   rate_sum_.assign(k, 0.0);
   cpu_sum_.assign(k, 0.0);
+  conditions_.resize(params_.users());
   reset();
 }
 
@@ -59,24 +60,30 @@ const gaze::TileCounts& DigitalTwin::tiles(int slot, int user) const {
 }
 
 double DigitalTwin::expected_rate_bps(int user, double bandwidth_hz) const {
-  return (1.0 - rate_bias_estimate(user)) *
-         model::user_rate_bps(params_, user, bandwidth_hz, config_.channel_gain_estimate);
+  return model::effective_amount(
+      model::user_rate_bps(params_, user, bandwidth_hz, config_.channel_gain_estimate),
+      rate_bias_estimate(user));
 }
 
 double DigitalTwin::expected_cpu_hz(int user, double cpu_hz) const {
-  return (1.0 - cpu_bias_estimate(user)) * cpu_hz;
+  return model::effective_amount(cpu_hz, cpu_bias_estimate(user));
 }
 
-void DigitalTwin::predict(int slot, const model::Allocation& a, model::SlotOutcome& out) const {
+void DigitalTwin::conditions(int slot, model::SlotConditions& out) const {
   const int users = params_.users();
-  const double h = config_.channel_gain_estimate;
+  if (out.users() != users) out.resize(users);
+  out.bias_unit = model::BiasUnit::kFraction;
   for (int k = 0; k < users; ++k) {
-    const double rate = model::user_rate_bps(params_, k, a.bandwidth_hz[k], h);
-    out.users[k] = model::evaluate_user(params_, k, tiles(slot, k), a.resolution[k],
-                                        a.bandwidth_hz[k], a.cpu_hz[k], h,
-                                        rate_bias_[k] * rate, cpu_bias_[k] * a.cpu_hz[k]);
+    out.tiles[k] = tiles(slot, k);
+    out.channel_gain[k] = config_.channel_gain_estimate;
+    out.rate_bias[k] = rate_bias_[k];
+    out.cpu_bias[k] = cpu_bias_[k];
   }
-  model::summarise(params_, out);
+}
+
+void DigitalTwin::predict(int slot, const model::Allocation& a, model::SlotOutcome& out) {
+  conditions(slot, conditions_);
+  model::evaluate_slot(params_, conditions_, a, out);
 }
 
 void DigitalTwin::record_feedback(const world::Feedback& f) {

@@ -31,6 +31,7 @@ PhysicalWorld::PhysicalWorld(const model::SystemParams& params, const WorldConfi
   feedback_.channel_gain.assign(k, 1.0);
   feedback_.rate_bias_fraction.assign(k, 0.0);
   feedback_.cpu_bias_fraction.assign(k, 0.0);
+  conditions_.resize(params_.users());
   reset(seed);
 }
 
@@ -91,19 +92,25 @@ double PhysicalWorld::cpu_bias_fraction(int user) const {
   return std::clamp(drift_.cpu_level[static_cast<std::size_t>(user)], 0.0, config_.bias_max);
 }
 
-void PhysicalWorld::execute(const model::Allocation& a, model::SlotOutcome& out) {
+void PhysicalWorld::conditions(model::SlotConditions& out) const {
   const int users = params_.users();
+  if (out.users() != users) out.resize(users);
+  out.bias_unit = model::BiasUnit::kFraction;
   for (int k = 0; k < users; ++k) {
-    const double h = gain_[k];
-    const double rate = model::user_rate_bps(params_, k, a.bandwidth_hz[k], h);
-    const double rho_r = rate_bias_fraction(k), rho_f = cpu_bias_fraction(k);
-    out.users[k] = model::evaluate_user(params_, k, tiles(k), a.resolution[k], a.bandwidth_hz[k],
-                                        a.cpu_hz[k], h, rho_r * rate, rho_f * a.cpu_hz[k]);
-    feedback_.channel_gain[k] = h;
-    feedback_.rate_bias_fraction[k] = rho_r;
-    feedback_.cpu_bias_fraction[k] = rho_f;
+    out.tiles[k] = tiles(k);
+    out.channel_gain[k] = gain_[k];
+    out.rate_bias[k] = rate_bias_fraction(k);
+    out.cpu_bias[k] = cpu_bias_fraction(k);
   }
-  model::summarise(params_, out);
+}
+
+void PhysicalWorld::execute(const model::Allocation& a, model::SlotOutcome& out) {
+  conditions(conditions_);
+  model::evaluate_slot(params_, conditions_, a, out);
+  // Same sizes: copy-assignment reuses the feedback's storage.
+  feedback_.channel_gain = conditions_.channel_gain;
+  feedback_.rate_bias_fraction = conditions_.rate_bias;
+  feedback_.cpu_bias_fraction = conditions_.cpu_bias;
 }
 
 PhysicalWorld::State PhysicalWorld::state() const {

@@ -85,5 +85,48 @@ TEST(Twin, PredictsWithTheGainEstimateAndItsBiases) {
   }
 }
 
+TEST(Twin, PredictIsEvaluateSlotOfItsConditions) {
+  Config c = default_config();
+  c.system.slots_per_round = 10;
+  c.twin.channel_gain_estimate = 0.9;
+  const model::SystemParams p(c.system);
+  world::PhysicalWorld w(p, c.world, test::table3_trace(4, 100), 1);
+  DigitalTwin twin(p, c.twin);
+  twin.begin_round(0, w);
+  model::Allocation a(4);
+  for (int k = 0; k < 4; ++k) {
+    a.resolution[k] = {0.2, 0.4, 1};
+    a.bandwidth_hz[k] = 2.5e6;
+    a.cpu_hz[k] = 3.75e9;
+  }
+  model::SlotOutcome out(4), want(4);
+  for (int t = 0; t < 10; ++t) {
+    w.begin_slot(t);
+    w.execute(a, out);
+    twin.record_feedback(w.feedback());
+  }
+  twin.begin_round(1, w);  // nonzero bias estimates from here
+  model::SlotConditions cond;
+  twin.conditions(12, cond);
+  ASSERT_EQ(cond.users(), 4);
+  EXPECT_EQ(cond.bias_unit, model::BiasUnit::kFraction);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(cond.tiles[k], twin.tiles(12, k));
+    EXPECT_EQ(cond.channel_gain[k], 0.9);
+    EXPECT_EQ(cond.rate_bias[k], twin.rate_bias_estimate(k));
+    EXPECT_EQ(cond.cpu_bias[k], twin.cpu_bias_estimate(k));
+    EXPECT_GT(cond.rate_bias[k], 0.0);
+  }
+  model::evaluate_slot(p, cond, a, want);
+  twin.predict(12, a, out);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(out.users[k].t_total_s, want.users[k].t_total_s);
+    EXPECT_EQ(out.users[k].qoe, want.users[k].qoe);
+    EXPECT_EQ(twin.expected_cpu_hz(k, a.cpu_hz[k]),
+              model::effective_amount(a.cpu_hz[k], twin.cpu_bias_estimate(k)));
+  }
+  EXPECT_EQ(out.qoe_sum, want.qoe_sum);
+}
+
 }  // namespace
 }  // namespace dtec::twin

@@ -98,6 +98,41 @@ TEST(World, ExecuteUsesTrueGainAndBiases) {
   }
 }
 
+TEST(World, ExecuteIsEvaluateSlotOfItsConditions) {
+  const Config c = default_config();
+  const model::SystemParams p(c.system);
+  PhysicalWorld w(p, c.world, test::table3_trace(4, 30), 5);
+  model::Allocation a(4);
+  model::SlotConditions cond;
+  model::SlotOutcome out(4), want(4);
+  for (int t = 0; t < 30; ++t) {
+    w.begin_slot(t);
+    for (int k = 0; k < 4; ++k) {
+      a.resolution[k] = {0.125 + 0.004 * t, 0.25 + 0.008 * k, 1.0};
+      a.bandwidth_hz[k] = 1e6 + 2e5 * ((k + t) % 4);
+      a.cpu_hz[k] = 2e9 + 5e8 * ((k * t) % 3);
+    }
+    w.conditions(cond);
+    ASSERT_EQ(cond.users(), 4);
+    EXPECT_EQ(cond.bias_unit, model::BiasUnit::kFraction);
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(cond.tiles[k], w.tiles(k));
+      EXPECT_EQ(cond.channel_gain[k], w.channel_gain(k));
+      EXPECT_EQ(cond.rate_bias[k], w.rate_bias_fraction(k));
+      EXPECT_EQ(cond.cpu_bias[k], w.cpu_bias_fraction(k));
+    }
+    model::evaluate_slot(p, cond, a, want);
+    w.execute(a, out);
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(out.users[k].t_total_s, want.users[k].t_total_s);
+      EXPECT_EQ(out.users[k].qoe, want.users[k].qoe);
+      EXPECT_EQ(w.feedback().channel_gain[k], cond.channel_gain[k]);
+      EXPECT_EQ(w.feedback().cpu_bias_fraction[k], cond.cpu_bias[k]);
+    }
+    EXPECT_EQ(out.qoe_sum, want.qoe_sum);
+  }
+}
+
 TEST(World, StateRoundTripContinuesIdentically) {
   const Config c = default_config();
   const model::SystemParams p(c.system);

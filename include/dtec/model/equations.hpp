@@ -33,6 +33,12 @@ double qoe(double psnr_db, const gaze::TileCounts& tiles,
 double rate_bps(double bandwidth_hz, double tx_power_w, double channel_gain, double distance_m,
                 double path_loss_exponent, double interference_w, double noise_w);
 
+/// The real rate (1 − ρ_R,k)·R_k or the real CPU (1 − ρ_f,k)·f_k that a
+/// bias fraction ρ leaves of a nominal amount (docs/model.md). The one place
+/// a fraction is applied up front; evaluate_slot instead passes ΔR_k = ρ·R_k
+/// to eq. (6) as R_k − ΔR_k, which rounds differently (SlotConditions).
+double effective_amount(double nominal, double bias_fraction);
+
 /// Eq. (6): T^d_k = G_k / (ω·(R_k − ΔR_k)) (s); +∞ when R_k ≤ ΔR_k.
 double download_latency_s(double gop_bits, double compression_ratio, double rate_bps,
                           double rate_bias_bps);

@@ -1,7 +1,9 @@
 #pragma once
 /// One slot of the system model: the parameters it needs (derived once from
-/// the configuration), the decision (an Allocation), and the outcome per
-/// user. evaluate_user composes eqs. (2)–(8) and is the only place that does.
+/// the configuration), the decision (an Allocation), the conditions
+/// (model::SlotConditions) and the outcome per user. evaluate_slot composes
+/// eqs. (2)–(8) for a slot and is the only place that does: the physical
+/// world, the digital twin, the oracle and `dtec eval` all call it.
 #include <array>
 #include <span>
 #include <vector>
@@ -9,6 +11,8 @@
 #include "dtec/config/config.hpp"
 #include "dtec/gaze/tile_counts.hpp"
 #include "dtec/model/equations.hpp"
+#include "dtec/model/latency_coefficients.hpp"
+#include "dtec/model/slot_conditions.hpp"
 
 namespace dtec::model {
 
@@ -71,12 +75,19 @@ UserOutcome evaluate_user(const SystemParams& p, int k, const gaze::TileCounts& 
 /// Sums the per-user outcomes into qoe_sum and qoe_penalties (eq. 14).
 void summarise(const SystemParams& p, SlotOutcome& out);
 
+/// One slot: eqs. (2)–(8) for every user of `allocation` under `conditions`
+/// (biases as SlotConditions documents them), then summarise. `out` is
+/// resized to K users if it has another size; otherwise nothing allocates.
+/// Throws std::invalid_argument if conditions or allocation are not for K users.
+void evaluate_slot(const SystemParams& p, const SlotConditions& conditions,
+                   const Allocation& allocation, SlotOutcome& out);
+
 /// Eq. (5) at the configured geometry for user k.
 double user_rate_bps(const SystemParams& p, int k, double bandwidth_hz, double channel_gain);
 
 /// Latency of user k is linear in the resolutions: T_k = Σ_a coef_a·r_{k,a}.
 /// Returns coef_a (s per unit of r) for an effective rate R_k − ΔR_k and an
-/// effective CPU f_k − Δf_k (from eqs. 6–8).
+/// effective CPU f_k − Δf_k (eqs. 6–8 via model::latency_coefficients).
 std::array<double, kLevels> latency_per_resolution(const SystemParams& p,
                                                    const gaze::TileCounts& tiles,
                                                    double effective_rate_bps,

@@ -9,6 +9,7 @@
 #include "dtec/config/config.hpp"
 #include "dtec/gaze/tile_counts.hpp"
 #include "dtec/model/fairness.hpp"
+#include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
 #include "dtec/world/physical_world.hpp"
 
@@ -29,8 +30,14 @@ public:
   /// The twin's N_{k,a}(t) for slot `slot` of the current round.
   const gaze::TileCounts& tiles(int slot, int user) const;
 
-  /// Executes an allocation in the twin for slot `slot`.
-  void predict(int slot, const model::Allocation& allocation, model::SlotOutcome& out) const;
+  /// Executes an allocation in the twin for slot `slot`: model::evaluate_slot
+  /// under conditions(slot). Allocates nothing.
+  void predict(int slot, const model::Allocation& allocation, model::SlotOutcome& out);
+
+  /// What the twin expects of slot `slot` (current round): its N_{k,a}, the
+  /// gain estimate for every h_k and the bias estimates as fractions.
+  /// Resizes `out` only if it is not for K users.
+  void conditions(int slot, model::SlotConditions& out) const;
 
   /// Records the physical feedback of one executed slot.
   void record_feedback(const world::Feedback& feedback);
@@ -38,7 +45,8 @@ public:
   double rate_bias_estimate(int user) const { return rate_bias_[static_cast<std::size_t>(user)]; }
   double cpu_bias_estimate(int user) const { return cpu_bias_[static_cast<std::size_t>(user)]; }
   double channel_gain_estimate() const { return config_.channel_gain_estimate; }
-  /// Effective rate R_k − ΔR_k and CPU f_k − Δf_k the twin expects.
+  /// Effective rate (1 − ρ̂_R,k)·R_k and CPU (1 − ρ̂_f,k)·f_k the twin
+  /// expects (model::effective_amount).
   double expected_rate_bps(int user, double bandwidth_hz) const;
   double expected_cpu_hz(int user, double cpu_hz) const;
 
@@ -60,6 +68,7 @@ private:
   std::vector<double> rate_bias_, cpu_bias_;   ///< ρ̂_R,k, ρ̂_f,k
   std::vector<double> rate_sum_, cpu_sum_;     ///< this round's feedback
   int feedback_count_ = 0;
+  model::SlotConditions conditions_;  ///< predict()'s scratch, sized for K
 };
 
 }  // namespace dtec::twin

@@ -9,6 +9,7 @@
 
 #include "dtec/config/config.hpp"
 #include "dtec/gaze/gaze.hpp"
+#include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
 #include "dtec/util/rng.hpp"
 
@@ -42,9 +43,15 @@ public:
   /// the biases one step.
   void begin_slot(int slot);
 
-  /// Executes an allocation with the true tiles, gains and biases; also
-  /// fills the feedback the DTEC receives.
+  /// Executes an allocation with the true tiles, gains and biases (this
+  /// slot's conditions, model::evaluate_slot); also fills the feedback the
+  /// DTEC receives. Allocates nothing.
   void execute(const model::Allocation& allocation, model::SlotOutcome& out);
+
+  /// The current slot's true conditions: N_{k,a}, h_k(t), ρ_R,k and ρ_f,k
+  /// as fractions (what the oracle sees). Resizes `out` only if it is not
+  /// for K users.
+  void conditions(model::SlotConditions& out) const;
 
   int slot() const { return slot_; }
   int slots_available() const { return trace_->slots; }
@@ -82,6 +89,7 @@ private:
   std::vector<double> gain_;
   DriftState drift_;
   Feedback feedback_;
+  model::SlotConditions conditions_;  ///< execute()'s scratch, sized for K
 };
 
 }  // namespace dtec::world
