@@ -35,7 +35,7 @@ struct Arm {
 };
 
 /// Both allocations of a slot where the reference won, for diagnosis.
-void dump(Arm& arm, const SlotTruth& t, const model::HorizonFairness* f,
+void dump(Arm& arm, const model::SlotConditions& t, const model::HorizonFairness* f,
           const model::Allocation& a) {
   const int users = t.users();
   const auto& st = arm.oracle->stats();
@@ -92,7 +92,7 @@ double gap_study(bool with_horizon) {
   for (long i = 0; i < slots; ++i) {
     Arm& arm = arms[static_cast<std::size_t>(i % static_cast<long>(arms.size()))];
     const int users = arm.config.system.users;
-    SlotTruth t(users);
+    model::SlotConditions t(users);
     model::Allocation a(users);
     model::HorizonFairness f(users, arm.config.system.hfqoe_horizon,
                              arm.config.system.hfqoe_window_slots);
@@ -180,7 +180,7 @@ TEST(OracleGap, LargeKSelectionAgainstALargerSearchBudget) {
   OracleOptions big;
   big.max_search_solves = 2000;
   SlotOracle fast(p), slow(p, big);
-  SlotTruth t(users);
+  model::SlotConditions t(users);
   model::Allocation a(users), b(users);
   Rng rng(static_cast<std::uint64_t>(env_long("DTEC_ORACLE_GAP_SEED", 1)));
   double worst = 0, sum = 0, us_fast = 0, us_slow = 0, served = 0;

@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "dtec/config/config.hpp"
+#include "dtec/model/equations.hpp"
 #include "dtec/model/fairness.hpp"
+#include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
 #include "dtec/oracle/oracle.hpp"
 #include "dtec/util/rng.hpp"
@@ -28,7 +30,7 @@ inline Config oracle_config(int users) {
 
 /// A random slot: tiles like the synthetic gaze data (and heavier ones),
 /// Rayleigh gains, biases in [0, 0.15].
-inline void random_truth(Rng& rng, oracle::SlotTruth& t) {
+inline void random_truth(Rng& rng, model::SlotConditions& t) {
   for (int k = 0; k < t.users(); ++k) {
     const int n3 = static_cast<int>(rng.uniform_index(5));       // 0..4
     const int n2 = 2 + static_cast<int>(rng.uniform_index(12));  // 2..13
@@ -36,8 +38,8 @@ inline void random_truth(Rng& rng, oracle::SlotTruth& t) {
     t.tiles[k] = {static_cast<std::uint16_t>(n1), static_cast<std::uint16_t>(16 - n1 - n3),
                   static_cast<std::uint16_t>(n3)};
     t.channel_gain[k] = std::max(1e-3, rng.exponential());
-    t.rate_bias_fraction[k] = rng.uniform(0.0, 0.15);
-    t.cpu_bias_fraction[k] = rng.uniform(0.0, 0.15);
+    t.rate_bias[k] = rng.uniform(0.0, 0.15);
+    t.cpu_bias[k] = rng.uniform(0.0, 0.15);
   }
 }
 
@@ -54,7 +56,7 @@ inline void warm_fairness(Rng& rng, int users, int slots, model::HorizonFairness
 /// Allocation from shares x (2K values ≥ 0: bandwidth weights, then CPU
 /// weights), with per-user QoE-maximising resolutions for exactly those
 /// resources under the truth (model::max_qoe_resolutions).
-inline void allocation_from_shares(const model::SystemParams& p, const oracle::SlotTruth& t,
+inline void allocation_from_shares(const model::SystemParams& p, const model::SlotConditions& t,
                                    const std::vector<double>& x, model::Allocation& a) {
   const int users = p.users();
   double sb = 0, sf = 0;
@@ -66,11 +68,11 @@ inline void allocation_from_shares(const model::SystemParams& p, const oracle::S
   for (int k = 0; k < users; ++k) {
     a.bandwidth_hz[k] = sb > 0 ? guard * p.config.bandwidth_max_hz * x[k] / sb : 0.0;
     a.cpu_hz[k] = sf > 0 ? guard * p.config.cpu_max_hz * x[users + k] / sf : 0.0;
-    const double rate = (1 - t.rate_bias_fraction[k]) *
-                        model::user_rate_bps(p, k, a.bandwidth_hz[k], t.channel_gain[k]);
-    a.resolution[k] = model::max_qoe_resolutions(p, t.tiles[k], rate,
-                                                 (1 - t.cpu_bias_fraction[k]) * a.cpu_hz[k],
-                                                 p.config.deadline_s * (1 - 1e-9));
+    const double rate = model::effective_amount(
+        model::user_rate_bps(p, k, a.bandwidth_hz[k], t.channel_gain[k]), t.rate_bias[k]);
+    a.resolution[k] = model::max_qoe_resolutions(
+        p, t.tiles[k], rate, model::effective_amount(a.cpu_hz[k], t.cpu_bias[k]),
+        p.config.deadline_s * (1 - 1e-9));
   }
 }
 
@@ -82,7 +84,7 @@ public:
   ReferenceSearch(const model::SystemParams& p, int random_starts, int grid_per_resource)
       : p_(p), eval_(p), a_(p.users()), random_starts_(random_starts), grid_(grid_per_resource) {}
 
-  double best(const oracle::SlotTruth& t, const model::HorizonFairness* f, Rng& rng) {
+  double best(const model::SlotConditions& t, const model::HorizonFairness* f, Rng& rng) {
     const int users = p_.users(), dim = 2 * users;
     std::vector<double> x(static_cast<std::size_t>(dim), 1.0);
     // Grid: compositions of `grid_` units among K users per resource.
@@ -128,7 +130,7 @@ public:
   }
 
   /// The reward of shares x.
-  double value(const oracle::SlotTruth& t, const model::HorizonFairness* f,
+  double value(const model::SlotConditions& t, const model::HorizonFairness* f,
                const std::vector<double>& x) {
     allocation_from_shares(p_, t, x, a_);
     ++evaluations;
@@ -156,7 +158,7 @@ private:
 
   /// Compass search: move one coordinate by ±step (kept ≥ 0) while it
   /// improves; halve the step when nothing does.
-  double compass(const oracle::SlotTruth& t, const model::HorizonFairness* f,
+  double compass(const model::SlotConditions& t, const model::HorizonFairness* f,
                  std::vector<double>& x) {
     double fx = value(t, f, x);
     const int dim = static_cast<int>(x.size());

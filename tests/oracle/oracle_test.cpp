@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "dtec/baseline/policy.hpp"
 #include "dtec/model/equations.hpp"
@@ -41,27 +42,28 @@ void average_shares_2k(const model::SystemParams& p, model::Allocation& a) {
 }
 
 /// Per user, the QoE with uniform shares and the best resolutions for them.
-double uniform_qoe(const model::SystemParams& p, const SlotTruth& t, int k) {
+double uniform_qoe(const model::SystemParams& p, const model::SlotConditions& t, int k) {
   const int users = p.users();
   const double bw = p.config.bandwidth_max_hz / users, cpu = p.config.cpu_max_hz / users;
   const double raw = model::user_rate_bps(p, k, bw, t.channel_gain[k]);
-  const double rate = (1 - t.rate_bias_fraction[k]) * raw;
+  const double rate = model::effective_amount(raw, t.rate_bias[k]);
   bool feasible = false;
-  const auto r = model::max_qoe_resolutions(p, t.tiles[k], rate, (1 - t.cpu_bias_fraction[k]) * cpu,
+  const auto r = model::max_qoe_resolutions(p, t.tiles[k], rate,
+                                            model::effective_amount(cpu, t.cpu_bias[k]),
                                             p.config.deadline_s, &feasible);
   const auto o = model::evaluate_user(p, k, t.tiles[k], r, bw, cpu, t.channel_gain[k],
-                                      t.rate_bias_fraction[k] * raw,
-                                      t.cpu_bias_fraction[k] * cpu);
+                                      t.rate_bias[k] * raw,
+                                      t.cpu_bias[k] * cpu);
   return o.qoe;
 }
 
 TEST(Oracle, OneUserFeasibleAtTheTopGetsEverything) {
   const Config c = test::oracle_config(1);
   const model::SystemParams p(c.system);
-  SlotTruth t(1);
+  model::SlotConditions t(1);
   t.tiles[0] = {4, 11, 1};
-  t.rate_bias_fraction[0] = 0.05;
-  t.cpu_bias_fraction[0] = 0.05;
+  t.rate_bias[0] = 0.05;
+  t.cpu_bias[0] = 0.05;
   SlotOracle o(p);
   model::Allocation a(1);
   o.solve(t, nullptr, a);
@@ -78,18 +80,18 @@ TEST(Oracle, OneUserFeasibleAtTheTopGetsEverything) {
 
 TEST(Oracle, OneUserOnTheDeadlineTakesTheBestPointOfAFineGrid) {
   Config c = test::oracle_config(1);
-  SlotTruth t(1);
+  model::SlotConditions t(1);
   t.tiles[0] = {4, 11, 1};
   t.channel_gain[0] = 0.7;
-  t.rate_bias_fraction[0] = 0.08;
-  t.cpu_bias_fraction[0] = 0.03;
+  t.rate_bias[0] = 0.08;
+  t.cpu_bias[0] = 0.03;
   // A deadline the top of the ranges misses by half even with every
   // resource, while the bottom meets it.
   auto latency = [&](const model::SystemParams& p, const std::array<double, 3>& r) {
     const double bw = p.config.bandwidth_max_hz, cpu = p.config.cpu_max_hz;
     const double rate = model::user_rate_bps(p, 0, bw, t.channel_gain[0]);
     return model::evaluate_user(p, 0, t.tiles[0], r, bw, cpu, t.channel_gain[0],
-                                t.rate_bias_fraction[0] * rate, t.cpu_bias_fraction[0] * cpu);
+                                t.rate_bias[0] * rate, t.cpu_bias[0] * cpu);
   };
   c.system.deadline_s = latency(model::SystemParams(c.system), {0.25, 0.5, 1.0}).t_total_s / 1.5;
   const model::SystemParams p(c.system);
@@ -124,11 +126,11 @@ TEST(Oracle, TwoIdenticalUsersSplitSymmetrically) {
     c.system.user_positions_m = {{20, 0}, {20, 0}};
     c.system.deadline_s = deadline;
     const model::SystemParams p(c.system);
-    SlotTruth t(2);
+    model::SlotConditions t(2);
     t.tiles = {{4, 11, 1}, {4, 11, 1}};
     t.channel_gain = {0.8, 0.8};
-    t.rate_bias_fraction = {0.04, 0.04};
-    t.cpu_bias_fraction = {0.06, 0.06};
+    t.rate_bias = {0.04, 0.04};
+    t.cpu_bias = {0.06, 0.06};
     SlotOracle o(p);
     model::Allocation a(2);
     o.solve(t, nullptr, a);
@@ -155,7 +157,7 @@ TEST(Oracle, TwoIdenticalUsersSplitSymmetrically) {
 TEST(Oracle, UserThatCannotMeetTheDeadlineGetsNothing) {
   const Config c = test::oracle_config(4);
   const model::SystemParams p(c.system);
-  SlotTruth t(4);
+  model::SlotConditions t(4);
   // Heavy FoVs, so that uniform shares cannot put the others at the top.
   t.tiles = {{4, 11, 1}, {0, 13, 3}, {1, 12, 3}, {0, 12, 4}};
   t.channel_gain = {1e-25, 0.9, 0.6, 0.4};  // user 0's link is dead
@@ -184,7 +186,7 @@ TEST(Oracle, TableIIIFirstSlotPutsEveryUserAtTheTop) {
   // bandwidth and CPU moved to the heavy users) gives a QoE sum of about 54.3.
   const Config c = test::oracle_config(4);
   const model::SystemParams p(c.system);
-  SlotTruth t(4);
+  model::SlotConditions t(4);
   t.tiles = {{0, 13, 3}, {4, 11, 1}, {7, 8, 1}, {11, 4, 1}};
   SlotOracle o(p);
   model::Allocation a(4);
@@ -228,7 +230,7 @@ TEST(Oracle, RandomSlotsRespectBudgetsRangesAndTheBound) {
       const model::SystemParams p(c.system);
       SlotOracle o(p);
       SlotEvaluator ev(p);
-      SlotTruth t(users);
+      model::SlotConditions t(users);
       model::Allocation a(users);
       model::HorizonFairness f(users, c.system.hfqoe_horizon, c.system.hfqoe_window_slots);
       for (int i = 0; i < 20; ++i) {
@@ -277,12 +279,12 @@ void compare_with_baselines(bool twok_stream) {
   baseline::TwoKAverage avg2k(c.baseline);
   baseline::AdaptiveAverage avg(c.baseline);
   SlotEvaluator ev(env.params());
-  SlotTruth t(4);
+  model::SlotConditions t(4);
   model::Allocation a(4), b(4);
   double sum_oracle = 0, sum_avg2k = 0, sum_avg = 0;
   int below_avg2k = 0;
   for (int s = 0; s < 400; ++s) {
-    t.read(env);
+    env.world().conditions(t);
     const auto* fair = &env.physical_fairness();
     avg2k.decide(env, b);
     const double r2k = ev.reward(t, b, fair);
@@ -324,7 +326,7 @@ TEST(Oracle, WithThe2KStreamResolutionsAreInRangeOrThe2KStream) {
     options.twok_stream = true;
     SlotOracle o(p, options);
     SlotEvaluator ev(p);
-    SlotTruth t(users);
+    model::SlotConditions t(users);
     model::Allocation a(users), b(users);
     baseline::TwoKAverage avg2k(c.baseline);
     int twok = 0;
@@ -351,6 +353,15 @@ TEST(Oracle, WithThe2KStreamResolutionsAreInRangeOrThe2KStream) {
     }
     EXPECT_GT(twok, 0) << "K = " << users;
   }
+}
+
+TEST(Oracle, RejectsBiasesInAbsoluteUnits) {
+  const model::SystemParams p(test::oracle_config(2).system);
+  model::SlotConditions t(2);
+  t.bias_unit = model::BiasUnit::kAbsolute;  // `dtec eval`'s unit: not what the world gives
+  SlotOracle o(p);
+  model::Allocation a(2);
+  EXPECT_THROW(o.solve(t, nullptr, a), std::invalid_argument);
 }
 
 TEST(Oracle, DecideDoesNotAllocateAfterWarmUp) {

@@ -1,7 +1,8 @@
 #pragma once
 /// The full-knowledge per-slot oracle: the upper bound every learner is read
 /// against (docs/oracle.md). For the slot about to execute it sees the
-/// physical truth (tiles, channel gains, true rate and CPU biases) and
+/// physical truth (model::SlotConditions from world::PhysicalWorld::
+/// conditions: tiles, channel gains, true rate and CPU biases) and
 /// chooses r_{k,1}, r_{k,2}, B_k, f_k for all users to maximise that slot's
 /// reward (eq. 13) under Σ B_k ≤ B_max, Σ f_k ≤ f_max and the resolution
 /// ranges. It is myopic: one slot at a time, with the hfQoE horizon's state
@@ -24,29 +25,13 @@
 #include "dtec/env/dtec_env.hpp"
 #include "dtec/gaze/tile_counts.hpp"
 #include "dtec/model/fairness.hpp"
+#include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
 
 namespace dtec::oracle {
 
-/// The physical truth of one slot, as the oracle sees it.
-struct SlotTruth {
-  std::vector<gaze::TileCounts> tiles;     ///< true N_{k,a}
-  std::vector<double> channel_gain;        ///< drawn h_k
-  std::vector<double> rate_bias_fraction;  ///< ρ_R,k: real rate = (1 − ρ_R,k)·R_k
-  std::vector<double> cpu_bias_fraction;   ///< ρ_f,k: real CPU = (1 − ρ_f,k)·f_k
-
-  /// A truth for `users` users: no tiles, unit gains, no bias.
-  explicit SlotTruth(int users = 0) { resize(users); }
-  /// Resets to `users` users (allocates).
-  void resize(int users);
-  /// Number of users.
-  int users() const { return static_cast<int>(tiles.size()); }
-  /// Copies the truth of the slot `env` executes next (no allocation once sized).
-  void read(const env::DtecEnv& env);
-};
-
-/// Evaluates an allocation under a slot's truth exactly as the physical
-/// world does (world::PhysicalWorld::execute), with eq. 13's reward. The
+/// Evaluates an allocation under a slot's conditions with the function the
+/// physical world uses (model::evaluate_slot), with eq. 13's reward. The
 /// hfQoE term comes from a horizon state plus this slot, on a preallocated
 /// scratch copy: nothing allocates after construction.
 class SlotEvaluator {
@@ -54,9 +39,9 @@ public:
   /// Sized for params.users(); the scratch horizon has the configured shape.
   explicit SlotEvaluator(const model::SystemParams& params);
 
-  /// Reward (eq. 13) of `a` under `truth`; without `fairness` the hfQoE
-  /// penalty is 0.
-  double reward(const SlotTruth& truth, const model::Allocation& a,
+  /// Reward (eq. 13) of `a` under `truth` (any BiasUnit); without
+  /// `fairness` the hfQoE penalty is 0.
+  double reward(const model::SlotConditions& truth, const model::Allocation& a,
                 const model::HorizonFairness* fairness);
   /// hfQoE after adding one slot with per-user QoE `qoe` to `fairness`.
   double hfqoe_after(const model::HorizonFairness& fairness, const std::vector<double>& qoe);
@@ -118,9 +103,11 @@ public:
   SlotOracle(const SlotOracle&) = delete;
   SlotOracle& operator=(const SlotOracle&) = delete;
 
-  /// The allocation that maximises eq. 13 for `truth`, written to `out`;
-  /// hfQoE from `fairness` plus this slot (nullptr: no hfQoE term).
-  void solve(const SlotTruth& truth, const model::HorizonFairness* fairness,
+  /// The allocation that maximises eq. 13 for `truth` (biases as
+  /// fractions, model::BiasUnit::kFraction, as the physical world gives
+  /// them), written to `out`; hfQoE from `fairness` plus this slot
+  /// (nullptr: no hfQoE term).
+  void solve(const model::SlotConditions& truth, const model::HorizonFairness* fairness,
              model::Allocation& out);
   /// What the last solve() did.
   const OracleStats& stats() const;
@@ -137,7 +124,8 @@ public:
   /// For `config`'s system; the 2K stream's resolution from config.baseline.
   explicit OraclePolicy(const Config& config, const OracleOptions& options = {});
   std::string_view name() const override { return "oracle"; }
-  /// The oracle's allocation for the slot `env` executes next (no allocation).
+  /// The oracle's allocation for the slot `env` executes next, from
+  /// env.world().conditions() (no allocation).
   void decide(const env::DtecEnv& env, model::Allocation& out) override;
   /// What the last decide() did.
   const OracleStats& stats() const { return oracle_.stats(); }
@@ -145,7 +133,7 @@ public:
 private:
   model::SystemParams params_;
   SlotOracle oracle_;
-  SlotTruth truth_;
+  model::SlotConditions truth_;
 };
 
 }  // namespace dtec::oracle
