@@ -142,10 +142,12 @@ TEST_F(RunOutputs, RunJsonNamesTheCommitAndTheBuild) {
 }
 
 TEST_F(RunOutputs, ProgressLinesWhenStderrIsNotATerminal) {
-  // popen's stderr is a pipe: the progress is log lines, here every 50 ms.
-  const auto r = test::run_command(run("fper-cddpg", dir_ / "p", 40, "--progress-every 0.05"));
+  // popen's stderr is a pipe: the progress is log lines, here every 1 ms, so
+  // that even a machine that runs the 300 rounds in a few ms logs some after
+  // the first round (a 40-round run took 30 ms on one CI machine).
+  const auto r = test::run_command(run("fper-cddpg", dir_ / "p", 300, "--progress-every 0.001"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::regex line(R"(fper-cddpg: round (\d+)/40, [0-9.]+ rounds/s, ETA \d+ s)");
+  const std::regex line(R"(fper-cddpg: round (\d+)/300, [0-9.]+ rounds/s, ETA \d+ s)");
   EXPECT_TRUE(std::regex_search(r.output, line)) << r.output;
   EXPECT_EQ(r.output.find('\r'), std::string::npos) << "a terminal's live line in a log";
   // --quiet silences them (and every other log line): only the summary.
