@@ -24,46 +24,27 @@ constexpr Index kMaxKc = 256;  // depth of a packed panel
 constexpr Index kMaxMc = 256;  // rows of the packed left-hand side
 constexpr Index kMaxNc = 128;  // columns of the packed right-hand side
 
-/// Packing buffers of this thread for one scalar type, allocated on first use
-/// and freed at thread exit. Eigen requires them aligned to its packets.
-template <typename Scalar>
-struct PackBuffers {
-  Scalar* a = static_cast<Scalar*>(Eigen::internal::aligned_malloc(sizeof(Scalar) * kMaxKc * kMaxMc));
-  Scalar* b = static_cast<Scalar*>(Eigen::internal::aligned_malloc(sizeof(Scalar) * kMaxKc * kMaxNc));
-  PackBuffers() = default;
-  PackBuffers(const PackBuffers&) = delete;
-  PackBuffers& operator=(const PackBuffers&) = delete;
-  ~PackBuffers() {
-    Eigen::internal::aligned_free(a);
-    Eigen::internal::aligned_free(b);
-  }
-};
-
-template <typename Scalar>
-PackBuffers<Scalar>& pack_buffers() {
-  thread_local PackBuffers<Scalar> buffers;
-  return buffers;
-}
-
-/// Eigen's blocking descriptor pointed at our buffers, so that its GEMM
-/// neither sizes blocks from the detected caches nor allocates.
+/// Eigen's blocking descriptor pointed at the workspace's packing panels, so
+/// that its GEMM neither sizes blocks from the detected caches nor
+/// allocates (once the panels have grown). Eigen packs at most kc·mc and
+/// kc·nc scalars of the left- and right-hand side (general_matrix_matrix_
+/// product::run sizes its own buffers so).
 template <typename Scalar>
 class FixedBlocking : public Eigen::internal::level3_blocking<Scalar, Scalar> {
 public:
-  FixedBlocking(Index rows, Index cols, Index depth) {
-    PackBuffers<Scalar>& buffers = pack_buffers<Scalar>();
-    this->m_blockA = buffers.a;
-    this->m_blockB = buffers.b;
+  FixedBlocking(BasicProductWorkspace<Scalar>& ws, Index rows, Index cols, Index depth) {
     this->m_mc = std::min(rows, kMaxMc);
     this->m_nc = std::min(cols, kMaxNc);
     this->m_kc = std::min(depth, kMaxKc);
+    this->m_blockA = ws.packed_lhs(this->m_kc * this->m_mc);
+    this->m_blockB = ws.packed_rhs(this->m_kc * this->m_nc);
   }
 };
 
 template <typename Scalar, int LhsOrder, int RhsOrder>
-void gemm(Index m, Index n, Index k, const Scalar* a, Index lda, const Scalar* b, Index ldb,
-          Scalar* c, Index ldc) {
-  FixedBlocking<Scalar> blocking(m, n, k);
+void gemm(BasicProductWorkspace<Scalar>& ws, Index m, Index n, Index k, const Scalar* a, Index lda,
+          const Scalar* b, Index ldb, Scalar* c, Index ldc) {
+  FixedBlocking<Scalar> blocking(ws, m, n, k);
   Eigen::internal::general_matrix_matrix_product<Index, Scalar, LhsOrder, false, Scalar, RhsOrder,
                                                  false, Eigen::ColMajor, 1>::run(
       m, n, k, a, lda, b, ldb, c, 1, ldc, Scalar(1), blocking, nullptr);
@@ -100,7 +81,8 @@ bool tiny(const Shape& s) { return s.m == 1 || s.n == 1 || s.m + s.n + s.k < 20;
 }
 
 template <typename Scalar>
-void add_product_impl(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const MatrixX<Scalar>>& a, Op op_a,
+void add_product_impl(BasicProductWorkspace<Scalar>& ws, Eigen::Ref<MatrixX<Scalar>> c,
+                      const Eigen::Ref<const MatrixX<Scalar>>& a, Op op_a,
                       const Eigen::Ref<const MatrixX<Scalar>>& b, Op op_b) {
   const bool ta = op_a == Op::kTransposed, tb = op_b == Op::kTransposed;
   const Shape shape = product_shape<Scalar>(c, a, ta, b, tb);
@@ -116,9 +98,9 @@ void add_product_impl(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const Matr
 #if defined(__AVX512F__)
   if constexpr (std::is_same_v<Scalar, float>) {
     // Our kernels read the weight operand in place (gemm_avx512.hpp).
-    if (!ta && !tb) return avx512::gemm_nn(m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride());
-    if (!ta && tb) return avx512::gemm_nt(m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride());
-    if (ta && !tb) return avx512::gemm_tn(m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride());
+    if (!ta && !tb) return avx512::gemm_nn(ws, m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride());
+    if (!ta && tb) return avx512::gemm_nt(ws, m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride());
+    if (ta && !tb) return avx512::gemm_tn(ws, m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride());
   }
 #endif
   // A transposed column-major operand is the same memory read row-major.
@@ -126,15 +108,16 @@ void add_product_impl(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const Matr
   const Scalar* pa = a.data();
   const Scalar* pb = b.data();
   Scalar* pc = c.data();
-  if (!ta && !tb) gemm<Scalar, kCol, kCol>(m, n, k, pa, a.outerStride(), pb, b.outerStride(), pc, c.outerStride());
-  else if (ta && !tb) gemm<Scalar, kRow, kCol>(m, n, k, pa, a.outerStride(), pb, b.outerStride(), pc, c.outerStride());
-  else if (!ta && tb) gemm<Scalar, kCol, kRow>(m, n, k, pa, a.outerStride(), pb, b.outerStride(), pc, c.outerStride());
-  else gemm<Scalar, kRow, kRow>(m, n, k, pa, a.outerStride(), pb, b.outerStride(), pc, c.outerStride());
+  if (!ta && !tb) gemm<Scalar, kCol, kCol>(ws, m, n, k, pa, a.outerStride(), pb, b.outerStride(), pc, c.outerStride());
+  else if (ta && !tb) gemm<Scalar, kRow, kCol>(ws, m, n, k, pa, a.outerStride(), pb, b.outerStride(), pc, c.outerStride());
+  else if (!ta && tb) gemm<Scalar, kCol, kRow>(ws, m, n, k, pa, a.outerStride(), pb, b.outerStride(), pc, c.outerStride());
+  else gemm<Scalar, kRow, kRow>(ws, m, n, k, pa, a.outerStride(), pb, b.outerStride(), pc, c.outerStride());
 }
 
 template <typename Scalar>
-void assign_product_impl(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const MatrixX<Scalar>>& a,
-                         Op op_a, const Eigen::Ref<const MatrixX<Scalar>>& b, Op op_b) {
+void assign_product_impl(BasicProductWorkspace<Scalar>& ws, Eigen::Ref<MatrixX<Scalar>> c,
+                         const Eigen::Ref<const MatrixX<Scalar>>& a, Op op_a,
+                         const Eigen::Ref<const MatrixX<Scalar>>& b, Op op_b) {
 #if defined(__AVX512F__)
   if constexpr (std::is_same_v<Scalar, float>) {
     // The weight-gradient and transposed-weight products store without
@@ -144,21 +127,22 @@ void assign_product_impl(Eigen::Ref<MatrixX<Scalar>> c, const Eigen::Ref<const M
       const Shape s = product_shape<Scalar>(c, a, ta, b, tb);
       if (on_kernels(s)) {
         if (ta) {
-          return avx512::gemm_tn(s.m, s.n, s.k, a.data(), a.outerStride(), b.data(),
+          return avx512::gemm_tn(ws, s.m, s.n, s.k, a.data(), a.outerStride(), b.data(),
                                  b.outerStride(), c.data(), c.outerStride(), avx512::TnOut::kAssign);
         }
-        return avx512::gemm_nt(s.m, s.n, s.k, a.data(), a.outerStride(), b.data(), b.outerStride(),
-                               c.data(), c.outerStride(), /*accumulate=*/false);
+        return avx512::gemm_nt(ws, s.m, s.n, s.k, a.data(), a.outerStride(), b.data(),
+                               b.outerStride(), c.data(), c.outerStride(), /*accumulate=*/false);
       }
     }
   }
 #endif
   c.setZero();
-  add_product_impl<Scalar>(c, a, op_a, b, op_b);
+  add_product_impl<Scalar>(ws, c, a, op_a, b, op_b);
 }
 
 template <typename Scalar>
-void dense_forward_impl(Eigen::Ref<MatrixX<Scalar>> z, const Eigen::Ref<const MatrixX<Scalar>>& w,
+void dense_forward_impl(BasicProductWorkspace<Scalar>& ws, Eigen::Ref<MatrixX<Scalar>> z,
+                        const Eigen::Ref<const MatrixX<Scalar>>& w,
                         const Eigen::Ref<const MatrixX<Scalar>>& x, const VectorX<Scalar>& b,
                         bool relu) {
   if (b.size() != z.rows()) {
@@ -169,7 +153,7 @@ void dense_forward_impl(Eigen::Ref<MatrixX<Scalar>> z, const Eigen::Ref<const Ma
 #if defined(__AVX512F__)
   if constexpr (std::is_same_v<Scalar, float>) {
     if (on_kernels(s) && !avx512::few_rows(s.m, s.n)) {
-      return avx512::dense_forward(s.m, s.n, s.k, w.data(), w.outerStride(), x.data(),
+      return avx512::dense_forward(ws, s.m, s.n, s.k, w.data(), w.outerStride(), x.data(),
                                    x.outerStride(), b.data(), relu, z.data(), z.outerStride());
     }
   }
@@ -177,12 +161,13 @@ void dense_forward_impl(Eigen::Ref<MatrixX<Scalar>> z, const Eigen::Ref<const Ma
   (void)s;  // the shape check alone without AVX-512
   // z ← b in every column, then the product adds into it (no zero fill).
   for (Index j = 0; j < z.cols(); ++j) z.col(j) = b;
-  add_product_impl<Scalar>(z, w, Op::kPlain, x, Op::kPlain);
+  add_product_impl<Scalar>(ws, z, w, Op::kPlain, x, Op::kPlain);
   if (relu) z = z.cwiseMax(Scalar(0));
 }
 
 template <typename Scalar>
-void backward_delta_relu_impl(Eigen::Ref<MatrixX<Scalar>> d, const Eigen::Ref<const MatrixX<Scalar>>& w,
+void backward_delta_relu_impl(BasicProductWorkspace<Scalar>& ws, Eigen::Ref<MatrixX<Scalar>> d,
+                              const Eigen::Ref<const MatrixX<Scalar>>& w,
                               const Eigen::Ref<const MatrixX<Scalar>>& delta,
                               const Eigen::Ref<const MatrixX<Scalar>>& y) {
   if (y.rows() != d.rows() || y.cols() != d.cols()) {
@@ -194,60 +179,68 @@ void backward_delta_relu_impl(Eigen::Ref<MatrixX<Scalar>> d, const Eigen::Ref<co
 #if defined(__AVX512F__)
   if constexpr (std::is_same_v<Scalar, float>) {
     if (on_kernels(s)) {
-      return avx512::gemm_tn(s.m, s.n, s.k, w.data(), w.outerStride(), delta.data(),
+      return avx512::gemm_tn(ws, s.m, s.n, s.k, w.data(), w.outerStride(), delta.data(),
                              delta.outerStride(), d.data(), d.outerStride(),
                              avx512::TnOut::kAssignReluMasked, y.data(), y.outerStride());
     }
   }
 #endif
   (void)s;  // the shape check alone without AVX-512
-  assign_product_impl<Scalar>(d, w, Op::kTransposed, delta, Op::kPlain);
+  assign_product_impl<Scalar>(ws, d, w, Op::kTransposed, delta, Op::kPlain);
   // δ ← δ ⊙ 1[y > 0]: the ReLU derivative read from the layer's output.
   d = (y.array() > Scalar(0)).select(d, Scalar(0));
 }
 
 }  // namespace
 
-void gemm_add(Eigen::Ref<MatrixX<float>> c, const Eigen::Ref<const MatrixX<float>>& a, Op op_a,
+void gemm_add(ProductWorkspace& ws, Eigen::Ref<MatrixX<float>> c,
+              const Eigen::Ref<const MatrixX<float>>& a, Op op_a,
               const Eigen::Ref<const MatrixX<float>>& b, Op op_b) {
-  add_product_impl<float>(c, a, op_a, b, op_b);
+  add_product_impl<float>(ws, c, a, op_a, b, op_b);
 }
 
-void gemm_add(Eigen::Ref<MatrixX<double>> c, const Eigen::Ref<const MatrixX<double>>& a, Op op_a,
+void gemm_add(ProductWorkspaceD& ws, Eigen::Ref<MatrixX<double>> c,
+              const Eigen::Ref<const MatrixX<double>>& a, Op op_a,
               const Eigen::Ref<const MatrixX<double>>& b, Op op_b) {
-  add_product_impl<double>(c, a, op_a, b, op_b);
+  add_product_impl<double>(ws, c, a, op_a, b, op_b);
 }
 
-void gemm_assign(Eigen::Ref<MatrixX<float>> c, const Eigen::Ref<const MatrixX<float>>& a, Op op_a,
+void gemm_assign(ProductWorkspace& ws, Eigen::Ref<MatrixX<float>> c,
+                 const Eigen::Ref<const MatrixX<float>>& a, Op op_a,
                  const Eigen::Ref<const MatrixX<float>>& b, Op op_b) {
-  assign_product_impl<float>(c, a, op_a, b, op_b);
+  assign_product_impl<float>(ws, c, a, op_a, b, op_b);
 }
 
-void gemm_assign(Eigen::Ref<MatrixX<double>> c, const Eigen::Ref<const MatrixX<double>>& a, Op op_a,
+void gemm_assign(ProductWorkspaceD& ws, Eigen::Ref<MatrixX<double>> c,
+                 const Eigen::Ref<const MatrixX<double>>& a, Op op_a,
                  const Eigen::Ref<const MatrixX<double>>& b, Op op_b) {
-  assign_product_impl<double>(c, a, op_a, b, op_b);
+  assign_product_impl<double>(ws, c, a, op_a, b, op_b);
 }
 
-void dense_forward(Eigen::Ref<MatrixX<float>> z, const Eigen::Ref<const MatrixX<float>>& w,
+void dense_forward(ProductWorkspace& ws, Eigen::Ref<MatrixX<float>> z,
+                   const Eigen::Ref<const MatrixX<float>>& w,
                    const Eigen::Ref<const MatrixX<float>>& x, const VectorX<float>& b, bool relu) {
-  dense_forward_impl<float>(z, w, x, b, relu);
+  dense_forward_impl<float>(ws, z, w, x, b, relu);
 }
 
-void dense_forward(Eigen::Ref<MatrixX<double>> z, const Eigen::Ref<const MatrixX<double>>& w,
+void dense_forward(ProductWorkspaceD& ws, Eigen::Ref<MatrixX<double>> z,
+                   const Eigen::Ref<const MatrixX<double>>& w,
                    const Eigen::Ref<const MatrixX<double>>& x, const VectorX<double>& b, bool relu) {
-  dense_forward_impl<double>(z, w, x, b, relu);
+  dense_forward_impl<double>(ws, z, w, x, b, relu);
 }
 
-void backward_delta_relu(Eigen::Ref<MatrixX<float>> d, const Eigen::Ref<const MatrixX<float>>& w,
+void backward_delta_relu(ProductWorkspace& ws, Eigen::Ref<MatrixX<float>> d,
+                         const Eigen::Ref<const MatrixX<float>>& w,
                          const Eigen::Ref<const MatrixX<float>>& delta,
                          const Eigen::Ref<const MatrixX<float>>& y) {
-  backward_delta_relu_impl<float>(d, w, delta, y);
+  backward_delta_relu_impl<float>(ws, d, w, delta, y);
 }
 
-void backward_delta_relu(Eigen::Ref<MatrixX<double>> d, const Eigen::Ref<const MatrixX<double>>& w,
+void backward_delta_relu(ProductWorkspaceD& ws, Eigen::Ref<MatrixX<double>> d,
+                         const Eigen::Ref<const MatrixX<double>>& w,
                          const Eigen::Ref<const MatrixX<double>>& delta,
                          const Eigen::Ref<const MatrixX<double>>& y) {
-  backward_delta_relu_impl<double>(d, w, delta, y);
+  backward_delta_relu_impl<double>(ws, d, w, delta, y);
 }
 
 }  // namespace dtec::nn::detail

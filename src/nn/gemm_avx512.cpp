@@ -1,52 +1,11 @@
 #include "gemm_avx512.hpp"
 
-#include <algorithm>
-
-namespace dtec::nn::detail::avx512 {
-
-void PrefetchQueue::add(const void* p, std::size_t bytes) {
-  if (count_ == kMaxRanges || bytes == 0) return;
-  const char* begin = static_cast<const char*>(p);
-  ranges_[count_++] = {begin, begin + bytes};
-}
-
-Index PrefetchQueue::lines_left() const {
-  Index lines = 0;
-  for (int r = next_; r < count_; ++r) lines += (ranges_[r].end - ranges_[r].begin + 63) / 64;
-  return lines;
-}
-
-const char* PrefetchQueue::take(Index lines, Index* got) {
-  while (next_ < count_ && ranges_[next_].begin >= ranges_[next_].end) ++next_;
-  if (next_ == count_ || lines <= 0) {
-    *got = 0;
-    return nullptr;
-  }
-  Range& r = ranges_[next_];
-  const Index have = (r.end - r.begin + 63) / 64;
-  *got = std::min(lines, have);
-  const char* p = r.begin;
-  // The last line may be partial: stop at the range's end, not past it.
-  r.begin = *got == have ? r.end : r.begin + *got * 64;
-  return p;
-}
-
-PrefetchQueue& prefetch_queue() {
-  thread_local PrefetchQueue queue;
-  return queue;
-}
-
-}  // namespace dtec::nn::detail::avx512
-
 #if defined(__AVX512F__)
 
 #include <immintrin.h>
 
 #include <algorithm>
 #include <array>
-#include <vector>
-
-#include <Eigen/Core>
 
 namespace dtec::nn::detail::avx512 {
 
@@ -144,13 +103,12 @@ private:
 
 /// c(m×n) = start + a(m×k) · b, b(p, j) at b + p·sp + j·sj: column tiles of
 /// kNr outside, row panels of 16·kMv inside (the b tile stays in L1 while
-/// the panels of a stream through).
+/// the panels of a stream through). Drains `queue` over the tiles.
 template <int kMv, int kNr, Start S, bool kRelu = false>
-void drive(Index m, Index n, Index k, const float* a, Index lda, const float* b, Index sp,
-           Index sj, float* c, Index ldc, const float* bias = nullptr) {
+void drive(PrefetchQueue& queue, Index m, Index n, Index k, const float* a, Index lda,
+           const float* b, Index sp, Index sj, float* c, Index ldc, const float* bias = nullptr) {
   static constexpr TileTable<kMv, kNr, S, kRelu> table;
   constexpr Index kPanel = kLanes * kMv;
-  PrefetchQueue& queue = prefetch_queue();
   Index tiles_left = ((n + kNr - 1) / kNr) * ((m + kPanel - 1) / kPanel);
   for (Index j = 0; j < n; j += kNr) {
     const Index nr = std::min<Index>(kNr, n - j);
@@ -252,21 +210,6 @@ void transpose(Index rows, Index cols, const float* src, Index lds, float* dst, 
   }
 }
 
-/// Scratch of this thread for the transposed products: an operand and a
-/// result. Grows to the largest product seen (allocation in warm-up only).
-struct Scratch {
-  std::vector<float, Eigen::aligned_allocator<float>> operand, result;
-  static float* ensure(std::vector<float, Eigen::aligned_allocator<float>>& v, Index size) {
-    if (static_cast<Index>(v.size()) < size) v.resize(static_cast<std::size_t>(size));
-    return v.data();
-  }
-};
-
-Scratch& scratch() {
-  thread_local Scratch s;
-  return s;
-}
-
 Index round_to_lanes(Index n) { return (n + kLanes - 1) / kLanes * kLanes; }
 
 /// drive() with the panel height that wastes least: 64 rows × 6 columns
@@ -274,62 +217,61 @@ Index round_to_lanes(Index n) { return (n + kLanes - 1) / kLanes * kLanes; }
 /// (3 × 8); 256 rows as 5 panels of 48 would leave a 16-row panel that runs
 /// at half speed.
 template <Start S, bool kRelu = false>
-void drive_rows(Index m, Index n, Index k, const float* a, Index lda, const float* b, Index sp,
-                Index sj, float* c, Index ldc, const float* bias = nullptr) {
-  if (m % 48 == 0) drive<3, 8, S, kRelu>(m, n, k, a, lda, b, sp, sj, c, ldc, bias);
-  else drive<4, 6, S, kRelu>(m, n, k, a, lda, b, sp, sj, c, ldc, bias);
+void drive_rows(PrefetchQueue& queue, Index m, Index n, Index k, const float* a, Index lda,
+                const float* b, Index sp, Index sj, float* c, Index ldc,
+                const float* bias = nullptr) {
+  if (m % 48 == 0) drive<3, 8, S, kRelu>(queue, m, n, k, a, lda, b, sp, sj, c, ldc, bias);
+  else drive<4, 6, S, kRelu>(queue, m, n, k, a, lda, b, sp, sj, c, ldc, bias);
 }
 
 }  // namespace
 
-void gemm_nn(Index m, Index n, Index k, const float* a, Index lda, const float* b, Index ldb,
-             float* c, Index ldc) {
+void gemm_nn(ProductWorkspace& ws, Index m, Index n, Index k, const float* a, Index lda,
+             const float* b, Index ldb, float* c, Index ldc) {
   if (few_rows(m, n)) {
     // cᵀ(n×m) = bᵀ · aᵀ: b transposed (small), a(j, p) broadcast in place.
-    Scratch& s = scratch();
     const Index ldt = round_to_lanes(n);
-    float* bt = Scratch::ensure(s.operand, ldt * k);
-    float* ct = Scratch::ensure(s.result, ldt * m);
+    float* bt = ws.transposed_operand(ldt * k);
+    float* ct = ws.transposed_result(ldt * m);
     transpose<Out::kStore>(k, n, b, ldb, bt, ldt);
-    drive<4, 6, Start::kZero>(n, m, k, bt, ldt, a, /*sp=*/lda, /*sj=*/1, ct, ldt);
+    drive<4, 6, Start::kZero>(ws.prefetch(), n, m, k, bt, ldt, a, /*sp=*/lda, /*sj=*/1, ct, ldt);
     transpose<Out::kAdd>(n, m, ct, ldt, c, ldc);
     return;
   }
-  drive_rows<Start::kC>(m, n, k, a, lda, b, /*sp=*/1, /*sj=*/ldb, c, ldc);
+  drive_rows<Start::kC>(ws.prefetch(), m, n, k, a, lda, b, /*sp=*/1, /*sj=*/ldb, c, ldc);
 }
 
-void dense_forward(Index m, Index n, Index k, const float* w, Index ldw, const float* x, Index ldx,
-                   const float* bias, bool relu, float* z, Index ldz) {
-  if (relu) drive_rows<Start::kBias, true>(m, n, k, w, ldw, x, 1, ldx, z, ldz, bias);
-  else drive_rows<Start::kBias, false>(m, n, k, w, ldw, x, 1, ldx, z, ldz, bias);
+void dense_forward(ProductWorkspace& ws, Index m, Index n, Index k, const float* w, Index ldw,
+                   const float* x, Index ldx, const float* bias, bool relu, float* z, Index ldz) {
+  if (relu) drive_rows<Start::kBias, true>(ws.prefetch(), m, n, k, w, ldw, x, 1, ldx, z, ldz, bias);
+  else drive_rows<Start::kBias, false>(ws.prefetch(), m, n, k, w, ldw, x, 1, ldx, z, ldz, bias);
 }
 
-void gemm_nt(Index m, Index n, Index k, const float* a, Index lda, const float* b, Index ldb,
-             float* c, Index ldc, bool accumulate) {
+void gemm_nt(ProductWorkspace& ws, Index m, Index n, Index k, const float* a, Index lda,
+             const float* b, Index ldb, float* c, Index ldc, bool accumulate) {
   if (few_rows(m, n)) {
     // cᵀ(n×m) = b · aᵀ: the same kernel with the operands swapped.
-    Scratch& s = scratch();
     const Index ldt = round_to_lanes(n);
-    float* ct = Scratch::ensure(s.result, ldt * m);
-    drive_rows<Start::kZero>(n, m, k, b, ldb, a, /*sp=*/lda, /*sj=*/1, ct, ldt);
+    float* ct = ws.transposed_result(ldt * m);
+    drive_rows<Start::kZero>(ws.prefetch(), n, m, k, b, ldb, a, /*sp=*/lda, /*sj=*/1, ct, ldt);
     if (accumulate) transpose<Out::kAdd>(n, m, ct, ldt, c, ldc);
     else transpose<Out::kStore>(n, m, ct, ldt, c, ldc);
     return;
   }
-  if (accumulate) drive_rows<Start::kC>(m, n, k, a, lda, b, /*sp=*/ldb, /*sj=*/1, c, ldc);
-  else drive_rows<Start::kZero>(m, n, k, a, lda, b, /*sp=*/ldb, /*sj=*/1, c, ldc);
+  PrefetchQueue& queue = ws.prefetch();
+  if (accumulate) drive_rows<Start::kC>(queue, m, n, k, a, lda, b, /*sp=*/ldb, /*sj=*/1, c, ldc);
+  else drive_rows<Start::kZero>(queue, m, n, k, a, lda, b, /*sp=*/ldb, /*sj=*/1, c, ldc);
 }
 
-void gemm_tn(Index m, Index n, Index k, const float* a, Index lda, const float* b, Index ldb,
-             float* c, Index ldc, TnOut out, const float* y, Index ldy) {
-  Scratch& s = scratch();
+void gemm_tn(ProductWorkspace& ws, Index m, Index n, Index k, const float* a, Index lda,
+             const float* b, Index ldb, float* c, Index ldc, TnOut out, const float* y, Index ldy) {
   // bᵀ (n×k) and cᵀ (n×m), leading dimension n rounded up to whole vectors.
   const Index ldt = round_to_lanes(n);
-  float* bt = Scratch::ensure(s.operand, ldt * k);
-  float* ct = Scratch::ensure(s.result, ldt * m);
+  float* bt = ws.transposed_operand(ldt * k);
+  float* ct = ws.transposed_result(ldt * m);
   transpose<Out::kStore>(k, n, b, ldb, bt, ldt);
   // cᵀ = bᵀ · a: vectors along the batch (n), a(p, i) broadcast in place.
-  drive<4, 6, Start::kZero>(n, m, k, bt, ldt, a, /*sp=*/1, /*sj=*/lda, ct, ldt);
+  drive<4, 6, Start::kZero>(ws.prefetch(), n, m, k, bt, ldt, a, /*sp=*/1, /*sj=*/lda, ct, ldt);
   switch (out) {
     case TnOut::kAdd: transpose<Out::kAdd>(n, m, ct, ldt, c, ldc); break;
     case TnOut::kAssign: transpose<Out::kStore>(n, m, ct, ldt, c, ldc); break;

@@ -14,7 +14,12 @@
 /// Every matrix is column-major with a leading dimension; the sum over the
 /// depth runs in index order, one FMA per term, so the result depends on the
 /// shapes only (not on alignment, caches or threads).
+///
+/// Their scratch (a transposed operand and result, the prefetch queue) is
+/// the caller's ProductWorkspace, passed first.
 #include <cstddef>
+
+#include "dtec/nn/product_workspace.hpp"
 
 namespace dtec::nn::detail::avx512 {
 
@@ -28,37 +33,6 @@ constexpr bool kAvailable =
     false;
 #endif
 
-/// Memory that the caller reads right after the next products (Adam's
-/// moments and the target's parameters of the layer being differentiated):
-/// the kernels pull it into L2 a cache line per multiply-add step, so that
-/// the memory-bound optimiser step finds it there instead of in L3. A hint
-/// only: it changes no result. One per thread (prefetch_queue()).
-class PrefetchQueue {
-public:
-  /// Appends [p, p + bytes); at most kMaxRanges ranges are kept.
-  void add(const void* p, std::size_t bytes);
-  /// Forgets what is left.
-  void clear() { count_ = next_ = 0; }
-  /// Lines left to pull.
-  Index lines_left() const;
-  /// Up to `lines` contiguous lines from the front, removed; *got says how
-  /// many (0 when empty).
-  const char* take(Index lines, Index* got);
-
-private:
-  static constexpr int kMaxRanges = 8;
-  struct Range {
-    const char* begin;
-    const char* end;
-  };
-  Range ranges_[kMaxRanges]{};
-  int count_ = 0;
-  int next_ = 0;
-};
-
-/// This thread's queue.
-PrefetchQueue& prefetch_queue();
-
 /// Whether gemm_nn and gemm_nt run a product of m×n transposed: at most 16
 /// rows (an output layer of 16 actions) leave a panel short of loads to hide
 /// its broadcasts, so such products take the columns as the vector operand.
@@ -66,15 +40,15 @@ inline bool few_rows(Index m, Index n) { return m <= 16 && n >= 48; }
 
 #if defined(__AVX512F__)
 /// c(m×n) += a(m×k) · b(k×n).
-void gemm_nn(Index m, Index n, Index k, const float* a, Index lda, const float* b, Index ldb,
-             float* c, Index ldc);
+void gemm_nn(ProductWorkspace& ws, Index m, Index n, Index k, const float* a, Index lda,
+             const float* b, Index ldb, float* c, Index ldc);
 /// c(m×n) += a(m×k) · bᵀ, b stored n×k (c = … without accumulate).
-void gemm_nt(Index m, Index n, Index k, const float* a, Index lda, const float* b, Index ldb,
-             float* c, Index ldc, bool accumulate = true);
+void gemm_nt(ProductWorkspace& ws, Index m, Index n, Index k, const float* a, Index lda,
+             const float* b, Index ldb, float* c, Index ldc, bool accumulate = true);
 /// z(m×n) = w(m×k) · x(k×n) + bias (every column), then ReLU if `relu`:
 /// the tile starts at the bias and applies the ReLU as it stores.
-void dense_forward(Index m, Index n, Index k, const float* w, Index ldw, const float* x, Index ldx,
-                   const float* bias, bool relu, float* z, Index ldz);
+void dense_forward(ProductWorkspace& ws, Index m, Index n, Index k, const float* w, Index ldw,
+                   const float* x, Index ldx, const float* bias, bool relu, float* z, Index ldz);
 
 /// What gemm_tn does with c: c += aᵀb; c = aᵀb; or c = aᵀb where y > 0
 /// and 0 elsewhere (the ReLU derivative, y shaped like c with ldy).
@@ -82,8 +56,9 @@ enum class TnOut { kAdd, kAssign, kAssignReluMasked };
 
 /// c(m×n) (+)= aᵀ · b, a stored k×m, b stored k×n. Computes cᵀ = bᵀ·a with
 /// the transposed b (small, hot) as the vector operand and a read in place.
-void gemm_tn(Index m, Index n, Index k, const float* a, Index lda, const float* b, Index ldb,
-             float* c, Index ldc, TnOut out = TnOut::kAdd, const float* y = nullptr, Index ldy = 0);
+void gemm_tn(ProductWorkspace& ws, Index m, Index n, Index k, const float* a, Index lda,
+             const float* b, Index ldb, float* c, Index ldc, TnOut out = TnOut::kAdd,
+             const float* y = nullptr, Index ldy = 0);
 #endif
 
 }  // namespace dtec::nn::detail::avx512

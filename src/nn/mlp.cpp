@@ -11,12 +11,10 @@
 #include "dtec/nn/adam.hpp"
 #include "dtec/nn/polyak.hpp"
 #include "gemm.hpp"
-#include "gemm_avx512.hpp"
 #include "internal.hpp"
 #include "update_kernels.hpp"
 
 namespace dtec::nn {
-namespace avx512 = detail::avx512;
 
 const char* to_string(Activation activation) {
   switch (activation) {
@@ -75,15 +73,17 @@ auto grads_of(BasicMlpGradients<Scalar>& grads) {
   };
 }
 
-/// One layer's weight and bias gradients, for backward_step: a buffer of
-/// this thread that grows to the largest layer it has seen (allocation in
-/// warm-up only). The bias starts on a 64-byte boundary after the weight.
-/// The gradient product stores into it (assign_product), so its contents
-/// between uses do not matter.
+/// One layer's weight and bias gradients, for backward_step, in the
+/// workspace's buffer, which grows to the largest layer it has served
+/// (allocation in warm-up only). The bias starts on a 64-byte boundary after
+/// the weight. The gradient product stores into it (assign_product), so its
+/// contents between uses do not matter.
 template <typename Scalar>
-class GradientScratch {
+class LayerGradient {
 public:
-  void reserve_for(const std::vector<BasicDenseLayer<Scalar>>& layers) {
+  using Buffer = std::vector<Scalar, Eigen::aligned_allocator<Scalar>>;
+  LayerGradient(Buffer& buffer, const std::vector<BasicDenseLayer<Scalar>>& layers)
+      : buffer_(buffer) {
     Eigen::Index need = 0;
     for (const auto& layer : layers) need = std::max(need, bias_offset(layer.weight.size()) + layer.bias.size());
     if (static_cast<Eigen::Index>(buffer_.size()) < need) buffer_.resize(static_cast<std::size_t>(need));
@@ -96,14 +96,8 @@ private:
     constexpr Eigen::Index kAlign = 64 / sizeof(Scalar);
     return (weight_size + kAlign - 1) / kAlign * kAlign;
   }
-  std::vector<Scalar, Eigen::aligned_allocator<Scalar>> buffer_;
+  Buffer& buffer_;
 };
-
-template <typename Scalar>
-GradientScratch<Scalar>& gradient_scratch() {
-  thread_local GradientScratch<Scalar> scratch;
-  return scratch;
-}
 
 }  // namespace
 
@@ -232,8 +226,8 @@ Eigen::Ref<const typename BasicMlp<Scalar>::Matrix> BasicMlp<Scalar>::forward(
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     auto z = ws.activations_[l + 1].leftCols(n);
     const bool hidden = l + 1 < layers_.size();
-    detail::dense_forward(z, layers_[l].weight, ws.activations_[l].leftCols(n), layers_[l].bias,
-                          /*relu=*/hidden);
+    detail::dense_forward(ws.products_, z, layers_[l].weight, ws.activations_[l].leftCols(n),
+                          layers_[l].bias, /*relu=*/hidden);
     if (!hidden) activate(z, last);
   }
   ws.batch_ = n;
@@ -320,18 +314,18 @@ void BasicMlp<Scalar>::backward_step(Workspace& ws, const Eigen::Ref<const Matri
   check_backward(ws, d_output);
   const detail::AdamCoefficients<Scalar> c = adam.begin_step(1.0);
   const detail::FlushDenormalsScope flush;
-  // Each layer's gradient goes to this thread's scratch, which Adam reads
-  // right away: one buffer of the largest layer's size, hot in cache, rather
-  // than a gradient array per layer written here and read back from memory.
-  GradientScratch<Scalar>& scratch = gradient_scratch<Scalar>();
-  scratch.reserve_for(layers_);
+  // Each layer's gradient goes to the workspace's layer buffer, which Adam
+  // reads right away: one buffer of the largest layer's size, hot in cache,
+  // rather than a gradient array per layer written here and read back from
+  // memory.
+  LayerGradient<Scalar> scratch(ws.layer_gradient_, layers_);
+  PrefetchQueue& queue = ws.products_.prefetch();
   backward_impl(
       ws, d_output,
       [&](std::size_t l) {
         const Layer& p = layers_[l];
         // The products before Adam pull in what Adam then reads cold: the
         // layer's moments and its target (the weights are read by them).
-        avx512::PrefetchQueue& queue = avx512::prefetch_queue();
         queue.clear();
         const std::size_t bytes = sizeof(Scalar) * static_cast<std::size_t>(p.weight.size());
         queue.add(adam.m_[l].weight.data(), bytes);
@@ -345,7 +339,7 @@ void BasicMlp<Scalar>::backward_step(Workspace& ws, const Eigen::Ref<const Matri
         adam.update_layer(l, layers_[l], scratch.weight(),
                                          scratch.bias(layers_[l].weight.size()), c,
                                          target != nullptr ? &target->layers_[l] : nullptr, tau);
-        avx512::prefetch_queue().clear();
+        queue.clear();
       });
 }
 
@@ -394,19 +388,20 @@ void BasicMlp<Scalar>::backward_impl(Workspace& ws, const Eigen::Ref<const Matri
     if constexpr (!std::is_same_v<std::decay_t<GradientsOf>, NoGradients>) {
       // ∂W_l = δ_l · x_lᵀ and ∂b_l = Σ_samples δ_l (summed over columns).
       auto [g_weight, g_bias] = gradients_of(l);
-      detail::assign_product<Scalar>(g_weight, delta, detail::Op::kPlain,
+      detail::assign_product<Scalar>(ws.products_, g_weight, delta, detail::Op::kPlain,
                                      ws.activations_[l].leftCols(n), detail::Op::kTransposed);
       g_bias = delta.col(0);
       for (Eigen::Index j = 1; j < n; ++j) g_bias += delta.col(j);
     }
     if (l > 0) {
       // δ_{l−1} = (W_lᵀ δ_l) ⊙ ReLU'(z_{l−1}).
-      detail::backward_delta_relu(ws.deltas_[l - 1].leftCols(n), layers_[l].weight, delta,
-                                  ws.activations_[l].leftCols(n));
+      detail::backward_delta_relu(ws.products_, ws.deltas_[l - 1].leftCols(n), layers_[l].weight,
+                                  delta, ws.activations_[l].leftCols(n));
     } else if (d_input != nullptr) {
       const Eigen::Index rows = input_size() - first_input;
       d_input->resize(rows, n);
-      detail::assign_product<Scalar>(*d_input, layers_[0].weight.middleCols(first_input, rows),
+      detail::assign_product<Scalar>(ws.products_, *d_input,
+                                     layers_[0].weight.middleCols(first_input, rows),
                                      detail::Op::kTransposed, delta, detail::Op::kPlain);
     }
     after_layer(l);

@@ -2,11 +2,13 @@
 // layer by layer) against the three steps run one after the other: the same
 // bits, for every output activation, with and without a target, at the end
 // points of τ, with clipping (where it falls back) and over several steps;
-// and backward_input restricted to the last input rows.
+// and backward_input restricted to the last input rows; nets interleaved on
+// one thread share no scratch.
 #include <gtest/gtest.h>
 
 #include <optional>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "dtec/nn/adam.hpp"
@@ -109,6 +111,45 @@ TEST(BackwardStep, BadArgumentsChangeNothing) {
   EXPECT_THROW(net.backward_step(ws, d_out, wrong, adam), std::invalid_argument);
   EXPECT_EQ(adam.steps(), 0u);
   expect_same(net.layers(), before.layers(), "parameters");
+}
+
+// Every scratch buffer of a pass is its workspace's: a net trained while
+// another net of other shapes trains on the same thread, passes interleaved,
+// ends with the same bits as one trained alone.
+TEST(BackwardStep, InterleavedNetsOnOneThreadShareNoScratch) {
+  const std::vector<Eigen::Index> sizes{57, 256, 256, 16}, other_sizes{73, 200, 1};
+  constexpr Eigen::Index kBatch = 64;
+  Rng rng(21);
+  const Mlp net0(sizes, Activation::kTanh, rng);
+  Mlp other(other_sizes, Activation::kIdentity, rng);
+  std::vector<Mlp::Matrix> xs, ds;
+  for (int step = 0; step < 3; ++step) {
+    xs.push_back(random_matrix(sizes.front(), kBatch, rng));
+    ds.push_back(random_matrix(sizes.back(), kBatch, rng));
+  }
+  const Mlp::Matrix other_x = random_matrix(other_sizes.front(), 48, rng);
+  const Mlp::Matrix other_d = random_matrix(1, 48, rng);
+  const auto train = [&](bool interleave) {
+    Mlp net = net0, target = net0;
+    Adam adam(net, AdamConfig{.learning_rate = 1e-3});
+    MlpWorkspace ws(net, kBatch);
+    MlpGradients grads(net);
+    Adam other_adam(other);
+    MlpWorkspace other_ws(other, 48);
+    MlpGradients other_grads(other);
+    Mlp::Matrix d_in;
+    for (std::size_t step = 0; step < xs.size(); ++step) {
+      net.forward(xs[step], ws);
+      if (interleave) other.forward(other_x, other_ws);
+      net.backward_step(ws, ds[step], grads, adam, &target, 0.05, &d_in);
+      if (interleave) other.backward_step(other_ws, other_d, other_grads, other_adam);
+    }
+    return std::pair{net, d_in};
+  };
+  const auto [alone, d_alone] = train(false);
+  const auto [interleaved, d_interleaved] = train(true);
+  expect_same(alone.layers(), interleaved.layers(), "parameters");
+  EXPECT_EQ(d_alone, d_interleaved);
 }
 
 TEST(BackwardInput, LastRowsEqualTheFullGradientsRows) {

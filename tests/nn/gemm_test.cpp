@@ -5,6 +5,7 @@
 // the shapes only.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -67,6 +68,7 @@ const std::vector<std::tuple<Index, Index, Index>> kShapes = {
 TYPED_TEST(GemmTest, AddProductMatchesReferenceForEveryLayout) {
   using Scalar = TypeParam;
   std::mt19937_64 rng(11);
+  BasicProductWorkspace<Scalar> ws;
   for (const auto& [m, n, k] : kShapes) {
     for (const Op op_a : {Op::kPlain, Op::kTransposed}) {
       for (const Op op_b : {Op::kPlain, Op::kTransposed}) {
@@ -74,7 +76,7 @@ TYPED_TEST(GemmTest, AddProductMatchesReferenceForEveryLayout) {
         const MatrixX<Scalar> b = op_b == Op::kPlain ? random_matrix<Scalar>(k, n, rng) : random_matrix<Scalar>(n, k, rng);
         const MatrixX<Scalar> c0 = random_matrix<Scalar>(m, n, rng);
         Strided<Scalar> sa(a, 3, 1), sb(b, 5, 2), sc(c0, 7, 3);
-        detail::add_product<Scalar>(sc.block, sa.block, op_a, sb.block, op_b);
+        detail::add_product<Scalar>(ws, sc.block, sa.block, op_a, sb.block, op_b);
         const Eigen::MatrixXd want = c0.template cast<double>() +
                                      apply(a.template cast<double>(), op_a) * apply(b.template cast<double>(), op_b);
         const double err = (sc.block.template cast<double>() - want).cwiseAbs().maxCoeff();
@@ -90,12 +92,13 @@ TYPED_TEST(GemmTest, AddProductMatchesReferenceForEveryLayout) {
 TYPED_TEST(GemmTest, AssignProductIgnoresWhatCHeld) {
   using Scalar = TypeParam;
   std::mt19937_64 rng(12);
+  BasicProductWorkspace<Scalar> ws;
   for (const auto& [m, n, k] : kShapes) {
     for (const Op op_a : {Op::kPlain, Op::kTransposed}) {
       const MatrixX<Scalar> a = op_a == Op::kPlain ? random_matrix<Scalar>(m, k, rng) : random_matrix<Scalar>(k, m, rng);
       const MatrixX<Scalar> b = random_matrix<Scalar>(k, n, rng);
       MatrixX<Scalar> c = MatrixX<Scalar>::Constant(m, n, std::numeric_limits<Scalar>::quiet_NaN());
-      detail::assign_product<Scalar>(c, a, op_a, b, Op::kPlain);
+      detail::assign_product<Scalar>(ws, c, a, op_a, b, Op::kPlain);
       const Eigen::MatrixXd want = apply(a.template cast<double>(), op_a) * b.template cast<double>();
       EXPECT_LE((c.template cast<double>() - want).cwiseAbs().maxCoeff(), tolerance<Scalar>(k))
           << m << "x" << n << "x" << k;
@@ -106,13 +109,14 @@ TYPED_TEST(GemmTest, AssignProductIgnoresWhatCHeld) {
 TYPED_TEST(GemmTest, DenseForwardIsBiasPlusProductThenRelu) {
   using Scalar = TypeParam;
   std::mt19937_64 rng(13);
+  BasicProductWorkspace<Scalar> ws;
   for (const auto& [m, n, k] : kShapes) {
     const MatrixX<Scalar> w = random_matrix<Scalar>(m, k, rng);
     const MatrixX<Scalar> x = random_matrix<Scalar>(k, n, rng);
     const VectorX<Scalar> bias = random_matrix<Scalar>(m, 1, rng);
     for (const bool relu : {false, true}) {
       Strided<Scalar> z(MatrixX<Scalar>::Zero(m, n), 2, 1);
-      detail::dense_forward(z.block, w, x, bias, relu);
+      detail::dense_forward(ws, z.block, w, x, bias, relu);
       Eigen::MatrixXd want = (w.template cast<double>() * x.template cast<double>()).colwise() +
                              bias.template cast<double>();
       if (relu) want = want.cwiseMax(0.0);
@@ -130,7 +134,8 @@ TYPED_TEST(GemmTest, DenseForwardKeepsNaN) {
   x(5, 9) = std::numeric_limits<Scalar>::quiet_NaN();
   const VectorX<Scalar> bias = random_matrix<Scalar>(256, 1, rng);
   MatrixX<Scalar> z(256, 64);
-  detail::dense_forward(z, w, x, bias, /*relu=*/true);
+  BasicProductWorkspace<Scalar> ws;
+  detail::dense_forward(ws, z, w, x, bias, /*relu=*/true);
   // Column 9 is NaN in every row (the ReLU does not turn NaN into 0), no
   // other column is.
   EXPECT_TRUE(z.col(9).array().isNaN().all());
@@ -140,6 +145,7 @@ TYPED_TEST(GemmTest, DenseForwardKeepsNaN) {
 TYPED_TEST(GemmTest, BackwardDeltaMasksWhereTheReluOutputIsNotPositive) {
   using Scalar = TypeParam;
   std::mt19937_64 rng(15);
+  BasicProductWorkspace<Scalar> ws;
   for (const auto& [m, n, k] : kShapes) {
     const MatrixX<Scalar> w = random_matrix<Scalar>(k, m, rng);  // layer of m inputs, k outputs
     const MatrixX<Scalar> delta = random_matrix<Scalar>(k, n, rng);
@@ -147,7 +153,7 @@ TYPED_TEST(GemmTest, BackwardDeltaMasksWhereTheReluOutputIsNotPositive) {
     y(0, 0) = Scalar(0);
     if (m * n > 1) y.data()[m * n - 1] = std::numeric_limits<Scalar>::quiet_NaN();
     MatrixX<Scalar> d = MatrixX<Scalar>::Constant(m, n, std::numeric_limits<Scalar>::quiet_NaN());
-    detail::backward_delta_relu(d, w, delta, y);
+    detail::backward_delta_relu(ws, d, w, delta, y);
     const Eigen::MatrixXd product = w.template cast<double>().transpose() * delta.template cast<double>();
     for (Index j = 0; j < n; ++j) {
       for (Index i = 0; i < m; ++i) {
@@ -162,17 +168,18 @@ TYPED_TEST(GemmTest, BackwardDeltaMasksWhereTheReluOutputIsNotPositive) {
 TYPED_TEST(GemmTest, ResultDependsOnTheShapesOnly) {
   using Scalar = TypeParam;
   std::mt19937_64 rng(16);
+  BasicProductWorkspace<Scalar> ws;
   for (const Op op_a : {Op::kPlain, Op::kTransposed}) {
     for (const Op op_b : {Op::kPlain, Op::kTransposed}) {
       const Index m = 256, n = 64, k = 73;
       const MatrixX<Scalar> a = op_a == Op::kPlain ? random_matrix<Scalar>(m, k, rng) : random_matrix<Scalar>(k, m, rng);
       const MatrixX<Scalar> b = op_b == Op::kPlain ? random_matrix<Scalar>(k, n, rng) : random_matrix<Scalar>(n, k, rng);
       MatrixX<Scalar> c1 = MatrixX<Scalar>::Zero(m, n);
-      detail::add_product<Scalar>(c1, a, op_a, b, op_b);
+      detail::add_product<Scalar>(ws, c1, a, op_a, b, op_b);
       // The same values at other offsets and strides (unaligned), twice.
       for (const Index pad : {1, 5}) {
         Strided<Scalar> sa(a, pad, 1), sb(b, pad + 2, 1), sc(MatrixX<Scalar>::Zero(m, n), pad + 1, 2);
-        detail::add_product<Scalar>(sc.block, sa.block, op_a, sb.block, op_b);
+        detail::add_product<Scalar>(ws, sc.block, sa.block, op_a, sb.block, op_b);
         const MatrixX<Scalar> c2 = sc.block;
         EXPECT_EQ(std::memcmp(c1.data(), c2.data(), sizeof(Scalar) * static_cast<std::size_t>(c1.size())), 0)
             << "ops " << static_cast<int>(op_a) << static_cast<int>(op_b) << " pad " << pad;
@@ -181,8 +188,50 @@ TYPED_TEST(GemmTest, ResultDependsOnTheShapesOnly) {
   }
 }
 
+// The scratch is the caller's: what a workspace holds from earlier products
+// (here NaN everywhere) changes no bit of the next, and a fresh workspace
+// gives the same bits as one that served other shapes.
+TYPED_TEST(GemmTest, WorkspaceContentsDoNotReachTheResult) {
+  using Scalar = TypeParam;
+  std::mt19937_64 rng(17);
+  BasicProductWorkspace<Scalar> dirty;
+  constexpr Index kRoom = 512 * 512;
+  for (Scalar* p : {dirty.packed_lhs(kRoom), dirty.packed_rhs(kRoom), dirty.transposed_operand(kRoom),
+                    dirty.transposed_result(kRoom)}) {
+    std::fill(p, p + kRoom, std::numeric_limits<Scalar>::quiet_NaN());
+  }
+  for (const auto& [m, n, k] : kShapes) {
+    const MatrixX<Scalar> w = random_matrix<Scalar>(m, k, rng);
+    const MatrixX<Scalar> x = random_matrix<Scalar>(k, n, rng);
+    const MatrixX<Scalar> delta = random_matrix<Scalar>(m, n, rng);
+    const MatrixX<Scalar> y = random_matrix<Scalar>(k, n, rng);
+    const VectorX<Scalar> bias = random_matrix<Scalar>(m, 1, rng);
+    MatrixX<Scalar> results[2][4];
+    for (int i = 0; i < 2; ++i) {
+      BasicProductWorkspace<Scalar> fresh;
+      BasicProductWorkspace<Scalar>& ws = i == 0 ? fresh : dirty;
+      MatrixX<Scalar>* r = results[i];
+      r[0] = MatrixX<Scalar>::Zero(m, n);
+      detail::dense_forward(ws, r[0], w, x, bias, /*relu=*/true);
+      r[1] = MatrixX<Scalar>(m, k);
+      detail::assign_product<Scalar>(ws, r[1], delta, Op::kPlain, x, Op::kTransposed);
+      r[2] = MatrixX<Scalar>(k, n);
+      detail::backward_delta_relu(ws, r[2], w, delta, y);
+      r[3] = MatrixX<Scalar>::Zero(m, n);
+      detail::add_product<Scalar>(ws, r[3], w, Op::kPlain, x, Op::kPlain);
+    }
+    for (int j = 0; j < 4; ++j) {
+      ASSERT_EQ(results[0][j].array().isNaN().count(), 0) << m << "x" << n << "x" << k << " #" << j;
+      EXPECT_EQ(std::memcmp(results[0][j].data(), results[1][j].data(),
+                            sizeof(Scalar) * static_cast<std::size_t>(results[0][j].size())),
+                0)
+          << m << "x" << n << "x" << k << " #" << j;
+    }
+  }
+}
+
 TEST(PrefetchQueue, HandsOutEveryLineOfItsRangesOnceInOrder) {
-  detail::avx512::PrefetchQueue queue;
+  PrefetchQueue queue;
   alignas(64) static char a[64 * 5], b[64 * 2 + 1];
   queue.add(a, sizeof a);
   queue.add(b, sizeof b);  // 2 lines and a byte: 3 lines

@@ -106,7 +106,7 @@ TEST(NoAllocation, DdpgShapedStepAfterWarmUp) {
     return all_finite(actor) && all_finite(critic) && all_finite(critic_grads);
   };
 
-  ASSERT_TRUE(step(kBatch));  // warm-up: sizes d_q, d_critic_input, d_actor_input
+  ASSERT_TRUE(step(kBatch));  // warm-up: sizes d_q, d_critic_input, d_actor_input, product scratch
   long full = 0;
   {
     AllocationCounter counter;
@@ -131,7 +131,8 @@ TEST(NoAllocation, DdpgShapedStepAfterWarmUp) {
 }
 
 /// The agent's path: backward_step (backward, Adam and the soft update fused,
-/// gradients in a per-thread scratch) and ∂Q/∂a alone from backward_input.
+/// gradients in the workspace's layer buffer) and ∂Q/∂a alone from
+/// backward_input.
 TEST(NoAllocation, FusedStepAfterWarmUp) {
   constexpr Eigen::Index kState = 57, kAction = 16, kBatch = 64;
   Rng rng(2);
@@ -155,7 +156,7 @@ TEST(NoAllocation, FusedStepAfterWarmUp) {
     actor.backward_step(actor_ws, d_action, actor_grads, actor_adam, &actor_target, 0.01);
     return all_finite(actor) && all_finite(critic);
   };
-  ASSERT_TRUE(step());  // warm-up: the per-thread scratch and packing buffers
+  ASSERT_TRUE(step());  // warm-up: the workspaces' gradient and product scratch
   AllocationCounter counter;
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(step());
   EXPECT_EQ(counter.count(), 0) << "allocations in three fused steps";

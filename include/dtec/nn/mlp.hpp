@@ -41,8 +41,9 @@ struct MlpInit {
 /// last, `output_activation` after the last. Copyable (a target network is a
 /// copy); parameters live in layers()[l].weight (n_{l+1} × n_l) and .bias.
 ///
-/// Passes are const and write only the workspace, so one net can run several
-/// passes at once with separate workspaces.
+/// Passes are const and write only the workspace (the products' scratch
+/// included), so one net can run several passes at once with separate
+/// workspaces.
 template <typename Scalar>
 class BasicMlp {
 public:
@@ -117,7 +118,7 @@ public:
   /// parameters are updated right after its gradient and the layer below's
   /// δ are computed, while the gradient and the weights are still in cache,
   /// in one pass that reads and writes θ, m, v (and θ') once. Each layer's
-  /// gradient lives in a per-thread scratch buffer only while Adam uses it,
+  /// gradient lives in a scratch buffer of `ws` only while Adam uses it,
   /// so `grads` is left unchanged, except with gradient clipping
   /// (max_grad_norm > 0): the global norm needs every gradient first, so
   /// the three steps then run one after the other and `grads` holds the

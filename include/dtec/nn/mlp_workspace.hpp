@@ -7,14 +7,20 @@
 #include <Eigen/Core>
 
 #include "dtec/nn/dense_layer.hpp"
+#include "dtec/nn/product_workspace.hpp"
 
 namespace dtec::nn {
 
 template <typename Scalar>
 class BasicMlp;
 
-/// Everything forward() and backward() write, sized at construction for
-/// batches of up to max_batch samples; after that no pass allocates.
+/// Everything forward(), backward() and backward_step() write: the
+/// activations and deltas, sized at construction for batches of up to
+/// max_batch samples, and the scratch of the matrix products and of
+/// backward_step's layer gradient, which grow in the first passes (warm-up).
+/// After that no pass allocates. The caller owns all of it: nets share no
+/// hidden per-thread state, so any number of nets, agents or batched runs
+/// may share a thread, each pass with its own workspace.
 ///
 /// Only post-activations are kept (not pre-activations z): the derivative of
 /// every activation used here is a function of its output (ReLU: y > 0,
@@ -54,6 +60,12 @@ private:
   std::vector<Matrix> activations_;
   /// deltas_[l] = ∂loss/∂z of layer l (out_l × max_batch).
   std::vector<Matrix> deltas_;
+  /// Scratch of every product of the passes on this workspace.
+  BasicProductWorkspace<Scalar> products_;
+  /// backward_step's gradient of one layer (∂W, then ∂b on a 64-byte
+  /// boundary), read by Adam right after the product writes it: grown to the
+  /// largest layer (mlp.cpp, LayerGradient).
+  std::vector<Scalar, Eigen::aligned_allocator<Scalar>> layer_gradient_;
   Eigen::Index max_batch_;
   Eigen::Index batch_ = 0;
 };
