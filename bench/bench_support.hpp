@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "dtec/config/config.hpp"
-#include "dtec/gaze/gaze.hpp"
+#include "dtec/gaze/attention_trace.hpp"
 #include "dtec/util/rng.hpp"
 
 namespace dtec::bench {

@@ -7,7 +7,8 @@
 #include <string>
 #include <system_error>
 
-#include "dtec/gaze/gaze.hpp"
+#include "dtec/gaze/gaze_file_ref.hpp"
+#include "dtec/gaze/gaze_sample.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
 

@@ -8,7 +8,8 @@
 #include <cmath>
 #include <string>
 
-#include "dtec/gaze/gaze.hpp"
+#include "dtec/gaze/gaze_sample.hpp"
+#include "dtec/gaze/synthetic.hpp"
 #include "dtec/util/error.hpp"
 #include "dtec/util/rng.hpp"
 

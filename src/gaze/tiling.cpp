@@ -4,8 +4,10 @@
 #include <cmath>
 #include <string>
 
+#include "dtec/gaze/tile_counter.hpp"
+#include "dtec/gaze/tiling_params.hpp"
 #include "dtec/util/error.hpp"
-#include "tile_counter.hpp"
+#include "frame_tiles.hpp"
 
 namespace dtec::gaze {
 namespace {
@@ -170,14 +172,16 @@ TileCounts TileCounter::counts() const {
           static_cast<std::uint16_t>(n3)};
 }
 
-TileCounts gop_tile_counts(std::span<const GazeSample> frames, const TilingParams& p) {
-  // One counter per thread, rebuilt only when the tiling changes: no
-  // allocation per GoP.
-  thread_local TileCounter counter{TilingParams{}};
-  if (!(counter.params() == p)) counter = TileCounter(p);
+TileCounts gop_tile_counts(std::span<const GazeSample> frames, TileCounter& counter) {
+  const TilingParams& p = counter.params();
   counter.reset();
   for (const GazeSample& s : frames) counter.add(static_cast<std::uint16_t>(gaze_tile(s, p)));
   return counter.counts();
+}
+
+TileCounts gop_tile_counts(std::span<const GazeSample> frames, const TilingParams& p) {
+  TileCounter counter(p);
+  return gop_tile_counts(frames, counter);
 }
 
 }  // namespace dtec::gaze

@@ -3,9 +3,14 @@
 #include <algorithm>
 #include <string>
 
+#include "dtec/gaze/gaze_sample.hpp"
+#include "dtec/gaze/synthetic.hpp"
+#include "dtec/gaze/tile_counter.hpp"
+#include "dtec/gaze/tiling_params.hpp"
+#include "dtec/gaze/trace_assembly.hpp"
 #include "dtec/util/error.hpp"
 #include "dtec/util/rng.hpp"
-#include "tile_counter.hpp"
+#include "frame_tiles.hpp"
 
 namespace dtec::gaze {
 namespace {

@@ -5,7 +5,8 @@
 #include <cstring>
 #include <string>
 
-#include "dtec/gaze/gaze.hpp"
+#include "dtec/gaze/tiling_params.hpp"
+#include "dtec/gaze/trace_cache.hpp"
 #include "dtec/util/binary_io.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"

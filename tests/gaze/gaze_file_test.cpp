@@ -6,6 +6,8 @@
 #include <cstring>
 #include <limits>
 
+#include "dtec/gaze/gaze_file_ref.hpp"
+#include "dtec/gaze/gaze_sample.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
 #include "gaze_test_util.hpp"

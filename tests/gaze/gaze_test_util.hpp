@@ -6,7 +6,8 @@
 #include <string>
 
 #include "../support/temp_dir.hpp"
-#include "dtec/gaze/gaze.hpp"
+#include "dtec/gaze/gaze_sample.hpp"
+#include "dtec/gaze/tiling_params.hpp"
 
 namespace dtec::gaze::test {
 

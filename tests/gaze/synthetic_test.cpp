@@ -7,6 +7,14 @@
 #include <cstdio>
 #include <map>
 
+#include "dtec/config/config.hpp"
+#include "dtec/gaze/attention_trace.hpp"
+#include "dtec/gaze/gaze_file_ref.hpp"
+#include "dtec/gaze/gaze_sample.hpp"
+#include "dtec/gaze/synthetic.hpp"
+#include "dtec/gaze/tile_counter.hpp"
+#include "dtec/gaze/tiling_params.hpp"
+#include "dtec/gaze/trace_assembly.hpp"
 #include "dtec/util/error.hpp"
 #include "gaze_test_util.hpp"
 

@@ -3,7 +3,13 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <vector>
 
+#include "../support/allocation_counter.hpp"
+#include "dtec/config/config.hpp"
+#include "dtec/gaze/gaze_sample.hpp"
+#include "dtec/gaze/tile_counter.hpp"
+#include "dtec/gaze/tiling_params.hpp"
 #include "dtec/util/error.hpp"
 #include "dtec/util/rng.hpp"
 #include "gaze_test_util.hpp"
@@ -218,6 +224,34 @@ TEST(GopTileCounts, SumIsNAndMatchesReferenceOnRandomInput) {
     ASSERT_GE(got[2], 1) << trial;
     ASSERT_LE(got[2], std::min(p.frames_per_gop, p.tile_rows * p.tile_cols)) << trial;
     ASSERT_EQ(got, reference_counts(frames, p)) << trial;
+  }
+}
+
+// A caller's counter, reused over many GoPs, gives what a fresh one gives
+// (each count starts from a reset) and allocates nothing per GoP.
+TEST(GopTileCounts, CallersCounterIsReusedWithoutAllocating) {
+  for (const int n : {4, 12}) {  // one-word tile sets and the general path
+    TilingParams p = chebyshev(2);
+    p.tile_rows = p.tile_cols = n;
+    Rng rng(99, 0);
+    std::vector<std::vector<GazeSample>> gops(50, std::vector<GazeSample>(16));
+    for (auto& frames : gops) {
+      for (auto& s : frames) {
+        s.gaze_x = rng.uniform(0.4, 0.6);
+        s.gaze_y = rng.uniform(0.4, 0.6);
+      }
+    }
+    TileCounter counter(p);
+    std::vector<TileCounts> got(gops.size());
+    {
+      dtec::test::CountAllocations allocations;
+      for (std::size_t g = 0; g < gops.size(); ++g) got[g] = gop_tile_counts(gops[g], counter);
+      EXPECT_EQ(allocations.count(), 0) << n;
+    }
+    for (std::size_t g = 0; g < gops.size(); ++g) {
+      EXPECT_EQ(got[g], gop_tile_counts(gops[g], p)) << n << " GoP " << g;
+      EXPECT_EQ(got[g], reference_counts(gops[g], p)) << n << " GoP " << g;
+    }
   }
 }
 

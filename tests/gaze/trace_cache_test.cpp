@@ -4,6 +4,8 @@
 
 #include <functional>
 
+#include "dtec/gaze/attention_trace.hpp"
+#include "dtec/gaze/trace_cache.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
 #include "gaze_test_util.hpp"

@@ -2,6 +2,13 @@
 // path against the write + list + build path, determinism.
 #include <gtest/gtest.h>
 
+#include "dtec/config/config.hpp"
+#include "dtec/gaze/attention_trace.hpp"
+#include "dtec/gaze/gaze_file_ref.hpp"
+#include "dtec/gaze/gaze_sample.hpp"
+#include "dtec/gaze/synthetic.hpp"
+#include "dtec/gaze/tiling_params.hpp"
+#include "dtec/gaze/trace_assembly.hpp"
 #include "dtec/util/error.hpp"
 #include "gaze_test_util.hpp"
 

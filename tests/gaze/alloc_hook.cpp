@@ -1,0 +1,2 @@
+// This binary's counting allocator (see the header).
+#include "../support/counting_new.hpp"
