@@ -243,8 +243,9 @@ void gemm_nn(ProductWorkspace& ws, Index m, Index n, Index k, const float* a, In
 
 void dense_forward(ProductWorkspace& ws, Index m, Index n, Index k, const float* w, Index ldw,
                    const float* x, Index ldx, const float* bias, bool relu, float* z, Index ldz) {
-  if (relu) drive_rows<Start::kBias, true>(ws.prefetch(), m, n, k, w, ldw, x, 1, ldx, z, ldz, bias);
-  else drive_rows<Start::kBias, false>(ws.prefetch(), m, n, k, w, ldw, x, 1, ldx, z, ldz, bias);
+  PrefetchQueue& queue = ws.prefetch();
+  if (relu) drive_rows<Start::kBias, true>(queue, m, n, k, w, ldw, x, 1, ldx, z, ldz, bias);
+  else drive_rows<Start::kBias, false>(queue, m, n, k, w, ldw, x, 1, ldx, z, ldz, bias);
 }
 
 void gemm_nt(ProductWorkspace& ws, Index m, Index n, Index k, const float* a, Index lda,
