@@ -10,9 +10,9 @@ namespace dtec::gaze {
 
 /// N_{k,a} for every slot and user of a run.
 struct AttentionTrace {
-  int users = 0;
-  int slots = 0;
-  TilingParams tiling;
+  int users = 0;                   ///< K
+  int slots = 0;                   ///< GoPs per user
+  TilingParams tiling;             ///< what the counts were made with
   std::vector<TileCounts> counts;  ///< [slot * users + user]
   /// N_{k,·} of `user` in `slot`.
   const TileCounts& at(int slot, int user) const {
