@@ -16,7 +16,7 @@ namespace {
 using Matrix = Eigen::MatrixXf;
 using ConstMap = Eigen::Map<const Matrix>;
 
-nn::AdamConfig adam_config(double learning_rate, const AgentConfig& c) {
+nn::AdamConfig adam_config(double learning_rate, const DdpgConfig& c) {
   nn::AdamConfig a;
   a.learning_rate = learning_rate;
   a.max_grad_norm = c.max_grad_norm;
@@ -40,28 +40,33 @@ T get(std::istream& in) {
 
 }  // namespace
 
-std::vector<Eigen::Index> layer_sizes(int in, int out, const AgentConfig& c) {
+std::vector<Eigen::Index> layer_sizes(int in, int out, const DdpgConfig& c) {
   std::vector<Eigen::Index> sizes{in};
   for (int l = 0; l < c.hidden_layers; ++l) sizes.push_back(c.hidden_units);
   sizes.push_back(out);
   return sizes;
 }
 
-replay::ReplayConfig replay_config(const AgentConfig& c, replay::ReplayKind kind) {
+replay::ReplayConfig replay_config(const ReplayBufferConfig& c, replay::ReplayKind kind) {
   replay::ReplayConfig r;
-  r.capacity = static_cast<std::size_t>(c.buffer_size);
+  r.capacity = static_cast<std::size_t>(c.capacity);
   r.kind = kind;
-  r.beta1 = c.alpha;
-  r.beta2 = c.beta;
-  r.beta2_final = c.beta;
-  r.epsilon2 = c.epsilon;
-  r.epsilon3 = c.freshness_epsilon;
+  r.priority_exponent = c.priority_exponent;
+  r.importance_exponent = c.importance_exponent;
+  r.importance_exponent_final = c.importance_exponent;
+  r.priority_epsilon = c.priority_epsilon;
+  r.freshness_epsilon = c.freshness_epsilon;
   r.mu = c.mu;
   r.stratified = c.stratified;
   return r;
 }
 
-std::size_t DdpgAgent::bytes_for(const AgentConfig& config, replay::ReplayKind kind,
+std::size_t DdpgAgent::bytes_for(const AgentConfig& profile, replay::ReplayKind kind,
+                                 int state_dim, int action_dim) {
+  return bytes_for(profile.ddpg, replay_config(profile.replay, kind), state_dim, action_dim);
+}
+
+std::size_t DdpgAgent::bytes_for(const DdpgConfig& config, const replay::ReplayConfig& buffer,
                                  int state_dim, int action_dim) {
   auto parameters = [&](int in, int out) {
     const std::vector<Eigen::Index> sizes = layer_sizes(in, out, config);
@@ -82,8 +87,7 @@ std::size_t DdpgAgent::bytes_for(const AgentConfig& config, replay::ReplayKind k
   const std::size_t workspaces = static_cast<std::size_t>(config.batch_size) * widest *
                                  static_cast<std::size_t>(config.hidden_layers + 2) * 8 *
                                  sizeof(float);
-  return replay::ReplayBuffer::bytes_for(replay_config(config, kind),
-                                         static_cast<std::size_t>(state_dim),
+  return replay::ReplayBuffer::bytes_for(buffer, static_cast<std::size_t>(state_dim),
                                          static_cast<std::size_t>(action_dim)) +
          networks + workspaces;
 }
@@ -105,7 +109,11 @@ TrainingBuffers::TrainingBuffers(const nn::Mlp& actor, const nn::Mlp& critic, in
                      static_cast<std::size_t>(action_dim));
 }
 
-DdpgAgent::DdpgAgent(const AgentConfig& config, replay::ReplayKind kind, int state_dim,
+DdpgAgent::DdpgAgent(const AgentConfig& profile, replay::ReplayKind kind, int state_dim,
+                     int action_dim, std::uint64_t seed)
+    : DdpgAgent(profile.ddpg, replay_config(profile.replay, kind), state_dim, action_dim, seed) {}
+
+DdpgAgent::DdpgAgent(const DdpgConfig& config, const replay::ReplayConfig& buffer, int state_dim,
                      int action_dim, std::uint64_t seed)
     : config_(config),
       state_dim_(state_dim),
@@ -116,8 +124,7 @@ DdpgAgent::DdpgAgent(const AgentConfig& config, replay::ReplayKind kind, int sta
       target_critic_(critic_),
       actor_opt_(actor_, adam_config(config.actor_learning_rate, config)),
       critic_opt_(critic_, adam_config(config.critic_learning_rate, config)),
-      replay_(replay_config(config, kind), static_cast<std::size_t>(state_dim),
-              static_cast<std::size_t>(action_dim)),
+      replay_(buffer, static_cast<std::size_t>(state_dim), static_cast<std::size_t>(action_dim)),
       rng_(make_rng(seed, RngStream::kAgent)),
       buf_(actor_, critic_, config.batch_size, state_dim, action_dim) {
   Rng init = make_rng(seed, RngStream::kPolicy);

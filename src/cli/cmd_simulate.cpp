@@ -134,7 +134,7 @@ void run_command(const RunArgs& a, const char* algorithm_flag) {
       a.out.empty() ? fmt::format("out/{}-seed{}", a.algorithm, spec.seed) : a.out;
   if (experiment::learner_kind(a.algorithm) == experiment::LearnerKind::kOfflineDdpg) {
     spdlog::info("ddpg: offline training on {} rounds of twin data, then frozen",
-                 config.agent.profile(spec.profile).offline_rounds);
+                 config.agent.profile(spec.profile).learner.offline_rounds);
   }
   spdlog::info("{}: {} rounds of {} slots, {} users, seed {}", a.algorithm, a.rounds,
                config.system.slots_per_round, config.system.users, spec.seed);

@@ -27,6 +27,7 @@ std::optional<LearnerKind> learner_kind(std::string_view name) {
 LearnerPolicy::LearnerPolicy(LearnerKind kind, const AgentConfig& config, int state_dim,
                              int action_dim, std::uint64_t seed)
     : kind_(kind),
+      learner_(config.learner),
       agent_(config, replay_of(kind), state_dim, action_dim, seed),
       state_(static_cast<std::size_t>(state_dim)),
       action_(static_cast<std::size_t>(action_dim)) {}
@@ -55,9 +56,9 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
   const env::StepResult r = env.step(action_);
   // Rounds end by truncation: never a terminal state, always bootstrap.
   const double reward =
-      agent_.config().reward_source == "physical" ? r.info->physical_reward : r.reward;
+      learner_.reward_source == RewardSource::kPhysical ? r.info->physical_reward : r.reward;
   agent_.store(state_, action_, reward, r.state, r.terminated);
-  for (int i = 0; i < agent_.config().train_freq; ++i) {
+  for (int i = 0; i < learner_.gradient_steps; ++i) {
     const agent::UpdateStats u = agent_.update();
     if (u.updated) {
       stats_.critic_loss += u.critic_loss;
@@ -81,7 +82,7 @@ void LearnerPolicy::prepare(const Config& config,
                             std::shared_ptr<const gaze::AttentionTrace> trace,
                             std::uint64_t seed) {
   if (kind_ != LearnerKind::kOfflineDdpg) return;
-  const int rounds = agent_.config().offline_rounds;
+  const int rounds = learner_.offline_rounds;
   const long long slots = static_cast<long long>(rounds) * config.system.slots_per_round;
   if (trace->slots < slots) {
     throw InputError("agent.offline_rounds = " + std::to_string(rounds) +

@@ -29,8 +29,8 @@ namespace {
 /// number of stored rows, and the trees' unused leaves are zeros.
 AgentConfig sized_agent(const Config& config, const PolicyOptions& options) {
   AgentConfig a = config.agent.profile(options.profile);
-  if (options.max_transitions > 0 && options.max_transitions < a.buffer_size) {
-    a.buffer_size = static_cast<int>(options.max_transitions);
+  if (options.max_transitions > 0 && options.max_transitions < a.replay.capacity) {
+    a.replay.capacity = static_cast<int>(options.max_transitions);
   }
   return a;
 }
@@ -42,7 +42,7 @@ long long transitions_stored(std::string_view name, const Config& config,
   const auto kind = learner_kind(name);
   if (!kind) return 0;
   const long long learning_rounds =
-      *kind == LearnerKind::kOfflineDdpg ? config.agent.profile(profile).offline_rounds : rounds;
+      *kind == LearnerKind::kOfflineDdpg ? config.agent.profile(profile).learner.offline_rounds : rounds;
   return learning_rounds * config.system.slots_per_round;
 }
 
@@ -70,7 +70,7 @@ std::unique_ptr<baseline::Policy> make_policy(std::string_view name, const Confi
 int rounds_of_data(std::string_view name, const Config& config, const std::string& profile,
                    int rounds) {
   if (learner_kind(name) == LearnerKind::kOfflineDdpg) {
-    return std::max(rounds, config.agent.profile(profile).offline_rounds);
+    return std::max(rounds, config.agent.profile(profile).learner.offline_rounds);
   }
   return rounds;
 }

@@ -62,7 +62,7 @@ void check_memory(const Config& config, const RunSpec& spec, long long slots,
     const AgentConfig& a = config.agent.profile(spec.profile);
     part(policy, fmt::format("the replay and networks (agent.{}.buffer_size = {} rows; the run "
                              "stores {} transitions; system.users = {})",
-                             spec.profile, a.buffer_size, po.max_transitions,
+                             spec.profile, a.replay.capacity, po.max_transitions,
                              config.system.users));
   }
   part(trace, fmt::format("the attention data (system.users = {} x {} slots: --rounds {} x "

@@ -77,11 +77,11 @@ std::shared_ptr<const gaze::AttentionTrace> make_attention_trace(const Config& c
                                                                  std::uint64_t seed) {
   const int users = config.system.users;
   const std::uint64_t assembly_seed = seed;
-  if (config.gaze.source == "synthetic") {
+  if (config.gaze.source == GazeSource::kSynthetic) {
     return std::make_shared<const gaze::AttentionTrace>(gaze::build_synthetic_trace(
         config, users, slots, config.gaze.synthetic_seed, assembly_seed));
   }
-  if (config.gaze.source == "dataset") {
+  if (config.gaze.source == GazeSource::kDataset) {
     const auto files = gaze::list_dataset(config.gaze.dataset_dir);
     return std::make_shared<const gaze::AttentionTrace>(
         gaze::build_trace(files, gaze::tiling_params(config), users, slots, assembly_seed));

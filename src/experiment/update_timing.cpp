@@ -38,7 +38,7 @@ std::unique_ptr<agent::DdpgAgent> make_update_ready_agent(const AgentConfig& con
     for (float& x : v) x = static_cast<float>(rng.uniform(-1.0, 1.0));
   };
   fill(s);
-  for (int i = 0; i < config.buffer_size; ++i) {
+  for (int i = 0; i < config.replay.capacity; ++i) {
     fill(a);
     fill(s2);
     agent->store(s, a, rng.uniform(40.0, 56.0), s2, false);
@@ -115,10 +115,10 @@ nlohmann::json table_iv_timings(const Config& config, const UpdateTimingOptions&
   out["settings"] = {
       {"profile", options.profile},
       {"users", 4},
-      {"batch_size", agent.batch_size},
-      {"hidden_layers", agent.hidden_layers},
-      {"hidden_units", agent.hidden_units},
-      {"buffer_size", agent.buffer_size},
+      {"batch_size", agent.ddpg.batch_size},
+      {"hidden_layers", agent.ddpg.hidden_layers},
+      {"hidden_units", agent.ddpg.hidden_units},
+      {"buffer_size", agent.replay.capacity},
       {"repetitions", options.repetitions},
       {"warmup", options.warmup},
       {"threads", 1},

@@ -44,7 +44,7 @@ std::size_t ReplayBuffer::bytes_for(const ReplayConfig& config, std::size_t stat
 }
 
 void ReplayBuffer::set_priority(std::size_t slot, double priority) {
-  const double leaf = sampling_weight(priority, config_.beta1);
+  const double leaf = sampling_weight(priority, config_.priority_exponent);
   sum_.set(slot, leaf);
   min_.set(slot, leaf);
   max_priority_ = std::max(max_priority_, priority);
@@ -72,7 +72,7 @@ void ReplayBuffer::sample(std::size_t batch_size, Rng& rng, SampleBatch& out) {
   const std::size_t a_dim = store_.action_dim();
   if (out.batch_size != batch_size || out.state_dim != s_dim || out.action_dim != a_dim)
     out.resize(batch_size, s_dim, a_dim);
-  const double beta2 = current_beta2();
+  const double beta2 = current_importance_exponent();
   ++sample_calls_;
 
   if (!prioritized()) {
@@ -159,10 +159,10 @@ void ReplayBuffer::update_priorities(std::span<const std::uint32_t> indices,
   if (config_.kind == ReplayKind::kFreshness) {
     for (std::size_t k = 0; k < indices.size(); ++k)
       set_priority(indices[k], freshness_priority(td_errors[k], store_.replay_count(indices[k]),
-                                                  config_.mu, config_.epsilon3));
+                                                  config_.mu, config_.freshness_epsilon));
   } else {
     for (std::size_t k = 0; k < indices.size(); ++k)
-      set_priority(indices[k], per_priority(td_errors[k], config_.epsilon2));
+      set_priority(indices[k], per_priority(td_errors[k], config_.priority_epsilon));
   }
 }
 
@@ -170,7 +170,7 @@ void ReplayBuffer::save(std::ostream& os) const {
   binary::write_array(os, std::span<const char>(kMagic));
   binary::write<std::uint32_t>(os, kLayoutVersion);
   binary::write<std::uint8_t>(os, static_cast<std::uint8_t>(config_.kind));
-  binary::write<double>(os, config_.beta1);
+  binary::write<double>(os, config_.priority_exponent);
   binary::write<double>(os, max_priority_);
   binary::write<std::uint64_t>(os, sample_calls_);
   store_.save(os);
@@ -198,9 +198,9 @@ void ReplayBuffer::load_into_empty(std::istream& is) {
                              ", this buffer is " + std::string(to_string(config_.kind)));
   // The leaves hold p^β1: with another β1 they would be wrong.
   const auto beta1 = binary::read<double>(is, "header");
-  if (beta1 != config_.beta1)
+  if (beta1 != config_.priority_exponent)
     throw std::runtime_error("replay checkpoint: written with beta1 = " + std::to_string(beta1) +
-                             ", this buffer has " + std::to_string(config_.beta1));
+                             ", this buffer has " + std::to_string(config_.priority_exponent));
   max_priority_ = binary::read<double>(is, "header");
   if (!(max_priority_ > 0.0) || !std::isfinite(max_priority_))
     throw std::runtime_error("replay checkpoint: max priority is not finite and positive");

@@ -42,22 +42,22 @@ void ReplayConfig::validate() const {
     reject("kind", static_cast<double>(kind), "uniform, per or fper");
   // β1 ≤ 1 (Schaul et al.'s α ∈ [0, 1]) also keeps p^β1 ≤ FLT_MAX, so the sum
   // of up to 2^32 leaves stays finite in double.
-  check_unit_interval("beta1", beta1);
-  check_unit_interval("beta2", beta2);
-  check_unit_interval("beta2_final", beta2_final);
-  check_epsilon("epsilon2", epsilon2);
-  check_epsilon("epsilon3", epsilon3);
+  check_unit_interval("priority_exponent", priority_exponent);
+  check_unit_interval("importance_exponent", importance_exponent);
+  check_unit_interval("importance_exponent_final", importance_exponent_final);
+  check_epsilon("priority_epsilon", priority_epsilon);
+  check_epsilon("freshness_epsilon", freshness_epsilon);
   if (!(mu > 0.0 && mu <= 1.0)) reject("mu", mu, "a value in (0, 1]");
 }
 
-double ReplayConfig::beta2_at(std::uint64_t sample_calls) const {
-  if (beta2_anneal_steps == 0) return beta2;
-  // The cap: past the schedule β2 stays at beta2_final (mlpack's annealing
-  // had none and grew β past 1).
-  if (sample_calls >= beta2_anneal_steps) return beta2_final;
+double ReplayConfig::importance_exponent_at(std::uint64_t sample_calls) const {
+  if (importance_anneal_steps == 0) return importance_exponent;
+  // The cap: past the schedule β2 stays at importance_exponent_final
+  // (mlpack's annealing had none and grew β past 1).
+  if (sample_calls >= importance_anneal_steps) return importance_exponent_final;
   const double fraction =
-      static_cast<double>(sample_calls) / static_cast<double>(beta2_anneal_steps);
-  return beta2 + (beta2_final - beta2) * fraction;
+      static_cast<double>(sample_calls) / static_cast<double>(importance_anneal_steps);
+  return importance_exponent + (importance_exponent_final - importance_exponent) * fraction;
 }
 
 }  // namespace dtec::replay

@@ -77,7 +77,7 @@ double run_cost(const std::string& algorithm, const Config& c, const std::string
   }
   const double network = 1.0 + users / 16.0;  // wider input and output layers
   double r = rounds;
-  if (kind == experiment::LearnerKind::kOfflineDdpg) r += c.agent.profile(agent_profile).offline_rounds;
+  if (kind == experiment::LearnerKind::kOfflineDdpg) r += c.agent.profile(agent_profile).learner.offline_rounds;
   return r * network;
 }
 

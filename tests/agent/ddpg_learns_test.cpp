@@ -20,18 +20,18 @@ namespace {
 
 AgentConfig small_config() {
   AgentConfig c;
-  c.gamma = 0.0;  // one-step task: Q is the reward
-  c.tau = 0.05;
-  c.actor_learning_rate = 1e-3;
-  c.critic_learning_rate = 2e-3;
-  c.hidden_layers = 2;
-  c.hidden_units = 64;
-  c.batch_size = 32;
-  c.buffer_size = 2000;
-  c.learning_starts = 200;
-  c.noise_std_start = 0.3;
-  c.noise_std_end = 0.05;
-  c.noise_decay_slots = 1500;
+  c.ddpg.gamma = 0.0;  // one-step task: Q is the reward
+  c.ddpg.tau = 0.05;
+  c.ddpg.actor_learning_rate = 1e-3;
+  c.ddpg.critic_learning_rate = 2e-3;
+  c.ddpg.hidden_layers = 2;
+  c.ddpg.hidden_units = 64;
+  c.ddpg.batch_size = 32;
+  c.replay.capacity = 2000;
+  c.ddpg.learning_starts = 200;
+  c.ddpg.noise_std_start = 0.3;
+  c.ddpg.noise_std_end = 0.05;
+  c.ddpg.noise_decay_slots = 1500;
   return c;
 }
 
@@ -94,7 +94,7 @@ TEST(Ddpg, DeterministicForASeedAndSaveLoadContinuesExactly) {
     return sum;
   };
   AgentConfig c = small_config();
-  c.learning_starts = 50;
+  c.ddpg.learning_starts = 50;
   DdpgAgent a(c, replay::ReplayKind::kFreshness, 1, 1, 7), b(c, replay::ReplayKind::kFreshness, 1, 1, 7);
   Rng ea(3), eb(3);
   EXPECT_EQ(run(a, ea, 300), run(b, eb, 300));
@@ -109,10 +109,10 @@ TEST(Ddpg, DeterministicForASeedAndSaveLoadContinuesExactly) {
 
 TEST(Ddpg, ExplorationNoiseSchedule) {
   AgentConfig c = small_config();
-  c.learning_starts = 1;
-  c.noise_std_start = 0.4;
-  c.noise_std_end = 0.1;
-  c.noise_decay_slots = 100;
+  c.ddpg.learning_starts = 1;
+  c.ddpg.noise_std_start = 0.4;
+  c.ddpg.noise_std_end = 0.1;
+  c.ddpg.noise_decay_slots = 100;
   DdpgAgent agent(c, replay::ReplayKind::kUniform, 1, 1, 1);
   std::vector<float> s{0.0f}, a(1);
   EXPECT_DOUBLE_EQ(agent.noise_std(), 0.4);
@@ -138,7 +138,7 @@ namespace {
 // the paper's network size (3 × 256, batch 64) with FPER replay.
 TEST(Ddpg, UpdateDoesNotAllocateAfterWarmUp) {
   AgentConfig c;  // Table II sizes
-  c.learning_starts = 64;
+  c.ddpg.learning_starts = 64;
   DdpgAgent agent(c, replay::ReplayKind::kFreshness, 57, 16, 3);
   Rng env(4);
   std::vector<float> s(57), a(16), s2(57);

@@ -17,12 +17,12 @@ namespace {
 
 AgentConfig tiny_config() {
   AgentConfig c;
-  c.gamma = 0.9;
-  c.hidden_layers = 1;
-  c.hidden_units = 8;
-  c.batch_size = 8;
-  c.buffer_size = 100;
-  c.learning_starts = 16;
+  c.ddpg.gamma = 0.9;
+  c.ddpg.hidden_layers = 1;
+  c.ddpg.hidden_units = 8;
+  c.ddpg.batch_size = 8;
+  c.replay.capacity = 100;
+  c.ddpg.learning_starts = 16;
   return c;
 }
 
@@ -48,7 +48,7 @@ TEST(Divergence, OverflowingRewardsStopTrainingAndNameTheOrigin) {
   // critic's Adam second moment overflows in the first update and its
   // weights turn NaN, which the actor objective shows in the same update.
   AgentConfig c = tiny_config();
-  c.reward_scale = 1e30;
+  c.ddpg.reward_scale = 1e30;
   for (const auto kind : {replay::ReplayKind::kUniform, replay::ReplayKind::kPrioritized,
                           replay::ReplayKind::kFreshness}) {
     DdpgAgent agent(c, kind, 2, 1, 3);
@@ -68,7 +68,7 @@ TEST(Divergence, OverflowingRewardsStopTrainingAndNameTheOrigin) {
 
 TEST(Divergence, ARewardThatOverflowsFloatIsRefusedWhenStored) {
   AgentConfig c = tiny_config();
-  c.reward_scale = 1e38;
+  c.ddpg.reward_scale = 1e38;
   DdpgAgent agent(c, replay::ReplayKind::kUniform, 2, 1, 3);
   std::vector<float> s(2, 0.5f), a(1, 0.0f);
   try {

@@ -24,7 +24,7 @@ TEST(Config, ResolvedTomlRoundTrips) {
   Config c = default_config();
   c.system.users = 2;
   c.system.deadline_s = 0.123456789;
-  c.gaze.source = "cache";
+  c.gaze.source = GazeSource::kCache;
   c.gaze.cache_file = "a \"quoted\" path";
   c.system.hfqoe_horizon = FairnessHorizon::kWindow;
   const std::string text = to_toml(c);
@@ -96,8 +96,56 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"[agent]\ndefault_profile = \"fast\"\n", "agent.default_profile"},
         BadCase{"[agent.paper]\ngamma = 1.0\n", "agent.paper.gamma: expected a number in [0, 1)"},
         BadCase{"[agent.other]\ngamma = 0.5\n", "unknown key 'agent.other'"},
+        BadCase{"[agent.paper]\ntrain_freq = 2\n",
+                "bad.toml:2: agent.paper.train_freq was renamed: write agent.paper.gradient_steps"},
+        BadCase{"[agent.tuned]\nreward_source = \"both\"\n",
+                "agent.tuned.reward_source: expected one of \"twin\", \"physical\", got \"both\""},
+        BadCase{"[gaze]\nsource = \"camera\"\n",
+                "gaze.source: expected one of \"synthetic\", \"dataset\", \"cache\""},
         BadCase{"", "bad.toml: empty configuration"},
         BadCase{"# nothing but a comment\n\n", "bad.toml: empty configuration"}));
+
+TEST(Config, ProfileKeysReachTheirOwners) {
+  const Config c = parse_config(
+      "[agent.tuned]\nalpha = 0.5\nbeta = 0.25\nepsilon = 0.01\nfreshness_epsilon = 0.02\n"
+      "mu = 0.5\nbuffer_size = 77\nstratified = false\ngradient_steps = 3\n"
+      "reward_source = \"twin\"\noffline_rounds = 9\nlearning_starts = 5\nbatch_size = 7\n",
+      "keys.toml");
+  const AgentConfig& a = c.agent.tuned;
+  EXPECT_EQ(a.replay.priority_exponent, 0.5);
+  EXPECT_EQ(a.replay.importance_exponent, 0.25);
+  EXPECT_EQ(a.replay.priority_epsilon, 0.01);
+  EXPECT_EQ(a.replay.freshness_epsilon, 0.02);
+  EXPECT_EQ(a.replay.mu, 0.5);
+  EXPECT_EQ(a.replay.capacity, 77);
+  EXPECT_FALSE(a.replay.stratified);
+  EXPECT_EQ(a.learner.gradient_steps, 3);
+  EXPECT_EQ(a.learner.reward_source, RewardSource::kTwin);
+  EXPECT_EQ(a.learner.offline_rounds, 9);
+  EXPECT_EQ(a.ddpg.learning_starts, 5);
+  EXPECT_EQ(a.ddpg.batch_size, 7);
+  // The resolved file keeps the SB3 / PER key names.
+  const std::string text = to_toml(c);
+  for (const char* line : {"alpha = 0.5", "beta = 0.25", "epsilon = 0.01", "buffer_size = 77",
+                           "gradient_steps = 3", "reward_source = \"twin\""}) {
+    EXPECT_NE(text.find(line), std::string::npos) << line;
+  }
+  EXPECT_EQ(text.find("train_freq"), std::string::npos);
+  EXPECT_EQ(default_config().agent.tuned.learner.reward_source, RewardSource::kPhysical);
+  EXPECT_EQ(default_config().agent.paper.learner.reward_source, RewardSource::kTwin);
+}
+
+TEST(Config, RenamedKeyInAnOverrideNamesTheNewKey) {
+  try {
+    apply_overrides(default_config(), {"agent.tuned.train_freq=2"});
+    FAIL() << "train_freq accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--set agent.tuned.train_freq=2: agent.tuned.train_freq "
+                                         "was renamed: write agent.tuned.gradient_steps"),
+              std::string::npos)
+        << e.what();
+  }
+}
 
 TEST(Config, MissingFileIsInputError) {
   EXPECT_THROW(load_config("/nonexistent/dtec.toml"), InputError);

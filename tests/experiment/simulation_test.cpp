@@ -93,7 +93,7 @@ TEST(Simulation, CacheMustMatchTheConfiguration) {
   fs::create_directories(dir);
   auto trace = make_attention_trace(c, 300, 1);
   gaze::save_trace(dir / "t.bin", *trace);
-  c.gaze.source = "cache";
+  c.gaze.source = GazeSource::kCache;
   c.gaze.cache_file = (dir / "t.bin").string();
   EXPECT_EQ(make_attention_trace(c, 300, 1)->counts, trace->counts);
   EXPECT_THROW(make_attention_trace(c, 301, 1), InputError);  // too short

@@ -35,9 +35,9 @@ TEST(UpdateTiming, DimensionsAreTheEnvironments) {
 
 TEST(UpdateTiming, PreparedAgentHasAFullReplayAndTrains) {
   AgentConfig c = default_config().agent.paper;
-  c.hidden_units = 16;
-  c.buffer_size = 300;
-  c.learning_starts = 200;
+  c.ddpg.hidden_units = 16;
+  c.replay.capacity = 300;
+  c.ddpg.learning_starts = 200;
   auto agent = make_update_ready_agent(c, replay::ReplayKind::kFreshness, 2, 1);
   EXPECT_EQ(agent->replay().size(), 300u);
   EXPECT_TRUE(agent->update().updated);
@@ -46,9 +46,9 @@ TEST(UpdateTiming, PreparedAgentHasAFullReplayAndTrains) {
 TEST(UpdateTiming, TableIvShape) {
   Config c = default_config();
   for (AgentConfig* a : {&c.agent.paper, &c.agent.tuned}) {  // small and quick
-    a->hidden_units = 16;
-    a->buffer_size = 200;
-    a->learning_starts = 100;
+    a->ddpg.hidden_units = 16;
+    a->replay.capacity = 200;
+    a->ddpg.learning_starts = 100;
   }
   UpdateTimingOptions o;
   o.repetitions = 3;

@@ -15,15 +15,15 @@ namespace {
 TEST(ReplayConfig, DefaultsAreThePapers) {
   const ReplayConfig c;
   EXPECT_EQ(c.capacity, 10000u);
-  EXPECT_EQ(c.beta1, 0.9);
-  EXPECT_EQ(c.beta2, 0.8);
-  EXPECT_EQ(c.epsilon2, 1e-3);
-  EXPECT_EQ(c.epsilon3, 1e-3);
+  EXPECT_EQ(c.priority_exponent, 0.9);
+  EXPECT_EQ(c.importance_exponent, 0.8);
+  EXPECT_EQ(c.priority_epsilon, 1e-3);
+  EXPECT_EQ(c.freshness_epsilon, 1e-3);
   EXPECT_EQ(c.mu, 0.95);
-  EXPECT_EQ(c.beta2_anneal_steps, 0u);
+  EXPECT_EQ(c.importance_anneal_steps, 0u);
   EXPECT_TRUE(c.stratified);
   EXPECT_NO_THROW(c.validate());
-  EXPECT_EQ(c.beta2_at(1000000), 0.8);  // no annealing: constant β2
+  EXPECT_EQ(c.importance_exponent_at(1000000), 0.8);  // no annealing: constant β2
 }
 
 struct BadField {
@@ -36,14 +36,14 @@ TEST(ReplayConfig, ValidateNamesTheBadField) {
       {"capacity", [](ReplayConfig& c) { c.capacity = 0; }},
       {"capacity", [](ReplayConfig& c) { c.capacity = std::size_t{1} << 33; }},
       {"kind", [](ReplayConfig& c) { c.kind = static_cast<ReplayKind>(7); }},
-      {"beta1", [](ReplayConfig& c) { c.beta1 = -0.1; }},
-      {"beta1", [](ReplayConfig& c) { c.beta1 = 1.5; }},
-      {"beta1", [](ReplayConfig& c) { c.beta1 = std::nan(""); }},
-      {"beta2", [](ReplayConfig& c) { c.beta2 = 1.01; }},
-      {"beta2_final", [](ReplayConfig& c) { c.beta2_final = -1; }},
-      {"epsilon2", [](ReplayConfig& c) { c.epsilon2 = 0; }},
-      {"epsilon2", [](ReplayConfig& c) { c.epsilon2 = INFINITY; }},
-      {"epsilon3", [](ReplayConfig& c) { c.epsilon3 = -1e-3; }},
+      {"priority_exponent", [](ReplayConfig& c) { c.priority_exponent = -0.1; }},
+      {"priority_exponent", [](ReplayConfig& c) { c.priority_exponent = 1.5; }},
+      {"priority_exponent", [](ReplayConfig& c) { c.priority_exponent = std::nan(""); }},
+      {"importance_exponent", [](ReplayConfig& c) { c.importance_exponent = 1.01; }},
+      {"importance_exponent_final", [](ReplayConfig& c) { c.importance_exponent_final = -1; }},
+      {"priority_epsilon", [](ReplayConfig& c) { c.priority_epsilon = 0; }},
+      {"priority_epsilon", [](ReplayConfig& c) { c.priority_epsilon = INFINITY; }},
+      {"freshness_epsilon", [](ReplayConfig& c) { c.freshness_epsilon = -1e-3; }},
       {"mu", [](ReplayConfig& c) { c.mu = 0; }},
       {"mu", [](ReplayConfig& c) { c.mu = 1.0001; }},
   };
@@ -64,19 +64,19 @@ TEST(ReplayConfig, ValidateNamesTheBadField) {
 TEST(ReplayConfig, Beta2AnnealingIsLinearAndCapped) {
   // mlpack annealed β without a cap, so β grew past 1.
   ReplayConfig c;
-  c.beta2 = 0.4;
-  c.beta2_final = 1.0;
-  c.beta2_anneal_steps = 10;
-  EXPECT_DOUBLE_EQ(c.beta2_at(0), 0.4);
-  EXPECT_DOUBLE_EQ(c.beta2_at(5), 0.7);
-  EXPECT_DOUBLE_EQ(c.beta2_at(10), 1.0);
-  EXPECT_EQ(c.beta2_at(11), 1.0);
-  EXPECT_EQ(c.beta2_at(1000000000), 1.0);
+  c.importance_exponent = 0.4;
+  c.importance_exponent_final = 1.0;
+  c.importance_anneal_steps = 10;
+  EXPECT_DOUBLE_EQ(c.importance_exponent_at(0), 0.4);
+  EXPECT_DOUBLE_EQ(c.importance_exponent_at(5), 0.7);
+  EXPECT_DOUBLE_EQ(c.importance_exponent_at(10), 1.0);
+  EXPECT_EQ(c.importance_exponent_at(11), 1.0);
+  EXPECT_EQ(c.importance_exponent_at(1000000000), 1.0);
   // Annealing downwards is capped too.
-  c.beta2 = 0.8;
-  c.beta2_final = 0.2;
-  EXPECT_DOUBLE_EQ(c.beta2_at(5), 0.5);
-  EXPECT_EQ(c.beta2_at(100), 0.2);
+  c.importance_exponent = 0.8;
+  c.importance_exponent_final = 0.2;
+  EXPECT_DOUBLE_EQ(c.importance_exponent_at(5), 0.5);
+  EXPECT_EQ(c.importance_exponent_at(100), 0.2);
 }
 
 TEST(ReplayKind, Names) {

@@ -42,8 +42,8 @@ TEST(NoAllocation, SampleUpdateAndAddAfterWarmUp) {
       c.kind = kind;
       c.capacity = 10000;
       c.stratified = stratified;
-      c.beta2_anneal_steps = 500;
-      c.beta2_final = 1.0;
+      c.importance_anneal_steps = 500;
+      c.importance_exponent_final = 1.0;
       ReplayBuffer buffer(c, kState, kAction);
       std::vector<float> state(kState, 0.25f), action(kAction, -0.5f), next_state(kState, 0.75f);
       for (int k = 0; k < 12000; ++k) buffer.add(state, action, 1.0f, next_state, false);

@@ -47,11 +47,13 @@ ReplayBuffer hand_built_buffer(ReplayConfig config) {
 }
 
 // P(m) = (|δ|+ε2)^β1 / Σ (|δ|+ε2)^β1, written out here independently.
-std::vector<double> expected_probabilities(double beta1, double epsilon2) {
+std::vector<double> expected_probabilities(double priority_exponent, double priority_epsilon) {
   const auto td = hand_built_td_errors();
   std::vector<double> p(kSlots);
   double total = 0.0;
-  for (int i = 0; i < kSlots; ++i) total += p[i] = std::pow(std::abs(double{td[i]}) + epsilon2, beta1);
+  for (int i = 0; i < kSlots; ++i) {
+    total += p[i] = std::pow(std::abs(double{td[i]}) + priority_epsilon, priority_exponent);
+  }
   for (double& x : p) x /= total;
   return p;
 }
@@ -77,10 +79,10 @@ TEST(ReplayBuffer, PrioritizedFrequenciesMatchP) {
   const double threshold = chi_square_quantile_999(kSlots - 1);
   // Tabulated χ²_{19, 0.999} = 43.82; Wilson–Hilferty is within 0.3% here.
   EXPECT_NEAR(threshold, 43.82, 0.005 * 43.82);
-  EXPECT_LT(chi_square(counts, expected_probabilities(0.9, c.epsilon2)), threshold);
+  EXPECT_LT(chi_square(counts, expected_probabilities(0.9, c.priority_epsilon)), threshold);
   // The test has power: the same counts are far from P ∝ p (α multiplied
   // instead of raised, mlpack's bug) and from uniform.
-  EXPECT_GT(chi_square(counts, expected_probabilities(1.0, c.epsilon2)), threshold);
+  EXPECT_GT(chi_square(counts, expected_probabilities(1.0, c.priority_epsilon)), threshold);
   EXPECT_GT(chi_square(counts, kUniformP), threshold);
 }
 
@@ -91,14 +93,14 @@ TEST(ReplayBuffer, StratifiedFrequenciesMatchP) {
   c.stratified = true;
   ReplayBuffer buffer = hand_built_buffer(c);
   const auto counts = draw_counts(buffer, 102, 2000, 100);
-  EXPECT_LT(chi_square(counts, expected_probabilities(0.9, c.epsilon2)),
+  EXPECT_LT(chi_square(counts, expected_probabilities(0.9, c.priority_epsilon)),
             chi_square_quantile_999(kSlots - 1));
 }
 
 TEST(ReplayBuffer, Beta1ZeroIsUniform) {
   ReplayConfig c = config_of(ReplayKind::kPrioritized, kSlots);
   c.stratified = false;
-  c.beta1 = 0.0;
+  c.priority_exponent = 0.0;
   ReplayBuffer buffer = hand_built_buffer(c);
   const auto counts = draw_counts(buffer, 103, 2000, 100);
   EXPECT_LT(chi_square(counts, kUniformP), chi_square_quantile_999(kSlots - 1));
@@ -124,9 +126,9 @@ TEST(ReplayBuffer, ImportanceWeightsByHand) {
   // leaves p^β1 = 1, 2, 4, total 7, P = 1/7, 2/7, 4/7, M = 3:
   // (M·P)^−1 = 7/3, 7/6, 7/12; divided by the largest, 7/3: 1, 1/2, 1/4.
   ReplayConfig c = config_of(ReplayKind::kPrioritized, 3);
-  c.beta1 = 0.5;
-  c.beta2 = 1.0;
-  c.epsilon2 = 0.5;
+  c.priority_exponent = 0.5;
+  c.importance_exponent = 1.0;
+  c.priority_epsilon = 0.5;
   ReplayBuffer buffer(c, kStateDim, kActionDim);
   for (int k = 0; k < 3; ++k) add_numbered(buffer, k);
   const std::vector<float> td = {0.5f, -3.5f, 15.5f};
@@ -179,7 +181,7 @@ TEST(ReplayBuffer, ImportanceWeightsMatchTheFormula) {
 
 TEST(ReplayBuffer, Beta2ZeroGivesUnitWeights) {
   ReplayConfig c = config_of(ReplayKind::kFreshness, kSlots);
-  c.beta2 = 0.0;
+  c.importance_exponent = 0.0;
   ReplayBuffer buffer = hand_built_buffer(c);
   Rng rng(5);
   SampleBatch out;
@@ -189,18 +191,18 @@ TEST(ReplayBuffer, Beta2ZeroGivesUnitWeights) {
 
 TEST(ReplayBuffer, AnnealedBeta2IsCappedInTheWeights) {
   ReplayConfig c = config_of(ReplayKind::kPrioritized, kSlots);
-  c.beta2 = 0.4;
-  c.beta2_final = 1.0;
-  c.beta2_anneal_steps = 10;
+  c.importance_exponent = 0.4;
+  c.importance_exponent_final = 1.0;
+  c.importance_anneal_steps = 10;
   ReplayBuffer buffer = hand_built_buffer(c);
   Rng rng(6);
   SampleBatch out;
-  EXPECT_EQ(buffer.current_beta2(), 0.4);
+  EXPECT_EQ(buffer.current_importance_exponent(), 0.4);
   for (int i = 0; i < 50; ++i) buffer.sample(8, rng, out);
   EXPECT_EQ(buffer.sample_calls(), 50u);
-  EXPECT_EQ(buffer.current_beta2(), 1.0);
+  EXPECT_EQ(buffer.current_importance_exponent(), 1.0);
   // With β2 = 1 the normalised weight is P_min / P(m).
-  const auto prob = expected_probabilities(0.9, c.epsilon2);
+  const auto prob = expected_probabilities(0.9, c.priority_epsilon);
   const double p_min = *std::min_element(prob.begin(), prob.end());
   buffer.sample(64, rng, out);
   for (std::size_t b = 0; b < out.batch_size; ++b)
@@ -454,8 +456,8 @@ TEST(ReplayBuffer, SaveLoadRoundTripGivesIdenticalSamples) {
   for (const auto kind : {ReplayKind::kUniform, ReplayKind::kPrioritized, ReplayKind::kFreshness}) {
     for (const int added : {30, 130}) {  // partly filled, and wrapped
       ReplayConfig c = config_of(kind, 50);
-      c.beta2_anneal_steps = 100;
-      c.beta2_final = 1.0;
+      c.importance_anneal_steps = 100;
+      c.importance_exponent_final = 1.0;
       ReplayBuffer original(c, kStateDim, kActionDim);
       Rng rng(14);
       SampleBatch out;
@@ -520,9 +522,9 @@ TEST(ReplayBuffer, LoadRejectsMismatchesAndLeavesTheBufferUnchanged) {
   ReplayBuffer per(config_of(ReplayKind::kPrioritized, 16), kStateDim, kActionDim);
   expect_rejected(per, bytes, "kind");
   ReplayConfig other_beta1 = c;
-  other_beta1.beta1 = 0.5;
+  other_beta1.priority_exponent = 0.5;
   ReplayBuffer b1(other_beta1, kStateDim, kActionDim);
-  expect_rejected(b1, bytes, "beta1");
+  expect_rejected(b1, bytes, "priority_exponent");
 }
 
 }  // namespace

@@ -52,7 +52,7 @@ TEST(Profile, ShippedProfilesLoad) {
 TEST(Profile, OverridesApplyToTheBaseConfiguration) {
   const Profile p = load_profile(kTiny);
   EXPECT_EQ(p.config.system.slots_per_round, 50);
-  EXPECT_EQ(p.config.agent.tuned.hidden_units, 16);
+  EXPECT_EQ(p.config.agent.tuned.ddpg.hidden_units, 16);
   EXPECT_EQ(p.config.system.users, 4);  // from the base configuration
 }
 

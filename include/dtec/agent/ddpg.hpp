@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-#include "dtec/config/config.hpp"
+#include "dtec/config/agent_config.hpp"
 #include "dtec/nn/adam.hpp"
 #include "dtec/nn/mlp.hpp"
 #include "dtec/nn/mlp_gradients.hpp"
@@ -57,14 +57,20 @@ struct TrainingBuffers {
 
 class DdpgAgent {
 public:
-  /// Networks initialised from `seed`; replay of kind `kind`.
-  DdpgAgent(const AgentConfig& config, replay::ReplayKind kind, int state_dim, int action_dim,
+  /// Networks initialised from `seed`, replay configured by `buffer`.
+  DdpgAgent(const DdpgConfig& config, const replay::ReplayConfig& buffer, int state_dim,
+            int action_dim, std::uint64_t seed);
+  /// The DDPG and replay parts of a profile, with a replay of kind `kind`.
+  DdpgAgent(const AgentConfig& profile, replay::ReplayKind kind, int state_dim, int action_dim,
             std::uint64_t seed);
 
   /// Bytes an agent of this configuration allocates, estimated without
   /// allocating: the replay buffer exactly, the networks with their targets,
   /// Adam moments and gradients, and the mini-batch workspaces.
-  static std::size_t bytes_for(const AgentConfig& config, replay::ReplayKind kind, int state_dim,
+  static std::size_t bytes_for(const DdpgConfig& config, const replay::ReplayConfig& buffer,
+                               int state_dim, int action_dim);
+  /// The same for the DDPG and replay parts of a profile.
+  static std::size_t bytes_for(const AgentConfig& profile, replay::ReplayKind kind, int state_dim,
                                int action_dim);
 
   /// μ(s), the deterministic policy, into `action`.
@@ -97,7 +103,7 @@ public:
   const replay::ReplayBuffer& replay() const { return replay_; }
   const nn::Mlp& actor() const { return actor_; }
   const nn::Mlp& critic() const { return critic_; }
-  const AgentConfig& config() const { return config_; }
+  const DdpgConfig& config() const { return config_; }
 
   /// Full state (networks, targets, Adam moments, replay with priorities and
   /// counters, RNG, counters), for checkpoints. load() throws
@@ -112,7 +118,7 @@ private:
   /// priority, which is where the divergence began.
   std::string diagnose(const std::string& seen_as) const;
 
-  AgentConfig config_;
+  DdpgConfig config_;
   int state_dim_, action_dim_;
   nn::Mlp actor_, critic_, target_actor_, target_critic_;
   nn::Adam actor_opt_, critic_opt_;
@@ -123,9 +129,11 @@ private:
 };
 
 /// Layer sizes {in, hidden…, out}.
-std::vector<Eigen::Index> layer_sizes(int in, int out, const AgentConfig& c);
+std::vector<Eigen::Index> layer_sizes(int in, int out, const DdpgConfig& c);
 
-/// The replay configuration of a profile for a replay kind.
-replay::ReplayConfig replay_config(const AgentConfig& c, replay::ReplayKind kind);
+/// The replay configuration of a profile's replay part for a replay kind:
+/// the one place where the configuration's replay keys meet the replay
+/// module (no annealing of β2: the paper keeps it constant).
+replay::ReplayConfig replay_config(const ReplayBufferConfig& c, replay::ReplayKind kind);
 
 }  // namespace dtec::agent

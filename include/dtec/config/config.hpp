@@ -10,12 +10,16 @@
 #include <string_view>
 #include <vector>
 
+#include "dtec/config/agent_config.hpp"
+
 namespace dtec {
 
 /// How the hfQoE horizon (eqs. 9–11) is taken.
 enum class FairnessHorizon { kRun, kWindow, kRound };
 /// How σ² of eq. 5 is read: total noise power, or a PSD scaled by B_k.
 enum class NoiseMode { kTotal, kPsd };
+/// Where the gaze data comes from (docs/gaze.md).
+enum class GazeSource { kSynthetic, kDataset, kCache };
 
 /// The physical system: Table II and Section IV-A.
 struct SystemConfig {
@@ -57,9 +61,10 @@ struct SystemConfig {
 
 /// Gaze data and tiling (docs/gaze.md).
 struct GazeConfig {
-  std::string source = "synthetic";     ///< synthetic | dataset | cache
-  std::string dataset_dir;              ///< Xu et al. layout (Gaze_txt_files/pNNN/*.txt)
-  std::string cache_file;               ///< file written by `dtec gaze build`
+  GazeSource source = GazeSource::kSynthetic;  ///< synthetic | dataset | cache
+  /// For kDataset: Xu et al.'s layout (Gaze_txt_files/pNNN/*.txt).
+  std::string dataset_dir;
+  std::string cache_file;               ///< for kCache: file written by `dtec gaze build`
   double fov_lon_deg = 100;             ///< FoV width, centred on the head direction
   double fov_lat_deg = 100;             ///< FoV height
   std::string neighbourhood = "chebyshev";  ///< chebyshev | manhattan
@@ -110,46 +115,6 @@ struct BaselineConfig {
   double adaptive_margin = 0.10;         ///< avg: twin latency ≤ (1 − margin)·T_th
 };
 
-/// One DDPG hyper-parameter profile (Table II's algorithm parameters for
-/// "paper"). Names follow Stable-Baselines3 and the PER paper; the paper's
-/// symbols are in the comments (docs/learning.md maps them once).
-struct AgentConfig {
-  double gamma = 0.99;                  ///< γ, discount
-  double tau = 0.01;                    ///< ς, Polyak coefficient of the target nets
-  double actor_learning_rate = 1e-7;    ///< ϱ_χ
-  double critic_learning_rate = 2e-4;   ///< ϱ_Q
-  int hidden_layers = 3;                ///< L_ac − 2 = L_cr − 2
-  int hidden_units = 256;               ///< n_{ac,l} = n_{cr,l}
-  int batch_size = 64;                  ///< B
-  int buffer_size = 10000;              ///< 𝓜
-  int learning_starts = 1000;           ///< transitions stored before the first update
-  int train_freq = 1;                   ///< gradient updates per slot
-  double alpha = 0.9;                   ///< β1, degree of prioritisation
-  double beta = 0.8;                    ///< β2, importance-sampling correction
-  double epsilon = 1e-3;                ///< ε2 of eq. (priority)
-  double freshness_epsilon = 1e-3;      ///< ε3 of eq. (freshnessPER)
-  double mu = 0.95;                     ///< μ, freshness discount
-  bool stratified = true;               ///< stratified proportional sampling
-  double noise_std_start = 0.2;         ///< Gaussian action noise σ at slot 0
-  double noise_std_end = 0.05;          ///< σ after the decay
-  int noise_decay_slots = 100000;       ///< linear decay of σ over this many slots
-  double reward_scale = 1.0;            ///< the critic learns (r − reward_offset)·reward_scale
-  double reward_offset = 0.0;
-  double max_grad_norm = 0.0;           ///< 0: no clipping
-  int offline_rounds = 1000;            ///< offline DDPG: rounds of twin data it trains on
-  /// Reward the critic learns from: "twin" (Algorithm 1: the DT
-  /// environment's) or "physical" (the measured outcome's).
-  std::string reward_source = "twin";
-};
-
-/// The agent section: the profiles and which one a run uses by default.
-struct AgentProfiles {
-  std::string default_profile = "tuned";  ///< paper | tuned (tuned: the one that learns)
-  AgentConfig paper;
-  AgentConfig tuned;
-  const AgentConfig& profile(std::string_view name) const;
-};
-
 /// The whole configuration of a run.
 struct Config {
   SystemConfig system;
@@ -190,7 +155,9 @@ void validate(const Config& config);
 /// The fully resolved configuration as TOML (re-loadable, round-trips).
 std::string to_toml(const Config& config);
 
+/// Each choice as the configuration spells it.
 std::string_view to_string(FairnessHorizon h);
 std::string_view to_string(NoiseMode m);
+std::string_view to_string(GazeSource s);
 
 }  // namespace dtec

@@ -54,6 +54,7 @@ private:
   env::StepResult learn_step(env::DtecEnv& env);
 
   LearnerKind kind_;
+  LearnerConfig learner_;
   agent::DdpgAgent agent_;
   bool training_ = true;
   std::vector<float> state_, action_;

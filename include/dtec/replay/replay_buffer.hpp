@@ -73,8 +73,10 @@ public:
   double max_priority() const { return max_priority_; }
   /// p^β1 held for `slot` (< size()); 1 for kUniform.
   double sampling_weight_at(std::size_t slot) const;
-  /// β2 that the next sample() uses (config.beta2_at(sample_calls())).
-  double current_beta2() const { return config_.beta2_at(sample_calls_); }
+  /// β2 that the next sample() uses (config.importance_exponent_at(sample_calls())).
+  double current_importance_exponent() const {
+    return config_.importance_exponent_at(sample_calls_);
+  }
   /// Number of sample() calls so far (drives β2 annealing).
   std::uint64_t sample_calls() const { return sample_calls_; }
 

@@ -19,14 +19,19 @@ std::string_view to_string(ReplayKind kind);
 struct ReplayConfig {
   std::size_t capacity = 10000;          ///< 𝓜, transitions kept (config: buffer_size)
   ReplayKind kind = ReplayKind::kFreshness;  ///< variant; the paper's proposal is FPER
-  double beta1 = 0.9;                    ///< β1, degree of prioritisation ∈ [0, 1] (config: alpha)
-  double beta2 = 0.8;                    ///< β2, importance-sampling correction ∈ [0, 1] (config: beta)
-  double beta2_final = 0.8;              ///< β2 after annealing ∈ [0, 1] (no config key: = beta)
-  /// Sample calls over which β2 moves linearly from beta2 to beta2_final and
-  /// then stays there; 0 = no annealing (the paper: constant β2).
-  std::uint64_t beta2_anneal_steps = 0;
-  double epsilon2 = 1e-3;                ///< ε2 of eq. priority, ≥ 1e-12 (config: epsilon)
-  double epsilon3 = 1e-3;                ///< ε3 of eq. freshnessPER, ≥ 1e-12 (config: freshness_epsilon)
+  /// β1, degree of prioritisation ∈ [0, 1] (config: alpha, PER's α).
+  double priority_exponent = 0.9;
+  /// β2, importance-sampling correction ∈ [0, 1] (config: beta, PER's β).
+  double importance_exponent = 0.8;
+  /// β2 after annealing ∈ [0, 1] (no config key: the paper's β2 is constant).
+  double importance_exponent_final = 0.8;
+  /// Sample calls over which β2 moves linearly from importance_exponent to
+  /// importance_exponent_final and then stays there; 0 = no annealing (the
+  /// paper: constant β2).
+  std::uint64_t importance_anneal_steps = 0;
+  double priority_epsilon = 1e-3;        ///< ε2 of eq. priority, ≥ 1e-12 (config: epsilon)
+  /// ε3 of eq. freshnessPER, ≥ 1e-12 (config: freshness_epsilon).
+  double freshness_epsilon = 1e-3;
   double mu = 0.95;                      ///< μ, freshness discount ∈ (0, 1] (config: mu)
   /// Prioritised sampling draws one u per equal segment of [0, Σp^β1)
   /// (Schaul et al.) when true, B i.i.d. proportional draws when false.
@@ -35,9 +40,10 @@ struct ReplayConfig {
   /// Throws std::invalid_argument naming the first field out of range.
   void validate() const;
 
-  /// β2 after `sample_calls` calls of sample(): linear from beta2 to
-  /// beta2_final over beta2_anneal_steps calls, capped at beta2_final.
-  double beta2_at(std::uint64_t sample_calls) const;
+  /// β2 after `sample_calls` calls of sample(): linear from
+  /// importance_exponent to importance_exponent_final over
+  /// importance_anneal_steps calls, then capped at importance_exponent_final.
+  double importance_exponent_at(std::uint64_t sample_calls) const;
 };
 
 }  // namespace dtec::replay

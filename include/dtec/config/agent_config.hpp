@@ -1,0 +1,80 @@
+#pragma once
+/// One agent profile's configuration, split by the component that reads
+/// each part: the DDPG agent, its replay buffer, and the learner that
+/// drives the agent through a run. The keys of the TOML file keep the
+/// Stable-Baselines3 and PER names (alpha, beta, epsilon, buffer_size,
+/// gradient_steps); fields are named for what they are, so that PER's
+/// exponents cannot be taken for Adam's β₁, β₂. The section description in
+/// src/config maps key to field, once (docs/learning.md lists both).
+#include <string>
+#include <string_view>
+
+namespace dtec {
+
+/// The DDPG agent's hyper-parameters (Table II's algorithm parameters for
+/// profile "paper"; the paper's symbols in the comments).
+struct DdpgConfig {
+  double gamma = 0.99;                  ///< γ, discount
+  double tau = 0.01;                    ///< ς, Polyak coefficient of the target nets
+  double actor_learning_rate = 1e-7;    ///< ϱ_χ
+  double critic_learning_rate = 2e-4;   ///< ϱ_Q
+  int hidden_layers = 3;                ///< L_ac − 2 = L_cr − 2
+  int hidden_units = 256;               ///< n_{ac,l} = n_{cr,l}
+  int batch_size = 64;                  ///< B
+  /// Transitions stored before the first update; the agent acts uniformly
+  /// at random until then.
+  int learning_starts = 1000;
+  double noise_std_start = 0.2;         ///< Gaussian action noise σ at slot 0
+  double noise_std_end = 0.05;          ///< σ after the decay
+  int noise_decay_slots = 100000;       ///< linear decay of σ over this many slots
+  double reward_scale = 1.0;            ///< the critic learns (r − reward_offset)·reward_scale
+  double reward_offset = 0.0;
+  double max_grad_norm = 0.0;           ///< 0: no clipping
+};
+
+/// The replay buffer's parameters (Table II). agent::replay_config() adds
+/// the replay kind that the algorithm picks; the config module knows
+/// nothing of the replay module.
+struct ReplayBufferConfig {
+  int capacity = 10000;                 ///< 𝓜, transitions kept (key buffer_size)
+  double priority_exponent = 0.9;       ///< β1, degree of prioritisation (key alpha, PER's α)
+  double importance_exponent = 0.8;     ///< β2, importance-sampling correction (key beta, PER's β)
+  double priority_epsilon = 1e-3;       ///< ε2 of eq. (priority) (key epsilon)
+  double freshness_epsilon = 1e-3;      ///< ε3 of eq. (freshnessPER)
+  double mu = 0.95;                     ///< μ, freshness discount of eq. (freshnessPER)
+  bool stratified = true;               ///< stratified proportional sampling
+};
+
+/// Reward the critic learns from: the DT environment's (Algorithm 1) or the
+/// measured outcome's.
+enum class RewardSource { kTwin, kPhysical };
+
+/// How a learner drives its agent through a run.
+struct LearnerConfig {
+  RewardSource reward_source = RewardSource::kTwin;
+  /// Gradient updates per slot (Stable-Baselines3's gradient_steps; the key
+  /// was train_freq before).
+  int gradient_steps = 1;
+  int offline_rounds = 1000;            ///< offline DDPG: rounds of twin data it trains on
+};
+
+/// One agent profile: its three parts.
+struct AgentConfig {
+  DdpgConfig ddpg;
+  ReplayBufferConfig replay;
+  LearnerConfig learner;
+};
+
+/// The agent section: the profiles and which one a run uses by default.
+struct AgentProfiles {
+  std::string default_profile = "tuned";  ///< paper | tuned (tuned: the one that learns)
+  AgentConfig paper;
+  AgentConfig tuned;
+  /// The profile called `name`; InputError for another name.
+  const AgentConfig& profile(std::string_view name) const;
+};
+
+/// "twin" or "physical", as the configuration spells it.
+std::string_view to_string(RewardSource source);
+
+}  // namespace dtec
