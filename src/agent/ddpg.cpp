@@ -1,6 +1,7 @@
 #include "dtec/agent/ddpg.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <istream>
 #include <ostream>
@@ -9,6 +10,7 @@
 #include "dtec/nn/finite.hpp"
 #include "dtec/nn/polyak.hpp"
 #include "dtec/nn/serialize.hpp"
+#include "dtec/util/archive.hpp"
 
 namespace dtec::agent {
 namespace {
@@ -25,18 +27,6 @@ nn::AdamConfig adam_config(double learning_rate, const DdpgConfig& c) {
 
 constexpr std::uint32_t kMagic = 0x44445047;  // "DDPG"
 constexpr std::uint32_t kVersion = 1;
-
-template <class T>
-void put(std::ostream& out, const T& v) {
-  out.write(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-template <class T>
-T get(std::istream& in) {
-  T v{};
-  in.read(reinterpret_cast<char*>(&v), sizeof(T));
-  if (!in) throw std::runtime_error("DdpgAgent::load: truncated state");
-  return v;
-}
 
 }  // namespace
 
@@ -296,50 +286,47 @@ void DdpgAgent::check_finite() const {
   if (what.find(" (seen as ") != std::string::npos) throw DivergenceError(what);
 }
 
+template <class A, class Self>
+void DdpgAgent::visit_state(A& a, Self& self) {
+  a.expect("magic", kMagic, [](std::uint32_t) { return std::string("not an agent state"); });
+  a.expect("version", kVersion,
+           [](std::uint32_t) { return std::string("agent state of another version"); });
+  a.expect("dimensions", std::array<std::int32_t, 2>{self.state_dim_, self.action_dim_},
+           [](const auto&) { return std::string("state or action dimension differs"); });
+  nn::visit_state(a, "actor", self.actor_);
+  nn::visit_state(a, "critic", self.critic_);
+  nn::visit_state(a, "target actor", self.target_actor_);
+  nn::visit_state(a, "target critic", self.target_critic_);
+  nn::visit_state(a, "actor optimiser", self.actor_opt_);
+  nn::visit_state(a, "critic optimiser", self.critic_opt_);
+  replay::ReplayBuffer::visit_state(a, self.replay_);
+  Rng::State rng = self.rng_.state();
+  a.field("random stream", rng);
+  a.field("steps", self.steps_);
+  a.field("updates", self.updates_);
+  if constexpr (A::kReading) {
+    self.rng_.set_state(rng);
+    // A written state was finite (training stops on the first non-finite
+    // value, before any checkpoint); one that is not did not come from us.
+    if (!nn::all_finite(self.actor_) || !nn::all_finite(self.critic_) ||
+        !nn::all_finite(self.target_actor_) || !nn::all_finite(self.target_critic_) ||
+        !nn::all_finite(self.actor_opt_) || !nn::all_finite(self.critic_opt_)) {
+      a.fail("a weight or Adam moment is not finite");
+    }
+  }
+}
+
+template void DdpgAgent::visit_state(bin::ArchiveWriter&, const DdpgAgent&);
+template void DdpgAgent::visit_state(bin::ArchiveReader&, DdpgAgent&);
+
 void DdpgAgent::save(std::ostream& out) const {
-  put(out, kMagic);
-  put(out, kVersion);
-  put(out, static_cast<std::int32_t>(state_dim_));
-  put(out, static_cast<std::int32_t>(action_dim_));
-  nn::save(out, actor_);
-  nn::save(out, critic_);
-  nn::save(out, target_actor_);
-  nn::save(out, target_critic_);
-  nn::save(out, actor_opt_);
-  nn::save(out, critic_opt_);
-  replay_.save(out);
-  for (std::uint64_t w : rng_.state()) put(out, w);
-  put(out, steps_);
-  put(out, updates_);
+  bin::ArchiveWriter archive(out, "DdpgAgent::save");
+  visit_state(archive, *this);
 }
 
 void DdpgAgent::load(std::istream& in) {
-  if (get<std::uint32_t>(in) != kMagic) throw std::runtime_error("DdpgAgent::load: not an agent state");
-  if (get<std::uint32_t>(in) != kVersion) {
-    throw std::runtime_error("DdpgAgent::load: agent state of another version");
-  }
-  if (get<std::int32_t>(in) != state_dim_ || get<std::int32_t>(in) != action_dim_) {
-    throw std::runtime_error("DdpgAgent::load: state or action dimension differs");
-  }
-  nn::load(in, actor_);
-  nn::load(in, critic_);
-  nn::load(in, target_actor_);
-  nn::load(in, target_critic_);
-  nn::load(in, actor_opt_);
-  nn::load(in, critic_opt_);
-  replay_.load(in);
-  Rng::State st{};
-  for (auto& w : st) w = get<std::uint64_t>(in);
-  rng_.set_state(st);
-  steps_ = get<std::uint64_t>(in);
-  updates_ = get<std::uint64_t>(in);
-  // A written state was finite (training stops on the first non-finite
-  // value, before any checkpoint); one that is not did not come from us.
-  if (!nn::all_finite(actor_) || !nn::all_finite(critic_) || !nn::all_finite(target_actor_) ||
-      !nn::all_finite(target_critic_) || !nn::all_finite(actor_opt_) ||
-      !nn::all_finite(critic_opt_)) {
-    throw std::runtime_error("DdpgAgent::load: a weight or Adam moment is not finite");
-  }
+  bin::ArchiveReader archive(in, "DdpgAgent::load");
+  visit_state(archive, *this);
 }
 
 }  // namespace dtec::agent

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "dtec/model/equations.hpp"
-#include "dtec/util/binary_io.hpp"
+#include "dtec/util/archive.hpp"
 
 namespace dtec::env {
 namespace {
@@ -210,19 +210,6 @@ namespace {
 
 constexpr std::uint32_t kEnvMagic = 0x44454E56;  // "DENV"
 
-void save_fairness(std::ostream& out, const model::HorizonFairness& f) {
-  const auto st = f.state();
-  bin::write_vector(out, st.sum_per_user);
-  bin::write_vector(out, st.window_qoe);
-  bin::write_vector(out, st.window_max);
-  bin::write_vector(out, st.window_min);
-  bin::write(out, st.count);
-  bin::write(out, st.head);
-  bin::write(out, st.highest);
-  bin::write(out, st.lowest);
-  bin::write(out, st.value);
-}
-
 // A checkpoint's payload is checksummed, so these checks guard against a
 // bug or a hand-made file rather than disk damage: every size, index and
 // count is checked before it is used, so that a checkpoint either restores
@@ -245,8 +232,7 @@ void require_tiles(const std::vector<gaze::TileCounts>& v, int tiles, const char
 
 /// Outcomes are stored as their memory image; `delivered` is a bool, so its
 /// byte is checked before any code reads it as one.
-std::vector<model::UserOutcome> read_outcomes(std::istream& in, long long users) {
-  auto v = bin::read_vector<model::UserOutcome>(in, "outcomes", users);
+void require_outcomes(const std::vector<model::UserOutcome>& v) {
   for (const model::UserOutcome& u : v) {
     unsigned char flag = 0;
     std::memcpy(&flag, reinterpret_cast<const unsigned char*>(&u) +
@@ -257,145 +243,135 @@ std::vector<model::UserOutcome> read_outcomes(std::istream& in, long long users)
       if (std::isnan(x)) corrupt("an outcome holds NaN");
     }
   }
-  return v;
 }
 
-void load_fairness(std::istream& in, model::HorizonFairness& f, const SystemConfig& s) {
+/// A horizon's hfQoE tracker; `Fairness` is model::HorizonFairness or const.
+template <class A, class Fairness>
+void visit_fairness(A& a, Fairness& f, const SystemConfig& s) {
   const bool window = s.hfqoe_horizon == FairnessHorizon::kWindow;
   const long long w = window ? s.hfqoe_window_slots : 0;
-  model::HorizonFairness::State st;
-  st.sum_per_user = bin::read_vector<double>(in, "fairness sums", s.users);
-  st.window_qoe = bin::read_vector<double>(in, "fairness window", w * s.users);
-  st.window_max = bin::read_vector<double>(in, "fairness window", w);
-  st.window_min = bin::read_vector<double>(in, "fairness window", w);
-  st.count = bin::read<std::int64_t>(in, "fairness");
-  st.head = bin::read<std::int64_t>(in, "fairness");
-  st.highest = bin::read<double>(in, "fairness");
-  st.lowest = bin::read<double>(in, "fairness");
-  st.value = bin::read<double>(in, "fairness");
-  // The window is a ring filled in order: head = count until it is full.
-  const bool ring_ok = window ? st.count >= 0 && st.count <= w && st.head >= 0 && st.head < w &&
-                                    (st.count == w || st.head == st.count)
-                              : st.count >= 0 && st.head == 0;
-  if (!ring_ok) corrupt("hfQoE horizon count or position out of range");
-  for (const auto* v : {&st.sum_per_user, &st.window_qoe, &st.window_max, &st.window_min}) {
-    require_finite(*v, "hfQoE horizon");
+  model::HorizonFairness::State st = f.state();
+  a.field("fairness sums", st.sum_per_user, bin::exactly(s.users));
+  a.field("fairness window", st.window_qoe, bin::exactly(w * s.users));
+  a.field("fairness window", st.window_max, bin::exactly(w));
+  a.field("fairness window", st.window_min, bin::exactly(w));
+  a.field("fairness", st.count);
+  a.field("fairness", st.head);
+  a.field("fairness", st.highest);
+  a.field("fairness", st.lowest);
+  a.field("fairness", st.value);
+  if constexpr (A::kReading) {
+    // The window is a ring filled in order: head = count until it is full.
+    const bool ring_ok = window ? st.count >= 0 && st.count <= w && st.head >= 0 &&
+                                      st.head < w && (st.count == w || st.head == st.count)
+                                : st.count >= 0 && st.head == 0;
+    if (!ring_ok) corrupt("hfQoE horizon count or position out of range");
+    for (const auto* v : {&st.sum_per_user, &st.window_qoe, &st.window_max, &st.window_min}) {
+      require_finite(*v, "hfQoE horizon");
+    }
+    require_finite({st.highest, st.lowest, st.value}, "hfQoE horizon");
+    f.set_state(st);
   }
-  require_finite({st.highest, st.lowest, st.value}, "hfQoE horizon");
-  f.set_state(st);
 }
 
 }  // namespace
 
+template <class A, class Self>
+void DtecEnv::visit_state(A& a, Self& self) {
+  const long long k = self.params_.users();
+  const SystemConfig& s = self.params_.config;
+  const int per_round = s.slots_per_round;
+  a.expect("environment", kEnvMagic, [](std::uint32_t) {
+    return std::string("no environment state where one was expected");
+  });
+  a.expect("environment", static_cast<std::int32_t>(k), [](std::int32_t) {
+    return std::string("environment of another number of users");
+  });
+  std::int32_t slot = self.slot_;
+  a.field("environment", slot);
+  world::PhysicalWorld::State w = self.world_.state();
+  a.field("world", w.slot);
+  a.field("channel gains", w.gain, bin::exactly(k));
+  a.field("rate drift", w.drift.rate_level, bin::exactly(k));
+  a.field("rate drift", w.drift.rate_regime, bin::exactly(k));
+  a.field("cpu drift", w.drift.cpu_level, bin::exactly(k));
+  a.field("cpu drift", w.drift.cpu_regime);
+  a.field("fading stream", w.fading);
+  a.field("rate drift stream", w.rate_drift);
+  a.field("cpu drift stream", w.cpu_drift);
+  world::Feedback feedback = self.world_.feedback();
+  a.field("feedback", feedback.channel_gain, bin::exactly(k));
+  a.field("feedback", feedback.rate_bias_fraction, bin::exactly(k));
+  a.field("feedback", feedback.cpu_bias_fraction, bin::exactly(k));
+  twin::DigitalTwin::State t = self.twin_.state();
+  a.field("twin", t.round_first_slot);
+  a.field("twin tiles", t.round_tiles, bin::exactly(k * per_round));
+  a.field("twin biases", t.rate_bias, bin::exactly(k));
+  a.field("twin biases", t.cpu_bias, bin::exactly(k));
+  a.field("twin feedback", t.rate_sum, bin::exactly(k));
+  a.field("twin feedback", t.cpu_sum, bin::exactly(k));
+  a.field("twin", t.feedback_count);
+  if constexpr (A::kReading) {
+    // advance() draws slot t's world and round unless the run is over (slot
+    // = slots_available), when they stay at the last slot's.
+    const int available = self.world_.slots_available();
+    if (slot < 0 || slot > available) corrupt("slot outside the attention data");
+    const int drawn = std::min(slot, available - 1);
+    if (w.slot != drawn) corrupt("the world's slot does not match the environment's");
+    if (t.round_first_slot != drawn / per_round * per_round) {
+      corrupt("the twin's round does not match the slot");
+    }
+    if (t.feedback_count < 0 || t.feedback_count > per_round) {
+      corrupt("the twin's feedback count is out of range");
+    }
+    for (const auto* v : {&w.gain, &w.drift.rate_level, &w.drift.rate_regime, &w.drift.cpu_level,
+                          &feedback.channel_gain, &feedback.rate_bias_fraction,
+                          &feedback.cpu_bias_fraction, &t.rate_bias, &t.cpu_bias, &t.rate_sum,
+                          &t.cpu_sum}) {
+      require_finite(*v, "world or twin");
+    }
+    require_finite({w.drift.cpu_regime}, "world");
+    require_tiles(t.round_tiles, s.tiles(), "twin tiles");
+    self.world_.set_state(w);
+    self.world_.set_feedback(feedback);
+    self.twin_.set_state(t);
+  }
+  visit_fairness(a, self.physical_fairness_, s);
+  visit_fairness(a, self.twin_fairness_, s);
+  a.field("allocation", self.allocation_.resolution, bin::exactly(k));
+  a.field("allocation", self.allocation_.bandwidth_hz, bin::exactly(k));
+  a.field("allocation", self.allocation_.cpu_hz, bin::exactly(k));
+  a.field("outcomes", self.physical_.users, bin::exactly(k));
+  a.field("outcomes", self.twin_outcome_.users, bin::exactly(k));
+  a.field("tiles", self.previous_tiles_, bin::exactly(k));
+  a.field("state", self.state_, bin::exactly(self.state_dim_));
+  if constexpr (A::kReading) {
+    for (const auto& r : self.allocation_.resolution) {
+      require_finite({r[0], r[1], r[2]}, "allocation");
+    }
+    require_finite(self.allocation_.bandwidth_hz, "allocation");
+    require_finite(self.allocation_.cpu_hz, "allocation");
+    require_outcomes(self.physical_.users);
+    require_outcomes(self.twin_outcome_.users);
+    require_tiles(self.previous_tiles_, s.tiles(), "previous tiles");
+    for (const float x : self.state_) {
+      if (!std::isfinite(x)) corrupt("the RL state holds a non-finite value");
+    }
+    self.slot_ = slot;
+  }
+}
+
+template void DtecEnv::visit_state(bin::ArchiveWriter&, const DtecEnv&);
+template void DtecEnv::visit_state(bin::ArchiveReader&, DtecEnv&);
+
 void DtecEnv::save(std::ostream& out) const {
-  bin::write(out, kEnvMagic);
-  bin::write<std::int32_t>(out, params_.users());
-  bin::write<std::int32_t>(out, slot_);
-  const world::PhysicalWorld::State w = world_.state();
-  bin::write<std::int32_t>(out, w.slot);
-  bin::write_vector(out, w.gain);
-  bin::write_vector(out, w.drift.rate_level);
-  bin::write_vector(out, w.drift.rate_regime);
-  bin::write_vector(out, w.drift.cpu_level);
-  bin::write(out, w.drift.cpu_regime);
-  bin::write(out, w.fading);
-  bin::write(out, w.rate_drift);
-  bin::write(out, w.cpu_drift);
-  bin::write_vector(out, world_.feedback().channel_gain);
-  bin::write_vector(out, world_.feedback().rate_bias_fraction);
-  bin::write_vector(out, world_.feedback().cpu_bias_fraction);
-  const twin::DigitalTwin::State t = twin_.state();
-  bin::write<std::int32_t>(out, t.round_first_slot);
-  bin::write_vector(out, t.round_tiles);
-  bin::write_vector(out, t.rate_bias);
-  bin::write_vector(out, t.cpu_bias);
-  bin::write_vector(out, t.rate_sum);
-  bin::write_vector(out, t.cpu_sum);
-  bin::write<std::int32_t>(out, t.feedback_count);
-  save_fairness(out, physical_fairness_);
-  save_fairness(out, twin_fairness_);
-  bin::write_vector(out, allocation_.resolution);
-  bin::write_vector(out, allocation_.bandwidth_hz);
-  bin::write_vector(out, allocation_.cpu_hz);
-  bin::write_vector(out, physical_.users);
-  bin::write_vector(out, twin_outcome_.users);
-  bin::write_vector(out, previous_tiles_);
-  bin::write_vector(out, state_);
+  bin::ArchiveWriter archive(out, "checkpoint");
+  visit_state(archive, *this);
 }
 
 void DtecEnv::load(std::istream& in) {
-  if (bin::read<std::uint32_t>(in, "environment") != kEnvMagic) {
-    throw std::runtime_error("checkpoint: no environment state where one was expected");
-  }
-  const long long k = params_.users();
-  if (bin::read<std::int32_t>(in, "environment") != k) {
-    throw std::runtime_error("checkpoint: environment of another number of users");
-  }
-  const SystemConfig& s = params_.config;
-  const int per_round = s.slots_per_round;
-  const int slot = bin::read<std::int32_t>(in, "environment");
-  world::PhysicalWorld::State w;
-  w.slot = bin::read<std::int32_t>(in, "world");
-  w.gain = bin::read_vector<double>(in, "channel gains", k);
-  w.drift.rate_level = bin::read_vector<double>(in, "rate drift", k);
-  w.drift.rate_regime = bin::read_vector<double>(in, "rate drift", k);
-  w.drift.cpu_level = bin::read_vector<double>(in, "cpu drift", k);
-  w.drift.cpu_regime = bin::read<double>(in, "cpu drift");
-  w.fading = bin::read<Rng::State>(in, "fading stream");
-  w.rate_drift = bin::read<Rng::State>(in, "rate drift stream");
-  w.cpu_drift = bin::read<Rng::State>(in, "cpu drift stream");
-  world::Feedback feedback;
-  feedback.channel_gain = bin::read_vector<double>(in, "feedback", k);
-  feedback.rate_bias_fraction = bin::read_vector<double>(in, "feedback", k);
-  feedback.cpu_bias_fraction = bin::read_vector<double>(in, "feedback", k);
-  twin::DigitalTwin::State t;
-  t.round_first_slot = bin::read<std::int32_t>(in, "twin");
-  t.round_tiles = bin::read_vector<gaze::TileCounts>(in, "twin tiles", k * per_round);
-  t.rate_bias = bin::read_vector<double>(in, "twin biases", k);
-  t.cpu_bias = bin::read_vector<double>(in, "twin biases", k);
-  t.rate_sum = bin::read_vector<double>(in, "twin feedback", k);
-  t.cpu_sum = bin::read_vector<double>(in, "twin feedback", k);
-  t.feedback_count = bin::read<std::int32_t>(in, "twin");
-  // advance() draws slot t's world and round unless the run is over (slot
-  // = slots_available), when they stay at the last slot's.
-  const int available = world_.slots_available();
-  if (slot < 0 || slot > available) corrupt("slot outside the attention data");
-  const int drawn = std::min(slot, available - 1);
-  if (w.slot != drawn) corrupt("the world's slot does not match the environment's");
-  if (t.round_first_slot != drawn / per_round * per_round) {
-    corrupt("the twin's round does not match the slot");
-  }
-  if (t.feedback_count < 0 || t.feedback_count > per_round) {
-    corrupt("the twin's feedback count is out of range");
-  }
-  for (const auto* v : {&w.gain, &w.drift.rate_level, &w.drift.rate_regime, &w.drift.cpu_level,
-                        &feedback.channel_gain, &feedback.rate_bias_fraction,
-                        &feedback.cpu_bias_fraction, &t.rate_bias, &t.cpu_bias, &t.rate_sum,
-                        &t.cpu_sum}) {
-    require_finite(*v, "world or twin");
-  }
-  require_finite({w.drift.cpu_regime}, "world");
-  require_tiles(t.round_tiles, s.tiles(), "twin tiles");
-  world_.set_state(w);
-  world_.set_feedback(feedback);
-  twin_.set_state(t);
-  load_fairness(in, physical_fairness_, s);
-  load_fairness(in, twin_fairness_, s);
-  allocation_.resolution = bin::read_vector<std::array<double, 3>>(in, "allocation", k);
-  allocation_.bandwidth_hz = bin::read_vector<double>(in, "allocation", k);
-  allocation_.cpu_hz = bin::read_vector<double>(in, "allocation", k);
-  for (const auto& r : allocation_.resolution) require_finite({r[0], r[1], r[2]}, "allocation");
-  require_finite(allocation_.bandwidth_hz, "allocation");
-  require_finite(allocation_.cpu_hz, "allocation");
-  physical_.users = read_outcomes(in, k);
-  twin_outcome_.users = read_outcomes(in, k);
-  previous_tiles_ = bin::read_vector<gaze::TileCounts>(in, "tiles", k);
-  require_tiles(previous_tiles_, s.tiles(), "previous tiles");
-  state_ = bin::read_vector<float>(in, "state", state_dim_);
-  for (const float x : state_) {
-    if (!std::isfinite(x)) corrupt("the RL state holds a non-finite value");
-  }
-  slot_ = slot;
+  bin::ArchiveReader archive(in, "checkpoint");
+  visit_state(archive, *this);
 }
 
 }  // namespace dtec::env

@@ -6,16 +6,18 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include "binary_io.hpp"
 #include "dtec/replay/priority.hpp"
+#include "dtec/util/archive.hpp"
 
 namespace dtec::replay {
 
 namespace {
 constexpr std::array<char, 8> kMagic = {'d', 't', 'e', 'c', 'R', 'P', 'L', 'Y'};
 constexpr std::uint32_t kLayoutVersion = 1;
+constexpr std::string_view kContext = "replay checkpoint";
 
 const ReplayConfig& validated(const ReplayConfig& config) {
   config.validate();
@@ -166,60 +168,60 @@ void ReplayBuffer::update_priorities(std::span<const std::uint32_t> indices,
   }
 }
 
+template <class A, class Self>
+void ReplayBuffer::visit_state(A& a, Self& self) {
+  a.expect("magic", kMagic, [](const auto&) { return std::string("not a replay buffer section"); });
+  a.expect("layout version", kLayoutVersion);
+  const auto kind = static_cast<std::uint8_t>(self.config_.kind);
+  a.expect("replay kind", kind, [&](std::uint8_t got) {
+    return "written by replay kind " + std::to_string(got) + ", this buffer is " +
+           std::string(to_string(self.config_.kind));
+  });
+  // The leaves hold p^β1: with another β1 they would be wrong.
+  a.expect("priority exponent", self.config_.priority_exponent, [&](double got) {
+    return "written with priority exponent beta_1 = " + std::to_string(got) +
+           ", this buffer has " + std::to_string(self.config_.priority_exponent);
+  });
+  a.field("max priority", self.max_priority_);
+  if constexpr (A::kReading) {
+    if (!(self.max_priority_ > 0.0) || !std::isfinite(self.max_priority_))
+      a.fail("max priority is not finite and positive");
+  }
+  a.field("sample count", self.sample_calls_);
+  TransitionStore::visit_state(a, self.store_);
+  if (!self.prioritized()) return;
+
+  const std::size_t n = self.size();
+  if constexpr (A::kReading) {
+    std::vector<double> leaves(self.capacity(), 0.0);
+    a.items("priorities", std::span<double>(leaves).first(n));
+    for (std::size_t i = 0; i < n; ++i)
+      if (!(leaves[i] > 0.0) || !std::isfinite(leaves[i]))
+        a.fail("priority of slot " + std::to_string(i) + " is not finite and positive");
+    self.sum_.assign(leaves);
+    // Unused slots must not win the minimum.
+    std::fill(leaves.begin() + static_cast<std::ptrdiff_t>(n), leaves.end(),
+              std::numeric_limits<double>::infinity());
+    self.min_.assign(leaves);
+  } else {
+    a.items("priorities", self.sum_.leaves().first(n));
+  }
+}
+
+template void ReplayBuffer::visit_state(bin::ArchiveWriter&, const ReplayBuffer&);
+template void ReplayBuffer::visit_state(bin::ArchiveReader&, ReplayBuffer&);
+
 void ReplayBuffer::save(std::ostream& os) const {
-  binary::write_array(os, std::span<const char>(kMagic));
-  binary::write<std::uint32_t>(os, kLayoutVersion);
-  binary::write<std::uint8_t>(os, static_cast<std::uint8_t>(config_.kind));
-  binary::write<double>(os, config_.priority_exponent);
-  binary::write<double>(os, max_priority_);
-  binary::write<std::uint64_t>(os, sample_calls_);
-  store_.save(os);
-  if (prioritized()) binary::write_array(os, sum_.leaves().first(size()));
+  bin::ArchiveWriter archive(os, kContext);
+  visit_state(archive, *this);
 }
 
 void ReplayBuffer::load(std::istream& is) {
   // Load into a fresh buffer and move it in: all or nothing.
   ReplayBuffer fresh(config_, store_.state_dim(), store_.action_dim());
-  fresh.load_into_empty(is);
+  bin::ArchiveReader archive(is, kContext);
+  visit_state(archive, fresh);
   *this = std::move(fresh);
-}
-
-void ReplayBuffer::load_into_empty(std::istream& is) {
-  std::array<char, 8> magic{};
-  binary::read_array(is, std::span<char>(magic), "header");
-  if (magic != kMagic) throw std::runtime_error("replay checkpoint: not a replay buffer section");
-  const auto version = binary::read<std::uint32_t>(is, "header");
-  if (version != kLayoutVersion)
-    throw std::runtime_error("replay checkpoint: layout version " + std::to_string(version) +
-                             ", expected " + std::to_string(kLayoutVersion));
-  const auto kind = binary::read<std::uint8_t>(is, "header");
-  if (kind != static_cast<std::uint8_t>(config_.kind))
-    throw std::runtime_error("replay checkpoint: written by replay kind " + std::to_string(kind) +
-                             ", this buffer is " + std::string(to_string(config_.kind)));
-  // The leaves hold p^β1: with another β1 they would be wrong.
-  const auto beta1 = binary::read<double>(is, "header");
-  if (beta1 != config_.priority_exponent)
-    throw std::runtime_error("replay checkpoint: written with beta1 = " + std::to_string(beta1) +
-                             ", this buffer has " + std::to_string(config_.priority_exponent));
-  max_priority_ = binary::read<double>(is, "header");
-  if (!(max_priority_ > 0.0) || !std::isfinite(max_priority_))
-    throw std::runtime_error("replay checkpoint: max priority is not finite and positive");
-  sample_calls_ = binary::read<std::uint64_t>(is, "header");
-  store_.load(is);
-  if (!prioritized()) return;
-
-  const std::size_t n = size();
-  std::vector<double> leaves(capacity(), 0.0);
-  binary::read_array(is, std::span<double>(leaves).first(n), "priorities");
-  for (std::size_t i = 0; i < n; ++i)
-    if (!(leaves[i] > 0.0) || !std::isfinite(leaves[i]))
-      throw std::runtime_error("replay checkpoint: priority of slot " + std::to_string(i) +
-                               " is not finite and positive");
-  sum_.assign(leaves);
-  // Unused slots must not win the minimum.
-  std::fill(leaves.begin() + static_cast<std::ptrdiff_t>(n), leaves.end(),
-            std::numeric_limits<double>::infinity());
-  min_.assign(leaves);
 }
 
 }  // namespace dtec::replay

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "binary_io.hpp"
+#include "dtec/util/archive.hpp"
 
 namespace dtec::replay {
 
@@ -48,34 +48,32 @@ std::size_t TransitionStore::write(std::span<const float> state, std::span<const
   return slot;
 }
 
-void TransitionStore::save(std::ostream& os) const {
-  binary::write<std::uint64_t>(os, capacity_);
-  binary::write<std::uint64_t>(os, state_dim_);
-  binary::write<std::uint64_t>(os, action_dim_);
-  binary::write<std::uint64_t>(os, size_);
-  binary::write<std::uint64_t>(os, next_);
-  binary::write_array(os, std::span<const float>(data_).first(size_ * width_));
-  binary::write_array(os, std::span<const std::uint32_t>(replay_counts_).first(size_));
+template <class A, class Self>
+void TransitionStore::visit_state(A& a, Self& self) {
+  a.expect("transition capacity", std::uint64_t{self.capacity_});
+  a.expect("state_dim", std::uint64_t{self.state_dim_});
+  a.expect("action_dim", std::uint64_t{self.action_dim_});
+  std::uint64_t size = self.size_, next = self.next_;
+  a.field("transition count", size);
+  a.field("write index", next);
+  if constexpr (A::kReading) {
+    // A ring buffer fills slots 0, 1, ... in order, so until it is full the
+    // write index equals the size.
+    if (size > self.capacity_ || next >= self.capacity_ || (size < self.capacity_ && next != size))
+      a.fail("inconsistent transition count " + std::to_string(size) + " and write index " +
+             std::to_string(next) + " for capacity " + std::to_string(self.capacity_));
+  }
+  // Read straight into the preallocated rows: a copy would double the memory
+  // of a large buffer, and ReplayBuffer::load already loads into a fresh one.
+  a.items("transition rows", std::span(self.data_).first(size * self.width_));
+  a.items("replay counters", std::span(self.replay_counts_).first(size));
+  if constexpr (A::kReading) {
+    self.size_ = size;
+    self.next_ = next;
+  }
 }
 
-void TransitionStore::load(std::istream& is) {
-  binary::expect_u64(is, capacity_, "transition capacity");
-  binary::expect_u64(is, state_dim_, "state_dim");
-  binary::expect_u64(is, action_dim_, "action_dim");
-  const auto size = binary::read<std::uint64_t>(is, "transition count");
-  const auto next = binary::read<std::uint64_t>(is, "write index");
-  // A ring buffer fills slots 0, 1, ... in order, so until it is full the
-  // write index equals the size.
-  if (size > capacity_ || next >= capacity_ || (size < capacity_ && next != size))
-    throw std::runtime_error("replay checkpoint: inconsistent transition count " +
-                             std::to_string(size) + " and write index " + std::to_string(next) +
-                             " for capacity " + std::to_string(capacity_));
-  // Straight into the preallocated rows: a copy would double the memory of
-  // a large buffer, and ReplayBuffer::load already loads into a fresh one.
-  binary::read_array(is, std::span<float>(data_).first(size * width_), "transition rows");
-  binary::read_array(is, std::span<std::uint32_t>(replay_counts_).first(size), "replay counters");
-  size_ = size;
-  next_ = next;
-}
+template void TransitionStore::visit_state(bin::ArchiveWriter&, const TransitionStore&);
+template void TransitionStore::visit_state(bin::ArchiveReader&, TransitionStore&);
 
 }  // namespace dtec::replay

@@ -112,6 +112,11 @@ public:
   void save(std::ostream& out) const;
   void load(std::istream& in);
 
+  /// That state as checkpoint fields (util/archive.hpp), for save() and
+  /// load(). `Self` is DdpgAgent or const DdpgAgent.
+  template <class A, class Self>
+  static void visit_state(A& archive, Self& self);
+
 private:
   /// What a DivergenceError says when `seen_as` ("the critic loss at update
   /// 7") is not finite: the first non-finite gradient, moment, weight or

@@ -84,6 +84,12 @@ public:
   void save(std::ostream& out) const;
   void load(std::istream& in);
 
+  /// That state as checkpoint fields (util/archive.hpp), for save() and
+  /// load(): each field once, with its checks on reading. `Self` is DtecEnv
+  /// or const DtecEnv.
+  template <class A, class Self>
+  static void visit_state(A& archive, Self& self);
+
 private:
   void advance();
   void write_state();

@@ -1,7 +1,7 @@
 #pragma once
-/// Binary save/load of nets and Adam state for checkpoints.
+/// Nets and Adam state in the checkpoint format (util/archive.hpp).
 ///
-/// Format (all integers and scalars little-endian, whatever the host):
+/// Layout (integers and scalars little-endian):
 ///   net:  "DTECMLP\0", u32 version (1), u32 sizeof(Scalar), u32 output
 ///         activation, u32 count of layer sizes, u64 × count sizes, then per
 ///         layer W (column-major) and b.
@@ -14,11 +14,37 @@
 /// stream); the object is left unchanged on any error.
 #include <istream>
 #include <ostream>
+#include <string_view>
+#include <type_traits>
 
 #include "dtec/nn/adam.hpp"
 #include "dtec/nn/mlp.hpp"
 
 namespace dtec::nn {
+
+namespace detail {
+template <class T>
+inline constexpr bool kIsMlp = false;
+template <class S>
+inline constexpr bool kIsMlp<BasicMlp<S>> = true;
+template <class T>
+inline constexpr bool kIsAdam = false;
+template <class S>
+inline constexpr bool kIsAdam<BasicAdam<S>> = true;
+}  // namespace detail
+
+/// A net's state as checkpoint fields, for the state of a component that
+/// holds nets: with a bin::ArchiveWriter and a const net, written; with a
+/// bin::ArchiveReader and a net, read, checked and committed only once all
+/// of it arrived. `name` ("actor") names the net in messages.
+template <class A, class Net>
+  requires detail::kIsMlp<std::remove_const_t<Net>>
+void visit_state(A& archive, std::string_view name, Net& net);
+
+/// The same for Adam's step count and moments.
+template <class A, class Optimizer>
+  requires detail::kIsAdam<std::remove_const_t<Optimizer>>
+void visit_state(A& archive, std::string_view name, Optimizer& adam);
 
 /// Writes `net`'s shape and parameters. Throws std::runtime_error if the
 /// stream fails.

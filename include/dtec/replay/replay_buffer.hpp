@@ -81,17 +81,23 @@ public:
   std::uint64_t sample_calls() const { return sample_calls_; }
 
   /// Writes the full state (rows, size, write index, counters, tree leaves,
-  /// max priority, sample count) in a little-endian binary layout.
+  /// max priority, sample count) in the checkpoint format (util/archive.hpp).
   void save(std::ostream& os) const;
   /// Restores what save() wrote. std::runtime_error when the stream is short
   /// or was written with another kind, β1, capacity or dimensions; this
   /// buffer is unchanged then.
   void load(std::istream& is);
 
+  /// The state as checkpoint fields, for save() and load() and for the
+  /// state of a component that holds a buffer. Reads in place: a stream that
+  /// fails part-way leaves the buffer unusable (load() is all-or-nothing).
+  /// `Self` is ReplayBuffer or const ReplayBuffer.
+  template <class A, class Self>
+  static void visit_state(A& archive, Self& self);
+
 private:
   bool prioritized() const { return config_.kind != ReplayKind::kUniform; }
   void set_priority(std::size_t slot, double priority);
-  void load_into_empty(std::istream& is);
 
   ReplayConfig config_;
   TransitionStore store_;

@@ -2,7 +2,6 @@
 /// Ring buffer of transitions in one preallocated row-major float matrix.
 #include <cstddef>
 #include <cstdint>
-#include <iosfwd>
 #include <span>
 #include <vector>
 
@@ -64,15 +63,15 @@ public:
     if (replay_counts_[i] != UINT32_MAX) ++replay_counts_[i];
   }
 
-  /// Writes size, write index, the first size() rows and counters,
-  /// little-endian.
-  void save(std::ostream& os) const;
-  /// Reads what save() wrote; std::runtime_error when the stream is short or
-  /// its capacity or dimensions differ from this store's. A mismatch in the
-  /// header changes nothing; a stream that ends inside the rows leaves the
-  /// size as it was but the rows' contents unspecified (ReplayBuffer::load is
-  /// all-or-nothing).
-  void load(std::istream& is);
+  /// The checkpoint state (util/archive.hpp): capacity and dimensions
+  /// (checked), size, write index, the first size() rows and counters. On
+  /// reading, std::runtime_error when the stream is short or its capacity or
+  /// dimensions differ from this store's; a mismatch in the header changes
+  /// nothing, a stream that ends inside the rows leaves the size as it was
+  /// but the rows' contents unspecified (ReplayBuffer::load is
+  /// all-or-nothing). `Self` is TransitionStore or const TransitionStore.
+  template <class A, class Self>
+  static void visit_state(A& archive, Self& self);
 
 private:
   std::size_t capacity_;
