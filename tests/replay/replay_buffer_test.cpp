@@ -51,9 +51,8 @@ std::vector<double> expected_probabilities(double priority_exponent, double prio
   const auto td = hand_built_td_errors();
   std::vector<double> p(kSlots);
   double total = 0.0;
-  for (int i = 0; i < kSlots; ++i) {
+  for (int i = 0; i < kSlots; ++i)
     total += p[i] = std::pow(std::abs(double{td[i]}) + priority_epsilon, priority_exponent);
-  }
   for (double& x : p) x /= total;
   return p;
 }
