@@ -27,6 +27,15 @@ void check(bool ok, const Config& c, const std::string& what) {
 std::string_view to_string(FairnessHorizon h) { return kHorizonChoices.at(static_cast<int>(h)); }
 std::string_view to_string(NoiseMode m) { return kNoiseChoices.at(static_cast<int>(m)); }
 std::string_view to_string(GazeSource s) { return kGazeSourceChoices.at(static_cast<int>(s)); }
+std::string_view to_string(Neighbourhood n) {
+  return kNeighbourhoodChoices.at(static_cast<int>(n));
+}
+std::string_view to_string(AttentionPrediction p) {
+  return kAttentionPredictionChoices.at(static_cast<int>(p));
+}
+std::string_view to_string(BiasEstimator e) {
+  return kBiasEstimatorChoices.at(static_cast<int>(e));
+}
 std::string_view to_string(RewardSource s) {
   return kRewardSourceChoices.at(static_cast<int>(s));
 }

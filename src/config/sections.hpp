@@ -14,6 +14,9 @@ inline const Choices kHorizonChoices{"run", "window", "round"};
 inline const Choices kNoiseChoices{"total", "psd"};
 inline const Choices kGazeSourceChoices{"synthetic", "dataset", "cache"};
 inline const Choices kRewardSourceChoices{"twin", "physical"};
+inline const Choices kNeighbourhoodChoices{"chebyshev", "manhattan"};
+inline const Choices kAttentionPredictionChoices{"perfect", "lag"};
+inline const Choices kBiasEstimatorChoices{"previous_round", "none"};
 
 // One description per section: the single place that names a key, its help
 // text (symbol and unit) and its range. Reading and writing both use it.
@@ -68,7 +71,7 @@ void describe_gaze(V& v, S& c) {
   v.field("fov_lon_deg", c.fov_lon_deg, "FoV width (deg)", Range{0, 360, true, false});
   v.field("fov_lat_deg", c.fov_lat_deg, "FoV height (deg)", Range{0, 180, true, false});
   v.field("neighbourhood", c.neighbourhood, "chebyshev | manhattan (level-2 tiles)",
-          Choices{"chebyshev", "manhattan"});
+          kNeighbourhoodChoices);
   v.field("neighbourhood_radius", c.neighbourhood_radius, "level-2 radius (tiles)", Range{0, 64});
   v.field("synthetic_seed", c.synthetic_seed,
           "seed of the synthetic data set (the run seed only picks its files)", Range{0, 9.007e15});
@@ -120,11 +123,11 @@ void describe_world(V& v, S& c) {
 template <class V, class S>
 void describe_twin(V& v, S& c) {
   v.field("attention_prediction", c.attention_prediction, "perfect | lag",
-          Choices{"perfect", "lag"});
+          kAttentionPredictionChoices);
   v.field("attention_lag_slots", c.attention_lag_slots, "lag of the \"lag\" predictor (slots)",
           Range{1, 1e6});
   v.field("bias_estimator", c.bias_estimator, "previous_round | none",
-          Choices{"previous_round", "none"});
+          kBiasEstimatorChoices);
   v.field("channel_gain_estimate", c.channel_gain_estimate, "twin's h_k (E[h] = 1)", kPositive);
 }
 

@@ -69,15 +69,7 @@ TilingParams tiling_params(const Config& config) {
   p.frames_per_gop = config.system.frames_per_gop;
   p.fov_lon_deg = config.gaze.fov_lon_deg;
   p.fov_lat_deg = config.gaze.fov_lat_deg;
-  if (config.gaze.neighbourhood == "chebyshev") {
-    p.manhattan = false;
-  } else if (config.gaze.neighbourhood == "manhattan") {
-    p.manhattan = true;
-  } else {
-    throw InputError(config.source_name +
-                     ": gaze.neighbourhood: expected \"chebyshev\" or \"manhattan\", got \"" +
-                     config.gaze.neighbourhood + "\"");
-  }
+  p.manhattan = config.gaze.neighbourhood == Neighbourhood::kManhattan;
   p.neighbourhood_radius = config.gaze.neighbourhood_radius;
   validate_tiling(p);
   return p;

@@ -30,7 +30,7 @@ void DigitalTwin::begin_round(int round, const world::PhysicalWorld& world) {
   const int per_round = params_.config.slots_per_round;
   round_first_slot_ = round * per_round;
   // Users' DT update: the round's attention data.
-  const int lag = config_.attention_prediction == "lag" ? config_.attention_lag_slots : 0;
+  const int lag = config_.attention_prediction == AttentionPrediction::kLag ? config_.attention_lag_slots : 0;
   for (int i = 0; i < per_round; ++i) {
     const int slot = std::min(round_first_slot_ + i, world.slots_available() - 1);
     const int source = std::max(0, slot - lag);
@@ -39,7 +39,7 @@ void DigitalTwin::begin_round(int round, const world::PhysicalWorld& world) {
     }
   }
   // DTEC update: bias estimates are the previous round's mean feedback.
-  if (config_.bias_estimator == "previous_round" && feedback_count_ > 0) {
+  if (config_.bias_estimator == BiasEstimator::kPreviousRound && feedback_count_ > 0) {
     for (int k = 0; k < users; ++k) {
       rate_bias_[k] = rate_sum_[k] / feedback_count_;
       cpu_bias_[k] = cpu_sum_[k] / feedback_count_;

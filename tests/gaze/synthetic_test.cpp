@@ -211,7 +211,7 @@ TEST(SyntheticDistribution, DefaultChebyshevMatchesTableIII) {
 
 TEST(SyntheticDistribution, ManhattanForComparison) {
   Config c = default_config();
-  c.gaze.neighbourhood = "manhattan";
+  c.gaze.neighbourhood = Neighbourhood::kManhattan;
   const Stats s = stats_of(build_synthetic_trace(c, 4, 5000, 2018, 1));
   print("manhattan r=1", s);
   EXPECT_GE(s.mean[2], 1.0);  // the level-3 tiles do not depend on the metric
@@ -221,12 +221,12 @@ TEST(SyntheticDistribution, ManhattanForComparison) {
 TEST(SyntheticDistribution, RadiusTwoForComparison) {
   // docs/gaze.md quotes these; radius 2 overshoots Table III's level-2 range
   // under Chebyshev (most GoPs have 13–15 tiles at level 2).
-  for (const char* metric : {"chebyshev", "manhattan"}) {
+  for (const Neighbourhood metric : {Neighbourhood::kChebyshev, Neighbourhood::kManhattan}) {
     Config c = default_config();
     c.gaze.neighbourhood = metric;
     c.gaze.neighbourhood_radius = 2;
     const Stats s = stats_of(build_synthetic_trace(c, 4, 5000, 2018, 1));
-    print(metric[0] == 'c' ? "chebyshev r=2" : "manhattan r=2", s);
+    print(metric == Neighbourhood::kChebyshev ? "chebyshev r=2" : "manhattan r=2", s);
     EXPECT_GT(s.mean[1], 8.0);
   }
 }

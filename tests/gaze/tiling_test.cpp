@@ -228,7 +228,7 @@ TEST(Tiling, ParamsFromConfig) {
   c.system.frames_per_gop = 8;
   c.gaze.fov_lon_deg = 90;
   c.gaze.fov_lat_deg = 80;
-  c.gaze.neighbourhood = "manhattan";
+  c.gaze.neighbourhood = Neighbourhood::kManhattan;
   c.gaze.neighbourhood_radius = 2;
   const TilingParams p = tiling_params(c);
   EXPECT_EQ(p.tile_rows, 3);
@@ -239,8 +239,6 @@ TEST(Tiling, ParamsFromConfig) {
   EXPECT_TRUE(p.manhattan);
   EXPECT_EQ(p.neighbourhood_radius, 2);
   EXPECT_EQ(tiling_params(default_config()), TilingParams{});
-  c.gaze.neighbourhood = "hexagonal";
-  EXPECT_THROW(tiling_params(c), InputError);
 }
 
 TEST(Tiling, InvalidParamsAreRejected) {

@@ -62,7 +62,7 @@ TEST(BuildTrace, SyntheticInMemoryEqualsWrittenDataSet) {
   EXPECT_EQ(in_memory.counts, from_files.counts);
   // And with another tiling (Manhattan, radius 2, F = 7).
   Config m = c;
-  m.gaze.neighbourhood = "manhattan";
+  m.gaze.neighbourhood = Neighbourhood::kManhattan;
   m.gaze.neighbourhood_radius = 2;
   m.system.frames_per_gop = 7;
   EXPECT_EQ(build_synthetic_trace(m, 2, 300, 2018, 3).counts,

@@ -13,7 +13,7 @@ TEST(Twin, PerfectAndLaggedAttention) {
   const model::SystemParams p(c.system);
   world::PhysicalWorld w(p, c.world, test::table3_trace(4, 100), 1);
   DigitalTwin perfect(p, c.twin);
-  c.twin.attention_prediction = "lag";
+  c.twin.attention_prediction = AttentionPrediction::kLag;
   c.twin.attention_lag_slots = 3;
   DigitalTwin lagged(p, c.twin);
   perfect.begin_round(2, w);
@@ -54,7 +54,7 @@ TEST(Twin, BiasEstimateIsThePreviousRoundsMeanFeedback) {
   EXPECT_NEAR(twin.rate_bias_estimate(1), rate_sum / 10, 1e-15);
   EXPECT_NEAR(twin.cpu_bias_estimate(1), cpu_sum / 10, 1e-15);
 
-  c.twin.bias_estimator = "none";
+  c.twin.bias_estimator = BiasEstimator::kNone;
   DigitalTwin blind(p, c.twin);
   blind.record_feedback(w.feedback());
   blind.begin_round(1, w);

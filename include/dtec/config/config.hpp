@@ -20,6 +20,12 @@ enum class FairnessHorizon { kRun, kWindow, kRound };
 enum class NoiseMode { kTotal, kPsd };
 /// Where the gaze data comes from (docs/gaze.md).
 enum class GazeSource { kSynthetic, kDataset, kCache };
+/// Which tiles around a gaze tile get level 2 (docs/gaze.md).
+enum class Neighbourhood { kChebyshev, kManhattan };
+/// How the user's DT predicts the attention data N_{k,a} (docs/model.md).
+enum class AttentionPrediction { kPerfect, kLag };
+/// How the DTEC estimates the rate and CPU biases (docs/model.md).
+enum class BiasEstimator { kPreviousRound, kNone };
 
 /// The physical system: Table II and Section IV-A.
 struct SystemConfig {
@@ -67,7 +73,7 @@ struct GazeConfig {
   std::string cache_file;               ///< for kCache: file written by `dtec gaze build`
   double fov_lon_deg = 100;             ///< FoV width, centred on the head direction
   double fov_lat_deg = 100;             ///< FoV height
-  std::string neighbourhood = "chebyshev";  ///< chebyshev | manhattan
+  Neighbourhood neighbourhood = Neighbourhood::kChebyshev;  ///< chebyshev | manhattan
   int neighbourhood_radius = 1;         ///< tiles at distance ≤ radius of a gaze tile get level 2
   std::uint64_t synthetic_seed = 2018;  ///< seed of the synthetic data set (fixed, like a real one)
   int synthetic_viewers = 45;           ///< pool size of the in-memory synthetic data set
@@ -103,9 +109,9 @@ struct WorldConfig {
 
 /// The digital twins (docs/model.md).
 struct TwinConfig {
-  std::string attention_prediction = "perfect";  ///< perfect | lag
+  AttentionPrediction attention_prediction = AttentionPrediction::kPerfect;  ///< perfect | lag
   int attention_lag_slots = 1;           ///< for "lag": the twin sees N_{k,a}(t − lag)
-  std::string bias_estimator = "previous_round";  ///< previous_round | none
+  BiasEstimator bias_estimator = BiasEstimator::kPreviousRound;  ///< previous_round | none
   double channel_gain_estimate = 1.0;    ///< twin's h_k: E[h] = 1 for Rayleigh power gain
 };
 
@@ -159,5 +165,8 @@ std::string to_toml(const Config& config);
 std::string_view to_string(FairnessHorizon h);
 std::string_view to_string(NoiseMode m);
 std::string_view to_string(GazeSource s);
+std::string_view to_string(Neighbourhood n);
+std::string_view to_string(AttentionPrediction p);
+std::string_view to_string(BiasEstimator e);
 
 }  // namespace dtec
