@@ -139,7 +139,7 @@ void run_command(const RunArgs& a, const char* algorithm_flag) {
   }
   if (row.training == policy::Training::kOffline) {
     spdlog::info("{}: offline training on {} rounds of twin data, then frozen",
-                 a.algorithm, config.agent.profile(spec.profile).offline_rounds);
+                 a.algorithm, config.agent.profile(spec.profile).learner.offline_rounds);
   }
   spdlog::info("{}: {} rounds of {} slots, {} users, seed {}", a.algorithm, a.rounds,
                config.system.slots_per_round, config.system.users, spec.seed);

@@ -23,6 +23,7 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const AgentConfig& 
                              int state_dim, int action_dim, std::uint64_t seed)
     : name_(info.name),
       offline_(info.training == policy::Training::kOffline),
+      learner_(config.learner),
       agent_(config, replay_of(info), state_dim, action_dim, seed),
       state_(static_cast<std::size_t>(state_dim)),
       action_(static_cast<std::size_t>(action_dim)) {}
@@ -41,9 +42,9 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
   const env::StepResult r = env.step(action_);
   // Rounds end by truncation: never a terminal state, always bootstrap.
   const double reward =
-      agent_.config().reward_source == "physical" ? r.info->physical_reward : r.reward;
+      learner_.reward_source == RewardSource::kPhysical ? r.info->physical_reward : r.reward;
   agent_.store(state_, action_, reward, r.state, r.terminated);
-  for (int i = 0; i < agent_.config().train_freq; ++i) {
+  for (int i = 0; i < learner_.gradient_steps; ++i) {
     const agent::UpdateStats u = agent_.update();
     if (u.updated) {
       stats_.critic_loss += u.critic_loss;
@@ -67,7 +68,7 @@ void LearnerPolicy::prepare(const Config& config,
                             std::shared_ptr<const gaze::AttentionTrace> trace,
                             std::uint64_t seed) {
   if (!offline_) return;
-  const int rounds = agent_.config().offline_rounds;
+  const int rounds = learner_.offline_rounds;
   const long long slots = static_cast<long long>(rounds) * config.system.slots_per_round;
   if (trace->slots < slots) {
     throw InputError("agent.offline_rounds = " + std::to_string(rounds) +
@@ -127,8 +128,8 @@ namespace {
 /// number of stored rows, and the trees' unused leaves are zeros.
 AgentConfig sized_agent(const Config& config, const policy::PolicyOptions& options) {
   AgentConfig a = config.agent.profile(options.profile);
-  if (options.max_transitions > 0 && options.max_transitions < a.buffer_size) {
-    a.buffer_size = static_cast<int>(options.max_transitions);
+  if (options.max_transitions > 0 && options.max_transitions < a.replay.capacity) {
+    a.replay.capacity = static_cast<int>(options.max_transitions);
   }
   return a;
 }

@@ -11,7 +11,7 @@ long long transitions_stored(std::string_view name, const Config& config,
   const policy::PolicyInfo& row = policy_info(name);
   if (row.training == Training::kNone) return 0;
   const long long learning_rounds =
-      row.training == Training::kOffline ? config.agent.profile(profile).offline_rounds : rounds;
+      row.training == Training::kOffline ? config.agent.profile(profile).learner.offline_rounds : rounds;
   return learning_rounds * config.system.slots_per_round;
 }
 
@@ -30,7 +30,7 @@ std::unique_ptr<policy::Policy> make_policy(std::string_view name, const Config&
 int rounds_of_data(std::string_view name, const Config& config, const std::string& profile,
                    int rounds) {
   if (policy_info(name).training == Training::kOffline) {
-    return std::max(rounds, config.agent.profile(profile).offline_rounds);
+    return std::max(rounds, config.agent.profile(profile).learner.offline_rounds);
   }
   return rounds;
 }

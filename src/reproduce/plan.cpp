@@ -72,7 +72,7 @@ double run_cost(const std::string& algorithm, const Config& c, const std::string
                 int rounds) {
   const policy::PolicyInfo& row = experiment::policy_info(algorithm);
   double r = rounds;
-  if (row.training == policy::Training::kOffline) r += c.agent.profile(agent_profile).offline_rounds;
+  if (row.training == policy::Training::kOffline) r += c.agent.profile(agent_profile).learner.offline_rounds;
   return r * row.round_cost(c.system.users);
 }
 

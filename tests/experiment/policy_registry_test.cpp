@@ -102,7 +102,7 @@ TEST(PolicyRegistry, TheRowsSayWhatEachAlgorithmIs) {
 
 TEST(PolicyRegistry, WhatARunNeedsFollowsTheRow) {
   Config c = default_config();
-  c.agent.paper.offline_rounds = 30;
+  c.agent.paper.learner.offline_rounds = 30;
   const int slots = c.system.slots_per_round;
   EXPECT_EQ(transitions_stored("fper-cddpg", c, "paper", 10), 10LL * slots);
   EXPECT_EQ(transitions_stored("ddpg", c, "paper", 10), 30LL * slots);

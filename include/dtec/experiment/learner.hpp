@@ -56,6 +56,7 @@ private:
 
   std::string name_;
   bool offline_;
+  LearnerConfig learner_;
   agent::DdpgAgent agent_;
   bool training_ = true;
   std::vector<float> state_, action_;
