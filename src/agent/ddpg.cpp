@@ -115,7 +115,8 @@ DdpgAgent::DdpgAgent(const DdpgConfig& config, const replay::ReplayConfig& buffe
       actor_opt_(actor_, adam_config(config.actor_learning_rate, config)),
       critic_opt_(critic_, adam_config(config.critic_learning_rate, config)),
       replay_(buffer, static_cast<std::size_t>(state_dim), static_cast<std::size_t>(action_dim)),
-      rng_(make_rng(seed, RngStream::kAgent)),
+      exploration_rng_(make_rng(seed, RngStream::kAgent)),
+      replay_rng_(make_rng(seed, RngStream::kReplay)),
       buf_(actor_, critic_, config.batch_size, state_dim, action_dim) {
   Rng init = make_rng(seed, RngStream::kPolicy);
   actor_.initialize(init);
@@ -142,12 +143,12 @@ double DdpgAgent::noise_std() const {
 void DdpgAgent::explore(std::span<const float> state, std::span<float> action) {
   if (replay_.size() < static_cast<std::size_t>(config_.learning_starts)) {
     // Warm-up: uniform random actions fill the buffer before learning starts.
-    for (float& a : action) a = static_cast<float>(rng_.uniform(-1.0, 1.0));
+    for (float& a : action) a = static_cast<float>(exploration_rng_.uniform(-1.0, 1.0));
   } else {
     act(state, action);
     const double sigma = noise_std();
     for (float& a : action) {
-      a = static_cast<float>(std::clamp(a + sigma * rng_.normal(), -1.0, 1.0));
+      a = static_cast<float>(std::clamp(a + sigma * exploration_rng_.normal(), -1.0, 1.0));
     }
   }
   ++steps_;
@@ -172,7 +173,7 @@ UpdateStats DdpgAgent::update() {
   const int b = config_.batch_size;
   const int s = state_dim_, a = action_dim_;
   replay::SampleBatch& batch = buf_.batch;
-  replay_.sample(static_cast<std::size_t>(b), rng_, batch);
+  replay_.sample(static_cast<std::size_t>(b), replay_rng_, batch);
   const ConstMap states(batch.states.data(), s, b);
   const ConstMap actions(batch.actions.data(), a, b);
   const ConstMap next_states(batch.next_states.data(), s, b);
@@ -300,12 +301,14 @@ void DdpgAgent::visit_state(A& a, Self& self) {
   nn::visit_state(a, "actor optimiser", self.actor_opt_);
   nn::visit_state(a, "critic optimiser", self.critic_opt_);
   replay::ReplayBuffer::visit_state(a, self.replay_);
-  Rng::State rng = self.rng_.state();
-  a.field("random stream", rng);
+  Rng::State exploration = self.exploration_rng_.state(), sampling = self.replay_rng_.state();
+  a.field("exploration stream", exploration);
+  a.field("replay sampling stream", sampling);
   a.field("steps", self.steps_);
   a.field("updates", self.updates_);
   if constexpr (A::kReading) {
-    self.rng_.set_state(rng);
+    self.exploration_rng_.set_state(exploration);
+    self.replay_rng_.set_state(sampling);
     // A written state was finite (training stops on the first non-finite
     // value, before any checkpoint); one that is not did not come from us.
     if (!nn::all_finite(self.actor_) || !nn::all_finite(self.critic_) ||

@@ -32,9 +32,10 @@ std::unique_ptr<agent::DdpgAgent> make_update_ready_agent(const AgentConfig& con
                                                           std::uint64_t seed) {
   const int s_dim = dtec_state_dim(users), a_dim = dtec_action_dim(users);
   auto agent = std::make_unique<agent::DdpgAgent>(config, kind, s_dim, a_dim, seed);
-  // The data stream is separate from the agent's own streams (kPolicy for
-  // the networks, kAgent for exploration and sampling).
-  Rng rng = make_rng(seed, RngStream::kGazeSynthesis);
+  // The data has a stream of its own, apart from the agent's (kPolicy for
+  // the networks, kAgent for exploration, kReplay for sampling) and from
+  // the gaze synthesis that a run with this seed would use.
+  Rng rng = make_rng(seed, RngStream::kSyntheticTransitions);
   std::vector<float> s(static_cast<std::size_t>(s_dim)), a(static_cast<std::size_t>(a_dim)),
       s2(static_cast<std::size_t>(s_dim));
   auto fill = [&rng](std::vector<float>& v) {

@@ -127,6 +127,42 @@ TEST(Ddpg, ExplorationNoiseSchedule) {
   }
 }
 
+// Exploration and replay sampling draw from separate streams: training (and
+// so sampling, which draws a replay-dependent number of numbers) must not
+// move the exploration noise. The noise of a step is explore − act on the
+// same state, so one agent that trains and one that never does see the
+// same noise sequence even though their actors differ.
+TEST(Ddpg, ExplorationNoiseDoesNotDependOnReplaySampling) {
+  AgentConfig c = small_config();
+  c.ddpg.learning_starts = 20;
+  c.ddpg.noise_std_start = c.ddpg.noise_std_end = 0.05;  // far from the clamp at ±1
+  for (const auto kind : {replay::ReplayKind::kUniform, replay::ReplayKind::kFreshness}) {
+    DdpgAgent trains(c, kind, 1, 1, 5), frozen(c, kind, 1, 1, 5);
+    Rng env(11);
+    std::vector<float> s(1), greedy(1), a(1), s2(1);
+    int compared = 0;
+    for (int t = 0; t < 300; ++t) {
+      s[0] = static_cast<float>(env.uniform(-1, 1));
+      s2[0] = static_cast<float>(env.uniform(-1, 1));
+      trains.act(s, greedy);
+      trains.explore(s, a);
+      const float noise_trains = a[0] - greedy[0];
+      trains.store(s, a, -(a[0] - s[0]) * (a[0] - s[0]), s2, false);
+      trains.update();
+      frozen.act(s, greedy);
+      frozen.explore(s, a);
+      const float noise_frozen = a[0] - greedy[0];
+      frozen.store(s, a, 0.0, s2, false);  // stored, never sampled
+      if (t >= c.ddpg.learning_starts) {  // past the uniform warm-up actions
+        ASSERT_NEAR(noise_trains, noise_frozen, 1e-5f) << "step " << t;
+        ++compared;
+      }
+    }
+    EXPECT_GT(trains.updates(), 200u);
+    EXPECT_EQ(compared, 280);
+  }
+}
+
 }  // namespace
 }  // namespace dtec::agent
 

@@ -128,7 +128,11 @@ private:
   nn::Mlp actor_, critic_, target_actor_, target_critic_;
   nn::Adam actor_opt_, critic_opt_;
   replay::ReplayBuffer replay_;
-  Rng rng_;
+  // Two streams, so that the replay's sampling (uniform or prioritised, and
+  // how many draws a batch takes) never shifts the exploration noise: CDDPG,
+  // PER- and FPER-CDDPG of one seed explore with the same draws.
+  Rng exploration_rng_;  ///< warm-up actions and Gaussian noise (RngStream::kAgent)
+  Rng replay_rng_;       ///< mini-batch sampling (RngStream::kReplay)
   TrainingBuffers buf_;
   std::uint64_t steps_ = 0, updates_ = 0;
 };

@@ -10,7 +10,7 @@
 namespace dtec::experiment {
 
 /// Checkpoint format version this build writes and reads.
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: the agent keeps two random streams
 
 /// The file's bytes: magic, version, payload size, payload and its FNV-1a
 /// checksum.

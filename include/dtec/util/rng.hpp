@@ -86,8 +86,9 @@ enum class RngStream : std::uint64_t {
   kGazeSynthesis = 5,
   kTwinPrediction = 6,
   kPolicy = 7,
-  kAgent = 8,
-  kReplay = 9,
+  kAgent = 8,   ///< exploration: warm-up actions and action noise
+  kReplay = 9,  ///< replay mini-batch sampling
+  kSyntheticTransitions = 10,  ///< the made-up transitions that fill a timed agent's replay
 };
 
 inline Rng make_rng(std::uint64_t seed, RngStream stream) {
