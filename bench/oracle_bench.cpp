@@ -10,6 +10,7 @@
 #include "dtec/env/dtec_env.hpp"
 #include "dtec/model/system.hpp"
 #include "dtec/oracle/oracle.hpp"
+#include "dtec/oracle/risk_planner.hpp"
 #include "dtec/util/rng.hpp"
 
 namespace {
@@ -51,5 +52,49 @@ void BM_Oracle_Decide(benchmark::State& state) {
   state.counters["proven"] = proven / decisions;
 }
 BENCHMARK(BM_Oracle_Decide)->Arg(4)->Arg(16)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+namespace {
+
+// The expected-reward controllers (docs/oracle.md): dt-opt's decision, the
+// deployable one (goal: ≤ 200 µs at K = 4, ≤ 2 ms at K = 16 on one core),
+// and the causal bound's, measured like the oracle's above.
+template <class P>
+void BM_RiskPolicy_Decide(benchmark::State& state) {
+  const int users = static_cast<int>(state.range(0));
+  const int slots = 4000;
+  const dtec::Config c = dtec::bench::config_for(users);
+  dtec::env::DtecEnv env(c, dtec::bench::trace_for(users, slots));
+  env.reset(1);
+  P policy(c);
+  dtec::model::Allocation a(users);
+  const auto warm_up = [&] {
+    for (int s = 0; s < 200; ++s) {
+      policy.decide(env, a);
+      env.step_allocation(a);
+    }
+  };
+  warm_up();
+  double solves = 0, decisions = 0;
+  for (auto _ : state) {
+    policy.decide(env, a);
+    benchmark::DoNotOptimize(a.bandwidth_hz.data());
+    state.PauseTiming();
+    solves += policy.stats().solves;
+    decisions += 1;
+    env.step_allocation(a);
+    if (env.slot() + 1 >= slots) {
+      env.reset(1);
+      warm_up();
+    }
+    state.ResumeTiming();
+  }
+  state.counters["solves_per_slot"] = solves / decisions;
+}
+BENCHMARK(BM_RiskPolicy_Decide<dtec::oracle::DtOptPolicy>)
+    ->Name("BM_DtOpt_Decide")->Arg(4)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RiskPolicy_Decide<dtec::oracle::CausalPolicy>)
+    ->Name("BM_Causal_Decide")->Arg(4)->Arg(16)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

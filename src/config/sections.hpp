@@ -137,6 +137,8 @@ void describe_baseline(V& v, S& c) {
           Range{0, 1, true, false});
   v.field("adaptive_margin", c.adaptive_margin,
           "avg baseline: twin latency <= (1 - margin) T_th", Range{0, 1, false, true});
+  v.field("dt_opt_miss_risk", c.dt_opt_miss_risk,
+          "dt-opt: planned miss probability per user and slot", Range{0, 1, true, true});
 }
 
 // A profile's keys, mapped to the parts that own them (agent_config.hpp):

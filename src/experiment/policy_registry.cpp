@@ -7,6 +7,7 @@
 #include "dtec/baseline/two_k_average.hpp"
 #include "dtec/experiment/learner.hpp"
 #include "dtec/oracle/oracle.hpp"
+#include "dtec/oracle/risk_planner.hpp"
 #include "dtec/policy/names.hpp"
 #include "dtec/util/error.hpp"
 
@@ -23,6 +24,10 @@ double learner_round(double users) { return 1.0 + users / 16.0; }
 double rule_round(double) { return 0.005; }
 /// The oracle's round: a convex solve per user and slot, coupled by the budgets.
 double oracle_round(double users) { return 0.02 * std::pow(users / 4.0, 1.5); }
+/// dt-opt's round: one solve per searched risk (6) and slot.
+double dt_opt_round(double users) { return 6 * oracle_round(users); }
+/// The causal bound's round: the common risks, then every risk per user.
+double causal_round(double users) { return (6 + 5 * users) * oracle_round(users); }
 
 /// The full-knowledge per-slot upper bound (docs/oracle.md).
 std::unique_ptr<policy::Policy> make_oracle(const PolicyInfo&, const Config& config,
@@ -56,6 +61,11 @@ std::deque<PolicyInfo> builtin_policies() {
        .deployable = true, .in_paper = true, .round_cost = rule_round},
       {.name = policy::kOracle, .display_name = "Oracle (myopic)", .style = {"#000000", 3},
        .make = make_oracle, .round_cost = oracle_round},
+      {.name = policy::kCausal, .display_name = "Causal bound", .style = {"#777777", 3},
+       .make = policy::from_config<oracle::CausalPolicy>, .round_cost = causal_round},
+      {.name = policy::kDtOpt, .display_name = "DT-Opt", .style = {"#6A3D9A", 4},
+       .make = policy::from_config<oracle::DtOptPolicy>, .deployable = true,
+       .round_cost = dt_opt_round},
   };
 }
 

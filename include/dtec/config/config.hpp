@@ -119,6 +119,9 @@ struct TwinConfig {
 struct BaselineConfig {
   double twok_resolution = 4.0 / 9.0;    ///< 2560·1440 / (3840·2160)
   double adaptive_margin = 0.10;         ///< avg: twin latency ≤ (1 − margin)·T_th
+  /// dt-opt: the miss probability it plans each user for (docs/oracle.md;
+  /// chosen on seeds 4–6, 200 rounds, among 2e-4 … 1e-2).
+  double dt_opt_miss_risk = 0.003;
 };
 
 /// The whole configuration of a run.

@@ -11,5 +11,7 @@ inline constexpr char kOfflineDdpg[] = "ddpg";
 inline constexpr char kAvg[] = "avg";
 inline constexpr char kAvg2k[] = "avg2k";
 inline constexpr char kOracle[] = "oracle";  ///< the full-knowledge per-slot bound (ours)
+inline constexpr char kCausal[] = "causal";  ///< the expected-reward bound without the fading (ours)
+inline constexpr char kDtOpt[] = "dt-opt";    ///< the deployable expected-reward controller on the twin (ours)
 
 }  // namespace dtec::policy

@@ -1,0 +1,52 @@
+#pragma once
+/// The exact expected reward (eq. 13) of an allocation over the slot's
+/// fading, for a controller that knows everything about the slot but the
+/// draw of h_k ~ Exp(1) (docs/oracle.md, "Expected reward"). User k is
+/// delivered with probability p_k = exp(−h*_k) (model::delivery_probability),
+/// independently of the others, and then has its delivered QoE Q_k, else 0:
+///
+///     E[r] = Σ_k p_k·Q_k − ϖ1·Σ_k E[q_k^QoE] − ϖ2·P(hfQoE < hfQoE_th)
+///
+/// The first two terms are closed forms. The hfQoE term depends on which
+/// users are missed together; it is summed over the delivery outcomes,
+/// depth first, dropping branches less likely than `prune_probability` and
+/// counting them as paying the penalty (so the value is a lower bound within
+/// pruned_probability()·ϖ2 of the exact one). Nothing allocates after
+/// construction.
+#include <vector>
+
+#include "dtec/model/fairness.hpp"
+#include "dtec/model/slot_conditions.hpp"
+#include "dtec/model/system.hpp"
+#include "dtec/oracle/oracle.hpp"
+
+namespace dtec::oracle {
+
+class ExpectedReward {
+public:
+  explicit ExpectedReward(const model::SystemParams& params, double prune_probability = 1e-9);
+
+  /// E[eq. 13] of `a` under `known` (tiles and biases; its gains are not
+  /// read), with hfQoE from `fairness` plus this slot (nullptr: no hfQoE term).
+  double evaluate(const model::SlotConditions& known, const model::Allocation& a,
+                  const model::HorizonFairness* fairness);
+
+  /// Of the last evaluate(): p_k per user.
+  const std::vector<double>& delivery_probabilities() const { return p_; }
+  /// Of the last evaluate(): P(hfQoE penalty), pruned branches included.
+  double hfqoe_penalty_probability() const { return hfqoe_penalty_probability_; }
+  /// Of the last evaluate(): the probability of the branches not enumerated.
+  double pruned_probability() const { return pruned_; }
+
+private:
+  void enumerate(int k, double probability);
+
+  model::SystemParams params_;
+  double prune_;
+  SlotEvaluator evaluator_;
+  const model::HorizonFairness* fairness_ = nullptr;
+  std::vector<double> p_, delivered_qoe_, qoe_;
+  double hfqoe_penalty_probability_ = 0, pruned_ = 0;
+};
+
+}  // namespace dtec::oracle

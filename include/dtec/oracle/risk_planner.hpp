@@ -1,0 +1,115 @@
+#pragma once
+/// Controllers that maximise the expected reward of the slot over its
+/// fading (docs/oracle.md, "Causal bound and dt-opt"): what the best policy
+/// that does not see the current fading can do.
+///
+/// Method: a miss risk q turns the unknown gain into a known one, the gain
+/// h_q = −ln(1 − q) that the fading exceeds with probability 1 − q
+/// (model::gain_quantile). The full-knowledge solver (SlotOracle) at gains
+/// h_q gives the best allocation that misses each user with probability at
+/// most q; its exact expected reward (ExpectedReward) prices that risk. The
+/// planner searches q over a grid (one q for all users, then, optionally,
+/// one user at a time) and the fallback allocations it is given (the 2K
+/// baseline's), and keeps the one of highest expected reward.
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "dtec/baseline/two_k_average.hpp"
+#include "dtec/config/config.hpp"
+#include "dtec/model/fairness.hpp"
+#include "dtec/model/slot_conditions.hpp"
+#include "dtec/model/system.hpp"
+#include "dtec/oracle/expected_reward.hpp"
+#include "dtec/oracle/oracle.hpp"
+#include "dtec/policy/policy.hpp"
+
+namespace dtec::oracle {
+
+struct RiskPlannerOptions {
+  /// The miss risks searched, each one convex solve per slot.
+  std::vector<double> miss_risks{3e-4, 1e-3, 2e-3, 5e-3, 1.5e-2, 5e-2};
+  /// After the common risk, try every risk for one user at a time (K·|grid|
+  /// more solves): the causal bound does, dt-opt does not.
+  bool per_user_risks = false;
+  /// Hand the hfQoE horizon to the solver too (its hfQoE search runs on
+  /// every solve); otherwise only the expected reward prices hfQoE, when it
+  /// compares the candidates.
+  bool hfqoe_in_solver = false;
+  /// The hfQoE term in the expected reward (summed over delivery outcomes).
+  double prune_probability = 1e-9;
+};
+
+/// What the last plan() chose.
+struct RiskPlanStats {
+  double expected_reward = 0;  ///< E[eq. 13] of the returned allocation
+  double miss_risk = 0;        ///< the common risk of the best solve (−1: a fallback won)
+  int solves = 0;              ///< convex problems solved
+};
+
+class RiskPlanner {
+public:
+  RiskPlanner(const model::SystemParams& params, const OracleOptions& oracle_options,
+              RiskPlannerOptions options);
+
+  /// The allocation of highest expected reward for the slot `known`
+  /// describes (tiles and bias fractions; its gains are not read), hfQoE
+  /// from `fairness` plus this slot; `fallbacks` are also candidates.
+  /// Allocates nothing.
+  void plan(const model::SlotConditions& known, const model::HorizonFairness* fairness,
+            std::span<const model::Allocation* const> fallbacks, model::Allocation& out);
+  const RiskPlanStats& stats() const { return stats_; }
+
+private:
+  /// Solves at the risks in risk_index_, evaluates, and keeps it in `out` if better.
+  void try_risks(const model::SlotConditions& known, const model::HorizonFairness* fairness,
+                 model::Allocation& out);
+
+  model::SystemParams params_;
+  RiskPlannerOptions options_;
+  SlotOracle solver_;
+  ExpectedReward expected_;
+  model::SlotConditions at_risk_;
+  model::Allocation candidate_;
+  std::vector<double> gains_;      ///< h_q per grid point
+  std::vector<int> risk_index_;    ///< per user, into miss_risks
+  RiskPlanStats stats_;
+  double best_ = 0;
+};
+
+/// `--algorithm causal`: the causal upper bound. Knows the slot's true tiles
+/// and bias fractions (env.world()) and the physical hfQoE horizon, and the
+/// fading only as its distribution; a bound, not deployable.
+class CausalPolicy final : public policy::Policy {
+public:
+  explicit CausalPolicy(const Config& config);
+  std::string_view name() const override;
+  void decide(const env::DtecEnv& env, model::Allocation& out) override;
+  const RiskPlanStats& stats() const { return planner_.stats(); }
+
+private:
+  RiskPlanner planner_;
+  baseline::TwoKAverage twok_;
+  model::SlotConditions known_;
+  model::Allocation fallback_;
+};
+
+/// `--algorithm dt-opt`: the same expected-reward problem on what the DTEC
+/// knows: the user twins' predicted tiles and the DTEC's bias estimates
+/// (env.twin().conditions), with the hfQoE horizon of the QoE the users
+/// reported. Deployable: one common risk searched per slot.
+class DtOptPolicy final : public policy::Policy {
+public:
+  explicit DtOptPolicy(const Config& config);
+  std::string_view name() const override;
+  void decide(const env::DtecEnv& env, model::Allocation& out) override;
+  const RiskPlanStats& stats() const { return planner_.stats(); }
+
+private:
+  RiskPlanner planner_;
+  baseline::TwoKAverage twok_;
+  model::SlotConditions known_;
+  model::Allocation fallback_;
+};
+
+}  // namespace dtec::oracle

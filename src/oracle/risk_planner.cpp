@@ -1,0 +1,144 @@
+#include "dtec/oracle/risk_planner.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+#include "dtec/model/fading.hpp"
+#include "dtec/policy/names.hpp"
+
+namespace dtec::oracle {
+
+RiskPlanner::RiskPlanner(const model::SystemParams& params, const OracleOptions& oracle_options,
+                         RiskPlannerOptions options)
+    : params_(params),
+      options_(std::move(options)),
+      solver_(params_, oracle_options),
+      expected_(params_, options_.prune_probability),
+      at_risk_(params.users()),
+      candidate_(params.users()),
+      risk_index_(static_cast<std::size_t>(params.users()), 0) {
+  if (options_.miss_risks.empty()) throw std::invalid_argument("RiskPlanner: no miss risks");
+  for (const double q : options_.miss_risks) gains_.push_back(model::gain_quantile(q));
+}
+
+void RiskPlanner::try_risks(const model::SlotConditions& known,
+                            const model::HorizonFairness* fairness, model::Allocation& out) {
+  const int users = params_.users();
+  for (int k = 0; k < users; ++k) at_risk_.channel_gain[k] = gains_[risk_index_[k]];
+  solver_.solve(at_risk_, options_.hfqoe_in_solver ? fairness : nullptr, candidate_);
+  ++stats_.solves;
+  const double value = expected_.evaluate(known, candidate_, fairness);
+  if (value > best_) {
+    best_ = value;
+    out = candidate_;  // same shape: copies into out's storage
+    stats_.expected_reward = value;
+    stats_.miss_risk = options_.miss_risks[risk_index_[0]];
+  }
+}
+
+void RiskPlanner::plan(const model::SlotConditions& known, const model::HorizonFairness* fairness,
+                       std::span<const model::Allocation* const> fallbacks,
+                       model::Allocation& out) {
+  const int users = params_.users();
+  if (known.users() != users || known.bias_unit != model::BiasUnit::kFraction) {
+    throw std::invalid_argument("RiskPlanner::plan: conditions not for K users with bias fractions");
+  }
+  at_risk_.bias_unit = known.bias_unit;
+  for (int k = 0; k < users; ++k) {
+    at_risk_.tiles[k] = known.tiles[k];
+    at_risk_.rate_bias[k] = known.rate_bias[k];
+    at_risk_.cpu_bias[k] = known.cpu_bias[k];
+  }
+  stats_ = RiskPlanStats{};
+  best_ = -std::numeric_limits<double>::infinity();
+  for (const model::Allocation* f : fallbacks) {
+    const double value = expected_.evaluate(known, *f, fairness);
+    if (value > best_) {
+      best_ = value;
+      out = *f;
+      stats_.expected_reward = value;
+      stats_.miss_risk = -1;
+    }
+  }
+  const int grid = static_cast<int>(options_.miss_risks.size());
+  int best_common = 0;
+  for (int j = 0; j < grid; ++j) {
+    std::fill(risk_index_.begin(), risk_index_.end(), j);
+    const double before = best_;
+    try_risks(known, fairness, out);
+    if (best_ > before) best_common = j;
+  }
+  if (!options_.per_user_risks) return;
+  // One user at a time from the best common risk: coordinate ascent, one pass.
+  std::fill(risk_index_.begin(), risk_index_.end(), best_common);
+  for (int k = 0; k < users; ++k) {
+    int keep = risk_index_[k];
+    for (int j = 0; j < grid; ++j) {
+      if (j == best_common) continue;
+      risk_index_[k] = j;
+      const double before = best_;
+      try_risks(known, fairness, out);
+      if (best_ > before) keep = j;
+    }
+    risk_index_[k] = keep;
+  }
+}
+
+namespace {
+
+OracleOptions solver_options(const Config& config) {
+  OracleOptions o;
+  o.twok_resolution = config.baseline.twok_resolution;
+  return o;
+}
+
+RiskPlannerOptions causal_options() {
+  RiskPlannerOptions o;
+  o.per_user_risks = true;
+  o.hfqoe_in_solver = true;  // a bound: worth 0.05 per slot, at 2.5 times the time
+  return o;
+}
+
+}  // namespace
+
+CausalPolicy::CausalPolicy(const Config& config)
+    : planner_(model::SystemParams(config.system), solver_options(config), causal_options()),
+      twok_(config),
+      known_(config.system.users),
+      fallback_(config.system.users) {}
+
+std::string_view CausalPolicy::name() const { return policy::kCausal; }
+
+void CausalPolicy::decide(const env::DtecEnv& env, model::Allocation& out) {
+  env.world().conditions(known_);
+  twok_.decide(env, fallback_);
+  const model::Allocation* fallbacks[] = {&fallback_};
+  planner_.plan(known_, &env.physical_fairness(), fallbacks, out);
+}
+
+/// dt-opt plans for one fixed miss risk: on the twin's estimates, searching
+/// the risk per slot chose riskier allocations than the world bears
+/// (docs/oracle.md).
+RiskPlannerOptions dt_opt_options(const Config& config) {
+  RiskPlannerOptions o;
+  o.miss_risks = {config.baseline.dt_opt_miss_risk};
+  return o;
+}
+
+DtOptPolicy::DtOptPolicy(const Config& config)
+    : planner_(model::SystemParams(config.system), solver_options(config), dt_opt_options(config)),
+      twok_(config),
+      known_(config.system.users),
+      fallback_(config.system.users) {}
+
+std::string_view DtOptPolicy::name() const { return policy::kDtOpt; }
+
+void DtOptPolicy::decide(const env::DtecEnv& env, model::Allocation& out) {
+  env.twin().conditions(env.slot(), known_);
+  twok_.decide(env, fallback_);
+  const model::Allocation* fallbacks[] = {&fallback_};
+  planner_.plan(known_, &env.physical_fairness(), fallbacks, out);
+}
+
+}  // namespace dtec::oracle
