@@ -76,12 +76,13 @@ void BM_RiskPolicy_Decide(benchmark::State& state) {
     }
   };
   warm_up();
-  double solves = 0, decisions = 0;
+  double solves = 0, decisions = 0, expected = 0;
   for (auto _ : state) {
     policy.decide(env, a);
     benchmark::DoNotOptimize(a.bandwidth_hz.data());
     state.PauseTiming();
     solves += policy.stats().solves;
+    expected += policy.stats().expected_reward;
     decisions += 1;
     env.step_allocation(a);
     if (env.slot() + 1 >= slots) {
@@ -91,6 +92,7 @@ void BM_RiskPolicy_Decide(benchmark::State& state) {
     state.ResumeTiming();
   }
   state.counters["solves_per_slot"] = solves / decisions;
+  state.counters["expected_reward"] = expected / decisions;  // on the policy's own view
 }
 BENCHMARK(BM_RiskPolicy_Decide<dtec::oracle::DtOptPolicy>)
     ->Name("BM_DtOpt_Decide")->Arg(4)->Arg(16)->Unit(benchmark::kMicrosecond);

@@ -19,12 +19,18 @@ replay::ReplayKind replay_of(const policy::PolicyInfo& info) {
 
 }  // namespace
 
-LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const AgentConfig& config,
-                             int state_dim, int action_dim, std::uint64_t seed)
+LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& config,
+                             const AgentConfig& agent, int state_dim, int action_dim,
+                             std::uint64_t seed)
     : name_(info.name),
       offline_(info.training == policy::Training::kOffline),
-      learner_(config.learner),
-      agent_(config, replay_of(info), state_dim, action_dim, seed),
+      learner_(agent.learner),
+      params_(config.system),
+      greedy_evaluator_(params_),
+      truth_(config.system.users),
+      greedy_allocation_(config.system.users),
+      greedy_action_(static_cast<std::size_t>(action_dim)),
+      agent_(agent, replay_of(info), state_dim, action_dim, seed),
       state_(static_cast<std::size_t>(state_dim)),
       action_(static_cast<std::size_t>(action_dim)) {}
 
@@ -38,6 +44,13 @@ void LearnerPolicy::decide(const env::DtecEnv& env, model::Allocation& out) {
 env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
   const auto obs = env.observation();
   std::copy(obs.begin(), obs.end(), state_.begin());
+  // The greedy action's reward in this very slot (same fading, biases and
+  // hfQoE horizon; the evaluation the world makes), before exploring: what
+  // the learner would score without its noise. act() draws no randomness.
+  agent_.act(state_, greedy_action_);
+  env.map_action(greedy_action_, greedy_allocation_);
+  env.world().conditions(truth_);
+  greedy_reward_ = greedy_evaluator_.reward(truth_, greedy_allocation_, &env.physical_fairness());
   agent_.explore(state_, action_);
   const env::StepResult r = env.step(action_);
   // Rounds end by truncation: never a terminal state, always bootstrap.
@@ -58,6 +71,7 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
 
 env::StepResult LearnerPolicy::step(env::DtecEnv& env) {
   if (training_) return learn_step(env);
+  greedy_reward_.reset();  // frozen: the executed action is the greedy one
   const auto obs = env.observation();
   std::copy(obs.begin(), obs.end(), state_.begin());
   agent_.act(state_, action_);
@@ -139,8 +153,8 @@ AgentConfig sized_agent(const Config& config, const policy::PolicyOptions& optio
 std::unique_ptr<policy::Policy> LearnerPolicy::make(const policy::PolicyInfo& info,
                                                     const Config& config,
                                                     const policy::PolicyOptions& options) {
-  return std::make_unique<LearnerPolicy>(info, sized_agent(config, options), options.state_dim,
-                                         options.action_dim, options.seed);
+  return std::make_unique<LearnerPolicy>(info, config, sized_agent(config, options),
+                                         options.state_dim, options.action_dim, options.seed);
 }
 
 std::size_t LearnerPolicy::bytes(const policy::PolicyInfo& info, const Config& config,

@@ -4,11 +4,13 @@
 
 namespace dtec::experiment {
 
-void RoundAccumulator::add(const env::DtecEnv& env, const env::StepInfo& info) {
+void RoundAccumulator::add(const env::DtecEnv& env, const env::StepInfo& info,
+                           std::optional<double> greedy_reward) {
   const int users = env.params().users();
   const double th = env.params().config.hfqoe_th;
   ++slots_;
   reward_ += info.physical_reward;
+  greedy_reward_ += greedy_reward.value_or(info.physical_reward);
   twin_reward_ += info.twin_reward;
   desync_ += info.desync_s;
   hfqoe_ = info.physical_hfqoe;
@@ -42,6 +44,7 @@ RoundMetrics RoundAccumulator::finish(int round) {
   auto mean = [](double sum, int n) { return n > 0 ? sum / n : 0.0; };
   m.round = round;
   m.reward = mean(reward_, slots_);
+  m.greedy_reward = mean(greedy_reward_, slots_);
   m.latency_ms = 1e3 * mean(latency_, finite_);
   m.delivery_rate = mean(delivered_, user_slots_);
   m.qoe = mean(qoe_, user_slots_);

@@ -17,9 +17,10 @@ namespace {
 using M = RoundMetrics;
 using F = MetricColumn::Format;
 
-constexpr std::array<MetricColumn, 19> kColumns = {{
+constexpr std::array<MetricColumn, 20> kColumns = {{
     {"round", &M::round, F::kRound, false},
     {"reward", &M::reward, F::kFixed, true},
+    {"greedy_reward", &M::greedy_reward, F::kFixed, true},
     {"latency_ms", &M::latency_ms, F::kFixed, true},
     {"delivery_rate", &M::delivery_rate, F::kFixed, true},
     {"qoe", &M::qoe, F::kFixed, true},

@@ -25,7 +25,7 @@ void run_rounds(const Config& config, const RunOptions& options, policy::Policy&
     try {
       for (int i = 0; i < per_round; ++i) {
         const env::StepResult r = policy.step(env);
-        acc.add(env, *r.info);
+        acc.add(env, *r.info, policy.greedy_reward());
       }
       // Before the round's row and checkpoint: only finite states are kept.
       stats = policy.on_round_end();

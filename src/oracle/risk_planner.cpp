@@ -87,23 +87,24 @@ void RiskPlanner::plan(const model::SlotConditions& known, const model::HorizonF
 
 namespace {
 
-OracleOptions solver_options(const Config& config) {
+OracleOptions solver_options(const Config& config, int max_search_solves) {
   OracleOptions o;
   o.twok_resolution = config.baseline.twok_resolution;
+  o.max_search_solves = max_search_solves;
   return o;
 }
 
 RiskPlannerOptions causal_options() {
   RiskPlannerOptions o;
-  o.per_user_risks = true;
-  o.hfqoe_in_solver = true;  // a bound: worth 0.05 per slot, at 2.5 times the time
+  o.per_user_risks = true;  // the risks are searched per user; hfQoE is priced by the expectation
   return o;
 }
 
 }  // namespace
 
 CausalPolicy::CausalPolicy(const Config& config)
-    : planner_(model::SystemParams(config.system), solver_options(config), causal_options()),
+    : planner_(model::SystemParams(config.system), solver_options(config, OracleOptions{}.max_search_solves),
+               causal_options()),
       twok_(config),
       known_(config.system.users),
       fallback_(config.system.users) {}
@@ -120,6 +121,12 @@ void CausalPolicy::decide(const env::DtecEnv& env, model::Allocation& out) {
 /// dt-opt plans for one fixed miss risk: on the twin's estimates, searching
 /// the risk per slot chose riskier allocations than the world bears
 /// (docs/oracle.md).
+/// dt-opt's branch and bound over which users to serve (only when not every
+/// user fits: K = 16, not K = 4) stops after 8 solves instead of 32: 1.3 ms
+/// a decision at K = 16 instead of 3.4 ms, for 0.1% of expected reward
+/// (docs/causal.md).
+constexpr int kDtOptSearchSolves = 8;
+
 RiskPlannerOptions dt_opt_options(const Config& config) {
   RiskPlannerOptions o;
   o.miss_risks = {config.baseline.dt_opt_miss_risk};
@@ -127,7 +134,8 @@ RiskPlannerOptions dt_opt_options(const Config& config) {
 }
 
 DtOptPolicy::DtOptPolicy(const Config& config)
-    : planner_(model::SystemParams(config.system), solver_options(config), dt_opt_options(config)),
+    : planner_(model::SystemParams(config.system),
+               solver_options(config, kDtOptSearchSolves), dt_opt_options(config)),
       twok_(config),
       known_(config.system.users),
       fallback_(config.system.users) {}

@@ -10,6 +10,7 @@ env::StepResult Policy::step(env::DtecEnv& env) {
 
 void Policy::prepare(const Config&, std::shared_ptr<const gaze::AttentionTrace>, std::uint64_t) {}
 RoundStats Policy::on_round_end() { return {}; }
+std::optional<double> Policy::greedy_reward() const { return std::nullopt; }
 void Policy::save(std::ostream&) const {}
 void Policy::load(std::istream&) {}
 

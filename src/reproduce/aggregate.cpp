@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string_view>
 
+#include "dtec/experiment/policy_registry.hpp"
 #include "dtec/policy/names.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
@@ -21,12 +22,13 @@ struct TailMetric {
   double RoundMetrics::*column;
   MeanCi Tail::*tail;
 };
-constexpr std::array<TailMetric, 5> kTailMetrics = {{
+constexpr std::array<TailMetric, 6> kTailMetrics = {{
     {&RoundMetrics::reward, &Tail::reward},
     {&RoundMetrics::latency_ms, &Tail::latency_ms},
     {&RoundMetrics::delivery_rate, &Tail::delivery_rate},
     {&RoundMetrics::qoe, &Tail::qoe},
     {&RoundMetrics::hfqoe, &Tail::hfqoe},
+    {&RoundMetrics::greedy_reward, &Tail::greedy_reward},
 }};
 
 /// One run's means of kTailMetrics over its last rounds.
@@ -192,14 +194,20 @@ Aggregates aggregate(const Plan& plan, const RunData& data) {
     tail_rewards.push_back(rewards);
   }
   if (const int o = a.curve_index(policy::kOracle); o >= 0) {
-    for (std::size_t i = 0; i < p.curve_algorithms.size(); ++i) {
-      if (static_cast<int>(i) == o) continue;
+    const int c = a.curve_index(policy::kCausal);
+    auto paired_gap = [&](int bound, std::size_t i) {
       std::vector<double> gap;
       for (std::size_t s = 0; s < p.curve_seeds.size(); ++s) {
-        gap.push_back(tail_rewards[static_cast<std::size_t>(o)][s] - tail_rewards[i][s]);
+        gap.push_back(tail_rewards[static_cast<std::size_t>(bound)][s] - tail_rewards[i][s]);
       }
-      GapRow g{p.curve_algorithms[i], a.fig5[i].reward, mean_ci95(gap), 0};
+      return mean_ci95(gap);
+    };
+    for (std::size_t i = 0; i < p.curve_algorithms.size(); ++i) {
+      if (static_cast<int>(i) == o) continue;
+      GapRow g{p.curve_algorithms[i], a.fig5[i].reward, paired_gap(o, i), 0};
       g.gap_percent = 100.0 * g.gap.mean / a.fig5[static_cast<std::size_t>(o)].reward.mean;
+      if (c >= 0) g.causal_gap = paired_gap(c, i);
+      g.deployable = experiment::policy_info(g.algorithm).deployable;
       a.gaps.push_back(g);
     }
   }
@@ -288,11 +296,15 @@ void write_aggregate_csvs(const Aggregates& a, const Plan& plan, const RunData& 
     write(out / "fig5" / "raw.csv", raw);
   }
   if (!a.gaps.empty()) {
-    std::string agg = "algorithm,n,reward_mean,reward_ci95,gap_mean,gap_ci95,gap_percent\n";
+    std::string agg =
+        "algorithm,deployable,n,reward_mean,reward_ci95,gap_mean,gap_ci95,gap_percent,"
+        "causal_gap_mean,causal_gap_ci95\n";
     for (const GapRow& g : a.gaps) {
-      agg += fmt::format("{},{},{},{},{},{},{}\n", g.algorithm, g.gap.n, num(g.reward.mean),
-                         num(g.reward.ci95), num(g.gap.mean), num(g.gap.ci95),
-                         num(g.gap_percent));
+      agg += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", g.algorithm, g.deployable ? 1 : 0,
+                         g.gap.n, num(g.reward.mean), num(g.reward.ci95), num(g.gap.mean),
+                         num(g.gap.ci95), num(g.gap_percent),
+                         g.causal_gap ? num(g.causal_gap->mean) : "",
+                         g.causal_gap ? num(g.causal_gap->ci95) : "");
     }
     write(out / "gap" / "aggregate.csv", agg);
   }

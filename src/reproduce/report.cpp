@@ -111,9 +111,14 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
   md += "\n";
 
   md += "## Fig. 4: reward per DT-update round\n\n![Fig. 4](fig4/fig4.png)\n\n";
-  md += "| algorithm | reward, last rounds |\n|---|---|\n";
+  md += "Every reward in this report, Fig. 4 included, is the executed one: a learner's "
+        "with its exploration noise, as it ran. The greedy reward is what the same learner's "
+        "noise-free action would have scored on the same slots (same fading, biases and "
+        "hfQoE horizon); for every other policy the two are equal.\n\n";
+  md += "| algorithm | reward (executed), last rounds | greedy reward, last rounds |\n|---|---|---|\n";
   for (std::size_t i = 0; i < a.curve_algorithms.size(); ++i) {
-    md += fmt::format("| {} | {} |\n", display_name(a.curve_algorithms[i]), pm(a.fig5[i].reward));
+    md += fmt::format("| {} | {} | {} |\n", display_name(a.curve_algorithms[i]),
+                      pm(a.fig5[i].reward), pm(a.fig5[i].greedy_reward));
   }
   md += fmt::format("\n{}\n", claims_table(claims, "Fig. 4"));
 
@@ -131,13 +136,23 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
     md += "## Gap to the oracle\n\nThe oracle sees each slot's truth (attention, channel gains, "
           "biases) and maximises that slot's reward (docs/oracle.md): an upper bound for any "
           "myopic policy. Gap = oracle − algorithm, paired by seed, over the last rounds.\n\n";
-    md += "| algorithm | reward | gap to the oracle | gap (% of the oracle's reward) |\n"
-          "|---|---|---|---|\n";
-    md += fmt::format("| {} | {} | 0 | 0 |\n", display_name(policy::kOracle),
-                      pm(a.fig5[static_cast<std::size_t>(a.curve_index(policy::kOracle))].reward));
+    const bool causal = a.curve_index(policy::kCausal) >= 0;
+    if (causal) {
+      md += "The causal bound knows the slot's truth except its fading, which it knows as "
+            "a distribution, and maximises the expected reward: what no policy that does not "
+            "see the current fading can beat by more than noise. Its gap to the oracle is "
+            "the part of the oracle's lead that no such policy can reach; the gap to causal "
+            "is what is left to learn. Deployable: uses only what the DTEC knows.\n\n";
+    }
+    md += "| algorithm | deployable | reward | gap to the oracle | gap (% of the oracle's reward) |";
+    md += causal ? " gap to causal |\n|---|---|---|---|---|---|\n" : "\n|---|---|---|---|---|\n";
+    md += fmt::format("| {} | no | {} | 0 | 0 |{}\n", display_name(policy::kOracle),
+                      pm(a.fig5[static_cast<std::size_t>(a.curve_index(policy::kOracle))].reward),
+                      causal ? " |" : "");
     for (const GapRow& g : a.gaps) {
-      md += fmt::format("| {} | {} | {} | {:.2f}% |\n", display_name(g.algorithm), pm(g.reward),
-                        pm(g.gap), g.gap_percent);
+      md += fmt::format("| {} | {} | {} | {} | {:.2f}% |{}\n", display_name(g.algorithm),
+                        g.deployable ? "yes" : "no", pm(g.reward), pm(g.gap), g.gap_percent,
+                        g.causal_gap ? " " + pm(*g.causal_gap) + " |" : "");
     }
     md += "\n";
   }

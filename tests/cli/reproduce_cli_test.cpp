@@ -83,6 +83,16 @@ TEST_F(Reproduce, WritesEveryFigureAndTheReport) {
   // The aggregate is the mean of the raw runs: check one cell by hand.
   const std::string agg = ref.at("fig5/aggregate.csv");
   EXPECT_NE(agg.find("\navg2k,2,"), std::string::npos) << agg;
+  // With the causal bound in the run list, the gap table also shows each
+  // algorithm's gap to it and which algorithms are deployable.
+  EXPECT_NE(report.find("| gap to causal |"), std::string::npos) << report;
+  const std::string gap = ref.at("gap/aggregate.csv");
+  EXPECT_NE(gap.find("\ndt-opt,1,2,"), std::string::npos) << gap;
+  EXPECT_NE(gap.find("\ncausal,0,2,"), std::string::npos) << gap;
+  const std::size_t causal_row = gap.find("\ncausal,");
+  ASSERT_NE(causal_row, std::string::npos) << gap;
+  const std::string row = gap.substr(causal_row + 1, gap.find('\n', causal_row + 1) - causal_row - 1);
+  EXPECT_TRUE(row.ends_with(",0,0")) << row;  // causal's gap to itself
 }
 
 TEST_F(Reproduce, ARerunReportsTheTimeOfTheRunsNotOfItself) {
@@ -100,7 +110,7 @@ TEST_F(Reproduce, ARerunReportsTheTimeOfTheRunsNotOfItself) {
   ASSERT_TRUE(std::regex_search(
       again, m,
       std::regex(R"(wall time of the runs (\d+) s over 2 invocations \(the last resumed the )"
-                 R"(reproduction: 22 of 22 runs were already finished, 0 continued from a )"
+                 R"(reproduction: 26 of 26 runs were already finished, 0 continued from a )"
                  R"(checkpoint\))")))
       << again;
   // The first call's time plus the second's few milliseconds: the same
@@ -206,7 +216,7 @@ TEST_F(Reproduce, AKilledReproductionResumesToTheSameResults) {
   const auto again = test::run_command(test::dtec_binary() + " reproduce --profile " + kTiny +
                                        " --jobs 2 --out " + out.string());
   ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_NE(again.output.find("0 runs started, 0 resumed, 22 already finished"), std::string::npos)
+  EXPECT_NE(again.output.find("0 runs started, 0 resumed, 26 already finished"), std::string::npos)
       << again.output;
 }
 

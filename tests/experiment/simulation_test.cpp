@@ -65,9 +65,49 @@ TEST(Simulation, MetricsCsvHasTheDocumentedColumns) {
   const Config c = default_config();
   const auto r = run_policy(c, "avg2k", 2, 1);
   const std::string csv = metrics_csv(r.rounds);
-  EXPECT_EQ(csv.rfind("round,reward,latency_ms,delivery_rate,qoe,hfqoe,twin_reward,desync_ms,", 0),
+  EXPECT_EQ(csv.rfind("round,reward,greedy_reward,latency_ms,delivery_rate,qoe,hfqoe,twin_reward,desync_ms,", 0),
             0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+}
+
+/// A learner of profile `tuned` with small networks, for `rounds` rounds of 50 slots.
+RunResult run_learner(Config c, int rounds, bool noise_free) {
+  c.system.slots_per_round = 50;
+  c.agent.tuned.ddpg.hidden_units = 16;
+  c.agent.tuned.ddpg.batch_size = 16;
+  c.agent.tuned.ddpg.learning_starts = noise_free ? 0 : 40;
+  if (noise_free) c.agent.tuned.ddpg.noise_std_start = c.agent.tuned.ddpg.noise_std_end = 0;
+  auto trace = make_attention_trace(c, rounds * c.system.slots_per_round, 1);
+  env::DtecEnv env(c, trace);
+  policy::PolicyOptions po;
+  po.profile = "tuned";
+  po.seed = 1;
+  po.state_dim = env.state_dim();
+  po.action_dim = env.action_dim();
+  auto policy = make_policy("fper-cddpg", c, po);
+  RunOptions o;
+  o.algorithm = "fper-cddpg";
+  o.profile = "tuned";
+  o.rounds = rounds;
+  o.seed = 1;
+  return simulate(c, o, *policy, env);
+}
+
+// The greedy reward is the noise-free action's reward on the very slot the
+// learner explored: equal to the executed reward when there is no noise (to
+// rounding: the world and the evaluator sum in different orders, if at all),
+// different while it explores, and the executed reward for a rule.
+TEST(Simulation, GreedyRewardIsTheNoiseFreeActionsOnTheSameSlots) {
+  const Config c = default_config();
+  for (const RoundMetrics& m : run_policy(c, "avg2k", 3, 1).rounds) {
+    EXPECT_EQ(m.greedy_reward, m.reward);
+  }
+  const RunResult quiet = run_learner(c, 3, true);
+  for (const RoundMetrics& m : quiet.rounds) EXPECT_NEAR(m.greedy_reward, m.reward, 1e-9);
+  const RunResult noisy = run_learner(c, 3, false);
+  int differ = 0;
+  for (const RoundMetrics& m : noisy.rounds) differ += std::abs(m.greedy_reward - m.reward) > 1e-6;
+  EXPECT_EQ(differ, 3) << "the exploring learner's greedy and executed rewards coincide";
 }
 
 TEST(Simulation, OutputsAreWrittenAndAFinishedRunIsNotOverwritten) {

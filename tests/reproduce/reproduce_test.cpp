@@ -121,11 +121,11 @@ TEST(Profile, BadProfilesAreRejectedWithFileLineAndKey) {
 
 TEST(Plan, SharedRunsAreRunOnceAndShardsPartitionThePlan) {
   const Plan plan = build_plan(load_profile(kTiny));
-  // Curves: 4 algorithms x 2 seeds. Sweeps (mu only fper; others fper + avg2k), 2 values
+  // Curves: 6 algorithms x 2 seeds. Sweeps (mu only fper; others fper + avg2k), 2 values
   // each, one of which equals the base setting (shared with the curves).
   // mu: 1 new value x 1 alg x 2 seeds = 2; deadline, users, bandwidth: 1 new value x 2 algs
-  // x 2 seeds = 4 each. Total 8 + 2 + 12 = 22.
-  EXPECT_EQ(plan.runs.size(), 22u);
+  // x 2 seeds = 4 each. Total 12 + 2 + 12 = 26.
+  EXPECT_EQ(plan.runs.size(), 26u);
   std::set<std::string> ids;
   for (const RunItem& r : plan.runs) EXPECT_TRUE(ids.insert(r.id).second) << r.id;
   EXPECT_EQ(plan.find("fper-cddpg", "mu=0.95", 6, 1).id, plan.find("fper-cddpg", "base", 6, 1).id);
@@ -199,13 +199,13 @@ TEST(MetricsCsv, ReadsBackWhatItWritesAndRejectsDamage) {
   const std::vector<Case> cases = {
       {"empty", "", "empty file"},
       {"no_newline", header + row1.substr(0, row1.size() - 1), "truncated"},
-      {"cut_row", header + row1.substr(0, 20) + "\n", "expected 19 columns"},
-      {"other_header", "a,b\n", "expected 19 columns"},
+      {"cut_row", header + row1.substr(0, 20) + "\n", "expected 20 columns"},
+      {"other_header", "a,b\n", "expected 20 columns"},
       {"renamed_column", "round,score" + header.substr(12), "not a dtec metrics.csv"},
       {"nan", header + nan_row, "column reward: expected a finite number, got 'nan'"},
       {"word", header + "1,x" + row1.substr(row1.find(',', 2)), "column reward"},
       {"wrong_round", header + "2" + row1.substr(1), "expected round 1"},
-      {"extra_column", header + row1.substr(0, row1.size() - 1) + ",7\n", "expected 19 columns"},
+      {"extra_column", header + row1.substr(0, row1.size() - 1) + ",7\n", "expected 20 columns"},
       {"negative_updates", header + row1.substr(0, row1.rfind(',') + 1) + "-3\n", "column updates"},
   };
   for (const Case& c : cases) {

@@ -6,11 +6,15 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "dtec/agent/ddpg.hpp"
+#include "dtec/model/slot_conditions.hpp"
+#include "dtec/model/system.hpp"
+#include "dtec/oracle/oracle.hpp"
 #include "dtec/policy/policy.hpp"
 #include "dtec/policy/policy_info.hpp"
 
@@ -20,8 +24,8 @@ namespace dtec::experiment {
 /// whether it trains offline) comes from its registry row.
 class LearnerPolicy final : public policy::Policy {
 public:
-  LearnerPolicy(const policy::PolicyInfo& info, const AgentConfig& config, int state_dim,
-                int action_dim, std::uint64_t seed);
+  LearnerPolicy(const policy::PolicyInfo& info, const Config& config, const AgentConfig& agent,
+                int state_dim, int action_dim, std::uint64_t seed);
 
   /// The registry's factory of every learner row: the agent profile with
   /// its replay sized to what the run can fill.
@@ -42,6 +46,9 @@ public:
 
   void save(std::ostream& out) const override;
   void load(std::istream& in) override;
+  /// While training: the greedy action's physical reward in the slot just
+  /// explored (docs/learning.md, "Greedy and executed reward").
+  std::optional<double> greedy_reward() const override { return greedy_reward_; }
 
   bool training() const { return training_; }
   agent::DdpgAgent& agent() { return agent_; }
@@ -57,6 +64,12 @@ private:
   std::string name_;
   bool offline_;
   LearnerConfig learner_;
+  model::SystemParams params_;
+  oracle::SlotEvaluator greedy_evaluator_;  ///< the world's eq. 13 for the greedy allocation
+  model::SlotConditions truth_;
+  model::Allocation greedy_allocation_;
+  std::vector<float> greedy_action_;
+  std::optional<double> greedy_reward_;
   agent::DdpgAgent agent_;
   bool training_ = true;
   std::vector<float> state_, action_;

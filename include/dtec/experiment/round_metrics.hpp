@@ -17,7 +17,11 @@ namespace dtec::experiment {
 /// written to checkpoints as bytes.
 struct RoundMetrics {
   int round = 0;
-  double reward = 0;            ///< eq. (13), physical
+  double reward = 0;            ///< eq. (13), physical, of the executed actions
+  /// eq. (13), physical, of the greedy actions on the same slots (same
+  /// fading, biases and hfQoE horizon): a learner's reward without its
+  /// exploration noise; equal to reward for every other policy.
+  double greedy_reward = 0;
   double latency_ms = 0;        ///< mean T_k over users and slots (finite ones)
   double delivery_rate = 0;     ///< share of (user, slot) with T_k ≤ T_th
   double qoe = 0;               ///< mean QoE_k per user

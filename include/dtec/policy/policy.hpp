@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string_view>
 
 #include "dtec/config/config.hpp"
@@ -45,6 +46,12 @@ public:
   /// throws agent::DivergenceError if not, so that only finite states are
   /// kept. Default: zeros.
   virtual RoundStats on_round_end();
+  /// The physical reward (eq. 13) that the greedy action would have had in
+  /// the slot just executed, under the same fading, biases and hfQoE
+  /// horizon, when the executed action was not greedy (a learner's
+  /// exploration); nullopt when the executed action was the policy's
+  /// greedy one. metrics.csv's greedy_reward column.
+  virtual std::optional<double> greedy_reward() const;
   /// Full learning state, for checkpoints (stateless policies write nothing).
   virtual void save(std::ostream& out) const;
   /// Restores what save() wrote.

@@ -20,6 +20,7 @@ namespace dtec::reproduce {
 /// Means over a run's last rounds, then over seeds.
 struct Tail {
   MeanCi reward, latency_ms, delivery_rate, qoe, hfqoe;
+  MeanCi greedy_reward;  ///< the greedy actions' reward on the same slots
 };
 
 /// One swept parameter: every algorithm at every value.
@@ -37,6 +38,10 @@ struct GapRow {
   MeanCi reward;
   MeanCi gap;          ///< oracle − algorithm, paired by seed
   double gap_percent;  ///< gap.mean / oracle's mean reward
+  /// causal − algorithm, paired by seed: the part of the gap that a policy
+  /// without the current fading can still close (when causal ran).
+  std::optional<MeanCi> causal_gap = std::nullopt;
+  bool deployable = false;  ///< the registry's: uses only what the DTEC knows
 };
 
 struct Aggregates {
