@@ -13,7 +13,7 @@ namespace dtec::config_detail {
 inline const Choices kHorizonChoices{"run", "window", "round"};
 inline const Choices kNoiseChoices{"total", "psd"};
 inline const Choices kGazeSourceChoices{"synthetic", "dataset", "cache"};
-inline const Choices kRewardSourceChoices{"twin", "physical"};
+inline const Choices kRewardSourceChoices{"twin", "physical", "twin_expected"};
 inline const Choices kNeighbourhoodChoices{"chebyshev", "manhattan"};
 inline const Choices kAttentionPredictionChoices{"perfect", "lag"};
 inline const Choices kBiasEstimatorChoices{"previous_round", "none"};
@@ -176,7 +176,7 @@ void describe_agent_profile(V& v, S& c) {
   v.field("offline_rounds", l.offline_rounds, "offline DDPG: rounds of twin data it trains on",
           Range{1, 1e7});
   v.field("reward_source", l.reward_source,
-          "twin (Algorithm 1) | physical: the reward the critic learns from", kRewardSourceChoices);
+          "twin (Algorithm 1) | physical | twin_expected: the reward the critic learns from", kRewardSourceChoices);
 }
 
 template <class V, class S>

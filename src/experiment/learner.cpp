@@ -30,6 +30,9 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
       truth_(config.system.users),
       greedy_allocation_(config.system.users),
       greedy_action_(static_cast<std::size_t>(action_dim)),
+      twin_expected_(params_),
+      twin_view_(config.system.users),
+      executed_allocation_(config.system.users),
       agent_(agent, replay_of(info), state_dim, action_dim, seed),
       state_(static_cast<std::size_t>(state_dim)),
       action_(static_cast<std::size_t>(action_dim)) {}
@@ -52,10 +55,20 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
   env.world().conditions(truth_);
   greedy_reward_ = greedy_evaluator_.reward(truth_, greedy_allocation_, &env.physical_fairness());
   agent_.explore(state_, action_);
+  double expected = 0;
+  if (learner_.reward_source == RewardSource::kTwinExpected) {
+    // The twin's reward integrated over the fading (oracle::ExpectedReward)
+    // on the twin's view before the slot: smooth in the action, and it
+    // still prices the risk of a miss.
+    env.map_action(action_, executed_allocation_);
+    env.twin().conditions(env.slot(), twin_view_);
+    expected = twin_expected_.evaluate(twin_view_, executed_allocation_, &env.twin_fairness());
+  }
   const env::StepResult r = env.step(action_);
   // Rounds end by truncation: never a terminal state, always bootstrap.
-  const double reward =
-      learner_.reward_source == RewardSource::kPhysical ? r.info->physical_reward : r.reward;
+  double reward = r.reward;
+  if (learner_.reward_source == RewardSource::kPhysical) reward = r.info->physical_reward;
+  if (learner_.reward_source == RewardSource::kTwinExpected) reward = expected;
   agent_.store(state_, action_, reward, r.state, r.terminated);
   for (int i = 0; i < learner_.gradient_steps; ++i) {
     const agent::UpdateStats u = agent_.update();

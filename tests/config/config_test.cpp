@@ -99,7 +99,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"[agent.paper]\ntrain_freq = 2\n",
                 "bad.toml:2: agent.paper.train_freq was renamed: write agent.paper.gradient_steps"},
         BadCase{"[agent.tuned]\nreward_source = \"both\"\n",
-                "agent.tuned.reward_source: expected one of \"twin\", \"physical\", got \"both\""},
+                "agent.tuned.reward_source: expected one of \"twin\", \"physical\", \"twin_expected\", got \"both\""},
         BadCase{"[gaze]\nneighbourhood = \"hexagonal\"\n",
                 "gaze.neighbourhood: expected one of \"chebyshev\", \"manhattan\""},
         BadCase{"[twin]\nattention_prediction = \"psychic\"\n", "twin.attention_prediction"},

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -71,7 +72,9 @@ TEST(Simulation, MetricsCsvHasTheDocumentedColumns) {
 }
 
 /// A learner of profile `tuned` with small networks, for `rounds` rounds of 50 slots.
-RunResult run_learner(Config c, int rounds, bool noise_free) {
+RunResult run_learner(Config c, int rounds, bool noise_free,
+                      RewardSource source = RewardSource::kPhysical) {
+  c.agent.tuned.learner.reward_source = source;
   c.system.slots_per_round = 50;
   c.agent.tuned.ddpg.hidden_units = 16;
   c.agent.tuned.ddpg.batch_size = 16;
@@ -108,6 +111,23 @@ TEST(Simulation, GreedyRewardIsTheNoiseFreeActionsOnTheSameSlots) {
   int differ = 0;
   for (const RoundMetrics& m : noisy.rounds) differ += std::abs(m.greedy_reward - m.reward) > 1e-6;
   EXPECT_EQ(differ, 3) << "the exploring learner's greedy and executed rewards coincide";
+}
+
+// The three reward sources teach different critics: same seed, same
+// exploration draws, different learning signals, so the runs part once
+// updates begin; the expected one is finite (it sums over the fading).
+TEST(Simulation, RewardSourcesTeachDifferentCritics) {
+  const Config c = default_config();
+  const RunResult twin = run_learner(c, 3, false, RewardSource::kTwin);
+  const RunResult physical = run_learner(c, 3, false, RewardSource::kPhysical);
+  const RunResult expected = run_learner(c, 3, false, RewardSource::kTwinExpected);
+  for (const RoundMetrics& m : expected.rounds) {
+    EXPECT_TRUE(std::isfinite(m.critic_loss) && std::isfinite(m.reward));
+    EXPECT_GT(m.updates, 0u);
+  }
+  EXPECT_NE(expected.rounds.back().critic_loss, twin.rounds.back().critic_loss);
+  EXPECT_NE(expected.rounds.back().critic_loss, physical.rounds.back().critic_loss);
+  EXPECT_NE(twin.rounds.back().critic_loss, physical.rounds.back().critic_loss);
 }
 
 TEST(Simulation, OutputsAreWrittenAndAFinishedRunIsNotOverwritten) {

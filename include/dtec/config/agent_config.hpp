@@ -45,9 +45,10 @@ struct ReplayBufferConfig {
   bool stratified = true;               ///< stratified proportional sampling
 };
 
-/// Reward the critic learns from: the DT environment's (Algorithm 1) or the
-/// measured outcome's.
-enum class RewardSource { kTwin, kPhysical };
+/// Reward the critic learns from: the DT environment's (Algorithm 1), the
+/// measured outcome's, or the DT environment's expected over the fading
+/// (docs/learning.md, "Reward source").
+enum class RewardSource { kTwin, kPhysical, kTwinExpected };
 
 /// How a learner drives its agent through a run.
 struct LearnerConfig {

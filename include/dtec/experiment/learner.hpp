@@ -14,6 +14,7 @@
 #include "dtec/agent/ddpg.hpp"
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
+#include "dtec/oracle/expected_reward.hpp"
 #include "dtec/oracle/oracle.hpp"
 #include "dtec/policy/policy.hpp"
 #include "dtec/policy/policy_info.hpp"
@@ -70,6 +71,9 @@ private:
   model::Allocation greedy_allocation_;
   std::vector<float> greedy_action_;
   std::optional<double> greedy_reward_;
+  oracle::ExpectedReward twin_expected_;  ///< reward_source = twin_expected
+  model::SlotConditions twin_view_;
+  model::Allocation executed_allocation_;
   agent::DdpgAgent agent_;
   bool training_ = true;
   std::vector<float> state_, action_;
