@@ -8,7 +8,7 @@ set key box opaque samplen 2.5 spacing 1.1
 set datafile missing 'NaN'
 set multiplot layout 2,2
 unset logscale y
-set yrange [0:1779.80283]
+set yrange [119.89336:164.156006]
 set key top left box opaque
 set title '(a) average latency (ms)'
 set xlabel 'B_{max} (MHz)'
@@ -38,7 +38,7 @@ set xtics autofreq
 set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
 plot 'fig10-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig10-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig10-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig10-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
 unset logscale y
-set yrange [0.920884642:1.005]
+set yrange [0.937394852:1.005]
 unset key
 set title '(d) hfQoE'
 set xlabel 'B_{max} (MHz)'
@@ -58,7 +58,7 @@ set key box opaque samplen 2.5 spacing 1.1
 set datafile missing 'NaN'
 set multiplot layout 2,2
 unset logscale y
-set yrange [0:1779.80283]
+set yrange [119.89336:164.156006]
 set key top left box opaque
 set title '(a) average latency (ms)'
 set xlabel 'B_{max} (MHz)'
@@ -88,7 +88,7 @@ set xtics autofreq
 set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
 plot 'fig10-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig10-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig10-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig10-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
 unset logscale y
-set yrange [0.920884642:1.005]
+set yrange [0.937394852:1.005]
 unset key
 set title '(d) hfQoE'
 set xlabel 'B_{max} (MHz)'
