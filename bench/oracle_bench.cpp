@@ -60,14 +60,14 @@ namespace {
 // The expected-reward controllers (docs/oracle.md): dt-opt's decision, the
 // deployable one (goal: ≤ 200 µs at K = 4, ≤ 2 ms at K = 16 on one core),
 // and the causal bound's, measured like the oracle's above.
-template <class P>
+template <dtec::oracle::ExpectedRewardPolicy::Knowledge knowledge>
 void BM_RiskPolicy_Decide(benchmark::State& state) {
   const int users = static_cast<int>(state.range(0));
   const int slots = 4000;
   const dtec::Config c = dtec::bench::config_for(users);
   dtec::env::DtecEnv env(c, dtec::bench::trace_for(users, slots));
   env.reset(1);
-  P policy(c);
+  dtec::oracle::ExpectedRewardPolicy policy(c, knowledge);
   dtec::model::Allocation a(users);
   const auto warm_up = [&] {
     for (int s = 0; s < 200; ++s) {
@@ -94,9 +94,9 @@ void BM_RiskPolicy_Decide(benchmark::State& state) {
   state.counters["solves_per_slot"] = solves / decisions;
   state.counters["expected_reward"] = expected / decisions;  // on the policy's own view
 }
-BENCHMARK(BM_RiskPolicy_Decide<dtec::oracle::DtOptPolicy>)
+BENCHMARK(BM_RiskPolicy_Decide<dtec::oracle::ExpectedRewardPolicy::Knowledge::kTwin>)
     ->Name("BM_DtOpt_Decide")->Arg(4)->Arg(16)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_RiskPolicy_Decide<dtec::oracle::CausalPolicy>)
+BENCHMARK(BM_RiskPolicy_Decide<dtec::oracle::ExpectedRewardPolicy::Knowledge::kWorld>)
     ->Name("BM_Causal_Decide")->Arg(4)->Arg(16)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -62,9 +62,9 @@ std::deque<PolicyInfo> builtin_policies() {
       {.name = policy::kOracle, .display_name = "Oracle (myopic)", .style = {"#000000", 3},
        .make = make_oracle, .round_cost = oracle_round},
       {.name = policy::kCausal, .display_name = "Causal bound", .style = {"#777777", 3},
-       .make = policy::from_config<oracle::CausalPolicy>, .round_cost = causal_round},
+       .make = oracle::make_causal, .round_cost = causal_round},
       {.name = policy::kDtOpt, .display_name = "DT-Opt", .style = {"#6A3D9A", 4},
-       .make = policy::from_config<oracle::DtOptPolicy>, .deployable = true,
+       .make = oracle::make_dt_opt, .deployable = true,
        .round_cost = dt_opt_round},
   };
 }

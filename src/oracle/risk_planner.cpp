@@ -102,21 +102,7 @@ RiskPlannerOptions causal_options() {
 
 }  // namespace
 
-CausalPolicy::CausalPolicy(const Config& config)
-    : planner_(model::SystemParams(config.system), solver_options(config, OracleOptions{}.max_search_solves),
-               causal_options()),
-      twok_(config),
-      known_(config.system.users),
-      fallback_(config.system.users) {}
-
-std::string_view CausalPolicy::name() const { return policy::kCausal; }
-
-void CausalPolicy::decide(const env::DtecEnv& env, model::Allocation& out) {
-  env.world().conditions(known_);
-  twok_.decide(env, fallback_);
-  const model::Allocation* fallbacks[] = {&fallback_};
-  planner_.plan(known_, &env.physical_fairness(), fallbacks, out);
-}
+namespace {
 
 /// dt-opt plans for one fixed miss risk: on the twin's estimates, searching
 /// the risk per slot chose riskier allocations than the world bears
@@ -133,20 +119,47 @@ RiskPlannerOptions dt_opt_options(const Config& config) {
   return o;
 }
 
-DtOptPolicy::DtOptPolicy(const Config& config)
-    : planner_(model::SystemParams(config.system),
-               solver_options(config, kDtOptSearchSolves), dt_opt_options(config)),
+RiskPlanner make_planner(const Config& config, ExpectedRewardPolicy::Knowledge knowledge) {
+  const model::SystemParams params(config.system);
+  if (knowledge == ExpectedRewardPolicy::Knowledge::kWorld) {
+    return RiskPlanner(params, solver_options(config, OracleOptions{}.max_search_solves),
+                       causal_options());
+  }
+  return RiskPlanner(params, solver_options(config, kDtOptSearchSolves), dt_opt_options(config));
+}
+
+}  // namespace
+
+ExpectedRewardPolicy::ExpectedRewardPolicy(const Config& config, Knowledge knowledge)
+    : knowledge_(knowledge),
+      planner_(make_planner(config, knowledge)),
       twok_(config),
       known_(config.system.users),
       fallback_(config.system.users) {}
 
-std::string_view DtOptPolicy::name() const { return policy::kDtOpt; }
+std::string_view ExpectedRewardPolicy::name() const {
+  return knowledge_ == Knowledge::kWorld ? policy::kCausal : policy::kDtOpt;
+}
 
-void DtOptPolicy::decide(const env::DtecEnv& env, model::Allocation& out) {
-  env.twin().conditions(env.slot(), known_);
+void ExpectedRewardPolicy::decide(const env::DtecEnv& env, model::Allocation& out) {
+  if (knowledge_ == Knowledge::kWorld) {
+    env.world().conditions(known_);
+  } else {
+    env.twin().conditions(env.slot(), known_);
+  }
   twok_.decide(env, fallback_);
   const model::Allocation* fallbacks[] = {&fallback_};
   planner_.plan(known_, &env.physical_fairness(), fallbacks, out);
+}
+
+std::unique_ptr<policy::Policy> make_causal(const policy::PolicyInfo&, const Config& config,
+                                            const policy::PolicyOptions&) {
+  return std::make_unique<ExpectedRewardPolicy>(config, ExpectedRewardPolicy::Knowledge::kWorld);
+}
+
+std::unique_ptr<policy::Policy> make_dt_opt(const policy::PolicyInfo&, const Config& config,
+                                            const policy::PolicyOptions&) {
+  return std::make_unique<ExpectedRewardPolicy>(config, ExpectedRewardPolicy::Knowledge::kTwin);
 }
 
 }  // namespace dtec::oracle

@@ -149,8 +149,10 @@ TEST(RiskPolicies, DecideDoesNotAllocateAfterWarmUp) {
     }
     env::DtecEnv env(c, trace);
     env.reset(1);
-    CausalPolicy causal(c);
-    DtOptPolicy dt_opt(c);
+    ExpectedRewardPolicy causal(c, ExpectedRewardPolicy::Knowledge::kWorld);
+    ExpectedRewardPolicy dt_opt(c, ExpectedRewardPolicy::Knowledge::kTwin);
+    EXPECT_EQ(causal.name(), "causal");
+    EXPECT_EQ(dt_opt.name(), "dt-opt");
     model::Allocation a(users), b(users);
     const int warm = 5, end = users > 4 ? 12 : 60;  // the causal bound costs ~0.5 s a slot at K = 16
     long during = 0;

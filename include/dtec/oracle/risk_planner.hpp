@@ -23,6 +23,7 @@
 #include "dtec/oracle/expected_reward.hpp"
 #include "dtec/oracle/oracle.hpp"
 #include "dtec/policy/policy.hpp"
+#include "dtec/policy/policy_info.hpp"
 
 namespace dtec::oracle {
 
@@ -77,39 +78,37 @@ private:
   double best_ = 0;
 };
 
-/// `--algorithm causal`: the causal upper bound. Knows the slot's true tiles
-/// and bias fractions (env.world()) and the physical hfQoE horizon, and the
-/// fading only as its distribution; a bound, not deployable.
-class CausalPolicy final : public policy::Policy {
+/// The two policies on a RiskPlanner; they differ only in what they know.
+/// - `--algorithm causal` (Knowledge::kWorld), the causal upper bound: the
+///   slot's true tiles and bias fractions (env.world()), the fading only as
+///   its distribution; risks searched in common and per user. A bound, not
+///   deployable.
+/// - `--algorithm dt-opt` (Knowledge::kTwin), the deployable DT controller:
+///   the user twins' predicted tiles and the DTEC's bias estimates
+///   (env.twin().conditions); one planned risk, baseline.dt_opt_miss_risk.
+/// Both read the hfQoE horizon of the QoE the users experienced
+/// (env.physical_fairness(): the DTEC learns each slot's delivery from the
+/// users' acknowledgements) and keep the 2K allocation as a candidate.
+class ExpectedRewardPolicy final : public policy::Policy {
 public:
-  explicit CausalPolicy(const Config& config);
+  enum class Knowledge { kWorld, kTwin };
+  ExpectedRewardPolicy(const Config& config, Knowledge knowledge);
   std::string_view name() const override;
   void decide(const env::DtecEnv& env, model::Allocation& out) override;
   const RiskPlanStats& stats() const { return planner_.stats(); }
 
 private:
+  Knowledge knowledge_;
   RiskPlanner planner_;
   baseline::TwoKAverage twok_;
   model::SlotConditions known_;
   model::Allocation fallback_;
 };
 
-/// `--algorithm dt-opt`: the same expected-reward problem on what the DTEC
-/// knows: the user twins' predicted tiles and the DTEC's bias estimates
-/// (env.twin().conditions), with the hfQoE horizon of the QoE the users
-/// reported. Deployable: one common risk searched per slot.
-class DtOptPolicy final : public policy::Policy {
-public:
-  explicit DtOptPolicy(const Config& config);
-  std::string_view name() const override;
-  void decide(const env::DtecEnv& env, model::Allocation& out) override;
-  const RiskPlanStats& stats() const { return planner_.stats(); }
-
-private:
-  RiskPlanner planner_;
-  baseline::TwoKAverage twok_;
-  model::SlotConditions known_;
-  model::Allocation fallback_;
-};
+/// The registry's factories of the two rows.
+std::unique_ptr<policy::Policy> make_causal(const policy::PolicyInfo&, const Config& config,
+                                            const policy::PolicyOptions&);
+std::unique_ptr<policy::Policy> make_dt_opt(const policy::PolicyInfo&, const Config& config,
+                                            const policy::PolicyOptions&);
 
 }  // namespace dtec::oracle
