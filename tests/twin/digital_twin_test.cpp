@@ -61,14 +61,31 @@ TEST(Twin, BiasEstimateIsThePreviousRoundsMeanFeedback) {
   EXPECT_EQ(blind.rate_bias_estimate(1), 0.0);
 }
 
+/// A world on Table III's tiles (rounds of 10 slots) and its twin, synced at
+/// the start of round 0, whose channel gain estimate is `gain_estimate`.
+struct TwinAtRoundZero {
+  explicit TwinAtRoundZero(double gain_estimate)
+      : c(config(gain_estimate)), p(c.system), w(p, c.world, test::table3_trace(4, 100), 1),
+        twin(p, c.twin) {
+    twin.begin_round(0, w);
+  }
+  static Config config(double gain_estimate) {
+    Config c = default_config();
+    c.system.slots_per_round = 10;
+    c.twin.channel_gain_estimate = gain_estimate;
+    return c;
+  }
+  Config c;
+  model::SystemParams p;
+  world::PhysicalWorld w;
+  DigitalTwin twin;
+};
+
 TEST(Twin, PredictsWithTheGainEstimateAndItsBiases) {
-  Config c = default_config();
-  c.system.slots_per_round = 10;
-  c.twin.channel_gain_estimate = 0.8;
-  const model::SystemParams p(c.system);
-  world::PhysicalWorld w(p, c.world, test::table3_trace(4, 100), 1);
-  DigitalTwin twin(p, c.twin);
-  twin.begin_round(0, w);
+  TwinAtRoundZero setup(0.8);
+  const model::SystemParams& p = setup.p;
+  world::PhysicalWorld& w = setup.w;
+  DigitalTwin& twin = setup.twin;
   model::Allocation a(4);
   for (int k = 0; k < 4; ++k) {
     a.resolution[k] = {0.25, 0.5, 1};
@@ -86,13 +103,10 @@ TEST(Twin, PredictsWithTheGainEstimateAndItsBiases) {
 }
 
 TEST(Twin, PredictIsEvaluateSlotOfItsConditions) {
-  Config c = default_config();
-  c.system.slots_per_round = 10;
-  c.twin.channel_gain_estimate = 0.9;
-  const model::SystemParams p(c.system);
-  world::PhysicalWorld w(p, c.world, test::table3_trace(4, 100), 1);
-  DigitalTwin twin(p, c.twin);
-  twin.begin_round(0, w);
+  TwinAtRoundZero setup(0.9);
+  const model::SystemParams& p = setup.p;
+  world::PhysicalWorld& w = setup.w;
+  DigitalTwin& twin = setup.twin;
   model::Allocation a(4);
   for (int k = 0; k < 4; ++k) {
     a.resolution[k] = {0.2, 0.4, 1};
