@@ -55,20 +55,23 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
   env.world().conditions(truth_);
   greedy_reward_ = greedy_evaluator_.reward(truth_, greedy_allocation_, &env.physical_fairness());
   agent_.explore(state_, action_);
+  env.map_action(action_, executed_allocation_);
   double expected = 0;
   if (learner_.reward_source == RewardSource::kTwinExpected) {
     // The twin's reward integrated over the fading (oracle::ExpectedReward)
     // on the twin's view before the slot: smooth in the action, and it
     // still prices the risk of a miss.
-    env.map_action(action_, executed_allocation_);
     env.twin().conditions(env.slot(), twin_view_);
     expected = twin_expected_.evaluate(twin_view_, executed_allocation_, &env.twin_fairness());
   }
-  const env::StepResult r = env.step(action_);
+  const env::StepResult r = env.step_allocation(executed_allocation_);
   // Rounds end by truncation: never a terminal state, always bootstrap.
-  double reward = r.reward;
-  if (learner_.reward_source == RewardSource::kPhysical) reward = r.info->physical_reward;
-  if (learner_.reward_source == RewardSource::kTwinExpected) reward = expected;
+  double reward = r.reward;  // RewardSource::kTwin, Algorithm 1
+  switch (learner_.reward_source) {
+    case RewardSource::kTwin: break;
+    case RewardSource::kPhysical: reward = r.info->physical_reward; break;
+    case RewardSource::kTwinExpected: reward = expected; break;
+  }
   agent_.store(state_, action_, reward, r.state, r.terminated);
   for (int i = 0; i < learner_.gradient_steps; ++i) {
     const agent::UpdateStats u = agent_.update();

@@ -28,12 +28,19 @@ void RiskPlanner::try_risks(const model::SlotConditions& known,
   for (int k = 0; k < users; ++k) at_risk_.channel_gain[k] = gains_[risk_index_[k]];
   solver_.solve(at_risk_, options_.hfqoe_in_solver ? fairness : nullptr, candidate_);
   ++stats_.solves;
-  const double value = expected_.evaluate(known, candidate_, fairness);
+  keep_if_better(known, fairness, candidate_, options_.miss_risks[risk_index_[0]], out);
+}
+
+void RiskPlanner::keep_if_better(const model::SlotConditions& known,
+                                 const model::HorizonFairness* fairness,
+                                 const model::Allocation& candidate, double miss_risk,
+                                 model::Allocation& out) {
+  const double value = expected_.evaluate(known, candidate, fairness);
   if (value > best_) {
     best_ = value;
-    out = candidate_;  // same shape: copies into out's storage
+    out = candidate;  // same shape: copies into out's storage
     stats_.expected_reward = value;
-    stats_.miss_risk = options_.miss_risks[risk_index_[0]];
+    stats_.miss_risk = miss_risk;
   }
 }
 
@@ -52,15 +59,7 @@ void RiskPlanner::plan(const model::SlotConditions& known, const model::HorizonF
   }
   stats_ = RiskPlanStats{};
   best_ = -std::numeric_limits<double>::infinity();
-  for (const model::Allocation* f : fallbacks) {
-    const double value = expected_.evaluate(known, *f, fairness);
-    if (value > best_) {
-      best_ = value;
-      out = *f;
-      stats_.expected_reward = value;
-      stats_.miss_risk = -1;
-    }
-  }
+  for (const model::Allocation* f : fallbacks) keep_if_better(known, fairness, *f, -1, out);
   const int grid = static_cast<int>(options_.miss_risks.size());
   int best_common = 0;
   for (int j = 0; j < grid; ++j) {
@@ -100,19 +99,15 @@ RiskPlannerOptions causal_options() {
   return o;
 }
 
-}  // namespace
-
-namespace {
-
-/// dt-opt plans for one fixed miss risk: on the twin's estimates, searching
-/// the risk per slot chose riskier allocations than the world bears
-/// (docs/oracle.md).
 /// dt-opt's branch and bound over which users to serve (only when not every
 /// user fits: K = 16, not K = 4) stops after 8 solves instead of 32: 1.3 ms
 /// a decision at K = 16 instead of 3.4 ms, for 0.1% of expected reward
 /// (docs/causal.md).
 constexpr int kDtOptSearchSolves = 8;
 
+/// dt-opt plans for one fixed miss risk: on the twin's estimates, searching
+/// the risk per slot chose riskier allocations than the world bears
+/// (docs/causal.md).
 RiskPlannerOptions dt_opt_options(const Config& config) {
   RiskPlannerOptions o;
   o.miss_risks = {config.baseline.dt_opt_miss_risk};

@@ -44,7 +44,7 @@ struct RiskPlannerOptions {
 /// What the last plan() chose.
 struct RiskPlanStats {
   double expected_reward = 0;  ///< E[eq. 13] of the returned allocation
-  double miss_risk = 0;        ///< the common risk of the best solve (−1: a fallback won)
+  double miss_risk = 0;        ///< user 0's risk in the best solve (−1: a fallback won)
   int solves = 0;              ///< convex problems solved
 };
 
@@ -62,9 +62,14 @@ public:
   const RiskPlanStats& stats() const { return stats_; }
 
 private:
-  /// Solves at the risks in risk_index_, evaluates, and keeps it in `out` if better.
+  /// Solves at the risks in risk_index_ and keeps the result if better.
   void try_risks(const model::SlotConditions& known, const model::HorizonFairness* fairness,
                  model::Allocation& out);
+  /// Copies `candidate` to `out` (and its value to stats_) if its expected
+  /// reward beats the best so far.
+  void keep_if_better(const model::SlotConditions& known, const model::HorizonFairness* fairness,
+                      const model::Allocation& candidate, double miss_risk,
+                      model::Allocation& out);
 
   model::SystemParams params_;
   RiskPlannerOptions options_;
