@@ -70,7 +70,7 @@ void BM_Algorithm1_Round(benchmark::State& state) {
   dtec::env::DtecEnv env(c, trace);
   env.reset(1);
   dtec::experiment::LearnerPolicy policy(dtec::experiment::policy_info(dtec::policy::kFperCddpg),
-                                         c, c.agent.paper, env.state_dim(), env.action_dim(), 1);
+                                         c, c.agent.paper, env.state_dim(), 1);
   auto run_round = [&] {
     for (int i = 0; i < per_round; ++i) benchmark::DoNotOptimize(policy.step(env));
   };

@@ -119,7 +119,9 @@ DdpgAgent::DdpgAgent(const DdpgConfig& config, const replay::ReplayConfig& buffe
       replay_rng_(make_rng(seed, RngStream::kReplay)),
       buf_(actor_, critic_, config.batch_size, state_dim, action_dim) {
   Rng init = make_rng(seed, RngStream::kPolicy);
-  actor_.initialize(init);
+  nn::MlpInit actor_init;
+  actor_init.final_layer_bound = config.actor_final_layer_bound;
+  actor_.initialize(init, actor_init);
   critic_.initialize(init);
   nn::hard_update(target_actor_, actor_);
   nn::hard_update(target_critic_, critic_);
@@ -141,7 +143,7 @@ double DdpgAgent::noise_std() const {
 }
 
 void DdpgAgent::explore(std::span<const float> state, std::span<float> action) {
-  if (replay_.size() < static_cast<std::size_t>(config_.learning_starts)) {
+  if (config_.uniform_warmup && replay_.size() < static_cast<std::size_t>(config_.learning_starts)) {
     // Warm-up: uniform random actions fill the buffer before learning starts.
     for (float& a : action) a = static_cast<float>(exploration_rng_.uniform(-1.0, 1.0));
   } else {

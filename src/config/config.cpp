@@ -39,6 +39,9 @@ std::string_view to_string(BiasEstimator e) {
 std::string_view to_string(RewardSource s) {
   return kRewardSourceChoices.at(static_cast<int>(s));
 }
+std::string_view to_string(ActionSpace s) {
+  return kActionSpaceChoices.at(static_cast<int>(s));
+}
 
 Config default_config() {
   Config c;
@@ -52,7 +55,10 @@ Config default_config() {
   d.noise_std_start = 0.1;
   d.noise_std_end = 0.02;
   d.noise_decay_slots = 20000;
-  c.agent.tuned.learner.reward_source = RewardSource::kPhysical;
+  // The actor picks each user's miss risk and dt-opt's solver plans at it;
+  // the critic learns the twin's expected reward (docs/learning.md).
+  c.agent.tuned.learner.action_space = ActionSpace::kGuided;
+  c.agent.tuned.learner.reward_source = RewardSource::kTwinExpected;
   return c;
 }
 
@@ -201,6 +207,10 @@ void validate(const Config& c) {
                                  std::pair{"synthetic_head_speed_dps", c.gaze.synthetic_head_speed_dps},
                                  std::pair{"synthetic_head_turn_rate_hz", c.gaze.synthetic_head_turn_rate_hz}}) {
     check(r[0] <= r[1], c, fmt::format("gaze.{}: expected lo <= hi", name));
+  }
+  for (const auto& [name, profile] : {std::pair{"paper", &c.agent.paper}, std::pair{"tuned", &c.agent.tuned}}) {
+    const auto& r = profile->learner.guided_miss_risk_range;
+    check(r[0] <= r[1], c, fmt::format("agent.{}.guided_miss_risk_range: expected lo <= hi", name));
   }
   check(c.gaze.source != GazeSource::kDataset || !c.gaze.dataset_dir.empty(), c,
         "gaze.dataset_dir: required when gaze.source = \"dataset\"");

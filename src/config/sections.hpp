@@ -14,6 +14,7 @@ inline const Choices kHorizonChoices{"run", "window", "round"};
 inline const Choices kNoiseChoices{"total", "psd"};
 inline const Choices kGazeSourceChoices{"synthetic", "dataset", "cache"};
 inline const Choices kRewardSourceChoices{"twin", "physical", "twin_expected"};
+inline const Choices kActionSpaceChoices{"direct", "guided", "residual"};
 inline const Choices kNeighbourhoodChoices{"chebyshev", "manhattan"};
 inline const Choices kAttentionPredictionChoices{"perfect", "lag"};
 inline const Choices kBiasEstimatorChoices{"previous_round", "none"};
@@ -177,6 +178,11 @@ void describe_agent_profile(V& v, S& c) {
           Range{1, 1e7});
   v.field("reward_source", l.reward_source,
           "twin (Algorithm 1) | physical | twin_expected: the reward the critic learns from", kRewardSourceChoices);
+  v.field("action_space", l.action_space,
+          "direct (the paper's 4K values) | guided (per-user miss risks) | residual (dt-opt + correction)",
+          kActionSpaceChoices);
+  v.field("guided_miss_risk_range", l.guided_miss_risk_range,
+          "guided: miss risks the actor's [-1, 1] spans (log scale)", Range{0, 1, true, true});
 }
 
 template <class V, class S>

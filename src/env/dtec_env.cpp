@@ -106,6 +106,35 @@ void DtecEnv::map_action(std::span<const float> action, model::Allocation& out) 
   }
 }
 
+void DtecEnv::action_of(const model::Allocation& a, std::span<float> action) const {
+  const int users = params_.users();
+  if (static_cast<int>(action.size()) != action_dim() || a.users() != users) {
+    throw std::invalid_argument("DtecEnv::action_of: sizes do not fit K = " +
+                                std::to_string(users));
+  }
+  double bw_max = 0, cpu_max = 0;
+  for (int k = 0; k < users; ++k) {
+    bw_max = std::max(bw_max, a.bandwidth_hz[k]);
+    cpu_max = std::max(cpu_max, a.cpu_hz[k]);
+  }
+  // map_action's weights are unit + floor with unit in [0, 1]: the largest
+  // share gets unit 1, the others their proportion of it.
+  auto unit_of_share = [](double share, double largest) {
+    const double weight = largest > 0 ? share / largest * (1.0 + kShareFloor) : 1.0 + kShareFloor;
+    return std::clamp(weight - kShareFloor, 0.0, 1.0);
+  };
+  auto to_action = [](double unit) { return static_cast<float>(2.0 * unit - 1.0); };
+  for (int k = 0; k < users; ++k) {
+    for (int l = 0; l < 2; ++l) {
+      const double lo = params_.resolution_lo(l), hi = params_.resolution_hi(l);
+      const double unit = hi > lo ? (a.resolution[k][l] - lo) / (hi - lo) : 0.0;
+      action[static_cast<std::size_t>(4 * k + l)] = to_action(std::clamp(unit, 0.0, 1.0));
+    }
+    action[static_cast<std::size_t>(4 * k + 2)] = to_action(unit_of_share(a.bandwidth_hz[k], bw_max));
+    action[static_cast<std::size_t>(4 * k + 3)] = to_action(unit_of_share(a.cpu_hz[k], cpu_max));
+  }
+}
+
 StepResult DtecEnv::step(std::span<const float> action) {
   map_action(action, allocation_);
   return step_allocation(allocation_);

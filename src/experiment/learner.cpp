@@ -20,8 +20,7 @@ replay::ReplayKind replay_of(const policy::PolicyInfo& info) {
 }  // namespace
 
 LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& config,
-                             const AgentConfig& agent, int state_dim, int action_dim,
-                             std::uint64_t seed)
+                             const AgentConfig& agent, int state_dim, std::uint64_t seed)
     : name_(info.name),
       offline_(info.training == policy::Training::kOffline),
       learner_(agent.learner),
@@ -29,19 +28,22 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
       greedy_evaluator_(params_),
       truth_(config.system.users),
       greedy_allocation_(config.system.users),
-      greedy_action_(static_cast<std::size_t>(action_dim)),
+      greedy_action_(static_cast<std::size_t>(
+          ActionMapping::dim_for(agent.learner.action_space, config.system.users))),
       twin_expected_(params_),
       twin_view_(config.system.users),
       executed_allocation_(config.system.users),
-      agent_(agent, replay_of(info), state_dim, action_dim, seed),
+      mapping_(config, agent.learner),
+      agent_(ActionMapping::adapt(agent), replay_of(info), state_dim, mapping_.dim(), seed),
       state_(static_cast<std::size_t>(state_dim)),
-      action_(static_cast<std::size_t>(action_dim)) {}
+      action_(greedy_action_.size()) {}
 
 void LearnerPolicy::decide(const env::DtecEnv& env, model::Allocation& out) {
   const auto obs = env.observation();
   std::copy(obs.begin(), obs.end(), state_.begin());
+  mapping_.begin_slot(env);
   agent_.act(state_, action_);
-  env.map_action(action_, out);
+  mapping_.map(env, action_, out);
 }
 
 env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
@@ -50,12 +52,13 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
   // The greedy action's reward in this very slot (same fading, biases and
   // hfQoE horizon; the evaluation the world makes), before exploring: what
   // the learner would score without its noise. act() draws no randomness.
+  mapping_.begin_slot(env);
   agent_.act(state_, greedy_action_);
-  env.map_action(greedy_action_, greedy_allocation_);
+  mapping_.map(env, greedy_action_, greedy_allocation_);
   env.world().conditions(truth_);
   greedy_reward_ = greedy_evaluator_.reward(truth_, greedy_allocation_, &env.physical_fairness());
   agent_.explore(state_, action_);
-  env.map_action(action_, executed_allocation_);
+  mapping_.map(env, action_, executed_allocation_);
   double expected = 0;
   if (learner_.reward_source == RewardSource::kTwinExpected) {
     // The twin's reward integrated over the fading (oracle::ExpectedReward)
@@ -88,10 +91,8 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
 env::StepResult LearnerPolicy::step(env::DtecEnv& env) {
   if (training_) return learn_step(env);
   greedy_reward_.reset();  // frozen: the executed action is the greedy one
-  const auto obs = env.observation();
-  std::copy(obs.begin(), obs.end(), state_.begin());
-  agent_.act(state_, action_);
-  return env.step(action_);
+  decide(env, executed_allocation_);
+  return env.step_allocation(executed_allocation_);
 }
 
 void LearnerPolicy::prepare(const Config& config,
@@ -157,7 +158,7 @@ namespace {
 /// that are never written change nothing: sampling and weights use the
 /// number of stored rows, and the trees' unused leaves are zeros.
 AgentConfig sized_agent(const Config& config, const policy::PolicyOptions& options) {
-  AgentConfig a = config.agent.profile(options.profile);
+  AgentConfig a = ActionMapping::adapt(config.agent.profile(options.profile));
   if (options.max_transitions > 0 && options.max_transitions < a.replay.capacity) {
     a.replay.capacity = static_cast<int>(options.max_transitions);
   }
@@ -170,13 +171,15 @@ std::unique_ptr<policy::Policy> LearnerPolicy::make(const policy::PolicyInfo& in
                                                     const Config& config,
                                                     const policy::PolicyOptions& options) {
   return std::make_unique<LearnerPolicy>(info, config, sized_agent(config, options),
-                                         options.state_dim, options.action_dim, options.seed);
+                                         options.state_dim, options.seed);
 }
 
 std::size_t LearnerPolicy::bytes(const policy::PolicyInfo& info, const Config& config,
                                  const policy::PolicyOptions& options) {
-  return agent::DdpgAgent::bytes_for(sized_agent(config, options), replay_of(info),
-                                     options.state_dim, options.action_dim);
+  const AgentConfig agent = sized_agent(config, options);
+  return agent::DdpgAgent::bytes_for(agent, replay_of(info), options.state_dim,
+                                     ActionMapping::dim_for(agent.learner.action_space,
+                                                            config.system.users));
 }
 
 }  // namespace dtec::experiment

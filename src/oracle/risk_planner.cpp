@@ -44,12 +44,10 @@ void RiskPlanner::keep_if_better(const model::SlotConditions& known,
   }
 }
 
-void RiskPlanner::plan(const model::SlotConditions& known, const model::HorizonFairness* fairness,
-                       std::span<const model::Allocation* const> fallbacks,
-                       model::Allocation& out) {
+void RiskPlanner::take_conditions(const model::SlotConditions& known) {
   const int users = params_.users();
   if (known.users() != users || known.bias_unit != model::BiasUnit::kFraction) {
-    throw std::invalid_argument("RiskPlanner::plan: conditions not for K users with bias fractions");
+    throw std::invalid_argument("RiskPlanner: conditions not for K users with bias fractions");
   }
   at_risk_.bias_unit = known.bias_unit;
   for (int k = 0; k < users; ++k) {
@@ -57,6 +55,27 @@ void RiskPlanner::plan(const model::SlotConditions& known, const model::HorizonF
     at_risk_.rate_bias[k] = known.rate_bias[k];
     at_risk_.cpu_bias[k] = known.cpu_bias[k];
   }
+}
+
+void RiskPlanner::solve_at(const model::SlotConditions& known, std::span<const double> miss_risks,
+                           model::Allocation& out) {
+  const int users = params_.users();
+  if (static_cast<int>(miss_risks.size()) != users) {
+    throw std::invalid_argument("RiskPlanner::solve_at: one miss risk per user expected");
+  }
+  take_conditions(known);
+  for (int k = 0; k < users; ++k) at_risk_.channel_gain[k] = model::gain_quantile(miss_risks[k]);
+  solver_.solve(at_risk_, nullptr, out);
+  stats_ = RiskPlanStats{};
+  stats_.miss_risk = miss_risks[0];
+  stats_.solves = 1;
+}
+
+void RiskPlanner::plan(const model::SlotConditions& known, const model::HorizonFairness* fairness,
+                       std::span<const model::Allocation* const> fallbacks,
+                       model::Allocation& out) {
+  const int users = params_.users();
+  take_conditions(known);
   stats_ = RiskPlanStats{};
   best_ = -std::numeric_limits<double>::infinity();
   for (const model::Allocation* f : fallbacks) keep_if_better(known, fairness, *f, -1, out);
@@ -124,6 +143,10 @@ RiskPlanner make_planner(const Config& config, ExpectedRewardPolicy::Knowledge k
 }
 
 }  // namespace
+
+RiskPlanner make_twin_planner(const Config& config) {
+  return make_planner(config, ExpectedRewardPolicy::Knowledge::kTwin);
+}
 
 ExpectedRewardPolicy::ExpectedRewardPolicy(const Config& config, Knowledge knowledge)
     : knowledge_(knowledge),

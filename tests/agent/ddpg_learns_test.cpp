@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -172,6 +173,37 @@ namespace {
 // A whole update (replay sampling, critic and actor passes, Adam, Polyak,
 // priority update) and the acting path allocate nothing after warm-up, at
 // the paper's network size (3 × 256, batch 64) with FPER replay.
+// The residual learners' settings: an actor whose last layer starts at
+// zero outputs exactly 0 (the base action) until it trains, and a warm-up
+// without uniform actions explores as μ(s) + noise from the first step.
+TEST(Ddpg, ZeroActorAndWarmUpAroundThePolicy) {
+  AgentConfig c = small_config();
+  c.ddpg.learning_starts = 50;
+  c.ddpg.noise_std_start = c.ddpg.noise_std_end = 0.05;
+  c.ddpg.actor_final_layer_bound = 0.0;
+  c.ddpg.uniform_warmup = false;
+  DdpgAgent agent(c, replay::ReplayKind::kUniform, 3, 2, 8);
+  std::vector<float> s{0.3f, -0.2f, 0.9f}, a(2);
+  agent.act(s, a);
+  EXPECT_EQ(a[0], 0.0f);
+  EXPECT_EQ(a[1], 0.0f);
+  double largest = 0;
+  for (int t = 0; t < 40; ++t) {  // all within the warm-up
+    agent.explore(s, a);
+    for (float x : a) largest = std::max(largest, std::abs(static_cast<double>(x)));
+  }
+  EXPECT_GT(largest, 0.0);
+  EXPECT_LT(largest, 0.05 * 6);  // noise around 0, not U(-1, 1)
+  c.ddpg.uniform_warmup = true;
+  DdpgAgent uniform(c, replay::ReplayKind::kUniform, 3, 2, 8);
+  largest = 0;
+  for (int t = 0; t < 40; ++t) {
+    uniform.explore(s, a);
+    for (float x : a) largest = std::max(largest, std::abs(static_cast<double>(x)));
+  }
+  EXPECT_GT(largest, 0.5);
+}
+
 TEST(Ddpg, UpdateDoesNotAllocateAfterWarmUp) {
   AgentConfig c;  // Table II sizes
   c.ddpg.learning_starts = 64;

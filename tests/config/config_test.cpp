@@ -100,6 +100,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "bad.toml:2: agent.paper.train_freq was renamed: write agent.paper.gradient_steps"},
         BadCase{"[agent.tuned]\nreward_source = \"both\"\n",
                 "agent.tuned.reward_source: expected one of \"twin\", \"physical\", \"twin_expected\", got \"both\""},
+        BadCase{"[agent.tuned]\naction_space = \"joint\"\n",
+                "agent.tuned.action_space: expected one of \"direct\", \"guided\", \"residual\", got \"joint\""},
+        BadCase{"[agent.paper]\nguided_miss_risk_range = [0.1, 0.01]\n",
+                "agent.paper.guided_miss_risk_range: expected lo <= hi"},
+        BadCase{"[agent.paper]\nguided_miss_risk_range = [0.0, 0.01]\n",
+                "agent.paper.guided_miss_risk_range"},
         BadCase{"[gaze]\nneighbourhood = \"hexagonal\"\n",
                 "gaze.neighbourhood: expected one of \"chebyshev\", \"manhattan\""},
         BadCase{"[twin]\nattention_prediction = \"psychic\"\n", "twin.attention_prediction"},
@@ -113,7 +119,8 @@ TEST(Config, ProfileKeysReachTheirOwners) {
   const Config c = parse_config(
       "[agent.tuned]\nalpha = 0.5\nbeta = 0.25\nepsilon = 0.01\nfreshness_epsilon = 0.02\n"
       "mu = 0.5\nbuffer_size = 77\nstratified = false\ngradient_steps = 3\n"
-      "reward_source = \"twin\"\noffline_rounds = 9\nlearning_starts = 5\nbatch_size = 7\n",
+      "reward_source = \"twin\"\noffline_rounds = 9\nlearning_starts = 5\nbatch_size = 7\n"
+      "action_space = \"guided\"\nguided_miss_risk_range = [0.001, 0.02]\n",
       "keys.toml");
   const AgentConfig& a = c.agent.tuned;
   EXPECT_EQ(a.replay.priority_exponent, 0.5);
@@ -128,15 +135,21 @@ TEST(Config, ProfileKeysReachTheirOwners) {
   EXPECT_EQ(a.learner.offline_rounds, 9);
   EXPECT_EQ(a.ddpg.learning_starts, 5);
   EXPECT_EQ(a.ddpg.batch_size, 7);
+  EXPECT_EQ(a.learner.action_space, ActionSpace::kGuided);
+  EXPECT_EQ(a.learner.guided_miss_risk_range[0], 0.001);
+  EXPECT_EQ(a.learner.guided_miss_risk_range[1], 0.02);
   // The resolved file keeps the SB3 / PER key names.
   const std::string text = to_toml(c);
   for (const char* line : {"alpha = 0.5", "beta = 0.25", "epsilon = 0.01", "buffer_size = 77",
-                           "gradient_steps = 3", "reward_source = \"twin\""}) {
+                           "gradient_steps = 3", "reward_source = \"twin\"",
+                           "action_space = \"guided\""}) {
     EXPECT_NE(text.find(line), std::string::npos) << line;
   }
   EXPECT_EQ(text.find("train_freq"), std::string::npos);
-  EXPECT_EQ(default_config().agent.tuned.learner.reward_source, RewardSource::kPhysical);
+  EXPECT_EQ(default_config().agent.tuned.learner.reward_source, RewardSource::kTwinExpected);
   EXPECT_EQ(default_config().agent.paper.learner.reward_source, RewardSource::kTwin);
+  EXPECT_EQ(default_config().agent.tuned.learner.action_space, ActionSpace::kGuided);
+  EXPECT_EQ(default_config().agent.paper.learner.action_space, ActionSpace::kDirect);
 }
 
 TEST(Config, RenamedKeyInAnOverrideNamesTheNewKey) {

@@ -120,6 +120,50 @@ TEST(Env, ActionMappingKeepsBudgetsForAnyOutput) {
   EXPECT_THROW(env.map_action(short_action, out), std::invalid_argument);
 }
 
+// action_of inverts map_action on its image (the residual learners write
+// dt-opt's allocation as actor values through it), and an allocation off
+// the image maps back to its resolutions and its shares' proportions.
+TEST(Env, ActionOfInvertsTheActionMapping) {
+  const Config c = small_config(5);
+  DtecEnv env(c, test::table3_trace(5, 20));
+  model::Allocation first(5), second(5);
+  std::vector<float> back(static_cast<std::size_t>(env.action_dim()));
+  Rng rng(4);
+  for (int i = 0; i < 2000; ++i) {
+    const auto a = random_action(rng, env.action_dim());
+    env.map_action(a, first);
+    env.action_of(first, back);
+    env.map_action(back, second);
+    for (int k = 0; k < 5; ++k) {
+      for (int l = 0; l < 3; ++l) ASSERT_NEAR(second.resolution[k][l], first.resolution[k][l], 1e-6);
+      ASSERT_NEAR(second.bandwidth_hz[k] / first.bandwidth_hz[k], 1.0, 1e-5);
+      ASSERT_NEAR(second.cpu_hz[k] / first.cpu_hz[k], 1.0, 1e-5);
+    }
+  }
+  // Half the budget, split 1:2:3:4:0, maps to the whole budget split 1:2:3:4
+  // (and the floor's share for the user given nothing).
+  model::Allocation half(5);
+  for (int k = 0; k < 5; ++k) {
+    half.resolution[k] = {0.2, 0.3, 1.0};
+    half.bandwidth_hz[k] = k < 4 ? (k + 1) * 0.05 * c.system.bandwidth_max_hz : 0.0;
+    half.cpu_hz[k] = k < 4 ? (k + 1) * 0.05 * c.system.cpu_max_hz : 0.0;
+  }
+  env.action_of(half, back);
+  env.map_action(back, second);
+  double total = 0;
+  for (int k = 0; k < 5; ++k) total += second.bandwidth_hz[k];
+  EXPECT_NEAR(total / c.system.bandwidth_max_hz, 1.0, 1e-9);
+  for (int k = 1; k < 4; ++k) {
+    EXPECT_NEAR(second.bandwidth_hz[k] / second.bandwidth_hz[0], k + 1.0, 1e-5);
+    EXPECT_NEAR(second.cpu_hz[k] / second.cpu_hz[0], k + 1.0, 1e-5);
+  }
+  EXPECT_NEAR(second.bandwidth_hz[4] / second.bandwidth_hz[3], 1e-3 / 1.001, 1e-6);
+  EXPECT_NEAR(second.resolution[2][0], 0.2, 1e-6);
+  EXPECT_NEAR(second.resolution[2][1], 0.3, 1e-6);
+  std::vector<float> short_action(3);
+  EXPECT_THROW(env.action_of(half, short_action), std::invalid_argument);
+}
+
 TEST(Env, EqualOutputsGiveEqualShares) {
   const Config c = small_config();
   DtecEnv env(c, test::table3_trace(4, 20));

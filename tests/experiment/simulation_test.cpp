@@ -73,8 +73,10 @@ TEST(Simulation, MetricsCsvHasTheDocumentedColumns) {
 
 /// A learner of profile `tuned` with small networks, for `rounds` rounds of 50 slots.
 RunResult run_learner(Config c, int rounds, bool noise_free,
-                      RewardSource source = RewardSource::kPhysical) {
+                      RewardSource source = RewardSource::kPhysical,
+                      ActionSpace space = ActionSpace::kDirect) {
   c.agent.tuned.learner.reward_source = source;
+  c.agent.tuned.learner.action_space = space;
   c.system.slots_per_round = 50;
   c.agent.tuned.ddpg.hidden_units = 16;
   c.agent.tuned.ddpg.batch_size = 16;
@@ -128,6 +130,26 @@ TEST(Simulation, RewardSourcesTeachDifferentCritics) {
   EXPECT_NE(expected.rounds.back().critic_loss, twin.rounds.back().critic_loss);
   EXPECT_NE(expected.rounds.back().critic_loss, physical.rounds.back().critic_loss);
   EXPECT_NE(twin.rounds.back().critic_loss, physical.rounds.back().critic_loss);
+}
+
+// The action spaces on one seed: all learn (updates, finite losses); the
+// guided and residual learners act through dt-opt's solver, so even while
+// they warm up they stay near the deadline's safe side, where the direct
+// learner's uniform 4K actions miss often.
+TEST(Simulation, GuidedAndResidualLearnersActThroughTheSolver) {
+  const Config c = default_config();
+  const RunResult direct = run_learner(c, 3, false, RewardSource::kPhysical, ActionSpace::kDirect);
+  for (const ActionSpace space : {ActionSpace::kGuided, ActionSpace::kResidual}) {
+    const RunResult r = run_learner(c, 3, false, RewardSource::kTwinExpected, space);
+    for (const RoundMetrics& m : r.rounds) {
+      EXPECT_TRUE(std::isfinite(m.critic_loss) && std::isfinite(m.reward));
+      EXPECT_GT(m.updates, 0u);
+    }
+    // Round 2: the twin has the first round's bias estimates (round 1 plans
+    // without them and misses as every twin-based policy does).
+    EXPECT_GT(r.rounds[1].reward, direct.rounds[1].reward + 5.0) << "action space " << to_string(space);
+    EXPECT_GT(r.rounds[1].delivery_rate, 0.9) << "action space " << to_string(space);
+  }
 }
 
 TEST(Simulation, OutputsAreWrittenAndAFinishedRunIsNotOverwritten) {

@@ -77,7 +77,8 @@ public:
   void act(std::span<const float> state, std::span<float> action);
 
   /// The action to execute while learning: uniform random before
-  /// learning_starts transitions, then μ(s) + N(0, σ(t)²) clipped to [−1, 1],
+  /// learning_starts transitions (unless config.uniform_warmup is false),
+  /// then μ(s) + N(0, σ(t)²) clipped to [−1, 1],
   /// σ decaying linearly from noise_std_start to noise_std_end.
   void explore(std::span<const float> state, std::span<float> action);
 

@@ -6,6 +6,7 @@
 /// gradient_steps); fields are named for what they are, so that PER's
 /// exponents cannot be taken for Adam's β₁, β₂. The section description in
 /// src/config maps key to field, once (docs/learning.md lists both).
+#include <array>
 #include <string>
 #include <string_view>
 
@@ -30,6 +31,11 @@ struct DdpgConfig {
   double reward_scale = 1.0;            ///< the critic learns (r − reward_offset)·reward_scale
   double reward_offset = 0.0;
   double max_grad_norm = 0.0;           ///< 0: no clipping
+  // Set by the learner for its action space, not read from a file.
+  /// Half-width of the actor's last-layer init (0: the actor starts at μ = 0).
+  double actor_final_layer_bound = 3e-3;
+  /// Warm-up acts uniformly at random; otherwise with μ(s) plus the noise.
+  bool uniform_warmup = true;
 };
 
 /// The replay buffer's parameters (Table II). agent::replay_config() adds
@@ -50,9 +56,20 @@ struct ReplayBufferConfig {
 /// (docs/learning.md, "Reward source").
 enum class RewardSource { kTwin, kPhysical, kTwinExpected };
 
+/// What the actor's output means (docs/learning.md, "Action spaces").
+/// - kDirect: the paper's 4K values, resolutions and share weights.
+/// - kGuided: one miss risk per user; the DT controller's solver turns the
+///   risks into the allocation on the twin's view of the slot.
+/// - kResidual: a correction, in the 4K values' units, to dt-opt's
+///   allocation written as 4K values.
+enum class ActionSpace { kDirect, kGuided, kResidual };
+
 /// How a learner drives its agent through a run.
 struct LearnerConfig {
   RewardSource reward_source = RewardSource::kTwin;
+  ActionSpace action_space = ActionSpace::kDirect;
+  /// kGuided: the actor's [−1, 1] maps log-linearly onto these miss risks.
+  std::array<double, 2> guided_miss_risk_range = {1e-4, 0.09};
   /// Gradient updates per slot (Stable-Baselines3's gradient_steps; the key
   /// was train_freq before).
   int gradient_steps = 1;
@@ -75,7 +92,8 @@ struct AgentProfiles {
   const AgentConfig& profile(std::string_view name) const;
 };
 
-/// "twin" or "physical", as the configuration spells it.
+/// The word the configuration spells a choice with.
 std::string_view to_string(RewardSource source);
+std::string_view to_string(ActionSpace space);
 
 }  // namespace dtec

@@ -61,6 +61,12 @@ public:
   /// weight, CPU weight); r in its range, shares normalised over users.
   void map_action(std::span<const float> action, model::Allocation& out) const;
 
+  /// The inverse of map_action: the actor output in [−1, 1]^(4K) whose
+  /// mapping has `allocation`'s resolutions (clamped to their ranges) and
+  /// its shares' proportions, the whole budget spread in them. Exact on
+  /// map_action's image; a share under the floor's proportion rises to it.
+  void action_of(const model::Allocation& allocation, std::span<float> action) const;
+
   int state_dim() const { return state_dim_; }
   int action_dim() const { return 4 * params_.users(); }
   /// The same for `users` users, before an environment exists.

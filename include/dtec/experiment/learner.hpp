@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dtec/agent/ddpg.hpp"
+#include "dtec/experiment/action_space.hpp"
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
 #include "dtec/oracle/expected_reward.hpp"
@@ -25,8 +26,9 @@ namespace dtec::experiment {
 /// whether it trains offline) comes from its registry row.
 class LearnerPolicy final : public policy::Policy {
 public:
+  /// The actor's output size comes from the profile's action space.
   LearnerPolicy(const policy::PolicyInfo& info, const Config& config, const AgentConfig& agent,
-                int state_dim, int action_dim, std::uint64_t seed);
+                int state_dim, std::uint64_t seed);
 
   /// The registry's factory of every learner row: the agent profile with
   /// its replay sized to what the run can fill.
@@ -37,7 +39,8 @@ public:
                            const policy::PolicyOptions& options);
 
   std::string_view name() const override { return name_; }
-  /// μ(s) of the current observation, mapped to an allocation.
+  /// μ(s) of the current observation, mapped to an allocation by the
+  /// profile's action space.
   void decide(const env::DtecEnv& env, model::Allocation& out) override;
   /// Algorithm 1, lines 6–22 for one slot (only act and execute once frozen).
   env::StepResult step(env::DtecEnv& env) override;
@@ -74,6 +77,7 @@ private:
   oracle::ExpectedReward twin_expected_;  ///< reward_source = twin_expected
   model::SlotConditions twin_view_;
   model::Allocation executed_allocation_;
+  ActionMapping mapping_;
   agent::DdpgAgent agent_;
   bool training_ = true;
   std::vector<float> state_, action_;

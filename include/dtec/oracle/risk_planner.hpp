@@ -61,7 +61,16 @@ public:
             std::span<const model::Allocation* const> fallbacks, model::Allocation& out);
   const RiskPlanStats& stats() const { return stats_; }
 
+  /// One solve at a miss risk per user (`miss_risks`, each in (0, 1)): the
+  /// best allocation that misses user k with probability at most q_k on
+  /// `known`'s tiles and biases (the guided learners' action space,
+  /// experiment/action_space.hpp). Allocates nothing.
+  void solve_at(const model::SlotConditions& known, std::span<const double> miss_risks,
+                model::Allocation& out);
+
 private:
+  /// Copies the tiles and bias fractions of `known` into at_risk_.
+  void take_conditions(const model::SlotConditions& known);
   /// Solves at the risks in risk_index_ and keeps the result if better.
   void try_risks(const model::SlotConditions& known, const model::HorizonFairness* fairness,
                  model::Allocation& out);
@@ -109,6 +118,10 @@ private:
   model::SlotConditions known_;
   model::Allocation fallback_;
 };
+
+/// dt-opt's planner (its solver settings and planned risk), for the
+/// learners that plan through it (experiment/action_space.hpp).
+RiskPlanner make_twin_planner(const Config& config);
 
 /// The registry's factories of the two rows.
 std::unique_ptr<policy::Policy> make_causal(const policy::PolicyInfo&, const Config& config,

@@ -1,0 +1,86 @@
+#include "dtec/experiment/action_space.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace dtec::experiment {
+
+ActionMapping::ActionMapping(const Config& config, const LearnerConfig& learner)
+    : space_(learner.action_space),
+      dim_(dim_for(learner.action_space, config.system.users)),
+      log_risk_lo_(std::log(learner.guided_miss_risk_range[0])),
+      log_risk_hi_(std::log(learner.guided_miss_risk_range[1])),
+      planner_(oracle::make_twin_planner(config)),
+      twin_view_(config.system.users),
+      base_(config.system.users),
+      base_action_(static_cast<std::size_t>(env::DtecEnv::action_dim_for(config.system.users))),
+      total_(base_action_.size()),
+      risks_(static_cast<std::size_t>(config.system.users)),
+      base_risks_(risks_.size(), config.baseline.dt_opt_miss_risk) {}
+
+int ActionMapping::dim_for(ActionSpace space, int users) {
+  return space == ActionSpace::kGuided ? users : env::DtecEnv::action_dim_for(users);
+}
+
+AgentConfig ActionMapping::adapt(AgentConfig agent) {
+  if (agent.learner.action_space == ActionSpace::kResidual) {
+    agent.ddpg.actor_final_layer_bound = 0.0;
+    agent.ddpg.uniform_warmup = false;
+  }
+  return agent;
+}
+
+double ActionMapping::miss_risk(float a) const {
+  const double unit = (std::clamp(static_cast<double>(a), -1.0, 1.0) + 1.0) / 2.0;
+  return std::exp(log_risk_lo_ + unit * (log_risk_hi_ - log_risk_lo_));
+}
+
+void ActionMapping::begin_slot(const env::DtecEnv& env) {
+  slot_ = env.slot();
+  switch (space_) {
+    case ActionSpace::kDirect: break;
+    case ActionSpace::kGuided: env.twin().conditions(env.slot(), twin_view_); break;
+    case ActionSpace::kResidual:
+      // dt-opt's solve at its planned risk: its 2K fallback has a UHD level
+      // below r_{k,3}, outside what 4K values can express.
+      env.twin().conditions(env.slot(), twin_view_);
+      planner_.solve_at(twin_view_, base_risks_, base_);
+      env.action_of(base_, base_action_);
+      break;
+  }
+}
+
+void ActionMapping::map(const env::DtecEnv& env, std::span<const float> action,
+                        model::Allocation& out) {
+  if (static_cast<int>(action.size()) != dim_) {
+    throw std::invalid_argument("ActionMapping::map: action has " + std::to_string(action.size()) +
+                                " values, expected " + std::to_string(dim_));
+  }
+  if (space_ != ActionSpace::kDirect && slot_ != env.slot()) {
+    throw std::logic_error("ActionMapping::map: begin_slot() was not called for slot " +
+                           std::to_string(env.slot()));
+  }
+  switch (space_) {
+    case ActionSpace::kDirect: env.map_action(action, out); return;
+    case ActionSpace::kGuided:
+      for (std::size_t k = 0; k < risks_.size(); ++k) {
+        if (std::isnan(action[k])) {
+          throw std::invalid_argument("ActionMapping::map: NaN in actor output at index " +
+                                      std::to_string(k));
+        }
+        risks_[k] = miss_risk(action[k]);
+      }
+      planner_.solve_at(twin_view_, risks_, out);
+      return;
+    case ActionSpace::kResidual:
+      for (std::size_t i = 0; i < total_.size(); ++i) {
+        total_[i] = std::clamp(base_action_[i] + action[i], -1.0f, 1.0f);  // NaN: map_action throws
+      }
+      env.map_action(total_, out);
+      return;
+  }
+}
+
+}  // namespace dtec::experiment
