@@ -26,7 +26,7 @@ nn::AdamConfig adam_config(double learning_rate, const DdpgConfig& c) {
 }
 
 constexpr std::uint32_t kMagic = 0x44445047;  // "DDPG"
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: a TD3 flag and, with it, the second critic
 
 }  // namespace
 
@@ -66,8 +66,9 @@ std::size_t DdpgAgent::bytes_for(const DdpgConfig& config, const replay::ReplayC
     }
     return n;
   };
+  const std::size_t critics = config.td3 ? 2 : 1;
   const std::size_t params =
-      parameters(state_dim, action_dim) + parameters(state_dim + action_dim, 1);
+      parameters(state_dim, action_dim) + critics * parameters(state_dim + action_dim, 1);
   // Weights, targets, two Adam moments, gradients (and slack for the fused paths).
   const std::size_t networks = params * 6 * sizeof(float);
   // Activations and deltas of every layer for a mini-batch, for the actor
@@ -88,6 +89,7 @@ TrainingBuffers::TrainingBuffers(const nn::Mlp& actor, const nn::Mlp& critic, in
       target(1, batch),
       d_q(1, batch),
       d_policy_action(action_dim, batch),
+      next_action(action_dim, batch),
       td_error(static_cast<std::size_t>(batch)),
       actor_ws(actor, batch),
       critic_ws(critic, batch),
@@ -125,6 +127,11 @@ DdpgAgent::DdpgAgent(const DdpgConfig& config, const replay::ReplayConfig& buffe
   critic_.initialize(init);
   nn::hard_update(target_actor_, actor_);
   nn::hard_update(target_critic_, critic_);
+  if (config.td3) {
+    nn::Mlp second(layer_sizes(state_dim + action_dim, 1, config), nn::Activation::kIdentity);
+    second.initialize(init);  // after the first critic's draws: a seed names both
+    critic2_.emplace(second, adam_config(config.critic_learning_rate, config));
+  }
 }
 
 void DdpgAgent::act(std::span<const float> state, std::span<float> action) {
@@ -178,7 +185,6 @@ UpdateStats DdpgAgent::update() {
   replay_.sample(static_cast<std::size_t>(b), replay_rng_, batch);
   const ConstMap states(batch.states.data(), s, b);
   const ConstMap actions(batch.actions.data(), a, b);
-  const ConstMap next_states(batch.next_states.data(), s, b);
 
   // One actor and one critic workspace serve every pass, and one input
   // buffer every critic input: each pass's results are used up before the
@@ -186,53 +192,25 @@ UpdateStats DdpgAgent::update() {
   // the more of them stay in cache from pass to pass.
   Eigen::MatrixXf& input = buf_.critic_input;
 
-  // Target value (eq. targetvalue): y = r + γ·Q'(s', χ'(s')), bootstrapping
-  // through truncations. With γ = 0 (profile "tuned") y is r exactly, so the
-  // two target passes, a fifth of the update's products, are skipped. (Only
-  // a non-finite Q' could tell the difference, and the target nets are
-  // averages of the online nets, whose divergence the checks below catch.)
-  if (config_.gamma == 0.0) {
-    for (int i = 0; i < b; ++i) buf_.target(0, i) = batch.rewards[i];
-  } else {
-    input.topRows(s) = next_states;
-    input.bottomRows(a) = target_actor_.forward(next_states, buf_.actor_ws);
-    const auto next_q = target_critic_.forward(input, buf_.critic_ws);
-    for (int i = 0; i < b; ++i) {
-      const float not_done = 1.0f - batch.terminated[i];
-      buf_.target(0, i) =
-          batch.rewards[i] + static_cast<float>(config_.gamma) * not_done * next_q(0, i);
-    }
-  }
-
-  // Critic (eq. criticloss) with each sample's importance weight.
+  compute_targets(batch);
+  // Critic (eq. criticloss) with each sample's importance weight; TD3's
+  // second critic regresses to the same targets.
   input.topRows(s) = states;
   input.bottomRows(a) = actions;
-  const auto q = critic_.forward(input, buf_.critic_ws);
-  double loss = 0, abs_td = 0;
-  for (int i = 0; i < b; ++i) {
-    const float delta = buf_.target(0, i) - q(0, i);  // eq. (TDerror)
-    buf_.td_error[static_cast<std::size_t>(i)] = delta;
-    const float w = batch.weights[i];
-    loss += static_cast<double>(w) * delta * delta;
-    abs_td += std::abs(delta);
-    buf_.d_q(0, i) = -2.0f * w * delta / static_cast<float>(b);
-  }
-  loss /= b;
-  // Only scalars are checked per update (a pass over every parameter would
-  // cost a few per cent of the update): a non-finite gradient, weight or
-  // moment shows in the next loss, objective or action within one update,
-  // before anything uses it, and diagnose() then names it. check_finite()
-  // covers the last update of a round before its checkpoint.
-  if (!std::isfinite(loss)) {
-    throw DivergenceError(diagnose("the critic loss at update " + std::to_string(updates_ + 1)));
-  }
-  // Backward, Adam and the critic's soft target update in one fused pass
-  // (nn::BasicMlp::backward_step: the same bits as the three steps). The
-  // target critic is next read by the next update, so updating it here
-  // rather than after the actor changes nothing.
-  critic_.backward_step(buf_.critic_ws, buf_.d_q, buf_.critic_grads, critic_opt_, &target_critic_,
-                        config_.tau);
+  const double loss = critic_step(critic_, target_critic_, critic_opt_, buf_.td_error.data());
+  double abs_td = 0;
+  for (const float delta : buf_.td_error) abs_td += std::abs(delta);
+  if (critic2_) critic_step(critic2_->net, critic2_->target, critic2_->opt, nullptr);
   replay_.update_priorities(batch.indices, buf_.td_error);
+
+  stats.updated = true;
+  stats.critic_loss = loss;
+  stats.mean_abs_td = abs_td / b;
+  // TD3 delays the actor: it steps every policy_delay-th update.
+  if (critic2_ && (updates_ + 1) % static_cast<std::uint64_t>(config_.policy_delay) != 0) {
+    ++updates_;
+    return stats;
+  }
 
   // Actor: ascend the weighted sampled policy gradient of Q(s, χ(s)).
   input.bottomRows(a) = actor_.forward(states, buf_.actor_ws);  // the top rows hold s
@@ -251,11 +229,78 @@ UpdateStats DdpgAgent::update() {
   actor_.backward_step(buf_.actor_ws, buf_.d_policy_action, buf_.actor_grads, actor_opt_,
                        &target_actor_, config_.tau);
   ++updates_;
-  stats.updated = true;
-  stats.critic_loss = loss;
   stats.actor_q = mean_q / b;
-  stats.mean_abs_td = abs_td / b;
   return stats;
+}
+
+void DdpgAgent::compute_targets(const replay::SampleBatch& batch) {
+  const int b = config_.batch_size;
+  const int s = state_dim_, a = action_dim_;
+  // Target value (eq. targetvalue): y = r + γ·Q'(s', χ'(s')), bootstrapping
+  // through truncations. With γ = 0 (profile "tuned") y is r exactly, so the
+  // target passes, a fifth of the update's products, are skipped. (Only a
+  // non-finite Q' could tell the difference, and the target nets are
+  // averages of the online nets, whose divergence the checks catch.)
+  if (config_.gamma == 0.0) {
+    for (int i = 0; i < b; ++i) buf_.target(0, i) = batch.rewards[i];
+    return;
+  }
+  const ConstMap next_states(batch.next_states.data(), s, b);
+  Eigen::MatrixXf& input = buf_.critic_input;
+  input.topRows(s) = next_states;
+  buf_.next_action = target_actor_.forward(next_states, buf_.actor_ws);
+  if (critic2_) {
+    // TD3's target smoothing: a clipped Gaussian on the target action.
+    const double c = config_.target_noise_clip;
+    for (int i = 0; i < b; ++i) {
+      for (int j = 0; j < a; ++j) {
+        const double noise = std::clamp(config_.target_policy_noise * replay_rng_.normal(), -c, c);
+        buf_.next_action(j, i) =
+            static_cast<float>(std::clamp(buf_.next_action(j, i) + noise, -1.0, 1.0));
+      }
+    }
+  }
+  input.bottomRows(a) = buf_.next_action;
+  const auto next_q = target_critic_.forward(input, buf_.critic_ws);
+  for (int i = 0; i < b; ++i) buf_.target(0, i) = next_q(0, i);
+  if (critic2_) {
+    const auto next_q2 = critic2_->target.forward(input, buf_.critic_ws);
+    for (int i = 0; i < b; ++i) buf_.target(0, i) = std::min(buf_.target(0, i), next_q2(0, i));
+  }
+  for (int i = 0; i < b; ++i) {
+    const float not_done = 1.0f - batch.terminated[i];
+    buf_.target(0, i) =
+        batch.rewards[i] + static_cast<float>(config_.gamma) * not_done * buf_.target(0, i);
+  }
+}
+
+double DdpgAgent::critic_step(nn::Mlp& critic, nn::Mlp& target, nn::Adam& opt, float* td) {
+  const int b = config_.batch_size;
+  const replay::SampleBatch& batch = buf_.batch;
+  const auto q = critic.forward(buf_.critic_input, buf_.critic_ws);
+  double loss = 0;
+  for (int i = 0; i < b; ++i) {
+    const float delta = buf_.target(0, i) - q(0, i);  // eq. (TDerror)
+    if (td) td[i] = delta;
+    const float w = batch.weights[i];
+    loss += static_cast<double>(w) * delta * delta;
+    buf_.d_q(0, i) = -2.0f * w * delta / static_cast<float>(b);
+  }
+  loss /= b;
+  // Only scalars are checked per update (a pass over every parameter would
+  // cost a few per cent of the update): a non-finite gradient, weight or
+  // moment shows in the next loss, objective or action within one update,
+  // before anything uses it, and diagnose() then names it. check_finite()
+  // covers the last update of a round before its checkpoint.
+  if (!std::isfinite(loss)) {
+    throw DivergenceError(diagnose("the critic loss at update " + std::to_string(updates_ + 1)));
+  }
+  // Backward, Adam and the critic's soft target update in one fused pass
+  // (nn::BasicMlp::backward_step: the same bits as the three steps). The
+  // target critic is next read by the next update, so updating it here
+  // rather than after the actor changes nothing.
+  critic.backward_step(buf_.critic_ws, buf_.d_q, buf_.critic_grads, opt, &target, config_.tau);
+  return loss;
 }
 
 std::string DdpgAgent::diagnose(const std::string& seen_as) const {
@@ -277,6 +322,9 @@ std::string DdpgAgent::diagnose(const std::string& seen_as) const {
     origin = "an actor weight";
   } else if (!nn::all_finite(target_actor_) || !nn::all_finite(target_critic_)) {
     origin = "a target-network weight";
+  } else if (critic2_ && (!nn::all_finite(critic2_->net) || !nn::all_finite(critic2_->opt) ||
+                          !nn::all_finite(critic2_->target))) {
+    origin = "a second-critic weight or moment";
   } else if (!std::isfinite(replay_.max_priority())) {
     origin = "a replay priority";
   }
@@ -302,6 +350,14 @@ void DdpgAgent::visit_state(A& a, Self& self) {
   nn::visit_state(a, "target critic", self.target_critic_);
   nn::visit_state(a, "actor optimiser", self.actor_opt_);
   nn::visit_state(a, "critic optimiser", self.critic_opt_);
+  a.expect("td3", static_cast<std::uint8_t>(self.critic2_ ? 1 : 0), [](std::uint8_t) {
+    return std::string("written with td3 = the other value");
+  });
+  if (self.critic2_) {
+    nn::visit_state(a, "second critic", self.critic2_->net);
+    nn::visit_state(a, "second target critic", self.critic2_->target);
+    nn::visit_state(a, "second critic optimiser", self.critic2_->opt);
+  }
   replay::ReplayBuffer::visit_state(a, self.replay_);
   Rng::State exploration = self.exploration_rng_.state(), sampling = self.replay_rng_.state();
   a.field("exploration stream", exploration);
@@ -315,7 +371,10 @@ void DdpgAgent::visit_state(A& a, Self& self) {
     // value, before any checkpoint); one that is not did not come from us.
     if (!nn::all_finite(self.actor_) || !nn::all_finite(self.critic_) ||
         !nn::all_finite(self.target_actor_) || !nn::all_finite(self.target_critic_) ||
-        !nn::all_finite(self.actor_opt_) || !nn::all_finite(self.critic_opt_)) {
+        !nn::all_finite(self.actor_opt_) || !nn::all_finite(self.critic_opt_) ||
+        (self.critic2_ && (!nn::all_finite(self.critic2_->net) ||
+                           !nn::all_finite(self.critic2_->target) ||
+                           !nn::all_finite(self.critic2_->opt)))) {
       a.fail("a weight or Adam moment is not finite");
     }
   }

@@ -17,7 +17,7 @@ inline const Choices kRewardSourceChoices{"twin", "physical", "twin_expected"};
 inline const Choices kActionSpaceChoices{"direct", "guided", "residual"};
 inline const Choices kNeighbourhoodChoices{"chebyshev", "manhattan"};
 inline const Choices kAttentionPredictionChoices{"perfect", "lag"};
-inline const Choices kBiasEstimatorChoices{"previous_round", "none"};
+inline const Choices kBiasEstimatorChoices{"previous_round", "none", "ewma"};
 
 // One description per section: the single place that names a key, its help
 // text (symbol and unit) and its range. Reading and writing both use it.
@@ -127,8 +127,11 @@ void describe_twin(V& v, S& c) {
           kAttentionPredictionChoices);
   v.field("attention_lag_slots", c.attention_lag_slots, "lag of the \"lag\" predictor (slots)",
           Range{1, 1e6});
-  v.field("bias_estimator", c.bias_estimator, "previous_round | none",
+  v.field("bias_estimator", c.bias_estimator,
+          "previous_round (round-mean feedback) | none | ewma (every slot's feedback)",
           kBiasEstimatorChoices);
+  v.field("bias_ewma_weight", c.bias_ewma_weight, "ewma: weight of each slot's feedback",
+          Range{0, 1, true, false});
   v.field("channel_gain_estimate", c.channel_gain_estimate, "twin's h_k (E[h] = 1)", kPositive);
 }
 
@@ -174,6 +177,13 @@ void describe_agent_profile(V& v, S& c) {
   v.field("reward_scale", d.reward_scale, "critic learns (r - reward_offset) * reward_scale", kPositive);
   v.field("reward_offset", d.reward_offset, "see reward_scale", kAny);
   v.field("max_grad_norm", d.max_grad_norm, "gradient-norm clipping (0: off)", kNonNegative);
+  v.field("td3", d.td3, "TD3: two critics (min of targets), delayed actor, smoothed target action",
+          Choices{});
+  v.field("policy_delay", d.policy_delay, "TD3: critic updates per actor update", Range{1, 1000});
+  v.field("target_policy_noise", d.target_policy_noise, "TD3: std of the target action's noise",
+          kNonNegative);
+  v.field("target_noise_clip", d.target_noise_clip, "TD3: the target noise clipped to +-this",
+          kNonNegative);
   v.field("offline_rounds", l.offline_rounds, "offline DDPG: rounds of twin data it trains on",
           Range{1, 1e7});
   v.field("reward_source", l.reward_source,

@@ -92,6 +92,14 @@ void DigitalTwin::record_feedback(const world::Feedback& f) {
     rate_sum_[k] += f.rate_bias_fraction[k];
     cpu_sum_[k] += f.cpu_bias_fraction[k];
   }
+  if (config_.bias_estimator == BiasEstimator::kEwma) {
+    // Every slot's feedback as soon as it arrives, from the reset's 0.
+    const double w = config_.bias_ewma_weight;
+    for (int k = 0; k < users; ++k) {
+      rate_bias_[k] += w * (f.rate_bias_fraction[k] - rate_bias_[k]);
+      cpu_bias_[k] += w * (f.cpu_bias_fraction[k] - cpu_bias_[k]);
+    }
+  }
   ++feedback_count_;
 }
 

@@ -38,8 +38,9 @@ AgentConfig small_config() {
 
 /// Trains for `steps` steps and returns the greedy policy's mean reward on
 /// 200 fresh targets.
-double train_tracking_impl(replay::ReplayKind kind, int steps, std::uint64_t seed) {
-  DdpgAgent agent(small_config(), kind, 1, 1, seed);
+double train_tracking_impl(replay::ReplayKind kind, int steps, std::uint64_t seed,
+                           const AgentConfig& config = small_config()) {
+  DdpgAgent agent(config, kind, 1, 1, seed);
   Rng env(seed + 100);
   std::vector<float> s(1), a(1), s2(1);
   s[0] = static_cast<float>(env.uniform(-1, 1));
@@ -77,6 +78,67 @@ TEST(DdpgLearns, PrioritizedReplay) {
 }
 TEST(DdpgLearns, FreshnessPrioritizedReplay) {
   EXPECT_GT(train_tracking(replay::ReplayKind::kFreshness, 3200, 1), -0.01);
+}
+// TD3 on the same task, with γ > 0 so that its two target critics and the
+// smoothed target action are in play (the next state is independent of the
+// action, so the optimum is still a = x). Its actor steps half as often.
+TEST(DdpgLearns, Td3WithFreshnessPrioritizedReplay) {
+  AgentConfig c = small_config();
+  c.ddpg.td3 = true;
+  c.ddpg.gamma = 0.5;
+  const double r = train_tracking_impl(replay::ReplayKind::kFreshness, 4000, 1, c);
+  std::printf("TD3 greedy mean reward after 4000 steps: %.5f\n", r);
+  EXPECT_GT(r, -0.01);
+}
+
+// TD3's delayed actor: with policy_delay = 3 the actor changes on every
+// third update only, while the critics change on every one; a state saved
+// with TD3 continues exactly and does not load into a DDPG agent.
+TEST(Ddpg, Td3DelaysTheActorAndSavesBothCritics) {
+  AgentConfig c = small_config();
+  c.ddpg.td3 = true;
+  c.ddpg.gamma = 0.9;
+  c.ddpg.policy_delay = 3;
+  c.ddpg.learning_starts = 40;
+  DdpgAgent agent(c, replay::ReplayKind::kFreshness, 1, 1, 2);
+  Rng env(5);
+  std::vector<float> s(1), a(1), s2(1);
+  auto step = [&](DdpgAgent& who, Rng& e) {
+    s[0] = static_cast<float>(e.uniform(-1, 1));
+    who.explore(s, a);
+    s2[0] = static_cast<float>(e.uniform(-1, 1));
+    who.store(s, a, -(a[0] - s[0]) * (a[0] - s[0]), s2, false);
+    return who.update();
+  };
+  while (agent.updates() == 0) step(agent, env);
+  for (int u = 1; u < 10; ++u) {
+    const nn::Mlp actor = agent.actor(), critic = agent.critic();
+    const UpdateStats st = step(agent, env);
+    ASSERT_TRUE(st.updated);
+    const bool actor_moved = agent.actor().layers()[0].weight != actor.layers()[0].weight;
+    EXPECT_EQ(actor_moved, (agent.updates() % 3) == 0) << "update " << agent.updates();
+    EXPECT_TRUE(agent.critic().layers()[0].weight != critic.layers()[0].weight);
+  }
+  std::stringstream state;
+  agent.save(state);
+  DdpgAgent copy(c, replay::ReplayKind::kFreshness, 1, 1, 77);
+  copy.load(state);
+  Rng env_copy = env;
+  for (int t = 0; t < 20; ++t) {
+    const UpdateStats x = step(agent, env), y = step(copy, env_copy);
+    ASSERT_EQ(x.critic_loss, y.critic_loss) << "step " << t;
+  }
+  std::stringstream again;
+  agent.save(again);
+  AgentConfig plain = c;
+  plain.ddpg.td3 = false;
+  DdpgAgent ddpg(plain, replay::ReplayKind::kFreshness, 1, 1, 2);
+  try {
+    ddpg.load(again);
+    FAIL() << "a TD3 state loaded into a DDPG agent";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("td3"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Ddpg, DeterministicForASeedAndSaveLoadContinuesExactly) {
@@ -205,31 +267,34 @@ TEST(Ddpg, ZeroActorAndWarmUpAroundThePolicy) {
 }
 
 TEST(Ddpg, UpdateDoesNotAllocateAfterWarmUp) {
-  AgentConfig c;  // Table II sizes
-  c.ddpg.learning_starts = 64;
-  DdpgAgent agent(c, replay::ReplayKind::kFreshness, 57, 16, 3);
-  Rng env(4);
-  std::vector<float> s(57), a(16), s2(57);
-  auto fill = [&](std::vector<float>& v) {
-    for (float& x : v) x = static_cast<float>(env.uniform(-1, 1));
-  };
-  fill(s);
-  for (int t = 0; t < 80; ++t) {  // warm-up: past learning_starts, a few updates
-    agent.explore(s, a);
-    fill(s2);
-    agent.store(s, a, env.uniform(40, 56), s2, false);
-    agent.update();
-    s = s2;
+  for (const bool td3 : {false, true}) {
+    AgentConfig c;  // Table II sizes
+    c.ddpg.learning_starts = 64;
+    c.ddpg.td3 = td3;
+    DdpgAgent agent(c, replay::ReplayKind::kFreshness, 57, 16, 3);
+    Rng env(4);
+    std::vector<float> s(57), a(16), s2(57);
+    auto fill = [&](std::vector<float>& v) {
+      for (float& x : v) x = static_cast<float>(env.uniform(-1, 1));
+    };
+    fill(s);
+    for (int t = 0; t < 80; ++t) {  // warm-up: past learning_starts, a few updates
+      agent.explore(s, a);
+      fill(s2);
+      agent.store(s, a, env.uniform(40, 56), s2, false);
+      agent.update();
+      s = s2;
+    }
+    test::g_allocations = 0;
+    test::g_count_allocations = true;
+    for (int t = 0; t < 20; ++t) {
+      agent.explore(s, a);
+      agent.store(s, a, 50.0, s2, false);
+      agent.update();
+    }
+    test::g_count_allocations = false;
+    EXPECT_EQ(test::g_allocations.load(), 0) << "td3 = " << td3;
   }
-  test::g_allocations = 0;
-  test::g_count_allocations = true;
-  for (int t = 0; t < 20; ++t) {
-    agent.explore(s, a);
-    agent.store(s, a, 50.0, s2, false);
-    agent.update();
-  }
-  test::g_count_allocations = false;
-  EXPECT_EQ(test::g_allocations.load(), 0);
   // The counter works: it sees an Eigen allocation.
   test::g_allocations = 0;
   test::g_count_allocations = true;

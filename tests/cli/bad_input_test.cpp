@@ -269,7 +269,7 @@ TEST_F(BadInputs, Checkpoint) {
       {"truncated to 10 bytes", good.substr(0, 10), {f + ": not a dtec checkpoint"}},
       {"padded", good + "x", {f + ": truncated or padded checkpoint"}},
       {"not a checkpoint", "hello world, not a checkpoint at all", {f + ": not a dtec checkpoint"}},
-      {"another version", version, {f + ": checkpoint format version 9, this dtec reads version 2"}},
+      {"another version", version, {f + ": checkpoint format version 9, this dtec reads version 3"}},
       {"bad checksum", flipped, {f + ": checkpoint checksum mismatch"}},
       {"another run's", test::slurp(other / "checkpoint.bin"), {f + ": written by another run", "seed 6"}},
       // Sealed with a valid checksum: what only a bug or a hand-made file gives.

@@ -61,6 +61,41 @@ TEST(Twin, BiasEstimateIsThePreviousRoundsMeanFeedback) {
   EXPECT_EQ(blind.rate_bias_estimate(1), 0.0);
 }
 
+// The EWMA estimator follows every slot's feedback at once, ρ̂ ← ρ̂ + w(ρ − ρ̂)
+// from 0, and a round's start leaves it where it is (w = 1: the last slot).
+TEST(Twin, EwmaBiasEstimatorFollowsEverySlot) {
+  Config c = default_config();
+  c.system.slots_per_round = 10;
+  const model::SystemParams p(c.system);
+  world::PhysicalWorld w(p, c.world, test::table3_trace(4, 100), 1);
+  c.twin.bias_estimator = BiasEstimator::kEwma;
+  c.twin.bias_ewma_weight = 0.25;
+  DigitalTwin ewma(p, c.twin);
+  c.twin.bias_ewma_weight = 1.0;
+  DigitalTwin last(p, c.twin);
+  ewma.begin_round(0, w);
+  last.begin_round(0, w);
+  model::Allocation a(4);
+  for (int k = 0; k < 4; ++k) {
+    a.resolution[k] = {0.2, 0.4, 1};
+    a.bandwidth_hz[k] = 2.5e6;
+    a.cpu_hz[k] = 3.75e9;
+  }
+  model::SlotOutcome out(4);
+  double expected = 0;
+  for (int t = 0; t < 10; ++t) {
+    w.begin_slot(t);
+    w.execute(a, out);
+    ewma.record_feedback(w.feedback());
+    last.record_feedback(w.feedback());
+    expected += 0.25 * (w.rate_bias_fraction(2) - expected);
+    ASSERT_NEAR(ewma.rate_bias_estimate(2), expected, 1e-15);
+    ASSERT_EQ(last.cpu_bias_estimate(2), w.cpu_bias_fraction(2));
+  }
+  ewma.begin_round(1, w);
+  EXPECT_NEAR(ewma.rate_bias_estimate(2), expected, 1e-15);
+}
+
 /// A world on Table III's tiles (rounds of 10 slots) and its twin, synced at
 /// the start of round 0, whose channel gain estimate is `gain_estimate`.
 struct TwinAtRoundZero {

@@ -5,6 +5,7 @@
 /// rewards, and knows nothing of the system it controls.
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <span>
 #include <string>
 #include <stdexcept>
@@ -27,7 +28,7 @@ namespace dtec::agent {
 struct UpdateStats {
   bool updated = false;      ///< false before learning_starts transitions
   double critic_loss = 0;    ///< eq. (criticloss) with importance weights, scaled reward units
-  double actor_q = 0;        ///< mean Q(s, μ(s)) over the batch
+  double actor_q = 0;        ///< mean Q(s, μ(s)) over the batch (0: TD3's actor did not step)
   double mean_abs_td = 0;    ///< mean |δ| (eq. TDerror)
 };
 
@@ -45,6 +46,7 @@ struct TrainingBuffers {
   Eigen::MatrixXf target;             ///< y, 1 × B
   Eigen::MatrixXf d_q;                ///< ∂loss/∂Q, 1 × B
   Eigen::MatrixXf d_policy_action;    ///< ∂(−Q)/∂a at a = μ(s), A × B
+  Eigen::MatrixXf next_action;        ///< μ'(s') (smoothed, TD3), A × B
   std::vector<float> td_error;        ///< δ per sample
   /// The passes of the actor and its target, of the critic and its target.
   nn::MlpWorkspace actor_ws, critic_ws;
@@ -88,7 +90,10 @@ public:
              std::span<const float> next_state, bool terminated);
 
   /// One gradient update of critic and actor with soft target updates and
-  /// priority updates (Algorithm 1, lines 12–22). Allocates nothing.
+  /// priority updates (Algorithm 1, lines 12–22). Allocates nothing. With
+  /// config.td3: both critics regress to r + γ·min(Q1', Q2') at a smoothed
+  /// target action, the priorities follow critic 1's δ, and the actor (and
+  /// its target) steps on Q1 every policy_delay-th update.
   UpdateStats update();
 
   /// DivergenceError unless every gradient, weight (networks and targets),
@@ -124,10 +129,25 @@ private:
   /// priority, which is where the divergence began.
   std::string diagnose(const std::string& seen_as) const;
 
+  /// TD3's second critic with its target and optimiser.
+  struct SecondCritic {
+    nn::Mlp net, target;
+    nn::Adam opt;
+    SecondCritic(const nn::Mlp& initialised, const nn::AdamConfig& adam)
+        : net(initialised), target(initialised), opt(initialised, adam) {}
+  };
+
+  /// The target of each sample into buf_.target (eq. targetvalue, or TD3's).
+  void compute_targets(const replay::SampleBatch& batch);
+  /// One critic's weighted regression to buf_.target: δ into `td` (if not
+  /// null), the step and its target's soft update. Returns the loss.
+  double critic_step(nn::Mlp& critic, nn::Mlp& target, nn::Adam& opt, float* td);
+
   DdpgConfig config_;
   int state_dim_, action_dim_;
   nn::Mlp actor_, critic_, target_actor_, target_critic_;
   nn::Adam actor_opt_, critic_opt_;
+  std::optional<SecondCritic> critic2_;  ///< config.td3 only
   replay::ReplayBuffer replay_;
   // Two streams, so that the replay's sampling (uniform or prioritised, and
   // how many draws a batch takes) never shifts the exploration noise: CDDPG,

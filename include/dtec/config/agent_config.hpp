@@ -31,6 +31,13 @@ struct DdpgConfig {
   double reward_scale = 1.0;            ///< the critic learns (r − reward_offset)·reward_scale
   double reward_offset = 0.0;
   double max_grad_norm = 0.0;           ///< 0: no clipping
+  /// TD3's pessimism (Fujimoto et al. 2018) as an option: two critics and
+  /// the smaller of their targets, a delayed actor, a smoothed target
+  /// action (docs/learning.md, "TD3").
+  bool td3 = false;
+  int policy_delay = 2;                 ///< actor (and its target) updated every this many updates
+  double target_policy_noise = 0.2;     ///< σ of the target action's Gaussian smoothing
+  double target_noise_clip = 0.5;       ///< the smoothing noise clipped to ±this
   // Set by the learner for its action space, not read from a file.
   /// Half-width of the actor's last-layer init (0: the actor starts at μ = 0).
   double actor_final_layer_bound = 3e-3;

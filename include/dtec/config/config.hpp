@@ -25,7 +25,10 @@ enum class Neighbourhood { kChebyshev, kManhattan };
 /// How the user's DT predicts the attention data N_{k,a} (docs/model.md).
 enum class AttentionPrediction { kPerfect, kLag };
 /// How the DTEC estimates the rate and CPU biases (docs/model.md).
-enum class BiasEstimator { kPreviousRound, kNone };
+/// How the DTEC estimates the biases: the previous round's mean feedback
+/// (Algorithm 1's DT update), none (0), or an exponentially weighted mean
+/// of every slot's feedback (docs/model.md, "Bias estimators").
+enum class BiasEstimator { kPreviousRound, kNone, kEwma };
 
 /// The physical system: Table II and Section IV-A.
 struct SystemConfig {
@@ -111,7 +114,9 @@ struct WorldConfig {
 struct TwinConfig {
   AttentionPrediction attention_prediction = AttentionPrediction::kPerfect;  ///< perfect | lag
   int attention_lag_slots = 1;           ///< for "lag": the twin sees N_{k,a}(t − lag)
-  BiasEstimator bias_estimator = BiasEstimator::kPreviousRound;  ///< previous_round | none
+  BiasEstimator bias_estimator = BiasEstimator::kPreviousRound;  ///< previous_round | none | ewma
+  /// kEwma: weight w of each slot's feedback, ρ̂ ← ρ̂ + w·(ρ − ρ̂); 1 keeps the last slot's.
+  double bias_ewma_weight = 0.5;
   double channel_gain_estimate = 1.0;    ///< twin's h_k: E[h] = 1 for Rayleigh power gain
 };
 

@@ -10,7 +10,7 @@
 namespace dtec::experiment {
 
 /// Checkpoint format version this build writes and reads.
-inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: the agent keeps two random streams
+inline constexpr std::uint32_t kCheckpointVersion = 3;  // 2: two random streams; 3: the TD3 flag
 
 /// The file's bytes: magic, version, payload size, payload and its FNV-1a
 /// checksum.
