@@ -27,6 +27,17 @@ TEST(Twin, PerfectAndLaggedAttention) {
   EXPECT_THROW(perfect.tiles(30, 0), std::out_of_range);
 }
 
+/// Four users with equal shares of Table III's budgets.
+model::Allocation equal_shares() {
+  model::Allocation a(4);
+  for (int k = 0; k < 4; ++k) {
+    a.resolution[k] = {0.2, 0.4, 1};
+    a.bandwidth_hz[k] = 2.5e6;
+    a.cpu_hz[k] = 3.75e9;
+  }
+  return a;
+}
+
 TEST(Twin, BiasEstimateIsThePreviousRoundsMeanFeedback) {
   Config c = default_config();
   c.system.slots_per_round = 10;
@@ -35,12 +46,7 @@ TEST(Twin, BiasEstimateIsThePreviousRoundsMeanFeedback) {
   DigitalTwin twin(p, c.twin);
   twin.begin_round(0, w);
   EXPECT_EQ(twin.rate_bias_estimate(0), 0.0);  // no feedback yet
-  model::Allocation a(4);
-  for (int k = 0; k < 4; ++k) {
-    a.resolution[k] = {0.2, 0.4, 1};
-    a.bandwidth_hz[k] = 2.5e6;
-    a.cpu_hz[k] = 3.75e9;
-  }
+  const model::Allocation a = equal_shares();
   model::SlotOutcome out(4);
   double rate_sum = 0, cpu_sum = 0;
   for (int t = 0; t < 10; ++t) {
@@ -75,12 +81,7 @@ TEST(Twin, EwmaBiasEstimatorFollowsEverySlot) {
   DigitalTwin last(p, c.twin);
   ewma.begin_round(0, w);
   last.begin_round(0, w);
-  model::Allocation a(4);
-  for (int k = 0; k < 4; ++k) {
-    a.resolution[k] = {0.2, 0.4, 1};
-    a.bandwidth_hz[k] = 2.5e6;
-    a.cpu_hz[k] = 3.75e9;
-  }
+  const model::Allocation a = equal_shares();
   model::SlotOutcome out(4);
   double expected = 0;
   for (int t = 0; t < 10; ++t) {
@@ -142,12 +143,7 @@ TEST(Twin, PredictIsEvaluateSlotOfItsConditions) {
   const model::SystemParams& p = setup.p;
   world::PhysicalWorld& w = setup.w;
   DigitalTwin& twin = setup.twin;
-  model::Allocation a(4);
-  for (int k = 0; k < 4; ++k) {
-    a.resolution[k] = {0.2, 0.4, 1};
-    a.bandwidth_hz[k] = 2.5e6;
-    a.cpu_hz[k] = 3.75e9;
-  }
+  const model::Allocation a = equal_shares();
   model::SlotOutcome out(4), want(4);
   for (int t = 0; t < 10; ++t) {
     w.begin_slot(t);
