@@ -38,7 +38,7 @@ set xtics autofreq
 set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
 plot 'fig10-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig10-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig10-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig10-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
 unset logscale y
-set yrange [0.937394852:1.005]
+set yrange [0.937388774:1.005]
 unset key
 set title '(d) hfQoE'
 set xlabel 'B_{max} (MHz)'
@@ -88,7 +88,7 @@ set xtics autofreq
 set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
 plot 'fig10-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig10-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig10-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig10-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
 unset logscale y
-set yrange [0.937394852:1.005]
+set yrange [0.937388774:1.005]
 unset key
 set title '(d) hfQoE'
 set xlabel 'B_{max} (MHz)'

@@ -21,13 +21,13 @@ set title '(a) latency and delivery rate, last 100 rounds'
 set ylabel 'average latency (ms)'
 set y2label 'successful delivery rate'
 set yrange [0:187.800284]
-set y2range [0.9:1.005]
+set y2range [0.95:1.005]
 plot 'fig5.dat' using 2:3:xtic(1) lc rgb '#0072B2' title 'latency', '' using 0:4:5 axes x1y2 with yerrorbars pt 7 ps 1.3 lc rgb '#D00000' title 'delivery rate'
 set title '(b) QoE and horizon-fairness QoE'
 set ylabel 'average QoE per user'
 set y2label 'hfQoE'
 set yrange [0:18.5329366]
-set y2range [0.9:1.005]
+set y2range [0.95:1.005]
 plot 'fig5.dat' using 6:7:xtic(1) lc rgb '#009E73' title 'QoE', '' using 0:8:9 axes x1y2 with yerrorbars pt 7 ps 1.3 lc rgb '#D00000' title 'hfQoE'
 unset multiplot
 set output
@@ -53,13 +53,13 @@ set title '(a) latency and delivery rate, last 100 rounds'
 set ylabel 'average latency (ms)'
 set y2label 'successful delivery rate'
 set yrange [0:187.800284]
-set y2range [0.9:1.005]
+set y2range [0.95:1.005]
 plot 'fig5.dat' using 2:3:xtic(1) lc rgb '#0072B2' title 'latency', '' using 0:4:5 axes x1y2 with yerrorbars pt 7 ps 1.3 lc rgb '#D00000' title 'delivery rate'
 set title '(b) QoE and horizon-fairness QoE'
 set ylabel 'average QoE per user'
 set y2label 'hfQoE'
 set yrange [0:18.5329366]
-set y2range [0.9:1.005]
+set y2range [0.95:1.005]
 plot 'fig5.dat' using 6:7:xtic(1) lc rgb '#009E73' title 'QoE', '' using 0:8:9 axes x1y2 with yerrorbars pt 7 ps 1.3 lc rgb '#D00000' title 'hfQoE'
 unset multiplot
 set output

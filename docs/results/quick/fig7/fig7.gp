@@ -18,7 +18,7 @@ set xtics autofreq
 set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
 plot 'fig7-1.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig7-1.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig7-1.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig7-1.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
 unset logscale y
-set yrange [47.6880307:57.841942]
+set yrange [52.183422:57.841942]
 unset key
 set title '(b) reward (eq. 13)'
 set xlabel 'hfQoE_{th}'
@@ -58,7 +58,7 @@ set xtics autofreq
 set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
 plot 'fig7-1.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig7-1.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig7-1.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig7-1.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
 unset logscale y
-set yrange [47.6880307:57.841942]
+set yrange [52.183422:57.841942]
 unset key
 set title '(b) reward (eq. 13)'
 set xlabel 'hfQoE_{th}'

@@ -7,8 +7,8 @@ set border lw 1.2
 set key box opaque samplen 2.5 spacing 1.1
 set datafile missing 'NaN'
 set multiplot layout 2,2
-set logscale y
-set yrange [45.1393966:83896.2836]
+unset logscale y
+set yrange [30.6708349:567.725605]
 set key top left box opaque
 set title '(a) average latency (ms)'
 set xlabel 'users K'
@@ -38,7 +38,7 @@ set xtics 2
 set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
 plot 'fig8-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig8-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig8-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig8-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
 unset logscale y
-set yrange [0.551985458:1.005]
+set yrange [0.87300642:1.005]
 unset key
 set title '(d) hfQoE'
 set xlabel 'users K'
@@ -57,8 +57,8 @@ set border lw 1.2
 set key box opaque samplen 2.5 spacing 1.1
 set datafile missing 'NaN'
 set multiplot layout 2,2
-set logscale y
-set yrange [45.1393966:83896.2836]
+unset logscale y
+set yrange [30.6708349:567.725605]
 set key top left box opaque
 set title '(a) average latency (ms)'
 set xlabel 'users K'
@@ -88,7 +88,7 @@ set xtics 2
 set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
 plot 'fig8-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig8-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig8-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig8-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
 unset logscale y
-set yrange [0.551985458:1.005]
+set yrange [0.87300642:1.005]
 unset key
 set title '(d) hfQoE'
 set xlabel 'users K'

@@ -7,8 +7,8 @@ set border lw 1.2
 set key box opaque samplen 2.5 spacing 1.1
 set datafile missing 'NaN'
 set multiplot layout 2,2
-set logscale y
-set yrange [73.8492281:22140.859]
+unset logscale y
+set yrange [105.089248:187.515865]
 set key top left box opaque
 set title '(a) average latency (ms)'
 set xlabel 'f_{max} (GHz)'
@@ -38,7 +38,7 @@ set xtics autofreq
 set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
 plot 'fig9-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig9-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig9-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig9-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
 unset logscale y
-set yrange [0.623150567:1.005]
+set yrange [0.94834496:1.005]
 unset key
 set title '(d) hfQoE'
 set xlabel 'f_{max} (GHz)'
@@ -57,8 +57,8 @@ set border lw 1.2
 set key box opaque samplen 2.5 spacing 1.1
 set datafile missing 'NaN'
 set multiplot layout 2,2
-set logscale y
-set yrange [73.8492281:22140.859]
+unset logscale y
+set yrange [105.089248:187.515865]
 set key top left box opaque
 set title '(a) average latency (ms)'
 set xlabel 'f_{max} (GHz)'
@@ -88,7 +88,7 @@ set xtics autofreq
 set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
 plot 'fig9-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig9-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig9-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig9-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
 unset logscale y
-set yrange [0.623150567:1.005]
+set yrange [0.94834496:1.005]
 unset key
 set title '(d) hfQoE'
 set xlabel 'f_{max} (GHz)'
