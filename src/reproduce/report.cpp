@@ -3,11 +3,13 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
 
 #include "dtec/experiment/policy_registry.hpp"
 #include "dtec/experiment/table_iv.hpp"
 #include "dtec/policy/names.hpp"
 #include "dtec/reproduce/claims.hpp"
+#include "dtec/reproduce/departures.hpp"
 #include "dtec/reproduce/plots.hpp"
 #include "number_text.hpp"
 
@@ -35,9 +37,10 @@ std::string claims_table(const std::vector<Claim>& claims, const std::string& fi
   bool any = false;
   for (const Claim& c : claims) {
     if (!c.figure.starts_with(figure_prefix)) continue;
+    if (figure_prefix.empty() && c.figure == "Headline") continue;  // they have their own table
     any = true;
-    t += fmt::format("| {} | {} | {} | **{}**{} |\n", c.figure, c.statement, c.ours, c.verdict,
-                     c.by.empty() ? "" : ": " + c.by);
+    t += fmt::format("| {} | {} | {} | **{}**{} |\n", c.figure, c.statement, c.ours,
+                     verdict_word(c.verdict), c.by.empty() ? "" : ": " + c.by);
   }
   return any ? t : "";
 }
@@ -76,10 +79,8 @@ std::string seeds_text(const std::vector<std::uint64_t>& seeds) {
 std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportContext& ctx) {
   const Profile& p = plan.profile;
   const std::vector<Claim> claims = check_claims(a, plan);
-  int agrees = 0, differs = 0, none = 0;
-  for (const Claim& c : claims) {
-    (c.verdict == "agrees" ? agrees : c.verdict == "differs" ? differs : none)++;
-  }
+  std::map<Verdict, int> counts;
+  for (const Claim& c : claims) ++counts[c.verdict];
   std::string md = fmt::format("# Reproduction of the paper: profile `{}`\n\n", p.name);
   std::string time = fmt::format("wall time of the runs {:.0f} s", ctx.wall_s);
   if (ctx.shards > 0) {
@@ -98,18 +99,26 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
       p.description, ctx.how, plan.runs.size(), time, p.agent_profile, p.base_config_path, p.path,
       overrides.empty() ? "" : " and" + overrides);
   md += provenance_markdown(ctx.provenance);
+  md += departures_markdown(p);
   md += fmt::format(
       "- Figs. 4 and 5 and the oracle gap: {} rounds of {} slots, seeds {}; per-run means over the "
       "last {} rounds.\n- Figs. 6-10: {} rounds, seeds {}; per-run means over the last {} "
       "rounds.\n- Every ± is the half-width of a 95% confidence interval over seeds (Student's "
       "t); the paper shows single runs.\n- The paper's figure images are not available: each "
-      "verdict compares our numbers with a statement of its text.\n\n",
+      "verdict compares our numbers with a statement of its text, by the seeds' paired "
+      "differences: **agrees** only where the 95% interval excludes the contrary, **differs** "
+      "where it excludes the statement, **inconclusive** where it straddles, **not testable at "
+      "this length** where the statement is about later rounds than this profile runs "
+      "(docs/reproduce.md gives every rule and tolerance).\n\n",
       p.curve_rounds, p.config.system.slots_per_round, seeds_text(p.curve_seeds),
       p.curve_tail_rounds, p.sweep_rounds, seeds_text(p.sweep_seeds), p.sweep_tail_rounds);
-  md += fmt::format("## Verdicts\n\n{} statements agree, {} differ, {} give nothing to check.\n\n",
-                    agrees, differs, none);
-  md += claims_table(claims, "");
-  md += "\n";
+  md += fmt::format(
+      "## Verdicts\n\n{} statements agree, {} differ, {} are inconclusive, {} are not testable "
+      "at this length, {} give nothing to check.\n\n### The paper's headline claims\n\n{}\n"
+      "### Every statement\n\n{}\n",
+      counts[Verdict::kAgrees], counts[Verdict::kDiffers], counts[Verdict::kInconclusive],
+      counts[Verdict::kNotTestable], counts[Verdict::kNoClaim], claims_table(claims, "Headline"),
+      claims_table(claims, ""));
 
   md += "## Fig. 4: reward per DT-update round\n\n![Fig. 4](fig4/fig4.png)\n\n";
   md += "Every reward in this report, Fig. 4 included, is the executed one: a learner's "
@@ -154,7 +163,7 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
     for (const GapRow& g : a.gaps) {
       md += fmt::format("| {} | {} | {} | {} | {:.2f}% |{}\n", display_name(g.algorithm),
                         g.deployable ? "yes" : "no", pm(g.reward), pm(g.gap), g.gap_percent,
-                        g.causal_gap ? " " + pm(*g.causal_gap) + " |" : "");
+                        g.causal_gap ? fmt::format(" {} |", pm(*g.causal_gap)) : std::string());
     }
     md += "\n";
   }

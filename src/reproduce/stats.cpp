@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace dtec::reproduce {
 
@@ -26,6 +28,7 @@ MeanCi mean_ci95(std::span<const double> x) {
     r.mean = r.ci95 = std::numeric_limits<double>::quiet_NaN();
     return r;
   }
+  r.samples.assign(x.begin(), x.end());
   double sum = 0;
   for (double v : x) sum += v;
   r.mean = sum / r.n;
@@ -37,6 +40,29 @@ MeanCi mean_ci95(std::span<const double> x) {
   for (double v : x) ss += (v - r.mean) * (v - r.mean);
   r.ci95 = student_t975(r.n - 1) * std::sqrt(ss / (r.n - 1) / r.n);
   return r;
+}
+
+namespace {
+
+template <class Op>
+MeanCi paired(const MeanCi& a, const MeanCi& b, Op op) {
+  if (a.samples.size() != b.samples.size()) {
+    throw std::invalid_argument("paired difference of " + std::to_string(a.samples.size()) +
+                                " and " + std::to_string(b.samples.size()) + " samples");
+  }
+  std::vector<double> d(a.samples.size());
+  for (std::size_t i = 0; i < d.size(); ++i) d[i] = op(a.samples[i], b.samples[i]);
+  return mean_ci95(d);
+}
+
+}  // namespace
+
+MeanCi paired_difference(const MeanCi& a, const MeanCi& b) {
+  return paired(a, b, [](double x, double y) { return x - y; });
+}
+
+MeanCi paired_relative_difference(const MeanCi& a, const MeanCi& b) {
+  return paired(a, b, [](double x, double y) { return x / y - 1.0; });
 }
 
 }  // namespace dtec::reproduce

@@ -1,0 +1,121 @@
+#pragma once
+// What the claim checks share (private to src/reproduce): the per-run means
+// of Figs. 4 and 5 as one view, paired comparisons against a direction, and
+// the fixed tolerances of docs/reproduce.md.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "dtec/experiment/policy_registry.hpp"
+#include "dtec/policy/names.hpp"
+#include "dtec/reproduce/claims.hpp"
+#include "dtec/reproduce/plots.hpp"
+#include "number_text.hpp"
+
+namespace dtec::reproduce::claims_detail {
+
+using policy::kFperCddpg;
+
+// Fixed tolerances of the statements that say "about" or "the same level"
+// (docs/reproduce.md): set by what the statement means, never by the data.
+inline constexpr double kFig4LevelTolerance = 0.02;    ///< "fluctuating around 53": ±2% of 53
+inline constexpr double kDeliveryLevelTolerance = 0.01;  ///< "the same level of delivery rate"
+inline constexpr double kMuRewardTolerance = 0.01;     ///< "not significant" between μ: ±1% of the reward
+inline constexpr double kQoeLevelTolerance = 0.05;     ///< "keeps its QoE level": ±5% of the QoE
+
+
+/// The algorithms the paper compares (the oracle, the causal bound and
+/// dt-opt are ours, and no statement of the paper is about them).
+inline bool in_paper(const std::string& algorithm) { return experiment::policy_info(algorithm).in_paper; }
+
+inline MeanCi negated(MeanCi m) {
+  m.mean = -m.mean;
+  for (double& x : m.samples) x = -x;
+  return m;
+}
+
+/// "+0.02 ± 0.06" (a paired difference).
+inline std::string signed_pm(const MeanCi& d, int digits) {
+  if (std::isnan(d.ci95)) return fmt::format("{:+.{}f}", d.mean, digits);
+  return fmt::format("{:+.{}f} ± {:.{}f}", d.mean, digits, d.ci95, digits);
+}
+
+/// Statements about the per-run means of Figs. 4 and 5 (the curves' last rounds).
+class CurveView {
+public:
+  explicit CurveView(const Aggregates& a) : a_(a) {}
+  bool has(const std::string& alg) const { return a_.curve_index(alg) >= 0; }
+  const Tail& of(const std::string& alg) const {
+    return a_.fig5[static_cast<std::size_t>(a_.curve_index(alg))];
+  }
+  /// The paper's algorithms that ran, `except` left out.
+  std::vector<std::string> paper_algorithms(const std::string& except = "") const {
+    std::vector<std::string> out;
+    for (const auto& alg : a_.curve_algorithms) {
+      if (in_paper(alg) && alg != except) out.push_back(alg);
+    }
+    return out;
+  }
+  /// The first round of the window the per-run means cover, counted from 0.
+  int window_start() const { return a_.curve_rounds - a_.curve_tail_rounds; }
+  int rounds() const { return a_.curve_rounds; }
+
+private:
+  const Aggregates& a_;
+};
+
+/// "`subject` is better than every other of `others` in `metric`" (higher
+/// if `higher`), paired by seed: agrees only if every paired difference's
+/// interval excludes zero in the stated direction.
+struct Dominance {
+  Verdict verdict;
+  std::string by;  ///< the closest competitor's paired difference
+};
+inline Dominance dominates(const CurveView& v, const std::string& subject,
+                    const std::vector<std::string>& others, MeanCi Tail::*metric, bool higher,
+                    int digits, const std::string& unit) {
+  std::vector<Verdict> parts;
+  std::string closest;
+  MeanCi closest_d;
+  for (const std::string& o : others) {
+    if (o == subject) continue;
+    MeanCi d = paired_difference(v.of(subject).*metric, v.of(o).*metric);
+    if (!higher) d = negated(d);
+    parts.push_back(exceeds(d));
+    if (closest.empty() || d.mean < closest_d.mean) closest = o, closest_d = d;
+  }
+  if (closest.empty()) return {Verdict::kInconclusive, "nothing to compare with"};
+  return {all_of(parts),
+          fmt::format("closest: {} − {} = {}{} ({}; paired by seed)",
+                      higher ? display_name(subject) : display_name(closest),
+                      higher ? display_name(closest) : display_name(subject),
+                      signed_pm(higher ? closest_d : negated(closest_d), digits), unit,
+                      higher ? "must exceed 0" : "must be below 0")};
+}
+
+/// The values of every algorithm of `algs`: "A 1.00 ± 0.10, B ...".
+inline std::string values_of(const CurveView& v, const std::vector<std::string>& algs,
+                      MeanCi Tail::*metric, int digits, const std::string& unit = "") {
+  std::string s;
+  for (const std::string& alg : algs) {
+    s += fmt::format("{}{} {}{}", s.empty() ? "" : ", ", display_name(alg),
+                     pm(v.of(alg).*metric, digits), unit);
+  }
+  return s;
+}
+
+/// A statement about a later stage of a run than the profile reaches.
+inline Claim not_testable(const std::string& figure, const std::string& statement, const CurveView& v,
+                   const std::string& needs) {
+  return {figure, statement,
+          fmt::format("{} rounds, means over rounds {}-{}", v.rounds(), v.window_start() + 1,
+                      v.rounds()),
+          Verdict::kNotTestable, needs};
+}
+
+/// Figs. 6-10: the sweeps' statements (claims_sweeps.cpp).
+void sweep_claims(std::vector<Claim>& out, const Aggregates& a, double hfqoe_th);
+
+}  // namespace dtec::reproduce::claims_detail
