@@ -239,8 +239,11 @@ Profile parse_profile(const std::string& name, const std::string& path, const st
   p.sweep_rounds = sweeps.integer("rounds", 1, 10'000'000);
   p.sweep_tail_rounds = sweeps.integer("tail_rounds", 1, p.sweep_rounds);
   p.sweep_seeds = sweeps.has("seeds") ? sweeps.seeds("seeds") : seeds;
-  p.sweep_algorithms = sweeps.strings("algorithms");
-  check_algorithms(p.sweep_algorithms, sweeps, "algorithms");
+  // A profile without Figs. 7-10 (e.g. `long`) names no sweep algorithms.
+  if (sweeps.has("algorithms")) {
+    p.sweep_algorithms = sweeps.strings("algorithms");
+    check_algorithms(p.sweep_algorithms, sweeps, "algorithms");
+  }
   for (int i = 0; i < kSweepParameters; ++i) {
     const auto param = static_cast<SweepParameter>(i);
     if (!sweeps.has(sweep_key(param))) continue;
@@ -251,6 +254,11 @@ Profile parse_profile(const std::string& name, const std::string& path, const st
           sweeps.fail(nullptr, "users", "whole numbers of users in [1, 1024]");
         }
       }
+    }
+    if (param >= SweepParameter::kDeadline && p.sweep_algorithms.empty()) {
+      sweeps.fail(nullptr, "algorithms",
+                  fmt::format("a non-empty array of strings: the {} grid (Figs. 7-10) needs it",
+                              sweep_key(param)));
     }
     p.grids.push_back(std::move(g));
   }

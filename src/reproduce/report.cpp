@@ -68,6 +68,17 @@ std::string provenance_markdown(
   return md + "\n";
 }
 
+/// The caption under every figure: the profile that made it, and what its
+/// learners are (a reader compares a figure with the paper's at a glance).
+std::string caption(const Profile& p, const std::string& figure, const std::string& what) {
+  const AgentConfig& ag = p.config.agent.profile(p.agent_profile);
+  return fmt::format(
+      "*{}: {}. Profile `{}`; learners of agent profile `{}` (action space `{}`, reward source "
+      "`{}`, γ = {:g}).*\n\n",
+      figure, what, p.name, p.agent_profile, to_string(ag.learner.action_space),
+      to_string(ag.learner.reward_source), ag.ddpg.gamma);
+}
+
 std::string seeds_text(const std::vector<std::uint64_t>& seeds) {
   std::string s;
   for (std::size_t i = 0; i < seeds.size(); ++i) s += (i ? ", " : "") + std::to_string(seeds[i]);
@@ -121,6 +132,8 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
       claims_table(claims, ""));
 
   md += "## Fig. 4: reward per DT-update round\n\n![Fig. 4](fig4/fig4.png)\n\n";
+  md += caption(p, "Fig. 4",
+                fmt::format("reward per DT-update round, mean of {} seeds", p.curve_seeds.size()));
   md += "Every reward in this report, Fig. 4 included, is the executed one: a learner's "
         "with its exploration noise, as it ran. The greedy reward is what the same learner's "
         "noise-free action would have scored on the same slots (same fading, biases and "
@@ -134,6 +147,9 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
 
   md += fmt::format("## Fig. 5: the last {} rounds\n\n![Fig. 5](fig5/fig5.png)\n\n",
                     a.curve_tail_rounds);
+  md += caption(p, "Fig. 5",
+                fmt::format("means over the last {} of {} rounds, {} seeds, 95% CIs",
+                            a.curve_tail_rounds, a.curve_rounds, p.curve_seeds.size()));
   md += "| algorithm | latency (ms) | delivery rate | QoE per user | hfQoE |\n|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < a.curve_algorithms.size(); ++i) {
     const Tail& t = a.fig5[i];
@@ -204,6 +220,12 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
       continue;
     }
     md += fmt::format("## {}\n\n![{}]({}/{}.png)\n\n", f.title, number, f.id, f.id);
+    md += caption(p, number,
+                  std::string(f.id) == "fig6"
+                      ? fmt::format("FPER-CDDPG's reward per round at each value, mean of {} seeds",
+                                    p.sweep_seeds.size())
+                      : fmt::format("means over the last {} of {} rounds, {} seeds, 95% CIs",
+                                    a.sweep_tail_rounds, p.sweep_rounds, p.sweep_seeds.size()));
     for (SweepParameter sp : f.params) {
       const SweepResult* r = a.sweep(sp);
       if (!r) continue;

@@ -36,7 +36,7 @@ TEST(Stats, StudentQuantilesAndInterval) {
 }
 
 TEST(Profile, ShippedProfilesLoad) {
-  for (const char* name : {"smoke", "quick", "full"}) {
+  for (const char* name : {"smoke", "quick", "long", "full"}) {
     const fs::path path = fs::path(DTEC_SOURCE_DIR) / "configs/reproduce" / (std::string(name) + ".toml");
     const Profile p = load_profile(path.string());
     EXPECT_FALSE(p.curve_algorithms.empty()) << name;
