@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -35,6 +36,9 @@ std::string_view to_string(AttentionPrediction p) {
 }
 std::string_view to_string(BiasEstimator e) {
   return kBiasEstimatorChoices.at(static_cast<int>(e));
+}
+std::string_view to_string(UserPlacement p) {
+  return kUserPlacementChoices.at(static_cast<int>(p));
 }
 std::string_view to_string(RewardSource s) {
   return kRewardSourceChoices.at(static_cast<int>(s));
@@ -179,11 +183,21 @@ Config load_config(const std::string& path) { return parse_config(read_file(path
 
 void validate(const Config& c) {
   const SystemConfig& s = c.system;
-  check(static_cast<int>(s.user_positions_m.size()) >= s.users, c,
-        fmt::format("system.user_positions_m has {} entries but system.users = {}: give one "
-                    "position per user",
-                    s.user_positions_m.size(), s.users));
-  for (std::size_t k = 0; k < static_cast<std::size_t>(s.users); ++k) {
+  const int listed = static_cast<int>(s.user_positions_m.size());
+  if (s.user_placement == UserPlacement::kListed) {
+    check(listed >= s.users, c,
+          fmt::format("system.user_positions_m has {} entries but system.users = {}: give one "
+                      "position per user, or set system.user_placement = \"extend_uniform\" "
+                      "to draw the users beyond them",
+                      listed, s.users));
+  } else {
+    check(listed >= 1, c,
+          "system.user_positions_m: system.user_placement = \"extend_uniform\" draws from the "
+          "listed positions' distances and angles: list at least one");
+  }
+  // The positions in use (with K > P under extend_uniform, every listed one:
+  // they set the drawn range, so the drawn users are off the BS too).
+  for (std::size_t k = 0; k < static_cast<std::size_t>(std::min(listed, s.users)); ++k) {
     const double dx = s.user_positions_m[k][0] - s.bs_position_m[0];
     const double dy = s.user_positions_m[k][1] - s.bs_position_m[1];
     check(std::hypot(dx, dy) > 0, c,

@@ -18,6 +18,7 @@ inline const Choices kActionSpaceChoices{"direct", "guided", "residual"};
 inline const Choices kNeighbourhoodChoices{"chebyshev", "manhattan"};
 inline const Choices kAttentionPredictionChoices{"perfect", "lag"};
 inline const Choices kBiasEstimatorChoices{"previous_round", "none", "ewma"};
+inline const Choices kUserPlacementChoices{"listed", "extend_uniform"};
 
 // One description per section: the single place that names a key, its help
 // text (symbol and unit) and its range. Reading and writing both use it.
@@ -56,7 +57,13 @@ void describe_system(V& v, S& c) {
   v.field("render_workload_scale", c.render_workload_scale,
           "calibration of eq. 7's workload (docs/model.md)", kPositive);
   v.field("bs_position_m", c.bs_position_m, "BS / edge server position (m)", kAny);
-  v.field("user_positions_m", c.user_positions_m, "user positions (m), one per user", kAny);
+  v.field("user_positions_m", c.user_positions_m,
+          "listed user positions (m): users 1..P (one per user unless extend_uniform)", kAny);
+  v.field("user_placement", c.user_placement,
+          "listed | extend_uniform (users beyond the listed positions drawn)",
+          kUserPlacementChoices);
+  v.field("placement_seed", c.placement_seed,
+          "seed of extend_uniform's positions (fixed: not the run seed)", Range{0, 9.007e15});
   v.field("hfqoe_horizon", c.hfqoe_horizon, "run | window | round (eqs. 9-11)", kHorizonChoices);
   v.field("hfqoe_window_slots", c.hfqoe_window_slots, "slots of the window horizon",
           Range{1, 1e9});

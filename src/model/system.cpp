@@ -9,8 +9,8 @@
 namespace dtec::model {
 
 SystemParams::SystemParams(const SystemConfig& c) : config(c) {
-  for (int k = 0; k < c.users; ++k) {
-    const auto& u = c.user_positions_m.at(static_cast<std::size_t>(k));
+  // The listed positions, and under extend_uniform the drawn ones beyond.
+  for (const auto& u : placed_user_positions_m(c)) {
     distance_m.push_back(std::hypot(u[0] - c.bs_position_m[0], u[1] - c.bs_position_m[1]));
   }
   noise_total_w = noise_w(c.noise_dbm, false, 0.0);

@@ -390,6 +390,9 @@ TEST_F(BadInputs, SetOverrides) {
       {"a whole section", run + "'system={}'", {"--set system={}: expected section.key=value"}},
       {"cross-field", run + "system.users=5",
        {"with --set: system.user_positions_m has 4 entries but system.users = 5"}},
+      {"a placement that is not one", run + "system.user_placement=sideways",
+       {"--set system.user_placement=sideways: system.user_placement: expected one of "
+        "\"listed\", \"extend_uniform\""}},
       {"an agent profile key", run + "agent.tuned.gamma=1.5", {"agent.tuned.gamma", "[0, 1)"}},
       {"reproduce: unknown key", reproduce + "system.userz=4", {"unknown key 'system.userz'"}},
       {"reproduce: a profile key", reproduce + "reproduce.curves.rounds=5",

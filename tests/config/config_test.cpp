@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "dtec/util/error.hpp"
 
 namespace dtec {
@@ -85,6 +88,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"[system]\ncycles_per_bit = [800, 900]\n", "expected an array of 3 numbers"},
         BadCase{"[system]\nhfqoe_horizon = \"forever\"\n", "one of \"run\", \"window\", \"round\""},
         BadCase{"[system]\nusers = 5\n", "user_positions_m has 4 entries but system.users = 5"},
+        BadCase{"[system]\nusers = 5\n", "or set system.user_placement = \"extend_uniform\""},
+        BadCase{"[system]\nuser_placement = \"random\"\n",
+                "bad.toml:2: system.user_placement: expected one of \"listed\", \"extend_uniform\", "
+                "got \"random\""},
+        BadCase{"[system]\nplacement_seed = -1\n", "bad.toml:2: system.placement_seed"},
+        BadCase{"[system]\nplacement_seed = 1.5\n", "system.placement_seed: expected an integer"},
+        BadCase{"[system]\nusers = 6\nuser_placement = \"extend_uniform\"\n"
+                "user_positions_m = [[1, 2], [0, 0]]\n",
+                "system.user_positions_m[1] is at the BS position"},
         BadCase{"[system]\nresolution_sd_range = [0.3, 0.2]\n", "lo <= hi"},
         BadCase{"[system]\nusers = \n", "invalid TOML"},
         BadCase{"system = 3\n", "[system] must be a table"},
@@ -162,6 +174,127 @@ TEST(Config, RenamedKeyInAnOverrideNamesTheNewKey) {
               std::string::npos)
         << e.what();
   }
+}
+
+// The placement rule of users beyond the listed positions (docs/model.md, "Scenario").
+double distance_m(const std::array<double, 2>& p) { return std::hypot(p[0], p[1]); }
+double angle_rad(const std::array<double, 2>& p) { return std::atan2(p[1], p[0]); }
+
+Config extended(int users, std::uint64_t seed = 1) {
+  Config c = default_config();
+  c.system.users = users;
+  c.system.user_placement = UserPlacement::kExtendUniform;
+  c.system.placement_seed = seed;
+  validate(c);
+  return c;
+}
+
+TEST(Placement, ListedUsesTheFirstKPositions) {
+  Config c = default_config();
+  c.system.users = 2;
+  const auto p = placed_user_positions_m(c.system);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0], (std::array<double, 2>{23, 1}));  // the two farthest of Table II
+  EXPECT_EQ(p[1], (std::array<double, 2>{20, 0}));
+  c.system.user_placement = UserPlacement::kExtendUniform;  // the same while K ≤ P
+  EXPECT_EQ(placed_user_positions_m(c.system), p);
+  c.system.users = 4;
+  EXPECT_EQ(placed_user_positions_m(c.system), c.system.user_positions_m);
+}
+
+TEST(Placement, ExtendUniformKeepsTheListedAndDrawsWithinTheirRanges) {
+  const Config c = extended(64);
+  const auto p = placed_user_positions_m(c.system);
+  ASSERT_EQ(p.size(), 64u);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(p[k], c.system.user_positions_m[k]) << k;
+  // Table II's users: 11.18 m (P_3) to 23.02 m (P_1), angles 0 (P_2) to atan(1/2) (P_3).
+  const double d_min = std::hypot(10.0, 5.0), d_max = std::hypot(23.0, 1.0);
+  const double a_max = std::atan2(5.0, 10.0);
+  double lo = d_max, hi = d_min;
+  for (std::size_t k = 4; k < p.size(); ++k) {
+    EXPECT_GE(distance_m(p[k]), d_min - 1e-12) << k;
+    EXPECT_LE(distance_m(p[k]), d_max + 1e-12) << k;
+    EXPECT_GE(angle_rad(p[k]), -1e-12) << k;
+    EXPECT_LE(angle_rad(p[k]), a_max + 1e-12) << k;
+    lo = std::min(lo, distance_m(p[k]));
+    hi = std::max(hi, distance_m(p[k]));
+  }
+  EXPECT_LT(lo, d_min + 3.0);  // spread over the range, not stuck at one point
+  EXPECT_GT(hi, d_max - 3.0);
+}
+
+TEST(Placement, DeterministicForItsSeedAndNested) {
+  const auto a = placed_user_positions_m(extended(16).system);
+  EXPECT_EQ(placed_user_positions_m(extended(16).system), a);
+  const auto eight = placed_user_positions_m(extended(8).system);
+  EXPECT_TRUE(std::equal(eight.begin(), eight.end(), a.begin()));  // K = 8 ⊂ K = 16
+  const auto other = placed_user_positions_m(extended(16, 2).system);
+  EXPECT_TRUE(std::equal(other.begin(), other.begin() + 4, a.begin()));
+  EXPECT_NE(other, a);
+  // The resolved file gives the same positions.
+  EXPECT_EQ(placed_user_positions_m(parse_config(to_toml(extended(16)), "r.toml").system), a);
+  // The distances docs/model.md ("Scenario") quotes for Table II and seed 1.
+  const double documented_m[] = {14.39, 19.73, 15.68, 11.68, 17.92, 21.69,
+                                 15.31, 19.77, 16.54, 19.44, 21.01, 14.64};
+  for (std::size_t k = 4; k < 16; ++k) EXPECT_NEAR(distance_m(a[k]), documented_m[k - 4], 0.005) << k;
+}
+
+TEST(Placement, SectorAcrossAngleZeroAndASingleListedUser) {
+  Config c = default_config();
+  c.system.bs_position_m = {1, 1};
+  c.system.user_positions_m = {{1 + 10 * std::cos(0.2), 1 + 10 * std::sin(0.2)},
+                               {1 + 20 * std::cos(-0.3), 1 + 20 * std::sin(-0.3)}};
+  c.system.users = 40;
+  c.system.user_placement = UserPlacement::kExtendUniform;
+  validate(c);
+  const auto p = placed_user_positions_m(c.system);
+  for (std::size_t k = 2; k < p.size(); ++k) {
+    const std::array<double, 2> rel{p[k][0] - 1, p[k][1] - 1};
+    EXPECT_GE(angle_rad(rel), -0.3 - 1e-12) << k;  // the 0.5 rad arc, not the 5.8 rad one
+    EXPECT_LE(angle_rad(rel), 0.2 + 1e-12) << k;
+    EXPECT_GE(distance_m(rel), 10 - 1e-12) << k;
+    EXPECT_LE(distance_m(rel), 20 + 1e-12) << k;
+  }
+  c.system.user_positions_m = {{3, 4}};
+  c.system.users = 3;
+  for (const auto& q : placed_user_positions_m(c.system)) {
+    EXPECT_NEAR(q[0], 3, 1e-12);
+    EXPECT_NEAR(q[1], 4, 1e-12);
+  }
+}
+
+TEST(Placement, ExtendUniformNeedsAListedPosition) {
+  // The reader refuses an empty list; a configuration built in code meets validate().
+  Config c = default_config();
+  c.system.users = 2;
+  c.system.user_placement = UserPlacement::kExtendUniform;
+  c.system.user_positions_m.clear();
+  try {
+    validate(c);
+    FAIL() << "no listed position accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("system.user_positions_m: system.user_placement = "
+                                         "\"extend_uniform\" draws from"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Placement, KeysParseRoundTripAndOverride) {
+  const Config c = parse_config(
+      "[system]\nusers = 8\nuser_placement = \"extend_uniform\"\nplacement_seed = 7\n", "p.toml");
+  EXPECT_EQ(c.system.user_placement, UserPlacement::kExtendUniform);
+  EXPECT_EQ(c.system.placement_seed, 7u);
+  EXPECT_EQ(placed_user_positions_m(c.system).size(), 8u);
+  const std::string text = to_toml(c);
+  EXPECT_NE(text.find("user_placement = \"extend_uniform\""), std::string::npos) << text;
+  EXPECT_EQ(to_toml(parse_config(text, "resolved.toml")), text);
+  EXPECT_EQ(default_config().system.user_placement, UserPlacement::kListed);
+  // `dtec run --set system.users=8` needs the rule named explicitly.
+  EXPECT_THROW(apply_overrides(default_config(), {"system.users=8"}), InputError);
+  const Config o = apply_overrides(default_config(),
+                                   {"system.users=8", "system.user_placement=extend_uniform"});
+  EXPECT_EQ(placed_user_positions_m(o.system), placed_user_positions_m(extended(8).system));
 }
 
 TEST(Config, MissingFileIsInputError) {

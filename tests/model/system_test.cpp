@@ -27,6 +27,25 @@ TEST(System, DistancesFromSectionIVA) {
   EXPECT_DOUBLE_EQ(p.distance_m[2], std::sqrt(125.0));
 }
 
+TEST(System, DistancesOfPlacedUsers) {
+  // K = 2: the first two listed users; K = 8 under extend_uniform: the
+  // placement rule's positions (docs/model.md, "Scenario").
+  SystemConfig c = default_config().system;
+  c.users = 2;
+  const SystemParams two(c);
+  ASSERT_EQ(two.distance_m.size(), 2u);
+  EXPECT_DOUBLE_EQ(two.distance_m[0], std::sqrt(23.0 * 23 + 1));
+  EXPECT_DOUBLE_EQ(two.distance_m[1], 20.0);
+  c.users = 8;
+  c.user_placement = UserPlacement::kExtendUniform;
+  const SystemParams eight(c);
+  const auto placed = placed_user_positions_m(c);
+  ASSERT_EQ(eight.distance_m.size(), 8u);
+  for (std::size_t k = 0; k < 8; ++k) {
+    EXPECT_DOUBLE_EQ(eight.distance_m[k], std::hypot(placed[k][0], placed[k][1])) << k;
+  }
+}
+
 TEST(System, QoeIncreasesWithResolution) {
   const SystemParams p(default_config().system);
   Rng rng(1);

@@ -29,6 +29,10 @@ enum class AttentionPrediction { kPerfect, kLag };
 /// (Algorithm 1's DT update), none (0), or an exponentially weighted mean
 /// of every slot's feedback (docs/model.md, "Bias estimators").
 enum class BiasEstimator { kPreviousRound, kNone, kEwma };
+/// Where users stand (docs/model.md, "Scenario"): listed = one position of
+/// user_positions_m per user; extend_uniform = the listed ones, then users
+/// beyond them drawn by placed_user_positions_m.
+enum class UserPlacement { kListed, kExtendUniform };
 
 /// The physical system: Table II and Section IV-A.
 struct SystemConfig {
@@ -62,6 +66,12 @@ struct SystemConfig {
   double render_workload_scale = 2.65e-4;
   std::array<double, 2> bs_position_m = {0, 0};
   std::vector<std::array<double, 2>> user_positions_m = {{23, 1}, {20, 0}, {10, 5}, {15, 5}};
+  /// listed: K ≤ P listed positions, the first K used; extend_uniform: users
+  /// beyond the P listed ones drawn (placed_user_positions_m).
+  UserPlacement user_placement = UserPlacement::kListed;
+  /// Seed of extend_uniform's draws. Its own, not the run seed: seeds of one
+  /// setting then differ in fading and drift only, not in geometry.
+  std::uint64_t placement_seed = 1;
   FairnessHorizon hfqoe_horizon = FairnessHorizon::kRun;
   int hfqoe_window_slots = 1000;        ///< only for hfqoe_horizon = "window"
 
@@ -143,6 +153,16 @@ struct Config {
 /// The paper's defaults.
 Config default_config();
 
+/// The K = c.users positions (m) that the model uses (docs/model.md,
+/// "Scenario"). Users 1..min(K, P) stand at the P listed user_positions_m.
+/// With extend_uniform, each user k > P stands at distance d ~ U[d_min,
+/// d_max] (the listed users' distances from the BS) and angle θ ~ U over the
+/// smallest arc around the BS that holds every listed user's angle, both
+/// drawn (d, then θ, user by user) from one stream of placement_seed: K = 8's
+/// positions are the first eight of K = 16's. std::logic_error for fewer
+/// than K positions under listed (validate() rejects that first).
+std::vector<std::array<double, 2>> placed_user_positions_m(const SystemConfig& c);
+
 /// Loads and validates a TOML file; keys it omits keep the defaults.
 /// Throws InputError naming file, line and key.
 Config load_config(const std::string& path);
@@ -176,5 +196,6 @@ std::string_view to_string(GazeSource s);
 std::string_view to_string(Neighbourhood n);
 std::string_view to_string(AttentionPrediction p);
 std::string_view to_string(BiasEstimator e);
+std::string_view to_string(UserPlacement p);
 
 }  // namespace dtec

@@ -89,6 +89,7 @@ enum class RngStream : std::uint64_t {
   kAgent = 8,   ///< exploration: warm-up actions and action noise
   kReplay = 9,  ///< replay mini-batch sampling
   kSyntheticTransitions = 10,  ///< the made-up transitions that fill a timed agent's replay
+  kUserPlacement = 11,  ///< positions of users beyond the listed ones (of placement_seed, not the run seed)
 };
 
 inline Rng make_rng(std::uint64_t seed, RngStream stream) {
