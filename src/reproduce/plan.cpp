@@ -50,16 +50,14 @@ std::string sweep_toml(const Profile& p, SweepParameter param, double value) {
     case SweepParameter::kBandwidthMax:
       return fmt::format("[system]\nbandwidth_max_hz = {}\n", real);
     case SweepParameter::kUsers: {
-      // More users than the base configuration places: user k stands where
-      // base user (k mod K_base) stands, so only the count changes (docs/reproduce.md).
-      const auto& base = p.config.system.user_positions_m;
+      // K users by the configuration's placement rule (docs/model.md,
+      // "Scenario"): at most the listed positions, the first K; beyond them,
+      // extend_uniform draws the rest (fixed placement_seed, so every seed
+      // and algorithm of one K sees one geometry).
       const int users = static_cast<int>(value);
-      std::string positions;
-      for (int k = 0; k < users; ++k) {
-        const auto& pos = base[static_cast<std::size_t>(k) % base.size()];
-        positions += fmt::format("{}[{}, {}]", k ? ", " : "", pos[0], pos[1]);
-      }
-      return fmt::format("[system]\nusers = {}\nuser_positions_m = [{}]\n", users, positions);
+      const bool beyond = users > static_cast<int>(p.config.system.user_positions_m.size());
+      return beyond ? fmt::format("[system]\nusers = {}\nuser_placement = \"extend_uniform\"\n", users)
+                    : fmt::format("[system]\nusers = {}\n", users);
     }
   }
   throw std::logic_error("sweep_toml: unknown parameter");

@@ -2,12 +2,14 @@
 // the run list and its shards, metrics.csv read back.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <vector>
 
+#include "dtec/config/config.hpp"
 #include "dtec/experiment/round_metrics.hpp"
 #include "dtec/reproduce/plan.hpp"
 #include "dtec/reproduce/profile.hpp"
@@ -150,21 +152,45 @@ TEST(Plan, SharedRunsAreRunOnceAndShardsPartitionThePlan) {
   for (std::size_t i = 0; i < plan.runs.size(); ++i) EXPECT_EQ(again.runs[i].id, plan.runs[i].id);
 }
 
-TEST(Plan, MoreUsersThanPlacedReuseTheBasePositions) {
+TEST(Plan, UsersSweepPlacesUsersByTheConfigurationsRule) {
   const std::string base = std::string(DTEC_SOURCE_DIR) + "/configs/paper.toml";
   const std::string file = write_profile(
       "users16", "[reproduce]\nbase_config = \"" + base +
                      "\"\ndescription = \"d\"\nagent_profile = \"tuned\"\nseeds = [1]\n"
                      "checkpoint_every = 0\ntiming_repetitions = 0\n[reproduce.curves]\nrounds = 2\n"
                      "tail_rounds = 1\nalgorithms = [\"avg2k\"]\n[reproduce.sweeps]\nrounds = 2\n"
-                     "tail_rounds = 1\nalgorithms = [\"avg2k\"]\nusers = [16]\n");
+                     "tail_rounds = 1\nalgorithms = [\"avg2k\"]\nusers = [2, 4, 8, 16]\n");
   const Plan plan = build_plan(load_profile(file));
-  const Config& c = plan.find("avg2k", "users=16", 2, 1).config;
-  ASSERT_EQ(c.system.users, 16);
-  ASSERT_EQ(c.system.user_positions_m.size(), 16u);
-  for (std::size_t k = 0; k < 16; ++k) {
-    EXPECT_EQ(c.system.user_positions_m[k], c.system.user_positions_m[k % 4]);
+  const Config paper = load_config(base);
+  // K = 8: the four listed users, then four drawn by extend_uniform.
+  const Config& c8 = plan.find("avg2k", "users=8", 2, 1).config;
+  ASSERT_EQ(c8.system.users, 8);
+  EXPECT_EQ(c8.system.user_placement, UserPlacement::kExtendUniform);
+  EXPECT_EQ(c8.system.placement_seed, paper.system.placement_seed);
+  const auto p8 = placed_user_positions_m(c8.system);
+  ASSERT_EQ(p8.size(), 8u);
+  Config rule = paper;
+  rule.system.users = 8;
+  rule.system.user_placement = UserPlacement::kExtendUniform;
+  EXPECT_EQ(p8, placed_user_positions_m(rule.system));
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(p8[k], paper.system.user_positions_m[k]) << k;
+  for (std::size_t k = 4; k < 8; ++k) {
+    const double d = std::hypot(p8[k][0], p8[k][1]);
+    EXPECT_GE(d, std::hypot(10.0, 5.0)) << k;
+    EXPECT_LE(d, std::hypot(23.0, 1.0)) << k;
   }
+  // K = 16 extends K = 8's users; K = 2 and 4 keep the listed rule.
+  const auto p16 = placed_user_positions_m(plan.find("avg2k", "users=16", 2, 1).config.system);
+  ASSERT_EQ(p16.size(), 16u);
+  EXPECT_TRUE(std::equal(p8.begin(), p8.end(), p16.begin()));
+  const Config& c2 = plan.find("avg2k", "users=2", 2, 1).config;
+  EXPECT_EQ(c2.system.user_placement, UserPlacement::kListed);
+  const auto p2 = placed_user_positions_m(c2.system);
+  ASSERT_EQ(p2.size(), 2u);  // the first two listed: 23.0 m and 20.0 m, the two farthest
+  EXPECT_EQ(p2[0], paper.system.user_positions_m[0]);
+  EXPECT_EQ(p2[1], paper.system.user_positions_m[1]);
+  // K = 4 is the base configuration itself, so the run is shared.
+  EXPECT_EQ(to_toml(plan.find("avg2k", "users=4", 2, 1).config), to_toml(paper));
 }
 
 TEST(Shard, ParsesIOverN) {
