@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -17,12 +18,14 @@ namespace {
 using M = RoundMetrics;
 using F = MetricColumn::Format;
 
-constexpr std::array<MetricColumn, 20> kColumns = {{
+constexpr std::array<MetricColumn, 22> kColumns = {{
     {"round", &M::round, F::kRound, false},
     {"reward", &M::reward, F::kFixed, true},
     {"greedy_reward", &M::greedy_reward, F::kFixed, true},
     {"latency_ms", &M::latency_ms, F::kFixed, true},
     {"delivery_rate", &M::delivery_rate, F::kFixed, true},
+    {"delivered_latency_ms", &M::delivered_latency_ms, F::kFixed, true},
+    {"p95_latency_ms", &M::p95_latency_ms, F::kFixed, true},
     {"qoe", &M::qoe, F::kFixed, true},
     {"hfqoe", &M::hfqoe, F::kFixed, true},
     {"twin_reward", &M::twin_reward, F::kFixed, true},
@@ -76,6 +79,23 @@ T parse_field(std::string_view cell, std::string_view name, int line, std::strin
 }  // namespace
 
 std::span<const MetricColumn> metric_columns() { return kColumns; }
+
+double delivered_latency_ms(double delivered_sum_s, int delivered, double deadline_s) {
+  return 1e3 * (delivered > 0 ? delivered_sum_s / delivered : deadline_s);
+}
+
+double p95_latency_ms(std::span<double> latencies_s) {
+  const std::size_t n = latencies_s.size();
+  if (n == 0) return 0;
+  // NaN has no rank (and breaks nth_element's ordering).
+  for (const double t : latencies_s) {
+    if (std::isnan(t)) throw std::logic_error("p95_latency_ms: a NaN latency");
+  }
+  const std::size_t rank = (95 * n + 99) / 100;  // ⌈0.95·n⌉, 1-based, exact in integers
+  const auto nth = latencies_s.begin() + static_cast<std::ptrdiff_t>(rank - 1);
+  std::nth_element(latencies_s.begin(), nth, latencies_s.end());
+  return std::min(1e3 * *nth, kLatencyCap_ms);
+}
 
 const MetricColumn& metric_column(double RoundMetrics::*member) {
   for (const MetricColumn& c : kColumns) {

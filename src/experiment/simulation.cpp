@@ -18,7 +18,7 @@ void run_rounds(const Config& config, const RunOptions& options, policy::Policy&
   const auto start = std::chrono::steady_clock::now();
   const int first = static_cast<int>(result.rounds.size());
   result.rounds.reserve(static_cast<std::size_t>(options.rounds));
-  RoundAccumulator acc;
+  RoundAccumulator acc(env.params().config);  // sized here: no allocation per round
   const int per_round = config.system.slots_per_round;
   for (int round = first; round < options.rounds; ++round) {
     policy::RoundStats stats;

@@ -22,13 +22,15 @@ struct TailMetric {
   double RoundMetrics::*column;
   MeanCi Tail::*tail;
 };
-constexpr std::array<TailMetric, 6> kTailMetrics = {{
+constexpr std::array<TailMetric, 8> kTailMetrics = {{
     {&RoundMetrics::reward, &Tail::reward},
     {&RoundMetrics::latency_ms, &Tail::latency_ms},
     {&RoundMetrics::delivery_rate, &Tail::delivery_rate},
     {&RoundMetrics::qoe, &Tail::qoe},
     {&RoundMetrics::hfqoe, &Tail::hfqoe},
     {&RoundMetrics::greedy_reward, &Tail::greedy_reward},
+    {&RoundMetrics::delivered_latency_ms, &Tail::delivered_latency_ms},
+    {&RoundMetrics::p95_latency_ms, &Tail::p95_latency_ms},
 }};
 
 /// One run's means of kTailMetrics over its last rounds.

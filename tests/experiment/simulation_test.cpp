@@ -66,7 +66,9 @@ TEST(Simulation, MetricsCsvHasTheDocumentedColumns) {
   const Config c = default_config();
   const auto r = run_policy(c, "avg2k", 2, 1);
   const std::string csv = metrics_csv(r.rounds);
-  EXPECT_EQ(csv.rfind("round,reward,greedy_reward,latency_ms,delivery_rate,qoe,hfqoe,twin_reward,desync_ms,", 0),
+  EXPECT_EQ(csv.rfind("round,reward,greedy_reward,latency_ms,delivery_rate,delivered_latency_ms,"
+                      "p95_latency_ms,qoe,hfqoe,twin_reward,desync_ms,",
+                      0),
             0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
 }

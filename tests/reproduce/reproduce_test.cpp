@@ -207,12 +207,22 @@ TEST(MetricsCsv, ReadsBackWhatItWritesAndRejectsDamage) {
     rows[i].round = i;
     rows[i].reward = 50.0 + i;
     rows[i].latency_ms = 120.5;
+    rows[i].delivered_latency_ms = 98.25 + i;
+    rows[i].p95_latency_ms = i == 2 ? experiment::kLatencyCap_ms : 140.125;
     rows[i].updates = 100;
   }
   const std::string text = experiment::metrics_csv(rows);
   const auto back = experiment::parse_metrics_csv(text, "m.csv");
   ASSERT_EQ(back.size(), 3u);
   EXPECT_EQ(experiment::metrics_csv(back), text);
+  for (int i = 0; i < 3; ++i) {  // the latency measures of docs/model.md
+    EXPECT_EQ(back[i].delivered_latency_ms, rows[i].delivered_latency_ms);
+    EXPECT_EQ(back[i].p95_latency_ms, rows[i].p95_latency_ms);
+  }
+  EXPECT_EQ(text.rfind("round,reward,greedy_reward,latency_ms,delivery_rate,delivered_latency_ms,"
+                       "p95_latency_ms,qoe,",
+                       0),
+            0u);
   const std::string header = text.substr(0, text.find('\n') + 1);
   const std::string row1 = text.substr(header.size(), text.find('\n', header.size()) + 1 - header.size());
   struct Case {
@@ -225,13 +235,13 @@ TEST(MetricsCsv, ReadsBackWhatItWritesAndRejectsDamage) {
   const std::vector<Case> cases = {
       {"empty", "", "empty file"},
       {"no_newline", header + row1.substr(0, row1.size() - 1), "truncated"},
-      {"cut_row", header + row1.substr(0, 20) + "\n", "expected 20 columns"},
-      {"other_header", "a,b\n", "expected 20 columns"},
+      {"cut_row", header + row1.substr(0, 20) + "\n", "expected 22 columns"},
+      {"other_header", "a,b\n", "expected 22 columns"},
       {"renamed_column", "round,score" + header.substr(12), "not a dtec metrics.csv"},
       {"nan", header + nan_row, "column reward: expected a finite number, got 'nan'"},
       {"word", header + "1,x" + row1.substr(row1.find(',', 2)), "column reward"},
       {"wrong_round", header + "2" + row1.substr(1), "expected round 1"},
-      {"extra_column", header + row1.substr(0, row1.size() - 1) + ",7\n", "expected 20 columns"},
+      {"extra_column", header + row1.substr(0, row1.size() - 1) + ",7\n", "expected 22 columns"},
       {"negative_updates", header + row1.substr(0, row1.rfind(',') + 1) + "-3\n", "column updates"},
   };
   for (const Case& c : cases) {

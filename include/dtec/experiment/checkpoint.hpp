@@ -10,7 +10,9 @@
 namespace dtec::experiment {
 
 /// Checkpoint format version this build writes and reads.
-inline constexpr std::uint32_t kCheckpointVersion = 3;  // 2: two random streams; 3: the TD3 flag
+// 2: two random streams; 3: the TD3 flag; 4: RoundMetrics's delivered_latency_ms
+// and p95_latency_ms (the rows are stored as bytes).
+inline constexpr std::uint32_t kCheckpointVersion = 4;
 
 /// The file's bytes: magic, version, payload size, payload and its FNV-1a
 /// checksum.

@@ -1,27 +1,42 @@
 #pragma once
 #include <optional>
+#include <vector>
 /// Sums one round's slots into its metrics row.
 #include "dtec/env/dtec_env.hpp"
 #include "dtec/experiment/round_metrics.hpp"
 
 namespace dtec::experiment {
 
-/// Accumulates one round's steps into a RoundMetrics row. No allocation.
+/// Accumulates one round's steps into a RoundMetrics row. Allocates only
+/// when constructed (the latency buffer of p95_latency_ms).
 class RoundAccumulator {
 public:
+  /// For rounds of `system`: at most slots_per_round slots of its users,
+  /// its deadline T_th.
+  explicit RoundAccumulator(const SystemConfig& system);
   /// Adds the slot just executed in `env`, whose step reported `info`.
   /// `greedy_reward`: what the policy reported for this slot
   /// (policy::Policy::greedy_reward; nullopt: the executed reward).
+  /// std::logic_error past the (user, slot) pairs it was sized for.
   void add(const env::DtecEnv& env, const env::StepInfo& info,
            std::optional<double> greedy_reward = std::nullopt);
   /// The finished round's row (learner columns zero); resets the accumulator.
   RoundMetrics finish(int round);
 
 private:
-  int slots_ = 0, user_slots_ = 0, finite_ = 0, twin_finite_ = 0, delivered_ = 0;
-  int qoe_penalties_ = 0, hf_penalties_ = 0, infinite_ = 0;
-  double reward_ = 0, greedy_reward_ = 0, latency_ = 0, qoe_ = 0, hfqoe_ = 1, twin_reward_ = 0, desync_ = 0;
-  double twin_latency_ = 0, rate_true_ = 0, rate_est_ = 0, cpu_true_ = 0, cpu_est_ = 0;
+  /// The round's sums, reset by finish().
+  struct Sums {
+    int slots = 0, user_slots = 0, finite = 0, twin_finite = 0, delivered = 0;
+    int qoe_penalties = 0, hf_penalties = 0, infinite = 0;
+    double reward = 0, greedy_reward = 0, latency = 0, delivered_latency = 0, qoe = 0,
+           hfqoe = 1, twin_reward = 0, desync = 0;
+    double twin_latency = 0, rate_true = 0, rate_est = 0, cpu_true = 0, cpu_est = 0;
+  };
+  double deadline_s_;
+  Sums sums_;
+  /// Every (user, slot) pair's physical T_k (s) of the round, in the first
+  /// sums_.user_slots entries; sized once, for the percentile.
+  std::vector<double> latencies_s_;
 };
 
 }  // namespace dtec::experiment

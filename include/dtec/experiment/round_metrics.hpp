@@ -24,6 +24,12 @@ struct RoundMetrics {
   double greedy_reward = 0;
   double latency_ms = 0;        ///< mean T_k over users and slots (finite ones)
   double delivery_rate = 0;     ///< share of (user, slot) with T_k ≤ T_th
+  /// mean T_k over the delivered (user, slot) pairs (T_k ≤ T_th); T_th in a
+  /// round without one (delivered_latency_ms())
+  double delivered_latency_ms = 0;
+  /// nearest-rank 95th percentile of min(T_k, kLatencyCap_ms) over every
+  /// (user, slot) pair, T_k = +∞ included (p95_latency_ms())
+  double p95_latency_ms = 0;
   double qoe = 0;               ///< mean QoE_k per user
   double hfqoe = 0;             ///< hfQoE at the round's last slot
   double twin_reward = 0;       ///< eq. (13) in the twin (the learning signal)
@@ -40,6 +46,26 @@ struct RoundMetrics {
   double mean_abs_td = 0;       ///< learners: mean |δ|
   std::uint64_t updates = 0;    ///< learners: gradient updates in the round
 };
+
+/// Where p95_latency_ms caps T_k (1000 s): +∞ (never delivered) must rank
+/// above every finite latency yet be written as a finite number. Far above
+/// the latencies of starved users (tens of seconds at K = 16), so a p95 at
+/// the cap says "5% or more of the round's FoVs took ≥ 1000 s or never
+/// arrived".
+inline constexpr double kLatencyCap_ms = 1e6;
+
+/// delivered_latency_ms of a round (docs/model.md, "Outputs of a run"): the
+/// mean of the `delivered` pairs' T_k (their sum `delivered_sum_s`), in ms;
+/// a round without a delivered FoV writes T_th, the largest latency a
+/// delivered FoV can have, so that such a round never lowers a mean over
+/// rounds (its delivery_rate is 0).
+double delivered_latency_ms(double delivered_sum_s, int delivered, double deadline_s);
+
+/// p95_latency_ms of a round (docs/model.md, "Outputs of a run"): the
+/// nearest-rank 95th percentile, the ⌈0.95·n⌉-th smallest of the n values
+/// min(T_k, kLatencyCap_ms) of `latencies_s` (+∞ allowed, NaN a bug), in
+/// ms; 0 for n = 0. Reorders `latencies_s` in place and allocates nothing.
+double p95_latency_ms(std::span<double> latencies_s);
 
 /// One column of metrics.csv.
 struct MetricColumn {

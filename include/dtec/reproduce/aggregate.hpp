@@ -21,6 +21,7 @@ namespace dtec::reproduce {
 struct Tail {
   MeanCi reward, latency_ms, delivery_rate, qoe, hfqoe;
   MeanCi greedy_reward;  ///< the greedy actions' reward on the same slots
+  MeanCi delivered_latency_ms, p95_latency_ms;
 };
 
 /// One swept parameter: every algorithm at every value.
