@@ -36,7 +36,7 @@ std::vector<MeanCi> smoothed(const std::vector<MeanCi>& c, int window) {
       ci += std::isnan(c[s].ci95) ? 0.0 : c[s].ci95;
     }
     const double k = static_cast<double>(t - from + 1);
-    out[t] = {mean / k, ci / k, c[t].n};
+    out[t] = {mean / k, ci / k, c[t].n, {}};
   }
   return out;
 }

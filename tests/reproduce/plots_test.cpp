@@ -19,11 +19,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-MeanCi m(double mean, double ci) { return {mean, ci, 3}; }
+MeanCi m(double mean, double ci) { return {mean, ci, 3, {}}; }
 
 Tail tail(double scale) {
-  return {m(50 * scale, 2),   m(100 * scale, 5), m(0.95, 0.01),
-          m(12 * scale, 0.5), m(0.98, 0.005),    m(50 * scale, 2)};
+  Tail t;
+  t.reward = m(50 * scale, 2);
+  t.latency_ms = m(100 * scale, 5);
+  t.delivered_latency_ms = m(90 * scale, 4);
+  t.p95_latency_ms = m(140 * scale, 6);
+  t.delivery_rate = m(0.95, 0.01);
+  t.qoe = m(12 * scale, 0.5);
+  t.hfqoe = m(0.98, 0.005);
+  t.greedy_reward = m(50 * scale, 2);
+  return t;
 }
 
 /// Five algorithms over 40 rounds, a replay sweep (Fig. 6), two reward
