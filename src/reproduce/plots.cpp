@@ -20,7 +20,7 @@ Measure latency(MeanCi Tail::*member, std::string title, const SystemConfig& sys
 /// The per-setting measures of Fig. 5 and of Figs. 8-10, one panel each.
 std::vector<Measure> resource_measures(const SystemConfig& sys) {
   return {latency(&Tail::latency_ms, "average latency", sys),
-          latency(&Tail::delivered_latency_ms, "delivered FoVs' latency", sys),
+          latency(&Tail::delivered_latency_ms, "latency of delivered FoVs", sys),
           latency(&Tail::p95_latency_ms, "p95 latency", sys),
           {&Tail::delivery_rate, "delivery rate", "delivery rate", Axis::kRate},
           {&Tail::qoe, "average QoE", "QoE per user", Axis::kNonNeg},

@@ -150,11 +150,17 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
   md += caption(p, "Fig. 5",
                 fmt::format("means over the last {} of {} rounds, {} seeds, 95% CIs",
                             a.curve_tail_rounds, a.curve_rounds, p.curve_seeds.size()));
-  md += "| algorithm | latency (ms) | delivery rate | QoE per user | hfQoE |\n|---|---|---|---|---|\n";
+  md += "Latency three ways: the mean over every FoV with a finite latency (the paper's "
+        "average latency; starved users dominate it), the mean over the delivered FoVs "
+        "(T_k ≤ T_th), and the 95th percentile over every FoV, undelivered ones included "
+        "(docs/model.md).\n\n";
+  md += "| algorithm | latency (ms) | delivered FoVs' latency (ms) | p95 latency (ms) | delivery "
+        "rate | QoE per user | hfQoE |\n|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < a.curve_algorithms.size(); ++i) {
     const Tail& t = a.fig5[i];
-    md += fmt::format("| {} | {} | {} | {} | {} |\n", display_name(a.curve_algorithms[i]),
-                      pm(t.latency_ms, 1), pm(t.delivery_rate, 4), pm(t.qoe, 3), pm(t.hfqoe, 4));
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", display_name(a.curve_algorithms[i]),
+                      pm(t.latency_ms, 1), pm(t.delivered_latency_ms, 1), pm(t.p95_latency_ms, 1),
+                      pm(t.delivery_rate, 4), pm(t.qoe, 3), pm(t.hfqoe, 4));
   }
   md += fmt::format("\n{}\n", claims_table(claims, "Fig. 5"));
 
@@ -200,15 +206,21 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
        {{"reward", &Tail::reward}}},
       {"fig8", "Fig. 8: scalability in the number of users",
        {SweepParameter::kUsers},
-       {{"latency (ms)", &Tail::latency_ms}, {"delivery rate", &Tail::delivery_rate},
+       {{"latency (ms)", &Tail::latency_ms},
+        {"latency of delivered FoVs (ms)", &Tail::delivered_latency_ms},
+        {"p95 latency (ms)", &Tail::p95_latency_ms}, {"delivery rate", &Tail::delivery_rate},
         {"QoE per user", &Tail::qoe}, {"hfQoE", &Tail::hfqoe}, {"reward", &Tail::reward}}},
       {"fig9", "Fig. 9: CPU capacity f_max",
        {SweepParameter::kCpuMax},
-       {{"latency (ms)", &Tail::latency_ms}, {"delivery rate", &Tail::delivery_rate},
+       {{"latency (ms)", &Tail::latency_ms},
+        {"latency of delivered FoVs (ms)", &Tail::delivered_latency_ms},
+        {"p95 latency (ms)", &Tail::p95_latency_ms}, {"delivery rate", &Tail::delivery_rate},
         {"QoE per user", &Tail::qoe}, {"hfQoE", &Tail::hfqoe}, {"reward", &Tail::reward}}},
       {"fig10", "Fig. 10: bandwidth B_max",
        {SweepParameter::kBandwidthMax},
-       {{"latency (ms)", &Tail::latency_ms}, {"delivery rate", &Tail::delivery_rate},
+       {{"latency (ms)", &Tail::latency_ms},
+        {"latency of delivered FoVs (ms)", &Tail::delivered_latency_ms},
+        {"p95 latency (ms)", &Tail::p95_latency_ms}, {"delivery rate", &Tail::delivery_rate},
         {"QoE per user", &Tail::qoe}, {"hfQoE", &Tail::hfqoe}, {"reward", &Tail::reward}}},
   };
   for (const FigureText& f : figures) {
@@ -232,7 +244,9 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
       for (const auto& [label, metric] : f.metrics) {
         const int digits = metric == &Tail::delivery_rate || metric == &Tail::hfqoe ? 4
                            : metric == &Tail::qoe                                  ? 3
-                           : metric == &Tail::latency_ms                           ? 1
+                           : metric == &Tail::latency_ms ||
+                                     metric == &Tail::delivered_latency_ms ||
+                                     metric == &Tail::p95_latency_ms                       ? 1
                                                                                    : 2;
         md += fmt::format("{}, last {} rounds:\n\n{}\n", label, a.sweep_tail_rounds,
                           sweep_table(*r, metric, digits));

@@ -106,11 +106,13 @@ TEST_F(ReproducePlots, EveryFigureHasColumnAndPagePdfsAtIeeeSizes) {
   EXPECT_NE(fig7.find("set title '(b) fairness hfQoE_{th}'"), std::string::npos);
   // Every latency panel of the sweeps is on a log axis, nothing else is.
   const std::string fig8 = test::slurp(dir_ / "fig8" / "fig8.gp");
-  const std::size_t latency = fig8.find("set title '(a) average latency'");
-  const std::size_t rate = fig8.find("set title '(b) delivery rate'");
-  ASSERT_NE(latency, std::string::npos);
+  for (const char* title : {"(a) average latency", "(b) latency of delivered FoVs", "(c) p95 latency"}) {
+    const std::size_t at = fig8.find(std::string("set title '") + title + "'");
+    ASSERT_NE(at, std::string::npos) << title;
+    EXPECT_NE(fig8.substr(at, 400).find("\nset logscale y"), std::string::npos) << title;
+  }
+  const std::size_t rate = fig8.find("set title '(d) delivery rate'");
   ASSERT_NE(rate, std::string::npos);
-  EXPECT_NE(fig8.substr(latency, 400).find("\nset logscale y"), std::string::npos);
   EXPECT_NE(fig8.substr(rate, 400).find("unset logscale y"), std::string::npos);
   EXPECT_EQ(fig7.find("\nset logscale y"), std::string::npos);
 }

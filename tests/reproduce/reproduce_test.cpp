@@ -42,9 +42,15 @@ TEST(Profile, ShippedProfilesLoad) {
     const fs::path path = fs::path(DTEC_SOURCE_DIR) / "configs/reproduce" / (std::string(name) + ".toml");
     const Profile p = load_profile(path.string());
     EXPECT_FALSE(p.curve_algorithms.empty()) << name;
-    EXPECT_EQ(p.grids.size(), static_cast<std::size_t>(kSweepParameters)) << name;
+    // `long` is Figs. 4-5 only; every other profile sweeps every parameter.
+    EXPECT_EQ(p.grids.size(), std::string(name) == "long" ? 0u : static_cast<std::size_t>(kSweepParameters))
+        << name;
     EXPECT_GE(p.curve_seeds.size(), 2u) << name;
   }
+  const Profile quick =
+      load_profile((fs::path(DTEC_SOURCE_DIR) / "configs/reproduce/quick.toml").string());
+  EXPECT_GE(quick.sweep_seeds.size(), 3u);  // 2 seeds give t = 12.7: intervals that say nothing
+  EXPECT_GE(quick.curve_seeds.size(), 3u);
   const Profile full =
       load_profile((fs::path(DTEC_SOURCE_DIR) / "configs/reproduce/full.toml").string());
   EXPECT_EQ(full.curve_rounds, 5000);
@@ -86,6 +92,8 @@ TEST(Profile, BadProfilesAreRejectedWithFileLineAndKey) {
       {"no_sweeps", head + curves, "needs a [reproduce.sweeps] table"},
       {"unknown_key", head + "colour = 3\n" + curves + sweeps, "unknown key 'reproduce.colour'"},
       {"unknown_sweep", head + curves + sweeps + "gamma = [0.5]\n", "unknown key 'reproduce.sweeps.gamma'"},
+      {"grid_without_algorithms", head + curves + "[reproduce.sweeps]\nrounds = 4\ntail_rounds = 2\nusers = [2]\n",
+       "reproduce.sweeps.algorithms: expected a non-empty array of strings: the users grid"},
       {"bad_algorithm", head + "[reproduce.curves]\nrounds = 4\ntail_rounds = 2\nalgorithms = [\"sac\"]\n" + sweeps,
        "reproduce.curves.algorithms"},
       {"tail_too_long", head + "[reproduce.curves]\nrounds = 4\ntail_rounds = 9\nalgorithms = [\"avg2k\"]\n" + sweeps,
