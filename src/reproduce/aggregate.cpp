@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 using experiment::RoundMetrics;
 namespace {
 
-/// The five per-round quantities the figures show: each a metrics.csv
+/// The per-round quantities the figures and tables show: each a metrics.csv
 /// column and a field of Tail, in Tail's order.
 struct TailMetric {
   double RoundMetrics::*column;
