@@ -88,9 +88,10 @@ inline Dominance dominates(const CurveView& v, const std::string& subject,
   }
   if (closest.empty()) return {Verdict::kInconclusive, "nothing to compare with"};
   return {all_of(parts),
-          fmt::format("closest: {} − {} = {}{} ({}; paired by seed)",
-                      higher ? display_name(subject) : display_name(closest),
-                      higher ? display_name(closest) : display_name(subject),
+          // closest_d is the difference in the claim's favour (closest −
+          // subject where lower is better); shown as subject − closest.
+          fmt::format("closest: {} − {} = {}{} ({}; paired by seed)", display_name(subject),
+                      display_name(closest),
                       signed_pm(higher ? closest_d : negated(closest_d), digits), unit,
                       higher ? "must exceed 0" : "must be below 0")};
 }

@@ -85,6 +85,20 @@ std::string seeds_text(const std::vector<std::uint64_t>& seeds) {
   return s;
 }
 
+/// "1 statement agrees, 5 differ, …": the verdicts' counts in words.
+std::string verdict_counts_text(std::map<Verdict, int>& counts) {
+  const auto n = [&](Verdict v, const char* one, const char* many) {
+    const int c = counts[v];
+    return fmt::format("{} {}", c, c == 1 ? one : many);
+  };
+  return n(Verdict::kAgrees, "statement agrees", "statements agree") + ", " +
+         n(Verdict::kDiffers, "differs", "differ") + ", " +
+         n(Verdict::kInconclusive, "is inconclusive", "are inconclusive") + ", " +
+         n(Verdict::kNotTestable, "is not testable at this length",
+           "are not testable at this length") +
+         ", " + n(Verdict::kNoClaim, "gives nothing to check", "give nothing to check");
+}
+
 }  // namespace
 
 std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportContext& ctx) {
@@ -113,8 +127,7 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
   md += departures_markdown(p);
   md += fmt::format(
       "- Figs. 4 and 5 and the oracle gap: {} rounds of {} slots, seeds {}; per-run means over the "
-      "last {} rounds.\n- Figs. 6-10: {} rounds, seeds {}; per-run means over the last {} "
-      "rounds.\n- Every ± is the half-width of a 95% confidence interval over seeds (Student's "
+      "last {} rounds.\n- Figs. 6-10: {}.\n- Every ± is the half-width of a 95% confidence interval over seeds (Student's "
       "t); the paper shows single runs.\n- The paper's figure images are not available: each "
       "verdict compares our numbers with a statement of its text, by the seeds' paired "
       "differences: **agrees** only where the 95% interval excludes the contrary, **differs** "
@@ -122,13 +135,15 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
       "this length** where the statement is about later rounds than this profile runs "
       "(docs/reproduce.md gives every rule and tolerance).\n\n",
       p.curve_rounds, p.config.system.slots_per_round, seeds_text(p.curve_seeds),
-      p.curve_tail_rounds, p.sweep_rounds, seeds_text(p.sweep_seeds), p.sweep_tail_rounds);
+      p.curve_tail_rounds,
+      p.grids.empty() ? std::string("not in this profile")
+                      : fmt::format("{} rounds, seeds {}; per-run means over the last {} rounds",
+                                    p.sweep_rounds, seeds_text(p.sweep_seeds),
+                                    p.sweep_tail_rounds));
   md += fmt::format(
-      "## Verdicts\n\n{} statements agree, {} differ, {} are inconclusive, {} are not testable "
-      "at this length, {} give nothing to check.\n\n### The paper's headline claims\n\n{}\n"
+      "## Verdicts\n\n{}.\n\n### The paper's headline claims\n\n{}\n"
       "### Every statement\n\n{}\n",
-      counts[Verdict::kAgrees], counts[Verdict::kDiffers], counts[Verdict::kInconclusive],
-      counts[Verdict::kNotTestable], counts[Verdict::kNoClaim], claims_table(claims, "Headline"),
+      verdict_counts_text(counts), claims_table(claims, "Headline"),
       claims_table(claims, ""));
 
   md += "## Fig. 4: reward per DT-update round\n\n![Fig. 4](fig4/fig4.png)\n\n";

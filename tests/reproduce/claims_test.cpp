@@ -10,6 +10,7 @@
 #include "dtec/policy/names.hpp"
 #include "dtec/reproduce/claims.hpp"
 #include "dtec/reproduce/departures.hpp"
+#include "dtec/reproduce/plots.hpp"
 #include "dtec/reproduce/verdict.hpp"
 
 namespace dtec::reproduce {
@@ -119,6 +120,26 @@ TEST(Claims, HfqoeThresholdCountsThePapersAlgorithmsOnly) {
   a.fig5 = {meets, misses};
   EXPECT_EQ(find(check_claims(a, Plan{}), "Every algorithm of the paper meets").verdict,
             Verdict::kAgrees);
+}
+
+TEST(Claims, ALowerIsBetterDifferenceIsShownWithItsOwnSign) {
+  // 2K's latency is 2 ms above Average's on every seed: "2K has the lowest
+  // latency" differs, and the text shows 2K − Average = +2, not −2.
+  Aggregates a;
+  a.curve_rounds = 200;
+  a.curve_tail_rounds = 100;
+  a.curve_algorithms = {policy::kAvg2k, policy::kAvg};
+  Tail two_k, average;
+  two_k.latency_ms = mean_ci95(std::vector<double>{136.0, 137.0, 138.0});
+  average.latency_ms = mean_ci95(std::vector<double>{134.0, 135.0, 136.0});
+  a.fig5 = {two_k, average};
+  const std::vector<Claim> claims = check_claims(a, Plan{});
+  const Claim& c = find(claims, "The 2K baseline has the lowest latency");
+  EXPECT_EQ(c.verdict, Verdict::kDiffers);
+  EXPECT_NE(c.by.find(display_name(std::string(policy::kAvg2k)) + " − " +
+                      display_name(std::string(policy::kAvg)) + " = +2"),
+            std::string::npos)
+      << c.by;
 }
 
 TEST(Departures, ListTheAgentProfileAgainstTableIIAndTheOverrides) {
