@@ -14,7 +14,7 @@ namespace {
 
 /// A latency measure: log axis in the sweeps, the deadline T_th dashed.
 Measure latency(MeanCi Tail::*member, std::string title, const SystemConfig& sys) {
-  return {member, title, "latency (ms)", Axis::kLatency, sys.deadline_s * 1e3};
+  return {member, title, "latency (ms)", Axis::kLatency, sys.deadline_s * 1e3, title + " (ms)"};
 }
 
 /// The per-setting measures of Fig. 5 and of Figs. 8-10, one panel each.

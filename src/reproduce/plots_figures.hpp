@@ -25,6 +25,10 @@ struct Measure {
   std::string axis_label;  ///< with the unit; Fig. 5's panel titles
   Axis axis;
   double threshold = std::nan("");  ///< a dashed line (T_th, hfQoE_th), NaN for none
+  /// Fig. 5's panel title where axis_label does not tell the panels apart
+  /// (three latency measures); empty: axis_label.
+  std::string fig5_title = {};
+  const std::string& fig5_panel_title() const { return fig5_title.empty() ? axis_label : fig5_title; }
 };
 
 /// One panel of a sweep figure: a measure against a swept parameter.

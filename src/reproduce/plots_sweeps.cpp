@@ -98,7 +98,7 @@ gp::Drawing fig5_drawing(const Aggregates& a, const std::vector<Measure>& measur
     const int cell = static_cast<int>(m);
     body += g.place(cell);
     body +=
-        fmt::format("set title '({}) {}'\nunset xlabel\n", letters[m], gp::label(me.axis_label));
+        fmt::format("set title '({}) {}'\nunset xlabel\n", letters[m], gp::label(me.fig5_panel_title()));
     body += cell % g.cols == 0 ? fmt::format("set ytics ({})\n", names) : "set ytics 1 format ''\n";
     body += measure_axis("x", me, means, false, plot_length(g, cell, true));
     body += "unset arrow\n";

@@ -111,6 +111,12 @@ TEST_F(ReproducePlots, EveryFigureHasColumnAndPagePdfsAtIeeeSizes) {
     ASSERT_NE(at, std::string::npos) << title;
     EXPECT_NE(fig8.substr(at, 400).find("\nset logscale y"), std::string::npos) << title;
   }
+  // Fig. 5's three latency panels say which latency each shows.
+  const std::string fig5 = test::slurp(dir_ / "fig5" / "fig5.gp");
+  for (const char* title : {"(a) average latency (ms)", "(b) latency of delivered FoVs (ms)",
+                            "(c) p95 latency (ms)"}) {
+    EXPECT_NE(fig5.find(std::string("set title '") + title + "'"), std::string::npos) << title;
+  }
   const std::size_t rate = fig8.find("set title '(d) delivery rate'");
   ASSERT_NE(rate, std::string::npos);
   EXPECT_NE(fig8.substr(rate, 400).find("unset logscale y"), std::string::npos);
