@@ -13,15 +13,18 @@ std::string display_name(const std::string& algorithm) {
 namespace {
 
 /// A latency measure: log axis in the sweeps, the deadline T_th dashed.
-Measure latency(MeanCi Tail::*member, std::string title, const SystemConfig& sys) {
-  return {member, title, "latency (ms)", Axis::kLatency, sys.deadline_s * 1e3, title + " (ms)"};
+/// `fig5_title`: a narrow column panel's title, at most 18 characters with
+/// its letter (the report's text says what each measure is).
+Measure latency(MeanCi Tail::*member, std::string title, std::string fig5_title,
+                const SystemConfig& sys) {
+  return {member, title, "latency (ms)", Axis::kLatency, sys.deadline_s * 1e3, fig5_title};
 }
 
 /// The per-setting measures of Fig. 5 and of Figs. 8-10, one panel each.
 std::vector<Measure> resource_measures(const SystemConfig& sys) {
-  return {latency(&Tail::latency_ms, "average latency", sys),
-          latency(&Tail::delivered_latency_ms, "latency of delivered FoVs", sys),
-          latency(&Tail::p95_latency_ms, "p95 latency", sys),
+  return {latency(&Tail::latency_ms, "average latency", "latency (ms)", sys),
+          latency(&Tail::delivered_latency_ms, "latency of delivered FoVs", "delivered (ms)", sys),
+          latency(&Tail::p95_latency_ms, "p95 latency", "p95 (ms)", sys),
           {&Tail::delivery_rate, "delivery rate", "delivery rate", Axis::kRate},
           {&Tail::qoe, "average QoE", "QoE per user", Axis::kNonNeg},
           {&Tail::hfqoe, "hfQoE", "hfQoE", Axis::kRate, sys.hfqoe_th}};

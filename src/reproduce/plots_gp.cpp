@@ -121,8 +121,26 @@ std::string log_tics(const std::string& axis, double lo, double hi) {
   };
   std::vector<double> v = within({1, 2, 5});
   if (v.size() < 3) v = within({1, 1.5, 2, 3, 5, 7});
+  // Over many decades (a p95 at its 10^6 ms cap) 1-2-5 steps crowd the
+  // axis: powers of ten, every other one where even those are many.
+  if (v.size() > 6) v = within({1});
+  if (v.size() > 6) {
+    std::vector<double> every_other;
+    for (std::size_t i = 0; i < v.size(); i += 2) every_other.push_back(v[i]);
+    v = every_other;
+  }
   std::string list;
-  for (double t : v) list += (list.empty() ? "" : ", ") + num(t);
+  for (double t : v) {
+    // Under 10^4 plainly; from it on as a power of ten (enhanced text), so
+    // that no label is wider than "5000".
+    const double e = std::floor(std::log10(t) + 1e-9);
+    const double mantissa = t / std::pow(10.0, e);
+    const std::string text = t < 1e4 ? num(t)
+                             : std::abs(mantissa - 1) < 1e-9
+                                 ? fmt::format("10^{{{}}}", e)
+                                 : fmt::format("{}·10^{{{}}}", num(mantissa), e);
+    list += fmt::format("{}\"{}\" {}", list.empty() ? "" : ", ", text, num(t));
+  }
   return fmt::format("set {}tics ({})\nset m{}tics default\n", axis, list, axis);
 }
 

@@ -77,7 +77,8 @@ std::string key_panel(const Grid::Box& region, int columns, std::size_t chars,
 /// "set ytics ..." for a linear axis over [lo, hi] with about one tick per
 /// 0.3 in of `length_in`; the same for x with `axis` = "x".
 std::string linear_tics(const std::string& axis, double lo, double hi, double length_in);
-/// 1-2-5 ticks of a log axis over [lo, hi].
+/// 1-2-5 ticks of a log axis over [lo, hi] (powers of ten over many
+/// decades), labelled as powers of ten from 10^4 on.
 std::string log_tics(const std::string& axis, double lo, double hi);
 /// Lowest and highest finite value; {NaN, NaN} if none.
 std::pair<double, double> span_of(const std::vector<double>& v);

@@ -165,10 +165,10 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
   md += caption(p, "Fig. 5",
                 fmt::format("means over the last {} of {} rounds, {} seeds, 95% CIs",
                             a.curve_tail_rounds, a.curve_rounds, p.curve_seeds.size()));
-  md += "Latency three ways: the mean over every FoV with a finite latency (the paper's "
-        "average latency; starved users dominate it), the mean over the delivered FoVs "
-        "(T_k ≤ T_th), and the 95th percentile over every FoV, undelivered ones included "
-        "(docs/model.md).\n\n";
+  md += "Latency three ways, panels (a)-(c): (a) the mean over every FoV with a finite "
+        "latency (the paper's average latency; starved users dominate it), (b) the mean over "
+        "the delivered FoVs (T_k ≤ T_th), and (c) the 95th percentile over every FoV, "
+        "undelivered ones included (docs/model.md).\n\n";
   md += "| algorithm | latency (ms) | delivered FoVs' latency (ms) | p95 latency (ms) | delivery "
         "rate | QoE per user | hfQoE |\n|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < a.curve_algorithms.size(); ++i) {

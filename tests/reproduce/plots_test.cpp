@@ -113,8 +113,7 @@ TEST_F(ReproducePlots, EveryFigureHasColumnAndPagePdfsAtIeeeSizes) {
   }
   // Fig. 5's three latency panels say which latency each shows.
   const std::string fig5 = test::slurp(dir_ / "fig5" / "fig5.gp");
-  for (const char* title : {"(a) average latency (ms)", "(b) latency of delivered FoVs (ms)",
-                            "(c) p95 latency (ms)"}) {
+  for (const char* title : {"(a) latency (ms)", "(b) delivered (ms)", "(c) p95 (ms)"}) {
     EXPECT_NE(fig5.find(std::string("set title '") + title + "'"), std::string::npos) << title;
   }
   const std::size_t rate = fig8.find("set title '(d) delivery rate'");
