@@ -1,101 +1,547 @@
 # Drawn by `dtec reproduce` / `dtec merge`; rerun with `gnuplot fig10.gp` in this directory.
-set terminal pngcairo size 1040,880 enhanced font 'DejaVu Sans,11'
+# fig10.png, .svg and fig10-page.pdf: 7.16 in wide (IEEE double column); fig10-column.pdf: 3.5 in
+# (single column). Text 8 pt, titles 9 pt at that size.
+reset
+set terminal pngcairo size 1074,573 enhanced font 'DejaVu Sans,8' fontscale 1.5625 linewidth 1.5625
 set output 'fig10.png'
 set encoding utf8
-set grid lc rgb '#d9d9d9' lw 1
-set border lw 1.2
-set key box opaque samplen 2.5 spacing 1.1
 set datafile missing 'NaN'
-set multiplot layout 2,2
-unset logscale y
-set yrange [119.89336:164.156006]
-set key top left box opaque
-set title '(a) average latency (ms)'
+set border lw 0.5
+set grid lc rgb '#d9d9d9' lw 0.3
+set tics scale 0.5 font ',8'
+set title font ',9'
+set xlabel font ',8' offset 0,0.4
+set ylabel font ',8' offset 1,0
+set key font ',8'
+unset key
+set bars small
+set pointsize 0.735
+set multiplot
+set lmargin at screen 0.0698324022
+set rmargin at screen 0.230446927
+set bmargin at screen 0.607329843
+set tmargin at screen 0.926701571
+set title '(a) average latency'
 set xlabel 'B_{max} (MHz)'
-set ylabel 'average latency (ms)'
+set ylabel 'latency (ms)'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
 unset logscale x
-set xtics autofreq
-set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
-plot 150 with lines dt 2 lw 1.2 lc rgb '#808080' title 'threshold (T_{th}, hfQoE_{th})', 'fig10-1.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig10-1.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig10-1.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig10-1.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
+set xrange [5.2:14.8]
+set logscale y
+set yrange [96.9600741:198.211844]
+set ytics ("100" 100, "150" 150)
+set mytics default
+plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-1.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-1.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-1.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-1.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.319832402
+set rmargin at screen 0.480446927
+set bmargin at screen 0.607329843
+set tmargin at screen 0.926701571
+set title '(b) latency of delivered FoVs'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'latency (ms)'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+set logscale y
+set yrange [96.9600741:187.5]
+set ytics ("100" 100, "150" 150)
+set mytics default
+plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-2.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-2.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-2.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-2.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.569832402
+set rmargin at screen 0.730446927
+set bmargin at screen 0.607329843
+set tmargin at screen 0.926701571
+set title '(c) p95 latency'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'latency (ms)'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+set logscale y
+set yrange [100.770553:207.600305]
+set ytics ("150" 150, "200" 200)
+set mytics default
+plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.819832402
+set rmargin at screen 0.980446927
+set bmargin at screen 0.607329843
+set tmargin at screen 0.926701571
+set title '(d) delivery rate'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'delivery rate'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
 unset logscale y
 set yrange [0:1.005]
-unset key
-set title '(b) successful delivery rate'
+set mytics default
+set ytics 0.5
+plot 'fig10-4.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-4.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-4.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-4.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.0698324022
+set rmargin at screen 0.230446927
+set bmargin at screen 0.109947644
+set tmargin at screen 0.429319372
+set title '(e) average QoE'
 set xlabel 'B_{max} (MHz)'
-set ylabel 'successful delivery rate'
+set ylabel 'QoE per user'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
 unset logscale x
-set xtics autofreq
-set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
-plot 'fig10-2.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig10-2.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig10-2.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig10-2.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
+set xrange [5.2:14.8]
 unset logscale y
-set yrange [0:15.4880458]
-unset key
-set title '(c) average QoE per user'
-set xlabel 'B_{max} (MHz)'
-set ylabel 'average QoE per user'
-unset logscale x
-set xtics autofreq
-set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
-plot 'fig10-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig10-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig10-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig10-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
-unset logscale y
-set yrange [0.937388774:1.005]
-unset key
-set title '(d) hfQoE'
+set yrange [0:15.4065773]
+set mytics default
+set ytics 5
+plot 'fig10-5.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-5.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-5.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-5.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.319832402
+set rmargin at screen 0.480446927
+set bmargin at screen 0.109947644
+set tmargin at screen 0.429319372
+set title '(f) hfQoE'
 set xlabel 'B_{max} (MHz)'
 set ylabel 'hfQoE'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
 unset logscale x
-set xtics autofreq
-set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
-plot 0.97 with lines dt 2 lw 1.2 lc rgb '#808080' title 'threshold (T_{th}, hfQoE_{th})', 'fig10-4.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig10-4.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig10-4.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig10-4.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
+set xrange [5.2:14.8]
+unset logscale y
+set yrange [0.927405968:1.005]
+set mytics default
+set ytics 0.02
+plot 0.97 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-6.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-6.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-6.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-6.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+unset title
+unset xlabel
+unset ylabel
+unset border
+unset tics
+unset grid
+unset arrow
+unset logscale
+set xrange [0:1]
+set yrange [0:1]
+set lmargin at screen 0.5
+set rmargin at screen 0.75
+set bmargin at screen 0
+set tmargin at screen 0.497382199
+set key inside center center horizontal maxcols 1 Left reverse samplen 1.5 spacing 1 width -3 nobox noopaque
+plot -1 notitle, keyentry with lines dt 2 lw 0.6 lc rgb '#808080' title 'threshold', keyentry with linespoints lw 1 dt 1 pt 7 lc rgb '#D55E00' title 'FPER-CDDPG', keyentry with linespoints lw 1 dt 2 pt 7 lc rgb '#E69F00' title 'Average Allocation', keyentry with linespoints lw 1 dt 2 pt 7 lc rgb '#56B4E9' title '2K + Average Allocation', keyentry with linespoints lw 1 dt 4 pt 7 lc rgb '#6A3D9A' title 'DT-Opt'
 unset multiplot
 set output
-set terminal svg size 1040,880 dynamic enhanced font 'DejaVu Sans,11'
+reset
+set terminal svg size 687,367 dynamic enhanced font 'DejaVu Sans,8' fontscale 1.33333333 linewidth 1.33333333
 set output 'fig10.svg'
 set encoding utf8
-set grid lc rgb '#d9d9d9' lw 1
-set border lw 1.2
-set key box opaque samplen 2.5 spacing 1.1
 set datafile missing 'NaN'
-set multiplot layout 2,2
-unset logscale y
-set yrange [119.89336:164.156006]
-set key top left box opaque
-set title '(a) average latency (ms)'
+set border lw 0.5
+set grid lc rgb '#d9d9d9' lw 0.3
+set tics scale 0.5 font ',8'
+set title font ',9'
+set xlabel font ',8' offset 0,0.4
+set ylabel font ',8' offset 1,0
+set key font ',8'
+unset key
+set bars small
+set pointsize 0.91
+set multiplot
+set lmargin at screen 0.0698324022
+set rmargin at screen 0.230446927
+set bmargin at screen 0.607329843
+set tmargin at screen 0.926701571
+set title '(a) average latency'
 set xlabel 'B_{max} (MHz)'
-set ylabel 'average latency (ms)'
+set ylabel 'latency (ms)'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
 unset logscale x
-set xtics autofreq
-set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
-plot 150 with lines dt 2 lw 1.2 lc rgb '#808080' title 'threshold (T_{th}, hfQoE_{th})', 'fig10-1.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig10-1.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig10-1.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig10-1.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
+set xrange [5.2:14.8]
+set logscale y
+set yrange [96.9600741:198.211844]
+set ytics ("100" 100, "150" 150)
+set mytics default
+plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-1.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-1.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-1.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-1.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.319832402
+set rmargin at screen 0.480446927
+set bmargin at screen 0.607329843
+set tmargin at screen 0.926701571
+set title '(b) latency of delivered FoVs'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'latency (ms)'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+set logscale y
+set yrange [96.9600741:187.5]
+set ytics ("100" 100, "150" 150)
+set mytics default
+plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-2.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-2.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-2.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-2.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.569832402
+set rmargin at screen 0.730446927
+set bmargin at screen 0.607329843
+set tmargin at screen 0.926701571
+set title '(c) p95 latency'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'latency (ms)'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+set logscale y
+set yrange [100.770553:207.600305]
+set ytics ("150" 150, "200" 200)
+set mytics default
+plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.819832402
+set rmargin at screen 0.980446927
+set bmargin at screen 0.607329843
+set tmargin at screen 0.926701571
+set title '(d) delivery rate'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'delivery rate'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
 unset logscale y
 set yrange [0:1.005]
-unset key
-set title '(b) successful delivery rate'
+set mytics default
+set ytics 0.5
+plot 'fig10-4.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-4.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-4.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-4.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.0698324022
+set rmargin at screen 0.230446927
+set bmargin at screen 0.109947644
+set tmargin at screen 0.429319372
+set title '(e) average QoE'
 set xlabel 'B_{max} (MHz)'
-set ylabel 'successful delivery rate'
+set ylabel 'QoE per user'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
 unset logscale x
-set xtics autofreq
-set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
-plot 'fig10-2.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig10-2.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig10-2.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig10-2.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
+set xrange [5.2:14.8]
 unset logscale y
-set yrange [0:15.4880458]
-unset key
-set title '(c) average QoE per user'
-set xlabel 'B_{max} (MHz)'
-set ylabel 'average QoE per user'
-unset logscale x
-set xtics autofreq
-set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
-plot 'fig10-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig10-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig10-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig10-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
-unset logscale y
-set yrange [0.937388774:1.005]
-unset key
-set title '(d) hfQoE'
+set yrange [0:15.4065773]
+set mytics default
+set ytics 5
+plot 'fig10-5.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-5.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-5.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-5.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.319832402
+set rmargin at screen 0.480446927
+set bmargin at screen 0.109947644
+set tmargin at screen 0.429319372
+set title '(f) hfQoE'
 set xlabel 'B_{max} (MHz)'
 set ylabel 'hfQoE'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
 unset logscale x
-set xtics autofreq
-set offsets graph 0.04, graph 0.04, graph 0.08, graph 0.08
-plot 0.97 with lines dt 2 lw 1.2 lc rgb '#808080' title 'threshold (T_{th}, hfQoE_{th})', 'fig10-4.dat' index 0 using 1:2:3:4 with yerrorlines lw 1.6 dt 1 pt 7 ps 0.9 lc rgb '#D55E00' title 'FPER-CDDPG', 'fig10-4.dat' index 1 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#E69F00' title 'Average Allocation', 'fig10-4.dat' index 2 using 1:2:3:4 with yerrorlines lw 1.6 dt 2 pt 7 ps 0.9 lc rgb '#56B4E9' title '2K + Average Allocation', 'fig10-4.dat' index 3 using 1:2:3:4 with yerrorlines lw 1.6 dt 3 pt 7 ps 0.9 lc rgb '#000000' title 'Oracle (myopic)'
+set xrange [5.2:14.8]
+unset logscale y
+set yrange [0.927405968:1.005]
+set mytics default
+set ytics 0.02
+plot 0.97 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-6.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-6.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-6.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-6.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+unset title
+unset xlabel
+unset ylabel
+unset border
+unset tics
+unset grid
+unset arrow
+unset logscale
+set xrange [0:1]
+set yrange [0:1]
+set lmargin at screen 0.5
+set rmargin at screen 0.75
+set bmargin at screen 0
+set tmargin at screen 0.497382199
+set key inside center center horizontal maxcols 1 Left reverse samplen 1.5 spacing 1 width -3 nobox noopaque
+plot -1 notitle, keyentry with lines dt 2 lw 0.6 lc rgb '#808080' title 'threshold', keyentry with linespoints lw 1 dt 1 pt 7 lc rgb '#D55E00' title 'FPER-CDDPG', keyentry with linespoints lw 1 dt 2 pt 7 lc rgb '#E69F00' title 'Average Allocation', keyentry with linespoints lw 1 dt 2 pt 7 lc rgb '#56B4E9' title '2K + Average Allocation', keyentry with linespoints lw 1 dt 4 pt 7 lc rgb '#6A3D9A' title 'DT-Opt'
+unset multiplot
+set output
+reset
+set terminal pdfcairo size 7.16in,3.82in enhanced font 'DejaVu Sans,8' fontscale 0.75 linewidth 2
+set output 'fig10-page.pdf'
+set encoding utf8
+set datafile missing 'NaN'
+set border lw 0.5
+set grid lc rgb '#d9d9d9' lw 0.3
+set tics scale 0.5 font ',8'
+set title font ',9'
+set xlabel font ',8' offset 0,0.4
+set ylabel font ',8' offset 1,0
+set key font ',8'
+unset key
+set bars small
+set pointsize 0.35
+set multiplot
+set lmargin at screen 0.0698324022
+set rmargin at screen 0.230446927
+set bmargin at screen 0.607329843
+set tmargin at screen 0.926701571
+set title '(a) average latency'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'latency (ms)'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+set logscale y
+set yrange [96.9600741:198.211844]
+set ytics ("100" 100, "150" 150)
+set mytics default
+plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-1.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-1.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-1.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-1.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.319832402
+set rmargin at screen 0.480446927
+set bmargin at screen 0.607329843
+set tmargin at screen 0.926701571
+set title '(b) latency of delivered FoVs'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'latency (ms)'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+set logscale y
+set yrange [96.9600741:187.5]
+set ytics ("100" 100, "150" 150)
+set mytics default
+plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-2.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-2.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-2.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-2.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.569832402
+set rmargin at screen 0.730446927
+set bmargin at screen 0.607329843
+set tmargin at screen 0.926701571
+set title '(c) p95 latency'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'latency (ms)'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+set logscale y
+set yrange [100.770553:207.600305]
+set ytics ("150" 150, "200" 200)
+set mytics default
+plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.819832402
+set rmargin at screen 0.980446927
+set bmargin at screen 0.607329843
+set tmargin at screen 0.926701571
+set title '(d) delivery rate'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'delivery rate'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+unset logscale y
+set yrange [0:1.005]
+set mytics default
+set ytics 0.5
+plot 'fig10-4.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-4.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-4.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-4.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.0698324022
+set rmargin at screen 0.230446927
+set bmargin at screen 0.109947644
+set tmargin at screen 0.429319372
+set title '(e) average QoE'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'QoE per user'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+unset logscale y
+set yrange [0:15.4065773]
+set mytics default
+set ytics 5
+plot 'fig10-5.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-5.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-5.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-5.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.319832402
+set rmargin at screen 0.480446927
+set bmargin at screen 0.109947644
+set tmargin at screen 0.429319372
+set title '(f) hfQoE'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'hfQoE'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+unset logscale y
+set yrange [0.927405968:1.005]
+set mytics default
+set ytics 0.02
+plot 0.97 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-6.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-6.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-6.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-6.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+unset title
+unset xlabel
+unset ylabel
+unset border
+unset tics
+unset grid
+unset arrow
+unset logscale
+set xrange [0:1]
+set yrange [0:1]
+set lmargin at screen 0.5
+set rmargin at screen 0.75
+set bmargin at screen 0
+set tmargin at screen 0.497382199
+set key inside center center horizontal maxcols 1 Left reverse samplen 1.5 spacing 1 width -3 nobox noopaque
+plot -1 notitle, keyentry with lines dt 2 lw 0.6 lc rgb '#808080' title 'threshold', keyentry with linespoints lw 1 dt 1 pt 7 lc rgb '#D55E00' title 'FPER-CDDPG', keyentry with linespoints lw 1 dt 2 pt 7 lc rgb '#E69F00' title 'Average Allocation', keyentry with linespoints lw 1 dt 2 pt 7 lc rgb '#56B4E9' title '2K + Average Allocation', keyentry with linespoints lw 1 dt 4 pt 7 lc rgb '#6A3D9A' title 'DT-Opt'
+unset multiplot
+set output
+reset
+set terminal pdfcairo size 3.5in,5.6in enhanced font 'DejaVu Sans,8' fontscale 0.75 linewidth 2
+set output 'fig10-column.pdf'
+set encoding utf8
+set datafile missing 'NaN'
+set border lw 0.5
+set grid lc rgb '#d9d9d9' lw 0.3
+set tics scale 0.5 font ',8'
+set title font ',9'
+set xlabel font ',8' offset 0,0.4
+set ylabel font ',8' offset 1,0
+set key font ',8'
+unset key
+set bars small
+set pointsize 0.35
+set multiplot
+set lmargin at screen 0.142857143
+set rmargin at screen 0.46
+set bmargin at screen 0.646428571
+set tmargin at screen 0.810714286
+set title '(a) average latency'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'latency (ms)'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+set logscale y
+set yrange [96.9600741:198.211844]
+set ytics ("100" 100, "150" 150)
+set mytics default
+plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-1.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-1.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-1.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-1.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.642857143
+set rmargin at screen 0.96
+set bmargin at screen 0.646428571
+set tmargin at screen 0.810714286
+set title '(b) latency of delivered FoVs'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'latency (ms)'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+set logscale y
+set yrange [96.9600741:187.5]
+set ytics ("100" 100, "150" 150)
+set mytics default
+plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-2.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-2.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-2.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-2.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.142857143
+set rmargin at screen 0.46
+set bmargin at screen 0.360714286
+set tmargin at screen 0.525
+set title '(c) p95 latency'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'latency (ms)'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+set logscale y
+set yrange [100.770553:207.600305]
+set ytics ("150" 150, "200" 200)
+set mytics default
+plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.642857143
+set rmargin at screen 0.96
+set bmargin at screen 0.360714286
+set tmargin at screen 0.525
+set title '(d) delivery rate'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'delivery rate'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+unset logscale y
+set yrange [0:1.005]
+set mytics default
+set ytics 0.5
+plot 'fig10-4.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-4.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-4.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-4.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.142857143
+set rmargin at screen 0.46
+set bmargin at screen 0.075
+set tmargin at screen 0.239285714
+set title '(e) average QoE'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'QoE per user'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+unset logscale y
+set yrange [0:15.4065773]
+set mytics default
+set ytics 10
+plot 'fig10-5.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-5.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-5.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-5.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+set lmargin at screen 0.642857143
+set rmargin at screen 0.96
+set bmargin at screen 0.075
+set tmargin at screen 0.239285714
+set title '(f) hfQoE'
+set xlabel 'B_{max} (MHz)'
+set ylabel 'hfQoE'
+set xtics (6, 10, 14)
+set format x '%g'
+unset mxtics
+unset logscale x
+set xrange [5.2:14.8]
+unset logscale y
+set yrange [0.927405968:1.005]
+set mytics default
+set ytics 0.05
+plot 0.97 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig10-6.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig10-6.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig10-6.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig10-6.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
+unset title
+unset xlabel
+unset ylabel
+unset border
+unset tics
+unset grid
+unset arrow
+unset logscale
+set xrange [0:1]
+set yrange [0:1]
+set lmargin at screen 0
+set rmargin at screen 1
+set bmargin at screen 0.857142857
+set tmargin at screen 1
+set key inside center center horizontal maxcols 1 Left reverse samplen 1.5 spacing 1 width -3 nobox noopaque
+plot -1 notitle, keyentry with lines dt 2 lw 0.6 lc rgb '#808080' title 'threshold', keyentry with linespoints lw 1 dt 1 pt 7 lc rgb '#D55E00' title 'FPER-CDDPG', keyentry with linespoints lw 1 dt 2 pt 7 lc rgb '#E69F00' title 'Average Allocation', keyentry with linespoints lw 1 dt 2 pt 7 lc rgb '#56B4E9' title '2K + Average Allocation', keyentry with linespoints lw 1 dt 4 pt 7 lc rgb '#6A3D9A' title 'DT-Opt'
 unset multiplot
 set output
