@@ -18,6 +18,17 @@ if(DTEC_FUZZ)
   endif()
   set(DTEC_SANITIZE ON)
 endif()
+# The Python module (python/, docs/python.md). Off under the sanitizers: an
+# ASan-built extension cannot be loaded into an un-sanitized interpreter.
+option(DTEC_BUILD_PYTHON "Build the pybind11 module dtec into build/python" ON)
+if(DTEC_SANITIZE AND DTEC_BUILD_PYTHON)
+  message(STATUS "dtec: DTEC_BUILD_PYTHON off under DTEC_SANITIZE / DTEC_FUZZ")
+  set(DTEC_BUILD_PYTHON OFF)
+endif()
+if(DTEC_BUILD_PYTHON)
+  # The static libraries are linked into a shared extension module.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 # The network update is GEMM-bound: the wider the vectors, the faster
 # (docs/performance.md: one update 7.5 ms with SSE2, 2.9 ms with AVX2 + FMA,
 # 2.2 ms with AVX-512 on the development machine). DTEC_ARCH=auto picks the
@@ -176,6 +187,10 @@ endforeach()
 
 if(DTEC_FUZZ)
   add_subdirectory(fuzz)
+endif()
+
+if(DTEC_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)

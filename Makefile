@@ -56,7 +56,7 @@ test-slurm: dtec
 # RelWithDebInfo: optimised like the tests expect, with line numbers.
 test-sanitize: deps
 	@cmake -S . -B $(SAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=$(CLANGXX) \
-	  -DDTEC_SANITIZE=ON >/dev/null
+	  -DDTEC_SANITIZE=ON -DDTEC_BUILD_PYTHON=OFF >/dev/null
 	@cmake --build $(SAN_DIR) -j $(JOBS)
 	@cd $(SAN_DIR) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS)
 
@@ -65,7 +65,7 @@ test-sanitize: deps
 # fuzz/corpus; a crashing input is written to $(FUZZ_DIR)/findings/.
 fuzz: deps
 	@cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=$(CLANGXX) \
-	  -DDTEC_FUZZ=ON >/dev/null
+	  -DDTEC_FUZZ=ON -DDTEC_BUILD_PYTHON=OFF >/dev/null
 	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target dtec-fuzzers
 	@$(SAN_ENV) bash fuzz/run-fuzzers.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
 

@@ -21,6 +21,11 @@ packages=(
   clang-14             # make test-sanitize, make fuzz (libFuzzer is clang's)
   libclang-rt-14-dev   # ASan, UBSan and libFuzzer runtimes for clang 14
   llvm-14              # llvm-symbolizer: file:line in sanitizer reports
+  pybind11-dev         # the Python module dtec (python/, docs/python.md)
+  python3-numpy        # its arrays (observations, actions, info)
+  python3-pytest       # its tests, run by ctest (python/tests)
+  python3-torch        # examples/python/ddpg_torch.py and its test
+  libopenblas0-pthread # the BLAS python3-torch and NumPy load
 )
 if [ $# -gt 0 ]; then
   packages=("$@")

@@ -1,0 +1,44 @@
+# The Python package dtec (docs/python.md): build/python/dtec/ holds the
+# pure-Python part (copied from python/dtec/) and the compiled _dtec module,
+# so that `PYTHONPATH=build/python python3 -c "import dtec"` works.
+#
+# The interpreter: Debian's /usr/bin/python3 (where python3-numpy and
+# python3-torch are installed) unless -DPython_EXECUTABLE=... says otherwise;
+# a python3 first on PATH (pyenv, a venv) may lack NumPy.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 REQUIRED CONFIG)
+
+set(dtec_py_dir ${PROJECT_BINARY_DIR}/python/dtec)
+# NO_EXTRAS: no LTO pass (it only slows the link; the libraries are not LTO objects).
+pybind11_add_module(_dtec NO_EXTRAS ${CMAKE_CURRENT_SOURCE_DIR}/src/module.cpp)
+target_link_libraries(_dtec PRIVATE dtec_experiment dtec_options)
+set_target_properties(_dtec PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${dtec_py_dir})
+
+# The pure-Python files, copied at every build (so edits reach build/python).
+file(GLOB dtec_py_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dtec/*.py)
+set(dtec_py_copies)
+foreach(f ${dtec_py_srcs})
+  get_filename_component(n ${f} NAME)
+  add_custom_command(OUTPUT ${dtec_py_dir}/${n} COMMAND ${CMAKE_COMMAND} -E copy ${f} ${dtec_py_dir}/${n}
+                     DEPENDS ${f} VERBATIM)
+  list(APPEND dtec_py_copies ${dtec_py_dir}/${n})
+endforeach()
+add_custom_target(dtec_python ALL DEPENDS ${dtec_py_copies} _dtec)
+
+# The C++ side of the bit-equality tests: scripted actions through DtecEnv
+# and through the run loop (python/tests/test_equality.py runs it).
+add_executable(dtec-python-reference ${CMAKE_CURRENT_SOURCE_DIR}/tests/reference.cpp)
+target_link_libraries(dtec-python-reference PRIVATE dtec_experiment)
+set_target_properties(dtec-python-reference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# pytest through ctest, from the repository root (the tests read configs/).
+add_test(NAME python-pytest
+         COMMAND ${Python_EXECUTABLE} -m pytest python/tests -q -p no:cacheprovider
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python-pytest PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;DTEC_BINARY=$<TARGET_FILE:dtec>;DTEC_PYTHON_REFERENCE=$<TARGET_FILE:dtec-python-reference>;OMP_NUM_THREADS=1"
+  TIMEOUT 300)

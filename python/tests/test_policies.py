@@ -1,0 +1,69 @@
+"""The registry's policies from Python."""
+import json
+
+import numpy as np
+import pytest
+
+import dtec
+
+SIX = {"system.users": 6, "system.user_placement": "extend_uniform"}
+
+
+@pytest.mark.parametrize("name", ["avg2k", "avg", "oracle", "causal", "dt-opt"])
+def test_builtin_policy_steps_the_env(config, name):
+    env = dtec.Env(config, seed=1, rounds=1)
+    env.reset()
+    p = dtec.policy(name, env)
+    assert p.name == name
+    alloc = p()
+    assert isinstance(alloc, dtec.Allocation) and alloc.users == env.users
+    assert alloc.resolution.shape == (env.users, 3)
+    assert sum(alloc.bandwidth_hz) > 0 and sum(alloc.cpu_hz) > 0
+    a = p.action()
+    assert a.dtype == np.float32 and env.action_space.contains(a)
+    obs, reward, term, trunc, info = env.step_allocation(p())
+    assert np.isfinite(reward) and info["slot"] == 0
+    obs, reward, term, trunc, info = p.step()  # the policy's own step
+    assert info["slot"] == 1 and env.slot == 2
+
+
+def test_action_of_is_exact_on_mapped_actions(config):
+    env = dtec.Env(config, rounds=1)
+    env.reset()
+    a = np.linspace(-0.9, 0.9, env.action_dim).astype(np.float32)
+    a[3::4] = 1.0  # the largest CPU share: action_of's normal form
+    a[2::4] = np.maximum(a[2::4], 0)
+    a[2] = 1.0
+    back = env.action_of(env.map_action(a))
+    assert np.allclose(back, a, atol=1e-5)
+
+
+def test_run_returns_the_summary(config, tmp_path):
+    s = dtec.run(config, policy="avg", rounds=1, seed=3, out=tmp_path / "avg")
+    on_disk = json.loads((tmp_path / "avg" / "summary.json").read_text())
+    assert s["all_rounds"] == on_disk["all_rounds"]
+    assert json.loads((tmp_path / "avg" / "run.json").read_text())["algorithm"] == "avg"
+    with pytest.raises(dtec.InputError):  # the directory holds a run: force=True overwrites
+        dtec.run(config, policy="avg", rounds=1, seed=3, out=tmp_path / "avg")
+    dtec.run(config, policy="avg", rounds=1, seed=3, out=tmp_path / "avg", force=True)
+
+
+def test_callable_policy_exception_propagates(config, tmp_path):
+    def broken(obs):
+        raise KeyError("agent failure")
+
+    with pytest.raises(KeyError, match="agent failure"):
+        dtec.run(config, policy=broken, rounds=1, out=tmp_path / "b", name="broken-agent")
+
+
+def test_callable_policy_runs_with_overrides(config, tmp_path):
+    seen = []
+
+    def agent(obs):
+        seen.append(obs.shape)
+        return np.zeros(24, np.float32)
+
+    s = dtec.run(config, policy=agent, rounds=1, seed=2, out=tmp_path / "a", name="zero-agent",
+                 overrides=SIX)
+    assert seen[0] == (dtec.Env(config, overrides=SIX, rounds=1).state_dim,)
+    assert len(seen) == 100 and s["dir"] == str(tmp_path / "a")
