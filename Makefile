@@ -8,6 +8,9 @@ JOBS      ?= $(shell nproc)
 PROFILE   ?= quick
 RUN_OUT   ?= out/reproduce-$(PROFILE)
 CLANGXX   ?= clang++-14
+# The interpreter of the Python module: Debian's, where python3-numpy and
+# python3-torch are (python/CMakeLists.txt picks the same one).
+PYTHON    ?= $(shell test -x /usr/bin/python3 && echo /usr/bin/python3 || echo python3)
 # Seconds each fuzzer runs in `make fuzz` (CI passes 10).
 FUZZ_SECONDS ?= 30
 
@@ -69,8 +72,10 @@ fuzz: deps
 	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target dtec-fuzzers
 	@$(SAN_ENV) bash fuzz/run-fuzzers.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
 
+# The C++ benchmarks, then the Python module's overhead (bench/python_bench.py).
 bench: build
 	@$(BUILD_DIR)/dtec-bench
+	@PYTHONPATH=$(BUILD_DIR)/python $(PYTHON) bench/python_bench.py
 
 clean:
 	rm -rf $(BUILD_DIR) $(SAN_DIR) $(FUZZ_DIR)
