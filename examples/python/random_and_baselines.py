@@ -5,9 +5,13 @@
 
 Each row is a run written by dtec.run (metrics.csv, summary.json, run.json
 under --out); the random agent is a Python callable run through the same
-loop and metrics code as the built-in policies."""
+loop and metrics code as the built-in policies. --with DIR adds the row of
+a run directory written before (dtec run, dtec.run, ddpg_torch.py) of the
+same rounds and seed."""
 import argparse
+import json
 import os
+import sys
 
 import numpy as np
 
@@ -32,7 +36,18 @@ def main():
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--out", default="out/python-examples")
+    ap.add_argument("--with", dest="extra", action="append", default=[], metavar="DIR",
+                    help="a run directory to add as a row (same --rounds and --seed)")
     args = ap.parse_args()
+    extra = []
+    for d in args.extra:
+        with open(os.path.join(d, "run.json")) as f:
+            spec = json.load(f)
+        if (spec["rounds"], spec["seed"]) != (args.rounds, args.seed):
+            sys.exit(f"{d}: a run of {spec['rounds']} rounds, seed {spec['seed']}; the table's runs "
+                     f"have {args.rounds} rounds, seed {args.seed}")
+        with open(os.path.join(d, "summary.json")) as f:
+            extra.append((spec["algorithm"], json.load(f)))
 
     env = dtec.Env(args.config, rounds=1)
     rng = np.random.default_rng(args.seed)  # seeded: the random agent's run is reproducible
@@ -45,6 +60,7 @@ def main():
     for name in ("avg2k", "dt-opt"):
         rows.append((name, dtec.run(args.config, policy=name, rounds=args.rounds, seed=args.seed,
                                     out=os.path.join(args.out, name), force=True)))
+    rows += extra
     print(f"{args.rounds} rounds, seed {args.seed} (physical world, means over all rounds)")
     print(table(rows))
 

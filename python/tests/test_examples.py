@@ -17,10 +17,14 @@ def run_example(name, *args):
 
 
 def test_random_and_baselines(tmp_path):
-    out = run_example("random_and_baselines.py", "--rounds", "1", "--out", str(tmp_path))
+    import dtec
+    dtec.run(str(ROOT / "configs" / "paper.toml"), policy="avg", rounds=1, seed=1,
+             out=tmp_path / "other")
+    out = run_example("random_and_baselines.py", "--rounds", "1", "--out", str(tmp_path),
+                      "--with", str(tmp_path / "other"))
     lines = out.splitlines()
     assert lines[1].startswith("| algorithm | reward")
-    assert [l.split("|")[1].strip() for l in lines[3:]] == ["random", "avg2k", "dt-opt"]
+    assert [l.split("|")[1].strip() for l in lines[3:]] == ["random", "avg2k", "dt-opt", "avg"]
     for name in ("random", "avg2k", "dt-opt"):
         assert json.loads((tmp_path / name / "run.json").read_text())["algorithm"] == name
 
