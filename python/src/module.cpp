@@ -12,9 +12,12 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <mutex>
 #include <memory>
 #include <optional>
 #include <regex>
+#include <shared_mutex>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -39,23 +42,34 @@ Config make_config(const std::string& path, const std::vector<std::string>& over
   return apply_overrides(load_config(path), overrides);
 }
 
-/// The action as float32 values: float32 passes as is, float64 is rounded
-/// to float32 (as an actor's output would be); anything else is refused.
-/// `expected` is the shape wanted, for the message.
-py::array_t<float, py::array::c_style> as_action(const py::array& a, const std::vector<int>& shape,
-                                                 const char* what) {
-  const char kind = a.dtype().kind();
-  if (kind != 'f') {
+/// A shape as NumPy prints it: (16,) or (2, 16).
+std::string shape_text(std::span<const py::ssize_t> shape) {
+  std::string t = "(";
+  for (std::size_t i = 0; i < shape.size(); ++i) {
+    t += std::to_string(shape[i]);
+    if (shape.size() == 1) t += ",";
+    if (i + 1 < shape.size()) t += ", ";
+  }
+  return t + ")";
+}
+
+/// The action as float32 values of shape `shape`: float32 passes as is (no
+/// copy), float64 is rounded to float32 (as an actor's output would be);
+/// another dtype or shape raises ValueError naming `what`. Allocates
+/// nothing for a float32 array of the right shape.
+py::array_t<float, py::array::c_style> as_action(const py::array& a,
+                                                 std::initializer_list<py::ssize_t> shape,
+                                                 std::string_view what) {
+  if (a.dtype().kind() != 'f') {
     throw py::value_error(std::string(what) + ": expected a float32 array, got dtype " +
                           std::string(py::str(a.dtype())));
   }
-  bool ok = a.ndim() == static_cast<py::ssize_t>(shape.size());
-  for (std::size_t i = 0; ok && i < shape.size(); ++i) ok = a.shape(i) == shape[i];
+  const std::span<const py::ssize_t> want(shape.begin(), shape.size());
+  bool ok = a.ndim() == static_cast<py::ssize_t>(want.size());
+  for (std::size_t i = 0; ok && i < want.size(); ++i) ok = a.shape(static_cast<py::ssize_t>(i)) == want[i];
   if (!ok) {
-    std::string want = "(", got = "(";
-    for (std::size_t i = 0; i < shape.size(); ++i) want += std::to_string(shape[i]) + (shape.size() == 1 ? "," : i + 1 < shape.size() ? ", " : "");
-    for (py::ssize_t i = 0; i < a.ndim(); ++i) got += std::to_string(a.shape(i)) + (a.ndim() == 1 ? "," : i + 1 < a.ndim() ? ", " : "");
-    throw py::value_error(std::string(what) + ": expected shape " + want + "), got " + got + ")");
+    throw py::value_error(std::string(what) + ": expected shape " + shape_text(want) + ", got " +
+                          shape_text(std::span<const py::ssize_t>(a.shape(), static_cast<std::size_t>(a.ndim()))));
   }
   return py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(a);
 }
@@ -277,6 +291,7 @@ public:
   }
 
   py::tuple reset(std::optional<std::vector<std::uint64_t>> seeds) {
+    const Busy busy(stepping_);
     const int n = num_envs();
     if (seeds && static_cast<int>(seeds->size()) != n) {
       throw py::value_error("reset: seeds: expected " + std::to_string(n) + " seeds, got " +
@@ -295,6 +310,7 @@ public:
     const int n = num_envs();
     const int adim = envs_[0].env().action_dim();
     const auto a = as_action(actions, {n, adim}, "VectorEnv.step: actions");
+    const Busy busy(stepping_);
     const float* act = a.data();
     // Raw pointers taken with the GIL held; the loop below touches no
     // Python object.
@@ -356,6 +372,22 @@ private:
     std::memcpy(arr.mutable_data() + static_cast<std::ptrdiff_t>(i) * static_cast<std::ptrdiff_t>(s.size()), s.data(),
                 s.size() * sizeof(float));
   }
+  /// step() runs without the GIL: a second thread calling step() or
+  /// reset() on the same VectorEnv meanwhile is refused, not raced.
+  class Busy {
+  public:
+    explicit Busy(bool& flag) : flag_(flag) {
+      if (flag_) throw std::runtime_error("VectorEnv: step() is running in another thread");
+      flag_ = true;  // set and tested with the GIL held
+    }
+    ~Busy() { flag_ = false; }
+    Busy(const Busy&) = delete;
+    Busy& operator=(const Busy&) = delete;
+
+  private:
+    bool& flag_;
+  };
+  bool stepping_ = false;
   std::vector<EnvCore> envs_;
   FloatArray obs_, final_obs_;
   DoubleArray rewards_, physical_reward_, twin_reward_, hfqoe_, latency_, qoe_;
@@ -417,6 +449,14 @@ private:
   model::Allocation allocation_;
 };
 
+/// The registry is not thread-safe (register_policy: "register before runs
+/// start"): runs of registry policies, which run without the GIL, hold this
+/// shared; registering a Python policy's row holds it exclusively.
+std::shared_mutex& registry_mutex() {
+  static auto* m = new std::shared_mutex();
+  return *m;
+}
+
 /// The Python callables behind registry rows registered from Python, by
 /// name. Never destroyed: the interpreter may be gone at static destruction.
 std::map<std::string, py::object>& callables() {
@@ -429,19 +469,20 @@ std::map<std::string, py::object>& callables() {
 class CallablePolicy final : public policy::Policy {
 public:
   CallablePolicy(std::string name, py::object fn, int action_dim)
-      : name_(std::move(name)), fn_(std::move(fn)), action_dim_(action_dim) {}
+      : name_(std::move(name)), what_(name_ + ": the policy's action"), fn_(std::move(fn)),
+        action_dim_(action_dim) {}
   std::string_view name() const override { return name_; }
   void decide(const env::DtecEnv& env, model::Allocation& out) override {
     py::gil_scoped_acquire gil;
     const py::object result = fn_(copy_obs(env.observation()));
     const py::array arr = py::array::ensure(result);
     if (!arr) throw py::value_error(name_ + ": the policy must return an array of " + std::to_string(action_dim_) + " floats");
-    const auto a = as_action(arr, {action_dim_}, (name_ + ": the policy's action").c_str());
+    const auto a = as_action(arr, {action_dim_}, what_);
     env.map_action(std::span<const float>(a.data(), a.size()), out);
   }
 
 private:
-  std::string name_;
+  std::string name_, what_;
   py::object fn_;
   int action_dim_;
 };
@@ -463,6 +504,7 @@ void register_callable(const std::string& name, py::object fn) {
   }
   callables()[name] = std::move(fn);
   if (!row) {
+    const std::unique_lock lock(registry_mutex());
     policy::PolicyInfo r;
     r.name = name;
     r.display_name = name;
@@ -496,9 +538,15 @@ std::string run(const std::string& config_path, py::object policy, int rounds, s
   const std::string dir = out.empty() ? "out/" + spec.algorithm + "-seed" + std::to_string(seed) : out;
   if (is_name) {
     py::gil_scoped_release release;
+    const std::shared_lock lock(registry_mutex());  // released before the GIL is taken back
     experiment::start_run(config, spec, dir, force, false);
   } else {
-    // The callable needs the GIL at every slot: keep it.
+    // The callable needs the GIL at every slot: keep it. Afterwards the row
+    // keeps its name but not the callable (nor what it holds, a network).
+    struct Forget {
+      const std::string& name;
+      ~Forget() { callables().erase(name); }
+    } forget{name};
     experiment::start_run(config, spec, dir, force, false);
   }
   return dir;

@@ -119,3 +119,43 @@ def test_gil_released_while_stepping(config):
     finally:
         sys.setswitchinterval(old)
     assert found.is_set(), "no two step() calls ever overlapped: step() holds the GIL"
+
+
+def test_a_second_thread_on_the_same_vector_env_is_refused(config):
+    """step() runs without the GIL, so a second thread could enter the same
+    VectorEnv meanwhile: it gets a RuntimeError instead of a data race. With
+    forced GIL switches off, the second thread runs only while the first is
+    inside step() (or done), so it meets the refusal at its first call."""
+    v = dtec.VectorEnv(64, config, rounds=2)
+    v.reset()
+    a = np.zeros((64, v.action_dim), np.float32)
+    errors = []
+    stop = threading.Event()
+
+    def first():
+        for _ in range(200):
+            if stop.is_set():
+                return
+            v.step(a)
+
+    def second():
+        for _ in range(200):
+            try:
+                v.step(a)
+            except RuntimeError as e:
+                errors.append(str(e))
+                stop.set()
+                return
+
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    try:
+        threads = [threading.Thread(target=first), threading.Thread(target=second)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+    finally:
+        sys.setswitchinterval(old)
+    assert errors and errors[0] == "VectorEnv: step() is running in another thread"
+    v.step(a)  # the VectorEnv is still usable
