@@ -12,13 +12,13 @@
 #include <cmath>
 #include <cstring>
 #include <map>
-#include <mutex>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <regex>
 #include <shared_mutex>
-#include <string_view>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dtec/config/config.hpp"
@@ -66,10 +66,12 @@ py::array_t<float, py::array::c_style> as_action(const py::array& a,
   }
   const std::span<const py::ssize_t> want(shape.begin(), shape.size());
   bool ok = a.ndim() == static_cast<py::ssize_t>(want.size());
-  for (std::size_t i = 0; ok && i < want.size(); ++i) ok = a.shape(static_cast<py::ssize_t>(i)) == want[i];
+  for (std::size_t i = 0; ok && i < want.size(); ++i)
+    ok = a.shape(static_cast<py::ssize_t>(i)) == want[i];
   if (!ok) {
-    throw py::value_error(std::string(what) + ": expected shape " + shape_text(want) + ", got " +
-                          shape_text(std::span<const py::ssize_t>(a.shape(), static_cast<std::size_t>(a.ndim()))));
+    throw py::value_error(
+        std::string(what) + ": expected shape " + shape_text(want) + ", got " +
+        shape_text(std::span<const py::ssize_t>(a.shape(), static_cast<std::size_t>(a.ndim()))));
   }
   return py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(a);
 }
@@ -78,8 +80,16 @@ py::array_t<float, py::array::c_style> as_action(const py::array& a,
 /// (`rounds` DT-update rounds of data, built as `dtec run --rounds` builds it).
 class EnvCore {
 public:
-  EnvCore(Config config, int rounds, std::uint64_t seed) : config_(std::move(config)), rounds_(rounds) {
-    if (rounds < 1) throw InputError("rounds: expected a positive number of rounds, got " + std::to_string(rounds));
+  EnvCore(Config config, int rounds, std::uint64_t seed)
+      : config_(std::move(config)), rounds_(rounds) {
+    if (rounds < 1)
+      throw InputError("rounds: expected a positive number of rounds, got " +
+                       std::to_string(rounds));
+    // As a run's limit (experiment::start_run): slot numbers are ints.
+    if (static_cast<long long>(rounds) * config_.system.slots_per_round > 2'000'000'000LL)
+      throw InputError("rounds: " + std::to_string(rounds) + " rounds of " +
+                       std::to_string(config_.system.slots_per_round) +
+                       " slots are too many for one episode (at most 2e9 slots)");
     build(seed);
     env_->reset(seed);
     seed_ = seed;
@@ -119,7 +129,8 @@ private:
     }
   }
   void build(std::uint64_t seed) {
-    trace_ = experiment::make_attention_trace(config_, rounds_ * config_.system.slots_per_round, seed);
+    trace_ =
+        experiment::make_attention_trace(config_, rounds_ * config_.system.slots_per_round, seed);
     env_ = std::make_unique<env::DtecEnv>(config_, trace_);
     trace_seed_ = seed;
   }
@@ -253,7 +264,9 @@ class PyVectorEnv {
 public:
   PyVectorEnv(int num_envs, const std::string& config, const std::vector<std::uint64_t>& seeds,
               const std::vector<std::string>& overrides, int rounds) {
-    if (num_envs < 1) throw py::value_error("num_envs: expected a positive number, got " + std::to_string(num_envs));
+    if (num_envs < 1)
+      throw py::value_error("num_envs: expected a positive number, got " +
+                            std::to_string(num_envs));
     if (static_cast<int>(seeds.size()) != num_envs) {
       throw py::value_error("seeds: expected " + std::to_string(num_envs) + " seeds, got " +
                             std::to_string(seeds.size()));
@@ -352,7 +365,9 @@ public:
         trunc[i] = r.truncated || ended[i];
         float* o = obs + static_cast<std::ptrdiff_t>(i) * s;
         std::memcpy(o, r.state.data(), static_cast<std::size_t>(s) * sizeof(float));
-        if (trunc[i]) std::memcpy(final_obs + static_cast<std::ptrdiff_t>(i) * s, o, static_cast<std::size_t>(s) * sizeof(float));
+        if (trunc[i])
+          std::memcpy(final_obs + static_cast<std::ptrdiff_t>(i) * s, o,
+                      static_cast<std::size_t>(s) * sizeof(float));
         if (ended[i]) {
           // The next episode: the next seed of this environment's sequence
           // (seed + num_envs, so that no two environments share one).
@@ -369,8 +384,9 @@ public:
 
 private:
   static void write_obs(FloatArray& arr, int i, std::span<const float> s) {
-    std::memcpy(arr.mutable_data() + static_cast<std::ptrdiff_t>(i) * static_cast<std::ptrdiff_t>(s.size()), s.data(),
-                s.size() * sizeof(float));
+    std::memcpy(
+        arr.mutable_data() + static_cast<std::ptrdiff_t>(i) * static_cast<std::ptrdiff_t>(s.size()),
+        s.data(), s.size() * sizeof(float));
   }
   /// step() runs without the GIL: a second thread calling step() or
   /// reset() on the same VectorEnv meanwhile is refused, not raced.
@@ -411,8 +427,10 @@ std::unique_ptr<policy::Policy> make_callable(const policy::PolicyInfo& self, co
 void check_builtin_name(const std::string& name) {
   experiment::check_policy_name(name);
   if (experiment::policy_info(name).make == &make_callable) {
-    throw InputError("'" + name + "' is a Python policy (a callable's run): pass the callable "
-                     "itself with name=\"" + name + "\"");
+    throw InputError("'" + name +
+                     "' is a Python policy (a callable's run): pass the callable "
+                     "itself with name=\"" +
+                     name + "\"");
   }
 }
 
@@ -469,14 +487,18 @@ std::map<std::string, py::object>& callables() {
 class CallablePolicy final : public policy::Policy {
 public:
   CallablePolicy(std::string name, py::object fn, int action_dim)
-      : name_(std::move(name)), what_(name_ + ": the policy's action"), fn_(std::move(fn)),
+      : name_(std::move(name)),
+        what_(name_ + ": the policy's action"),
+        fn_(std::move(fn)),
         action_dim_(action_dim) {}
   std::string_view name() const override { return name_; }
   void decide(const env::DtecEnv& env, model::Allocation& out) override {
     py::gil_scoped_acquire gil;
     const py::object result = fn_(copy_obs(env.observation()));
     const py::array arr = py::array::ensure(result);
-    if (!arr) throw py::value_error(name_ + ": the policy must return an array of " + std::to_string(action_dim_) + " floats");
+    if (!arr)
+      throw py::value_error(name_ + ": the policy must return an array of " +
+                            std::to_string(action_dim_) + " floats");
     const auto a = as_action(arr, {action_dim_}, what_);
     env.map_action(std::span<const float>(a.data(), a.size()), out);
   }
@@ -497,7 +519,8 @@ double callable_cost(double users) { return users / 4; }
 void register_callable(const std::string& name, py::object fn) {
   const policy::PolicyInfo* row = experiment::find_policy(name);
   if (row && row->make != &make_callable) {
-    throw InputError("name: '" + name + "' is a built-in algorithm; give the Python policy another name");
+    throw InputError("name: '" + name +
+                     "' is a built-in algorithm; give the Python policy another name");
   }
   if (!std::regex_match(name, std::regex("[a-z0-9-]+"))) {
     throw InputError("name: '" + name + "': expected lower-case letters, digits and '-'");
@@ -527,7 +550,9 @@ std::string run(const std::string& config_path, py::object policy, int rounds, s
     spec.algorithm = policy.cast<std::string>();
     check_builtin_name(spec.algorithm);
   } else {
-    if (name.empty()) throw InputError("name: a run of a Python callable needs name=\"...\" (its algorithm in run.json)");
+    if (name.empty())
+      throw InputError(
+          "name: a run of a Python callable needs name=\"...\" (its algorithm in run.json)");
     register_callable(name, policy);
     spec.algorithm = name;
   }
@@ -535,7 +560,8 @@ std::string run(const std::string& config_path, py::object policy, int rounds, s
   spec.rounds = rounds;
   spec.seed = seed;
   spec.checkpoint_every = checkpoint_every;
-  const std::string dir = out.empty() ? "out/" + spec.algorithm + "-seed" + std::to_string(seed) : out;
+  const std::string dir =
+      out.empty() ? "out/" + spec.algorithm + "-seed" + std::to_string(seed) : out;
   if (is_name) {
     py::gil_scoped_release release;
     const std::shared_lock lock(registry_mutex());  // released before the GIL is taken back
@@ -567,8 +593,8 @@ PYBIND11_MODULE(_dtec, m) {
   });
   py::register_exception<RunFailure>(m, "RunFailure", PyExc_RuntimeError);
 
-  py::class_<model::Allocation>(m, "Allocation",
-                                "Resources of one slot: resolution (K, 3), bandwidth_hz (K,), cpu_hz (K,)")
+  py::class_<model::Allocation>(
+      m, "Allocation", "Resources of one slot: resolution (K, 3), bandwidth_hz (K,), cpu_hz (K,)")
       .def(py::init<int>(), py::arg("users"))
       .def_property(
           "resolution",
@@ -581,7 +607,8 @@ PYBIND11_MODULE(_dtec, m) {
           },
           [](model::Allocation& a, const DoubleArray& r) {
             if (r.ndim() != 2 || r.shape(0) != a.users() || r.shape(1) != 3)
-              throw py::value_error("resolution: expected shape (" + std::to_string(a.users()) + ", 3)");
+              throw py::value_error("resolution: expected shape (" + std::to_string(a.users()) +
+                                    ", 3)");
             auto v = r.unchecked<2>();
             for (int k = 0; k < a.users(); ++k)
               for (int l = 0; l < 3; ++l) a.resolution[k][l] = v(k, l);
@@ -619,8 +646,10 @@ PYBIND11_MODULE(_dtec, m) {
       .def("reset", &PyVectorEnv::reset, py::arg("seeds") = py::none())
       .def("step", &PyVectorEnv::step, py::arg("actions"))
       .def_property_readonly("num_envs", &PyVectorEnv::num_envs)
-      .def_property_readonly("state_dim", [](PyVectorEnv& v) { return v.core(0).env().state_dim(); })
-      .def_property_readonly("action_dim", [](PyVectorEnv& v) { return v.core(0).env().action_dim(); })
+      .def_property_readonly("state_dim",
+                             [](PyVectorEnv& v) { return v.core(0).env().state_dim(); })
+      .def_property_readonly("action_dim",
+                             [](PyVectorEnv& v) { return v.core(0).env().action_dim(); })
       .def_property_readonly("seeds", [](PyVectorEnv& v) {
         std::vector<std::uint64_t> s;
         for (int i = 0; i < v.num_envs(); ++i) s.push_back(v.core(i).seed());
@@ -637,7 +666,7 @@ PYBIND11_MODULE(_dtec, m) {
       .def_property_readonly("name", &PyPolicy::name);
 
   m.def("_run", &run, py::arg("config"), py::arg("policy"), py::arg("rounds"), py::arg("seed"),
-        py::arg("out"), py::arg("overrides"), py::arg("profile"), py::arg("force"),
-        py::arg("name"), py::arg("checkpoint_every"));
+        py::arg("out"), py::arg("overrides"), py::arg("profile"), py::arg("force"), py::arg("name"),
+        py::arg("checkpoint_every"));
   m.def("policy_names", [] { return experiment::policy_names(); });
 }

@@ -53,8 +53,8 @@ int main(int argc, char** argv) {
   const dtec::Config config = dtec::load_config(argv[2]);
   const int rounds = std::atoi(argv[3]);
   const auto seed = std::strtoull(argv[4], nullptr, 10);
-  const auto trace = dtec::experiment::make_attention_trace(
-      config, rounds * config.system.slots_per_round, seed);
+  const auto trace =
+      dtec::experiment::make_attention_trace(config, rounds * config.system.slots_per_round, seed);
   dtec::env::DtecEnv env(config, trace);
   if (mode == "steps") {
     env.reset(seed);

@@ -73,6 +73,8 @@ def test_bad_seed_and_rounds(config):
         dtec.Env(config, seed=-1)
     with pytest.raises(ValueError, match="rounds"):
         dtec.Env(config, rounds=0)
+    with pytest.raises(dtec.InputError, match="too many for one episode"):
+        dtec.Env(config, rounds=30_000_000)
     with pytest.raises(ValueError, match="seeds: expected 2 seeds, got 1"):
         dtec.VectorEnv(2, config, seeds=[1], rounds=1)
 
