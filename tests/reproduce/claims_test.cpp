@@ -109,15 +109,21 @@ TEST(Claims, AFlatSweepAgreesWithNeitherDirection) {
   EXPECT_EQ(find(claims, "A higher hfQoE_th").verdict, Verdict::kInconclusive);  // "falls"
 }
 
-TEST(Claims, HfqoeThresholdCountsThePapersAlgorithmsOnly) {
+/// Fig. 5 of 200 rounds with `tails[i]` the tail of `algorithms[i]`.
+Aggregates fig5_of(std::vector<std::string> algorithms, std::vector<Tail> tails) {
   Aggregates a;
   a.curve_rounds = 200;
   a.curve_tail_rounds = 100;
-  a.curve_algorithms = {policy::kAvg2k, policy::kOracle};
+  a.curve_algorithms = std::move(algorithms);
+  a.fig5 = std::move(tails);
+  return a;
+}
+
+TEST(Claims, HfqoeThresholdCountsThePapersAlgorithmsOnly) {
   Tail meets, misses;
   meets.hfqoe = mean_ci95(std::vector<double>{0.99, 0.995, 0.99});
   misses.hfqoe = mean_ci95(std::vector<double>{0.90, 0.91, 0.90});  // the oracle: not counted
-  a.fig5 = {meets, misses};
+  const Aggregates a = fig5_of({policy::kAvg2k, policy::kOracle}, {meets, misses});
   EXPECT_EQ(find(check_claims(a, Plan{}), "Every algorithm of the paper meets").verdict,
             Verdict::kAgrees);
 }
@@ -125,14 +131,10 @@ TEST(Claims, HfqoeThresholdCountsThePapersAlgorithmsOnly) {
 TEST(Claims, ALowerIsBetterDifferenceIsShownWithItsOwnSign) {
   // 2K's latency is 2 ms above Average's on every seed: "2K has the lowest
   // latency" differs, and the text shows 2K − Average = +2, not −2.
-  Aggregates a;
-  a.curve_rounds = 200;
-  a.curve_tail_rounds = 100;
-  a.curve_algorithms = {policy::kAvg2k, policy::kAvg};
   Tail two_k, average;
   two_k.latency_ms = mean_ci95(std::vector<double>{136.0, 137.0, 138.0});
   average.latency_ms = mean_ci95(std::vector<double>{134.0, 135.0, 136.0});
-  a.fig5 = {two_k, average};
+  const Aggregates a = fig5_of({policy::kAvg2k, policy::kAvg}, {two_k, average});
   const std::vector<Claim> claims = check_claims(a, Plan{});
   const Claim& c = find(claims, "The 2K baseline has the lowest latency");
   EXPECT_EQ(c.verdict, Verdict::kDiffers);
