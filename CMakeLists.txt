@@ -18,16 +18,29 @@ if(DTEC_FUZZ)
   endif()
   set(DTEC_SANITIZE ON)
 endif()
-# The network update is GEMM-bound: the wider the vectors, the faster
-# (docs/performance.md: one update 7.5 ms with SSE2, 2.9 ms with AVX2 + FMA,
-# 2.2 ms with AVX-512 on the development machine). DTEC_ARCH=auto picks the
-# highest x86-64 level the building CPU runs (x86-64-v4 = AVX-512, else
-# x86-64-v3 = AVX2 + FMA), so the binary runs on any CPU of that level;
-# DTEC_ARCH=none builds for the x86-64 baseline, anything else is a -march
-# value. Results are deterministic for a seed within one build; builds for
-# different levels differ in the last bits of every product.
-set(DTEC_ARCH "auto" CACHE STRING "auto | none | a -march value")
-if(DTEC_ARCH STREQUAL "auto")
+# The network update is GEMM-bound: the wider the vectors, the faster. Its
+# products run our own kernels (src/nn/gemm_avx512.cpp, gemm_avx2.cpp),
+# which are compiled for their own target whatever DTEC_ARCH says (below:
+# per-file -march) and chosen at start-up from cpuid (src/nn/kernel_select.cpp;
+# DTEC_KERNELS=avx512|avx2|generic forces one), so DTEC_ARCH is what the rest
+# of the code is compiled for:
+#  - auto (the default): the highest x86-64 level the building CPU runs
+#    (x86-64-v4 = AVX-512, else x86-64-v3 = AVX2 + FMA). Fastest on the
+#    building machine's kind, but a binary built on an AVX-512 node dies with
+#    SIGILL on an AVX2 node (docs/cluster.md).
+#  - portable: x86-64-v3 for the rest, i.e. one binary for every AVX2 + FMA
+#    CPU that still runs the AVX-512 kernels where the CPU has them
+#    (docs/performance.md has its cost).
+#  - none: the x86-64 baseline for the rest (the kernels still dispatched).
+#  - anything else: a -march value.
+# Results are deterministic for a seed within one build and kernel path; the
+# AVX-512 and AVX2 kernels give the same bits, but the rest of the code
+# (Eigen's vectorised element-wise passes and reductions) rounds differently
+# for different levels.
+set(DTEC_ARCH "auto" CACHE STRING "auto | portable | none | a -march value")
+if(DTEC_ARCH STREQUAL "portable")
+  set(dtec_march "x86-64-v3")
+elseif(DTEC_ARCH STREQUAL "auto")
   try_run(dtec_level dtec_level_compiled ${PROJECT_BINARY_DIR}/cpu-check
           SOURCES ${PROJECT_SOURCE_DIR}/cmake/cpu_x86_level.cpp)
   if(dtec_level_compiled AND dtec_level EQUAL 4)
@@ -127,6 +140,23 @@ dtec_module(world    DEPS util config model gaze)
 dtec_module(twin     DEPS util config model world)
 dtec_module(env      DEPS util config model world twin)
 dtec_module(nn       DEPS util EXTERNAL Eigen3::Eigen)
+# The product kernels, one translation unit per target, each compiled for its
+# own instruction set (after the build's -march, so it wins) and run only
+# where cpuid says the CPU has it. Nothing inline is shared between them and
+# the rest (src/nn/gemm_kernels.hpp), so the linker cannot hand the rest an
+# AVX-512 copy of a function.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(dtec_avx512_flags -march=x86-64-v4)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # GCC bug 105593 (see above), in the AVX-512 intrinsics.
+    list(APPEND dtec_avx512_flags -Wno-maybe-uninitialized -Wno-uninitialized)
+  endif()
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/nn/gemm_avx512.cpp
+                              PROPERTIES COMPILE_OPTIONS "${dtec_avx512_flags}")
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/nn/gemm_avx2.cpp
+                              PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3")
+  target_compile_definitions(dtec_nn PRIVATE DTEC_NN_KERNELS_AVX512 DTEC_NN_KERNELS_AVX2)
+endif()
 dtec_module(replay   DEPS util)
 # The interface of every controller and its registry row (the table itself
 # is experiment's): below the baselines, the oracle and the learners.

@@ -9,6 +9,7 @@
 #include <exception>
 #include <limits>
 
+#include "dtec/nn/kernels.hpp"
 #include "dtec/util/error.hpp"
 #include "dtec/util/version.hpp"
 
@@ -80,6 +81,14 @@ std::string missing_command_message(CLI::App& app, int argc, char** argv) {
 }  // namespace
 
 int run_cli(int argc, char** argv) {
+  // The product kernels are chosen once, here (cpuid, or DTEC_KERNELS): a
+  // forced path the CPU lacks is bad input, before anything runs.
+  try {
+    nn::init_kernel_path_from_environment();
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "dtec: %s\n", e.what());
+    return kExitBadInput;
+  }
   // Logs go to stderr so that stdout carries only results (JSON, summaries).
   spdlog::set_default_logger(spdlog::stderr_color_mt("dtec"));
   spdlog::set_pattern("[%H:%M:%S] %v");

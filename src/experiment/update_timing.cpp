@@ -51,6 +51,26 @@ std::unique_ptr<agent::DdpgAgent> make_update_ready_agent(const AgentConfig& con
   return agent;
 }
 
+double update_flops(const AgentConfig& config, int users) {
+  const double s = dtec_state_dim(users), a = dtec_action_dim(users);
+  const double h = config.ddpg.hidden_units, b = config.ddpg.batch_size;
+  const int hidden = config.ddpg.hidden_layers;
+  // Multiply-adds of one sample through each layer, summed over the layers.
+  const auto net = [&](double in, double out) {
+    return hidden < 1 ? in * out : in * h + (hidden - 1) * h * h + h * out;
+  };
+  const double actor = net(s, a), critic = net(s + a, 1.0);
+  const double actor_first = hidden < 1 ? s * a : s * h;
+  const double critic_first = hidden < 1 ? (s + a) : (s + a) * h;
+  const double action_cols = hidden < 1 ? a : a * h;  // ∂Q/∂a's first-layer product
+  double macs = 0.0;
+  if (config.ddpg.gamma != 0.0) macs += actor + critic;   // targets on s'
+  macs += critic + critic + (critic - critic_first);      // critic forward, backward
+  macs += actor + critic + (critic - critic_first) + action_cols;  // μ(s), Q(s, μ(s)), ∂Q/∂a
+  macs += actor + (actor - actor_first);                  // actor backward
+  return 2.0 * b * macs;
+}
+
 namespace {
 
 /// Wall time of one update in milliseconds.

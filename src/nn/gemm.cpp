@@ -1,6 +1,6 @@
 #include "gemm.hpp"
 
-#include "gemm_avx512.hpp"
+#include "gemm_kernels.hpp"
 #include "dtec/nn/kernels.hpp"
 
 #include <algorithm>
@@ -74,10 +74,89 @@ Shape product_shape(const Eigen::Ref<MatrixX<Scalar>>& c, const Eigen::Ref<const
 /// kernels (what its own product picks for these shapes).
 bool tiny(const Shape& s) { return s.m == 1 || s.n == 1 || s.m + s.n + s.k < 20; }
 
-/// Whether a single-precision product of this shape runs on our AVX-512
-/// kernels (not empty, not tiny).
-[[maybe_unused]] bool on_kernels(const Shape& s) {
-  return s.m > 0 && s.n > 0 && s.k > 0 && !tiny(s);
+/// Whether a single-precision product of this shape runs on our kernels
+/// (not empty, not tiny).
+bool on_kernels(const Shape& s) { return s.m > 0 && s.n > 0 && s.k > 0 && !tiny(s); }
+
+/// Which of our kernel sets the single-precision products run (nullptr-free
+/// dispatch: one switch per product on the path chosen at start-up).
+enum class Kernels { kNone, kAvx512, kAvx2 };
+
+Kernels kernels() {
+  switch (kernel_path()) {
+#if defined(DTEC_NN_KERNELS_AVX512)
+    case KernelPath::kAvx512: return Kernels::kAvx512;
+#endif
+#if defined(DTEC_NN_KERNELS_AVX2)
+    case KernelPath::kAvx2: return Kernels::kAvx2;
+#endif
+    default: return Kernels::kNone;
+  }
+}
+
+/// The kernels' scratch for an m×n×k product: the transposed operand and
+/// result only for the products that transpose (gemm_tn, few-row gemm_nn and
+/// gemm_nt), sized for 16-lane rounding (which covers 8), from the caller's
+/// workspace, as before the kernels took raw pointers.
+KernelScratch scratch(ProductWorkspace& ws, Index m, Index n, Index k, bool transposes) {
+  KernelScratch s{nullptr, nullptr, &ws.prefetch()};
+  if (transposes) {
+    const Index ldt = (n + 15) / 16 * 16;
+    s.operand = ws.transposed_operand(ldt * k);
+    s.result = ws.transposed_result(ldt * m);
+  }
+  return s;
+}
+
+// One entry per kernel of the chosen set (k is never kNone here).
+void k_gemm_nn(Kernels k, ProductWorkspace& ws, Index m, Index n, Index d, const float* a,
+               Index lda, const float* b, Index ldb, float* c, Index ldc) {
+  const KernelScratch s = scratch(ws, m, n, d, few_rows(m, n));
+#if defined(DTEC_NN_KERNELS_AVX512)
+  if (k == Kernels::kAvx512) return avx512::gemm_nn(s, m, n, d, a, lda, b, ldb, c, ldc);
+#endif
+#if defined(DTEC_NN_KERNELS_AVX2)
+  if (k == Kernels::kAvx2) return avx2::gemm_nn(s, m, n, d, a, lda, b, ldb, c, ldc);
+#endif
+  (void)k, (void)s, (void)a, (void)lda, (void)b, (void)ldb, (void)c, (void)ldc;
+}
+
+void k_gemm_nt(Kernels k, ProductWorkspace& ws, Index m, Index n, Index d, const float* a,
+               Index lda, const float* b, Index ldb, float* c, Index ldc, bool accumulate) {
+  const KernelScratch s = scratch(ws, m, n, d, few_rows(m, n));
+#if defined(DTEC_NN_KERNELS_AVX512)
+  if (k == Kernels::kAvx512) return avx512::gemm_nt(s, m, n, d, a, lda, b, ldb, c, ldc, accumulate);
+#endif
+#if defined(DTEC_NN_KERNELS_AVX2)
+  if (k == Kernels::kAvx2) return avx2::gemm_nt(s, m, n, d, a, lda, b, ldb, c, ldc, accumulate);
+#endif
+  (void)k, (void)s, (void)a, (void)lda, (void)b, (void)ldb, (void)c, (void)ldc, (void)accumulate;
+}
+
+void k_gemm_tn(Kernels k, ProductWorkspace& ws, Index m, Index n, Index d, const float* a,
+               Index lda, const float* b, Index ldb, float* c, Index ldc, TnOut out,
+               const float* y = nullptr, Index ldy = 0) {
+  const KernelScratch s = scratch(ws, m, n, d, true);
+#if defined(DTEC_NN_KERNELS_AVX512)
+  if (k == Kernels::kAvx512) return avx512::gemm_tn(s, m, n, d, a, lda, b, ldb, c, ldc, out, y, ldy);
+#endif
+#if defined(DTEC_NN_KERNELS_AVX2)
+  if (k == Kernels::kAvx2) return avx2::gemm_tn(s, m, n, d, a, lda, b, ldb, c, ldc, out, y, ldy);
+#endif
+  (void)k, (void)s, (void)a, (void)lda, (void)b, (void)ldb, (void)c, (void)ldc, (void)out, (void)y, (void)ldy;
+}
+
+void k_dense_forward(Kernels k, ProductWorkspace& ws, Index m, Index n, Index d, const float* w,
+                     Index ldw, const float* x, Index ldx, const float* bias, bool relu, float* z,
+                     Index ldz) {
+  const KernelScratch s = scratch(ws, m, n, d, false);
+#if defined(DTEC_NN_KERNELS_AVX512)
+  if (k == Kernels::kAvx512) return avx512::dense_forward(s, m, n, d, w, ldw, x, ldx, bias, relu, z, ldz);
+#endif
+#if defined(DTEC_NN_KERNELS_AVX2)
+  if (k == Kernels::kAvx2) return avx2::dense_forward(s, m, n, d, w, ldw, x, ldx, bias, relu, z, ldz);
+#endif
+  (void)k, (void)s, (void)w, (void)ldw, (void)x, (void)ldx, (void)bias, (void)relu, (void)z, (void)ldz;
 }
 
 template <typename Scalar>
@@ -95,14 +174,14 @@ void add_product_impl(BasicProductWorkspace<Scalar>& ws, Eigen::Ref<MatrixX<Scal
     else c.noalias() += a.transpose() * b.transpose();
     return;
   }
-#if defined(__AVX512F__)
   if constexpr (std::is_same_v<Scalar, float>) {
-    // Our kernels read the weight operand in place (gemm_avx512.hpp).
-    if (!ta && !tb) return avx512::gemm_nn(ws, m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride());
-    if (!ta && tb) return avx512::gemm_nt(ws, m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride());
-    if (ta && !tb) return avx512::gemm_tn(ws, m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride());
+    // Our kernels read the weight operand in place (gemm_kernels.hpp).
+    if (const Kernels kk = kernels(); kk != Kernels::kNone) {
+      if (!ta && !tb) return k_gemm_nn(kk, ws, m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride());
+      if (!ta && tb) return k_gemm_nt(kk, ws, m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride(), /*accumulate=*/true);
+      if (ta && !tb) return k_gemm_tn(kk, ws, m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride(), TnOut::kAdd);
+    }
   }
-#endif
   // A transposed column-major operand is the same memory read row-major.
   constexpr int kCol = Eigen::ColMajor, kRow = Eigen::RowMajor;
   const Scalar* pa = a.data();
@@ -118,24 +197,23 @@ template <typename Scalar>
 void assign_product_impl(BasicProductWorkspace<Scalar>& ws, Eigen::Ref<MatrixX<Scalar>> c,
                          const Eigen::Ref<const MatrixX<Scalar>>& a, Op op_a,
                          const Eigen::Ref<const MatrixX<Scalar>>& b, Op op_b) {
-#if defined(__AVX512F__)
   if constexpr (std::is_same_v<Scalar, float>) {
     // The weight-gradient and transposed-weight products store without
     // the zero fill.
     const bool ta = op_a == Op::kTransposed, tb = op_b == Op::kTransposed;
-    if (ta != tb) {
+    const Kernels kk = kernels();
+    if (ta != tb && kk != Kernels::kNone) {
       const Shape s = product_shape<Scalar>(c, a, ta, b, tb);
       if (on_kernels(s)) {
         if (ta) {
-          return avx512::gemm_tn(ws, s.m, s.n, s.k, a.data(), a.outerStride(), b.data(),
-                                 b.outerStride(), c.data(), c.outerStride(), avx512::TnOut::kAssign);
+          return k_gemm_tn(kk, ws, s.m, s.n, s.k, a.data(), a.outerStride(), b.data(),
+                           b.outerStride(), c.data(), c.outerStride(), TnOut::kAssign);
         }
-        return avx512::gemm_nt(ws, s.m, s.n, s.k, a.data(), a.outerStride(), b.data(),
-                               b.outerStride(), c.data(), c.outerStride(), /*accumulate=*/false);
+        return k_gemm_nt(kk, ws, s.m, s.n, s.k, a.data(), a.outerStride(), b.data(),
+                         b.outerStride(), c.data(), c.outerStride(), /*accumulate=*/false);
       }
     }
   }
-#endif
   c.setZero();
   add_product_impl<Scalar>(ws, c, a, op_a, b, op_b);
 }
@@ -150,15 +228,14 @@ void dense_forward_impl(BasicProductWorkspace<Scalar>& ws, Eigen::Ref<MatrixX<Sc
                            std::to_string(z.rows()) + " outputs");
   }
   const Shape s = product_shape<Scalar>(z, w, false, x, false);
-#if defined(__AVX512F__)
   if constexpr (std::is_same_v<Scalar, float>) {
-    if (on_kernels(s) && !avx512::few_rows(s.m, s.n)) {
-      return avx512::dense_forward(ws, s.m, s.n, s.k, w.data(), w.outerStride(), x.data(),
-                                   x.outerStride(), b.data(), relu, z.data(), z.outerStride());
+    const Kernels kk = kernels();
+    if (kk != Kernels::kNone && on_kernels(s) && !few_rows(s.m, s.n)) {
+      return k_dense_forward(kk, ws, s.m, s.n, s.k, w.data(), w.outerStride(), x.data(),
+                             x.outerStride(), b.data(), relu, z.data(), z.outerStride());
     }
   }
-#endif
-  (void)s;  // the shape check alone without AVX-512
+  (void)s;  // the shape check alone on the generic path
   // z ← b in every column, then the product adds into it (no zero fill).
   for (Index j = 0; j < z.cols(); ++j) z.col(j) = b;
   add_product_impl<Scalar>(ws, z, w, Op::kPlain, x, Op::kPlain);
@@ -176,16 +253,15 @@ void backward_delta_relu_impl(BasicProductWorkspace<Scalar>& ws, Eigen::Ref<Matr
                            std::to_string(d.cols()));
   }
   const Shape s = product_shape<Scalar>(d, w, true, delta, false);
-#if defined(__AVX512F__)
   if constexpr (std::is_same_v<Scalar, float>) {
-    if (on_kernels(s)) {
-      return avx512::gemm_tn(ws, s.m, s.n, s.k, w.data(), w.outerStride(), delta.data(),
-                             delta.outerStride(), d.data(), d.outerStride(),
-                             avx512::TnOut::kAssignReluMasked, y.data(), y.outerStride());
+    const Kernels kk = kernels();
+    if (kk != Kernels::kNone && on_kernels(s)) {
+      return k_gemm_tn(kk, ws, s.m, s.n, s.k, w.data(), w.outerStride(), delta.data(),
+                       delta.outerStride(), d.data(), d.outerStride(), TnOut::kAssignReluMasked,
+                       y.data(), y.outerStride());
     }
   }
-#endif
-  (void)s;  // the shape check alone without AVX-512
+  (void)s;  // the shape check alone on the generic path
   assign_product_impl<Scalar>(ws, d, w, Op::kTransposed, delta, Op::kPlain);
   // δ ← δ ⊙ 1[y > 0]: the ReLU derivative read from the layer's output.
   d = (y.array() > Scalar(0)).select(d, Scalar(0));
@@ -244,15 +320,3 @@ void backward_delta_relu(ProductWorkspaceD& ws, Eigen::Ref<MatrixX<double>> d,
 }
 
 }  // namespace dtec::nn::detail
-
-namespace dtec::nn {
-
-std::string_view product_kernels() {
-#if defined(__AVX512F__)
-  return "dtec-avx512";
-#else
-  return "eigen";
-#endif
-}
-
-}  // namespace dtec::nn

@@ -1,9 +1,10 @@
 #pragma once
 /// The module's matrix products (internal): C += op(A)·op(B) and the fused
-/// forward and backward forms of a dense layer. Single precision on an
-/// AVX-512 build runs our kernels (gemm_avx512.hpp), which read the weights
-/// in place instead of packing them; everything else runs Eigen's GEMM
-/// kernel with fixed blocking. Every product takes its scratch (packing
+/// forward and backward forms of a dense layer. Single precision runs our
+/// kernels (gemm_kernels.hpp: AVX-512 or AVX2 + FMA, whichever
+/// nn::kernel_path() chose at start-up from cpuid), which read the weights
+/// in place instead of packing them; the generic path and double precision
+/// run Eigen's GEMM kernel with fixed blocking. Every product takes its scratch (packing
 /// panels, transposed operands, the prefetch queue) from the caller's
 /// BasicProductWorkspace, passed first.
 #include <Eigen/Core>
@@ -19,7 +20,7 @@ enum class Op { kPlain, kTransposed };
 /// c += op_a(a) · op_b(b) for column-major c, a, b (blocks of column-major
 /// matrices bind without a copy); c must not alias a or b.
 ///
-/// On the Eigen path (double, or a build without AVX-512), why not
+/// On the Eigen path (double, or the generic kernel path), why not
 /// `c.noalias() += a * b`: Eigen's GEMM packs panels of both operands
 /// into scratch buffers and takes them from the heap once they exceed
 /// EIGEN_STACK_ALLOCATION_LIMIT (128 KiB): a 256×256 by 256×64 float product
@@ -56,8 +57,8 @@ void add_product(BasicProductWorkspace<Scalar>& ws, Eigen::Ref<MatrixX<Scalar>> 
   gemm_add(ws, c, a, op_a, b, op_b);
 }
 
-/// c = op_a(a) · op_b(b) (on AVX-512 a product with one operand transposed
-/// without the zero fill).
+/// c = op_a(a) · op_b(b) (on our kernels a product with one operand
+/// transposed without the zero fill).
 void gemm_assign(ProductWorkspace& ws, Eigen::Ref<MatrixX<float>> c,
                  const Eigen::Ref<const MatrixX<float>>& a, Op op_a,
                  const Eigen::Ref<const MatrixX<float>>& b, Op op_b);
@@ -73,7 +74,7 @@ void assign_product(BasicProductWorkspace<Scalar>& ws, Eigen::Ref<MatrixX<Scalar
 }
 
 /// A hidden or output layer's forward product: z = w·x + b in every column,
-/// then ReLU if `relu` (a NaN stays NaN). On AVX-512 one pass of the
+/// then ReLU if `relu` (a NaN stays NaN). On our kernels one pass of the
 /// kernel, which starts at the bias and applies the ReLU as it stores; else
 /// the bias fill, add_product and a ReLU pass (which round differently:
 /// each path is deterministic for its shapes).

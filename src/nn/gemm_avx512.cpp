@@ -1,17 +1,21 @@
-#include "gemm_avx512.hpp"
+// The AVX-512 kernels (gemm_kernels.hpp): compiled with -march=x86-64-v4
+// whatever the rest of the build targets (CMakeLists.txt), run only where
+// cpuid reports AVX-512 (kernel_select.cpp). Nothing here is inline in a
+// shared header (see gemm_kernels.hpp on the ODR): no std:: templates.
+#include "gemm_kernels.hpp"
 
 #if defined(__AVX512F__)
 
 #include <immintrin.h>
 
-#include <algorithm>
-#include <array>
-
 namespace dtec::nn::detail::avx512 {
 
 namespace {
 
+using Index = KIndex;
 constexpr Index kLanes = 16;
+
+constexpr Index min_index(Index a, Index b) { return b < a ? b : a; }
 
 /// Lanes [0, rows) of the last vector of a panel (rows in 1..16).
 __mmask16 tail_mask(Index rows) {
@@ -85,7 +89,7 @@ using TileFn = void (*)(Index, const float*, Index, const float*, Index, Index, 
 /// tile<MV, NR, S, kRelu> for MV in 1..kMv, NR in 1..kNr, indexed [MV−1][NR−1].
 template <int kMv, int kNr, Start S, bool kRelu>
 struct TileTable {
-  std::array<std::array<TileFn, kNr>, kMv> fn{};
+  TileFn fn[kMv][kNr]{};
   constexpr TileTable() { fill<1>(); }
 
 private:
@@ -111,15 +115,15 @@ void drive(PrefetchQueue& queue, Index m, Index n, Index k, const float* a, Inde
   constexpr Index kPanel = kLanes * kMv;
   Index tiles_left = ((n + kNr - 1) / kNr) * ((m + kPanel - 1) / kPanel);
   for (Index j = 0; j < n; j += kNr) {
-    const Index nr = std::min<Index>(kNr, n - j);
+    const Index nr = min_index(kNr, n - j);
     for (Index i = 0; i < m; i += kPanel) {
-      const Index rows = std::min(kPanel, m - i);
+      const Index rows = min_index(kPanel, m - i);
       const Index mv = (rows + kLanes - 1) / kLanes;
       // Spread what is queued evenly over the tiles left, a line per step.
       Index pf_lines = 0;
       const char* pf = nullptr;
       if (const Index left = queue.lines_left(); left > 0) {
-        pf = queue.take(std::min(k, (left + tiles_left - 1) / tiles_left), &pf_lines);
+        pf = queue.take(min_index(k, (left + tiles_left - 1) / tiles_left), &pf_lines);
       }
       --tiles_left;
       table.fn[mv - 1][nr - 1](k, a + i, lda, b + j * sj, sp, sj, c + i + j * ldc, ldc,
@@ -226,58 +230,75 @@ void drive_rows(PrefetchQueue& queue, Index m, Index n, Index k, const float* a,
 
 }  // namespace
 
-void gemm_nn(ProductWorkspace& ws, Index m, Index n, Index k, const float* a, Index lda,
+void gemm_nn(const KernelScratch& ws, Index m, Index n, Index k, const float* a, Index lda,
              const float* b, Index ldb, float* c, Index ldc) {
   if (few_rows(m, n)) {
     // cᵀ(n×m) = bᵀ · aᵀ: b transposed (small), a(j, p) broadcast in place.
     const Index ldt = round_to_lanes(n);
-    float* bt = ws.transposed_operand(ldt * k);
-    float* ct = ws.transposed_result(ldt * m);
+    float* bt = ws.operand;
+    float* ct = ws.result;
     transpose<Out::kStore>(k, n, b, ldb, bt, ldt);
-    drive<4, 6, Start::kZero>(ws.prefetch(), n, m, k, bt, ldt, a, /*sp=*/lda, /*sj=*/1, ct, ldt);
+    drive<4, 6, Start::kZero>(*ws.queue, n, m, k, bt, ldt, a, /*sp=*/lda, /*sj=*/1, ct, ldt);
     transpose<Out::kAdd>(n, m, ct, ldt, c, ldc);
     return;
   }
-  drive_rows<Start::kC>(ws.prefetch(), m, n, k, a, lda, b, /*sp=*/1, /*sj=*/ldb, c, ldc);
+  drive_rows<Start::kC>(*ws.queue, m, n, k, a, lda, b, /*sp=*/1, /*sj=*/ldb, c, ldc);
 }
 
-void dense_forward(ProductWorkspace& ws, Index m, Index n, Index k, const float* w, Index ldw,
+void dense_forward(const KernelScratch& ws, Index m, Index n, Index k, const float* w, Index ldw,
                    const float* x, Index ldx, const float* bias, bool relu, float* z, Index ldz) {
-  PrefetchQueue& queue = ws.prefetch();
+  PrefetchQueue& queue = *ws.queue;
   if (relu) drive_rows<Start::kBias, true>(queue, m, n, k, w, ldw, x, 1, ldx, z, ldz, bias);
   else drive_rows<Start::kBias, false>(queue, m, n, k, w, ldw, x, 1, ldx, z, ldz, bias);
 }
 
-void gemm_nt(ProductWorkspace& ws, Index m, Index n, Index k, const float* a, Index lda,
+void gemm_nt(const KernelScratch& ws, Index m, Index n, Index k, const float* a, Index lda,
              const float* b, Index ldb, float* c, Index ldc, bool accumulate) {
   if (few_rows(m, n)) {
     // cᵀ(n×m) = b · aᵀ: the same kernel with the operands swapped.
     const Index ldt = round_to_lanes(n);
-    float* ct = ws.transposed_result(ldt * m);
-    drive_rows<Start::kZero>(ws.prefetch(), n, m, k, b, ldb, a, /*sp=*/lda, /*sj=*/1, ct, ldt);
+    float* ct = ws.result;
+    drive_rows<Start::kZero>(*ws.queue, n, m, k, b, ldb, a, /*sp=*/lda, /*sj=*/1, ct, ldt);
     if (accumulate) transpose<Out::kAdd>(n, m, ct, ldt, c, ldc);
     else transpose<Out::kStore>(n, m, ct, ldt, c, ldc);
     return;
   }
-  PrefetchQueue& queue = ws.prefetch();
+  PrefetchQueue& queue = *ws.queue;
   if (accumulate) drive_rows<Start::kC>(queue, m, n, k, a, lda, b, /*sp=*/ldb, /*sj=*/1, c, ldc);
   else drive_rows<Start::kZero>(queue, m, n, k, a, lda, b, /*sp=*/ldb, /*sj=*/1, c, ldc);
 }
 
-void gemm_tn(ProductWorkspace& ws, Index m, Index n, Index k, const float* a, Index lda,
+void gemm_tn(const KernelScratch& ws, Index m, Index n, Index k, const float* a, Index lda,
              const float* b, Index ldb, float* c, Index ldc, TnOut out, const float* y, Index ldy) {
   // bᵀ (n×k) and cᵀ (n×m), leading dimension n rounded up to whole vectors.
   const Index ldt = round_to_lanes(n);
-  float* bt = ws.transposed_operand(ldt * k);
-  float* ct = ws.transposed_result(ldt * m);
+  float* bt = ws.operand;
+  float* ct = ws.result;
   transpose<Out::kStore>(k, n, b, ldb, bt, ldt);
   // cᵀ = bᵀ · a: vectors along the batch (n), a(p, i) broadcast in place.
-  drive<4, 6, Start::kZero>(ws.prefetch(), n, m, k, bt, ldt, a, /*sp=*/1, /*sj=*/lda, ct, ldt);
+  drive<4, 6, Start::kZero>(*ws.queue, n, m, k, bt, ldt, a, /*sp=*/1, /*sj=*/lda, ct, ldt);
   switch (out) {
     case TnOut::kAdd: transpose<Out::kAdd>(n, m, ct, ldt, c, ldc); break;
     case TnOut::kAssign: transpose<Out::kStore>(n, m, ct, ldt, c, ldc); break;
     case TnOut::kAssignReluMasked: transpose<Out::kReluMask>(n, m, ct, ldt, c, ldc, y, ldy); break;
   }
+}
+
+double fma_loop(Index iterations) {
+  // 16 independent chains (two 512-bit FMA pipes of latency 4 need 8).
+  constexpr int kChains = 16;
+  __m512 acc[kChains];
+  for (int i = 0; i < kChains; ++i) acc[i] = _mm512_set1_ps(1.0f + 0.001f * static_cast<float>(i));
+  const __m512 mul = _mm512_set1_ps(0.999999f), add = _mm512_set1_ps(1e-7f);
+  for (Index it = 0; it < iterations; ++it) {
+#pragma GCC unroll 16
+    for (int i = 0; i < kChains; ++i) acc[i] = _mm512_fmadd_ps(acc[i], mul, add);
+  }
+  __m512 sum = acc[0];
+  for (int i = 1; i < kChains; ++i) sum = _mm512_add_ps(sum, acc[i]);
+  volatile float sink = _mm512_reduce_add_ps(sum);
+  (void)sink;
+  return 2.0 * kLanes * kChains * static_cast<double>(iterations);
 }
 
 }  // namespace dtec::nn::detail::avx512

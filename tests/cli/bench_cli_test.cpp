@@ -60,5 +60,58 @@ TEST(BenchCli, BadArgumentsExitWithTwo) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
 }
 
+// The run-time kernel choice: the JSON names the path that ran, --kernels
+// forces one (generic runs everywhere), and a path that does not exist or
+// that this CPU lacks is refused with exit status 2, by --kernels and by
+// DTEC_KERNELS alike.
+TEST(BenchCli, NamesAndForcesTheKernelPath) {
+  const auto r = test::run_command(bench("--json --repetitions 2"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json out = json::parse(r.output);
+  const std::string path = out["kernels"].get<std::string>();
+  EXPECT_TRUE(path == "avx512" || path == "avx2" || path == "generic") << path;
+  const auto g = test::run_command(bench("--json --repetitions 2 --kernels generic"));
+  ASSERT_EQ(g.exit_code, 0) << g.output;
+  EXPECT_EQ(json::parse(g.output)["kernels"], "generic");
+  EXPECT_EQ(json::parse(g.output)["product_kernels"], "eigen");
+  const auto e = test::run_command("DTEC_KERNELS=generic " + bench("--json --repetitions 2"));
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  EXPECT_EQ(json::parse(e.output)["kernels"], "generic");
+  // Every path this CPU runs can be forced; the others are refused.
+  for (const char* p : {"avx512", "avx2"}) {
+    const auto f = test::run_command(bench(std::string("--json --repetitions 1 --kernels ") + p));
+    if (f.exit_code == 0) {
+      EXPECT_EQ(json::parse(f.output)["kernels"], p);
+    } else {
+      EXPECT_EQ(f.exit_code, 2) << f.output;
+      EXPECT_NE(f.output.find("cannot run"), std::string::npos) << f.output;
+    }
+  }
+  for (const std::string& bad : {std::string("--kernels avx1024"),
+                                 std::string("DTEC_KERNELS=avx1024 ")}) {
+    const bool env = bad.starts_with("DTEC");
+    const auto b = test::run_command(env ? bad + bench("--repetitions 1") : bench(bad));
+    EXPECT_EQ(b.exit_code, 2) << bad << ": " << b.output;
+    EXPECT_NE(b.output.find("avx1024"), std::string::npos) << b.output;
+  }
+}
+
+TEST(BenchCli, FloorReportsPeakFloorAndRatio) {
+  const auto r = test::run_command(bench("--json --repetitions 2 --floor"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json f = json::parse(r.output)["floor"];
+  ASSERT_TRUE(f.is_object()) << r.output;
+  expect_positive_finite(f["update_mflop"], "update_mflop");
+  // 185.76 MFLOP at K = 4 with the paper profile's 3 × 256 units, batch 64.
+  EXPECT_NEAR(f["update_mflop"].get<double>(), 185.76, 0.01);
+  if (f["fma_peak_gflops"].get<double>() > 0) {
+    expect_positive_finite(f["floor_ms"], "floor_ms");
+    expect_positive_finite(f["ratio_to_floor"], "ratio_to_floor");
+  }
+  const auto t = test::run_command(bench("--repetitions 2 --floor"));
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  EXPECT_NE(t.output.find("the floor"), std::string::npos) << t.output;
+}
+
 }  // namespace
 }  // namespace dtec

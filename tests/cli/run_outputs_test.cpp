@@ -138,7 +138,7 @@ TEST_F(RunOutputs, RunJsonNamesTheCommitAndTheBuild) {
   EXPECT_NE(p["build_flags"].get<std::string>(), "");
   EXPECT_NE(p["cpu_model"].get<std::string>(), "");
   const std::string kernels = p["product_kernels"].get<std::string>();
-  EXPECT_TRUE(kernels == "dtec-avx512" || kernels == "eigen") << kernels;
+  EXPECT_TRUE(kernels == "dtec-avx512" || kernels == "dtec-avx2" || kernels == "eigen") << kernels;
 }
 
 TEST_F(RunOutputs, ProgressLinesWhenStderrIsNotATerminal) {

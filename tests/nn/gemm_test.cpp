@@ -15,7 +15,8 @@
 #include <vector>
 
 #include "../../src/nn/gemm.hpp"
-#include "../../src/nn/gemm_avx512.hpp"
+#include "../../src/nn/gemm_kernels.hpp"
+#include "dtec/nn/kernels.hpp"
 
 namespace dtec::nn {
 namespace {

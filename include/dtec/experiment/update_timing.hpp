@@ -43,6 +43,19 @@ std::unique_ptr<agent::DdpgAgent> make_update_ready_agent(const AgentConfig& con
                                                           replay::ReplayKind kind, int users,
                                                           std::uint64_t seed);
 
+/// Floating-point operations of the matrix products of one update at K =
+/// `users` (2 per multiply-add; what `dtec bench --floor` divides by the
+/// core's FMA peak), from the layer shapes (actor 14K+1 → hidden^L → 4K,
+/// critic 18K+1 → hidden^L → 1) and the batch B: the target actor and target
+/// critic forward on s' (skipped when γ = 0), the critic's forward and its
+/// backward (every weight gradient, the δ of every layer but the first), the
+/// actor's forward, the critic's forward on (s, μ(s)) and its ∂Q/∂a (the δ of
+/// every layer but the first, then the first layer's product for the 4K
+/// action columns only), the actor's backward (weight gradients, δ of every
+/// layer but the first). One critic (td3 = false). The bias adds, Adam and
+/// the soft updates (element-wise, memory-bound) are not counted.
+double update_flops(const AgentConfig& config, int users);
+
 /// Table IV's rows as measured here:
 ///   {"update_ms": {"cddpg": x, "per-cddpg": x, "fper-cddpg": x},   // K = 4
 ///    "fper_cddpg_update_ms_by_users": {"2": x, "4": x, "8": x, "16": x},

@@ -6,8 +6,8 @@ namespace dtec::nn {
 
 /// Memory that the caller reads right after the next products (Adam's
 /// moments and the target's parameters of the layer being differentiated):
-/// the AVX-512 kernels (src/nn/gemm_avx512.cpp) pull it into L2 a cache line
-/// per multiply-add step, so that the memory-bound optimiser step finds it
+/// our product kernels (src/nn/gemm_avx512.cpp, gemm_avx2.cpp) pull it into
+/// L2 a cache line per multiply-add step, so that the memory-bound optimiser step finds it
 /// there instead of in L3. A hint only: it changes no result, and the other
 /// product paths ignore it. Part of a BasicProductWorkspace.
 class PrefetchQueue {

@@ -11,7 +11,7 @@ namespace dtec::nn {
 
 /// What the matrix products of a pass write besides their result
 /// (src/nn/gemm.cpp): the packed panels of Eigen's GEMM, the transposed
-/// operand and result of the AVX-512 kernels, and the prefetch queue those
+/// operand and result of our kernels, and the prefetch queue those
 /// kernels drain. Every BasicMlpWorkspace holds one, so the scratch of a
 /// pass belongs to whoever owns its workspace: several nets or agents on one
 /// thread, or passes run side by side, share nothing hidden.
@@ -30,9 +30,9 @@ public:
   Scalar* packed_lhs(Eigen::Index size) { return reserve(packed_lhs_, size); }
   /// The right-hand side panel of Eigen's GEMM, at least `size` scalars.
   Scalar* packed_rhs(Eigen::Index size) { return reserve(packed_rhs_, size); }
-  /// A transposed operand of the AVX-512 kernels, at least `size` scalars.
+  /// A transposed operand of our kernels, at least `size` scalars.
   Scalar* transposed_operand(Eigen::Index size) { return reserve(operand_, size); }
-  /// A transposed result of the AVX-512 kernels, at least `size` scalars.
+  /// A transposed result of our kernels, at least `size` scalars.
   Scalar* transposed_result(Eigen::Index size) { return reserve(result_, size); }
 
   /// What the caller reads right after the next products (a hint).
