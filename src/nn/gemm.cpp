@@ -78,8 +78,8 @@ bool tiny(const Shape& s) { return s.m == 1 || s.n == 1 || s.m + s.n + s.k < 20;
 /// (not empty, not tiny).
 bool on_kernels(const Shape& s) { return s.m > 0 && s.n > 0 && s.k > 0 && !tiny(s); }
 
-/// Which of our kernel sets the single-precision products run (nullptr-free
-/// dispatch: one switch per product on the path chosen at start-up).
+/// Which of our kernel sets the single-precision products run: one switch per
+/// product on the path chosen at start-up (kNone: the generic path).
 enum class Kernels { kNone, kAvx512, kAvx2 };
 
 Kernels kernels() {
