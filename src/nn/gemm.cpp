@@ -1,6 +1,7 @@
 #include "gemm.hpp"
 
 #include "gemm_kernels.hpp"
+#include "update_kernels.hpp"
 #include "dtec/nn/kernels.hpp"
 
 #include <algorithm>
@@ -317,6 +318,35 @@ void backward_delta_relu(ProductWorkspaceD& ws, Eigen::Ref<MatrixX<double>> d,
                          const Eigen::Ref<const MatrixX<double>>& delta,
                          const Eigen::Ref<const MatrixX<double>>& y) {
   backward_delta_relu_impl<double>(ws, d, w, delta, y);
+}
+
+bool dispatched_adam_step(float* theta, const float* g, float* m, float* v, Index n,
+                          const AdamCoefficients<float>& c, float* target,
+                          const PolyakCoefficients<float>& p) {
+  const Kernels k = kernels();
+  if (k == Kernels::kNone) return false;
+  const AdamScalars s{c.beta1, c.beta2, c.g1, c.g2, c.step_size, c.inv_sqrt_bc2, c.epsilon};
+#if defined(DTEC_NN_KERNELS_AVX512)
+  if (k == Kernels::kAvx512) return avx512::adam_step(theta, g, m, v, n, s, target, p.a, p.b), true;
+#endif
+#if defined(DTEC_NN_KERNELS_AVX2)
+  if (k == Kernels::kAvx2) return avx2::adam_step(theta, g, m, v, n, s, target, p.a, p.b), true;
+#endif
+  (void)theta, (void)g, (void)m, (void)v, (void)n, (void)s, (void)target, (void)p;
+  return false;
+}
+
+bool dispatched_polyak(float* target, const float* source, Index n,
+                       const PolyakCoefficients<float>& c) {
+  const Kernels k = kernels();
+#if defined(DTEC_NN_KERNELS_AVX512)
+  if (k == Kernels::kAvx512) return avx512::polyak(target, source, n, c.a, c.b), true;
+#endif
+#if defined(DTEC_NN_KERNELS_AVX2)
+  if (k == Kernels::kAvx2) return avx2::polyak(target, source, n, c.a, c.b), true;
+#endif
+  (void)k, (void)target, (void)source, (void)n, (void)c;
+  return false;
 }
 
 }  // namespace dtec::nn::detail

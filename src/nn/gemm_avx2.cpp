@@ -287,6 +287,27 @@ void gemm_tn(const KernelScratch& ws, Index m, Index n, Index k, const float* a,
   }
 }
 
+namespace {
+
+// The vector operations update_kernels.inc is written in.
+using Vec = __m256;
+using Mask = __m256i;
+[[gnu::always_inline]] inline Vec vset1(float x) { return _mm256_set1_ps(x); }
+[[gnu::always_inline]] inline Vec vload(const float* p) { return _mm256_loadu_ps(p); }
+[[gnu::always_inline]] inline void vstore(float* p, Vec x) { _mm256_storeu_ps(p, x); }
+[[gnu::always_inline]] inline Vec vload_tail(const float* p, Mask m) { return _mm256_maskload_ps(p, m); }
+[[gnu::always_inline]] inline void vstore_tail(float* p, Vec x, Mask m) { _mm256_maskstore_ps(p, m, x); }
+[[gnu::always_inline]] inline Vec vfmadd(Vec a, Vec b, Vec c) { return _mm256_fmadd_ps(a, b, c); }
+[[gnu::always_inline]] inline Vec vmul(Vec a, Vec b) { return _mm256_mul_ps(a, b); }
+[[gnu::always_inline]] inline Vec vadd(Vec a, Vec b) { return _mm256_add_ps(a, b); }
+[[gnu::always_inline]] inline Vec vsub(Vec a, Vec b) { return _mm256_sub_ps(a, b); }
+[[gnu::always_inline]] inline Vec vdiv(Vec a, Vec b) { return _mm256_div_ps(a, b); }
+[[gnu::always_inline]] inline Vec vsqrt(Vec a) { return _mm256_sqrt_ps(a); }
+
+}  // namespace
+
+#include "update_kernels.inc"
+
 double fma_loop(Index iterations) {
   // 12 independent chains (two 256-bit FMA pipes of latency 4–5 need 8–10),
   // in 12 of the 16 registers.

@@ -284,6 +284,27 @@ void gemm_tn(const KernelScratch& ws, Index m, Index n, Index k, const float* a,
   }
 }
 
+namespace {
+
+// The vector operations update_kernels.inc is written in.
+using Vec = __m512;
+using Mask = __mmask16;
+[[gnu::always_inline]] inline Vec vset1(float x) { return _mm512_set1_ps(x); }
+[[gnu::always_inline]] inline Vec vload(const float* p) { return _mm512_loadu_ps(p); }
+[[gnu::always_inline]] inline void vstore(float* p, Vec x) { _mm512_storeu_ps(p, x); }
+[[gnu::always_inline]] inline Vec vload_tail(const float* p, Mask m) { return _mm512_maskz_loadu_ps(m, p); }
+[[gnu::always_inline]] inline void vstore_tail(float* p, Vec x, Mask m) { _mm512_mask_storeu_ps(p, m, x); }
+[[gnu::always_inline]] inline Vec vfmadd(Vec a, Vec b, Vec c) { return _mm512_fmadd_ps(a, b, c); }
+[[gnu::always_inline]] inline Vec vmul(Vec a, Vec b) { return _mm512_mul_ps(a, b); }
+[[gnu::always_inline]] inline Vec vadd(Vec a, Vec b) { return _mm512_add_ps(a, b); }
+[[gnu::always_inline]] inline Vec vsub(Vec a, Vec b) { return _mm512_sub_ps(a, b); }
+[[gnu::always_inline]] inline Vec vdiv(Vec a, Vec b) { return _mm512_div_ps(a, b); }
+[[gnu::always_inline]] inline Vec vsqrt(Vec a) { return _mm512_sqrt_ps(a); }
+
+}  // namespace
+
+#include "update_kernels.inc"
+
 double fma_loop(Index iterations) {
   // 16 independent chains (two 512-bit FMA pipes of latency 4 need 8).
   constexpr int kChains = 16;

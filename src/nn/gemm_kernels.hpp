@@ -57,6 +57,12 @@ static constexpr bool few_rows(KIndex m, KIndex n) { return m <= 16 && n >= 48; 
 /// and 0 elsewhere (the ReLU derivative, y shaped like c with ldy).
 enum class TnOut { kAdd, kAssign, kAssignReluMasked };
 
+/// One Adam step's coefficients in single precision (update_kernels.hpp's
+/// AdamCoefficients<float>, as a plain struct for the kernel TUs).
+struct AdamScalars {
+  float beta1, beta2, g1, g2, step_size, inv_sqrt_bc2, epsilon;
+};
+
 // Each target's namespace declares the same entry points:
 //
 // gemm_nn:       c(m×n) += a(m×k) · b(k×n).
@@ -67,6 +73,10 @@ enum class TnOut { kAdd, kAssign, kAssignReluMasked };
 // gemm_tn:       c(m×n) (+)= aᵀ · b, a stored k×m, b stored k×n. Computes
 //                cᵀ = bᵀ·a with the transposed b (small, hot) as the vector
 //                operand and a read in place.
+// adam_step:     Adam on n elements of θ (moments m, v, gradient g), and where
+//                target is not null θ' ← aθ + bθ' of the same elements in the
+//                same pass (update_kernels.inc; update_kernels.hpp's formula).
+// polyak:        θ' ← aθ + bθ' on n elements.
 // fma_loop:      `iterations` rounds of independent register-resident FMAs
 //                at the target's vector width (enough accumulators to cover
 //                the FMA latency on both pipes); returns the flops done (2
@@ -83,6 +93,9 @@ enum class TnOut { kAdd, kAssign, kAssignReluMasked };
   void gemm_tn(const KernelScratch& s, KIndex m, KIndex n, KIndex k, const float* a, KIndex lda,  \
                const float* b, KIndex ldb, float* c, KIndex ldc, TnOut out, const float* y,       \
                KIndex ldy);                                                                       \
+  void adam_step(float* theta, const float* g, float* m, float* v, KIndex n,                      \
+                 const AdamScalars& c, float* target, float blend_a, float blend_b);              \
+  void polyak(float* target, const float* source, KIndex n, float blend_a, float blend_b);        \
   double fma_loop(KIndex iterations);
 
 namespace avx512 {

@@ -33,6 +33,18 @@ struct PolyakCoefficients {
 // one way in one loop and the other way in another, and the fused and the
 // separate paths would then differ in the last bit.
 
+/// The chosen kernel path's Adam and soft update on floats (gemm.cpp: the
+/// AVX-512 or AVX2 kernel TU, whatever the rest of the build was compiled
+/// for); false on the generic path, which runs the Eigen loops below. The
+/// kernel paths give the same bits (IEEE square root); the Eigen loop takes
+/// Eigen's fast square root (rsqrt and a Newton step), which differs in the
+/// last bits and, for 8-lane packets, between CPU vendors.
+bool dispatched_adam_step(float* theta, const float* g, float* m, float* v, Eigen::Index n,
+                          const AdamCoefficients<float>& c, float* target,
+                          const PolyakCoefficients<float>& p);
+bool dispatched_polyak(float* target, const float* source, Eigen::Index n,
+                       const PolyakCoefficients<float>& c);
+
 /// θ' ← a·θ + b·θ' for one packet or scalar.
 template <typename T, typename Scalar>
 T blend(const T& a, const T& theta, const T& b, const T& target) {
@@ -47,6 +59,9 @@ T blend(const T& a, const T& theta, const T& b, const T& target) {
 template <typename Scalar>
 void polyak_kernel(Scalar* target, const Scalar* source, Eigen::Index n,
                    const PolyakCoefficients<Scalar>& c) {
+  if constexpr (std::is_same_v<Scalar, float>) {
+    if (dispatched_polyak(target, source, n, c)) return;
+  }
   namespace ei = Eigen::internal;
   using Packet = typename ei::packet_traits<Scalar>::type;
   constexpr Eigen::Index kSize = ei::packet_traits<Scalar>::size;
@@ -71,6 +86,9 @@ template <typename Scalar>
 void adam_kernel(Scalar* theta, const Scalar* g,
                  Scalar* m, Scalar* v, Eigen::Index n, const AdamCoefficients<Scalar>& c,
                  Scalar* target, const PolyakCoefficients<Scalar>& p) {
+  if constexpr (std::is_same_v<Scalar, float>) {
+    if (dispatched_adam_step(theta, g, m, v, n, c, target, p)) return;
+  }
   namespace ei = Eigen::internal;
   using Packet = typename ei::packet_traits<Scalar>::type;
   constexpr Eigen::Index kSize = ei::packet_traits<Scalar>::size;

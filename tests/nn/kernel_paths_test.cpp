@@ -10,6 +10,8 @@
 //    1e-4·|θ| except where Adam's normalised step amplifies a rounding
 //    difference of a near-zero gradient (at most 0.1% of them, and even those
 //    within Adam's bound of 2·lr per step);
+//  - Adam and the soft update give the same bits on the AVX-512 and AVX2
+//    paths, and agree to rounding with the generic one;
 //  - a path the CPU lacks, or a name that is none, is refused.
 #include <gtest/gtest.h>
 
@@ -244,6 +246,60 @@ TEST_F(KernelPaths, FullUpdateOfEveryPathAgrees) {
       EXPECT_TRUE(same_bits(got.grads[l].weight, first_kernels->grads[l].weight)) << l;
     }
     EXPECT_TRUE(same_bits(got.d_input, first_kernels->d_input));
+  }
+}
+
+/// Two Adam steps and a soft update of a net whose every array ends in a
+/// partial vector (sizes not multiples of 8), on the current path, from
+/// fixed gradients: only the element-wise kernels differ between paths.
+std::vector<Mlp::Layer> adam_and_polyak() {
+  Rng rng(5);
+  Mlp net({13, 37, 5}, Activation::kTanh, rng);
+  Mlp target = net;
+  Adam adam(net, AdamConfig{.learning_rate = 1e-2});
+  MlpGradients grads(net);
+  for (int step = 0; step < 2; ++step) {
+    for (auto& layer : grads.layers) {
+      for (Index i = 0; i < layer.weight.size(); ++i) layer.weight.data()[i] = static_cast<float>(rng.normal());
+      for (Index i = 0; i < layer.bias.size(); ++i) layer.bias.data()[i] = static_cast<float>(rng.normal());
+    }
+    adam.step(net, grads);
+  }
+  polyak_update(target, net, 0.3);
+  std::vector<Mlp::Layer> out = net.layers();
+  out.insert(out.end(), target.layers().begin(), target.layers().end());
+  return out;
+}
+
+TEST_F(KernelPaths, AdamAndSoftUpdateOfEveryPathAgree) {
+  // The kernel paths: the same bits (IEEE square root and division, fused
+  // multiply-adds, masked tails). The generic path's Eigen loop takes Eigen's
+  // fast square root (an rsqrt estimate and one Newton step), so it agrees
+  // to rounding only.
+  set_kernel_path(KernelPath::kGeneric);
+  const std::vector<Mlp::Layer> generic = adam_and_polyak();
+  std::optional<std::vector<Mlp::Layer>> first;
+  for (KernelPath p : supported()) {
+    if (p == KernelPath::kGeneric) continue;
+    set_kernel_path(p);
+    const std::vector<Mlp::Layer> got = adam_and_polyak();
+    for (std::size_t l = 0; l < got.size(); ++l) {
+      EXPECT_LE((got[l].weight - generic[l].weight).cwiseAbs().maxCoeff(), 1e-6)
+          << to_string(p) << " array " << l;
+      EXPECT_LE((got[l].bias - generic[l].bias).cwiseAbs().maxCoeff(), 1e-6)
+          << to_string(p) << " array " << l;
+    }
+    if (!first) {
+      first = got;
+      continue;
+    }
+    for (std::size_t l = 0; l < got.size(); ++l) {
+      EXPECT_TRUE(same_bits(got[l].weight, (*first)[l].weight)) << to_string(p) << " array " << l;
+      EXPECT_EQ(std::memcmp(got[l].bias.data(), (*first)[l].bias.data(),
+                            sizeof(float) * static_cast<std::size_t>(got[l].bias.size())),
+                0)
+          << to_string(p) << " array " << l;
+    }
   }
 }
 
