@@ -35,20 +35,25 @@ endif()
 # per-file -march) and chosen at start-up from cpuid (src/nn/kernel_select.cpp;
 # DTEC_KERNELS=avx512|avx2|generic forces one), so DTEC_ARCH is what the rest
 # of the code is compiled for:
-#  - auto (the default): the highest x86-64 level the building CPU runs
-#    (x86-64-v4 = AVX-512, else x86-64-v3 = AVX2 + FMA). Fastest on the
-#    building machine's kind, but a binary built on an AVX-512 node dies with
-#    SIGILL on an AVX2 node (docs/cluster.md).
-#  - portable: x86-64-v3 for the rest, i.e. one binary for every AVX2 + FMA
-#    CPU that still runs the AVX-512 kernels where the CPU has them
-#    (docs/performance.md has its cost).
-#  - none: the x86-64 baseline for the rest (the kernels still dispatched).
+#  - portable (the default): x86-64-v3 (AVX2 + FMA), i.e. one binary for
+#    every AVX2 CPU, that still runs the AVX-512 kernels where the CPU has
+#    them. What a cluster needs: a binary built on an AVX-512 login node runs
+#    on AVX2 compute nodes (docs/cluster.md), and every AVX2 and AVX-512
+#    machine computes the same bits (the two kernel sets agree bitwise).
+#  - auto: the highest x86-64 level the building CPU runs (x86-64-v4 =
+#    AVX-512, else x86-64-v3). On an AVX-512 machine the rest of the code is
+#    then vectorised at 512 bits (docs/performance.md has what that buys),
+#    and the binary runs only on AVX-512 CPUs.
+#  - none: the x86-64 baseline for the rest (the kernels still dispatched):
+#    for CPUs without AVX2.
 #  - anything else: a -march value.
+# A binary started on a CPU that lacks what its DTEC_ARCH needs stops at load
+# time with exit code 2 and a message (src/util/cpu_guard.cpp), not SIGILL.
 # Results are deterministic for a seed within one build and kernel path; the
 # AVX-512 and AVX2 kernels give the same bits, but the rest of the code
 # (Eigen's vectorised element-wise passes and reductions) rounds differently
 # for different levels.
-set(DTEC_ARCH "auto" CACHE STRING "auto | portable | none | a -march value")
+set(DTEC_ARCH "portable" CACHE STRING "portable | auto | none | a -march value")
 if(DTEC_ARCH STREQUAL "portable")
   set(dtec_march "x86-64-v3")
 elseif(DTEC_ARCH STREQUAL "auto")
@@ -75,6 +80,12 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
 add_library(dtec_options INTERFACE)
 target_compile_options(dtec_options INTERFACE -Wall -Wextra -Wpedantic)
+# Eigen aligns its heap arrays to the widest vector the TU is compiled for:
+# 32 bytes in an x86-64-v3 build, where the AVX-512 kernels' 64-byte loads of
+# weights and Adam moments would then straddle two cache lines (Adam 33%
+# slower, the update 7%). Cache-line alignment in every build and TU (it is
+# part of Eigen's ABI, so it must be the same everywhere).
+target_compile_definitions(dtec_options INTERFACE EIGEN_MAX_ALIGN_BYTES=64)
 if(DTEC_WERROR)
   target_compile_options(dtec_options INTERFACE -Werror)
 endif()
@@ -144,6 +155,22 @@ add_custom_target(dtec_build_info
   VERBATIM)
 target_sources(dtec_util PRIVATE ${dtec_build_info_cpp})
 add_dependencies(dtec_util dtec_build_info)
+# The load-time CPU check (include/dtec/util/cpu_guard.hpp): compiled for the
+# x86-64 baseline so that it runs on any CPU and says what is missing, where
+# the rest of the build would die with SIGILL. --undefined takes its object
+# from the static library into every executable and the Python module.
+if(dtec_march)
+  set(dtec_guard_march "${dtec_march}")
+else()
+  set(dtec_guard_march "the compiler's default")
+endif()
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/util/cpu_guard.cpp PROPERTIES
+  COMPILE_DEFINITIONS "DTEC_BUILT_ARCH=\"${DTEC_ARCH}\";DTEC_BUILT_MARCH=\"${dtec_guard_march}\"")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/util/cpu_guard.cpp PROPERTIES
+    COMPILE_OPTIONS "-march=x86-64;-mtune=generic")
+endif()
+target_link_options(dtec_util INTERFACE "LINKER:--undefined=dtec_cpu_guard_linked")
 dtec_module(config   DEPS util EXTERNAL PkgConfig::TOMLPP)
 dtec_module(model    DEPS util config)
 dtec_module(gaze     DEPS util config)
