@@ -98,11 +98,14 @@ TEST_F(RunOutputs, TwoRunsStartedAtOnceOnOneOutExactlyOneRuns) {
     const fs::path out = dir_ / ("both-" + std::to_string(trial));
     const fs::path log1 = dir_ / "log1", log2 = dir_ / "log2";
     // Seeds 1 and 2 on one --out, started together by one shell.
-    const auto r = test::run_command(
-        "(" + run("fper-cddpg", out, 40, "-q --seed 1") + " >" + test::quoted(log1.string()) +
-        " 2>&1; echo a=$? >>" + test::quoted(log1.string()) + ") & (" +
-        run("fper-cddpg", out, 40, "-q --seed 2") + " >" + test::quoted(log2.string()) +
-        " 2>&1; echo b=$? >>" + test::quoted(log2.string()) + ") & wait");
+    // Appended, not "(" + std::string&&: GCC 12 at -O3 reports a false
+    // -Wrestrict overlap in the inlined insert of that operator+.
+    std::string both = "(";
+    both += run("fper-cddpg", out, 40, "-q --seed 1") + " >" + test::quoted(log1.string()) +
+            " 2>&1; echo a=$? >>" + test::quoted(log1.string()) + ") & (";
+    both += run("fper-cddpg", out, 40, "-q --seed 2") + " >" + test::quoted(log2.string()) +
+            " 2>&1; echo b=$? >>" + test::quoted(log2.string()) + ") & wait";
+    const auto r = test::run_command(both);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::string a = test::slurp(log1), b = test::slurp(log2);
     const bool a_ran = a.find("a=0\n") != std::string::npos;
