@@ -80,8 +80,6 @@ TEST_P(GazeReaderBad, NamesFileAndLine) {
   }
 }
 
-constexpr const char* kGood = "0,0,0,0.5,0.5,0,0.5,0.5\n";
-
 INSTANTIATE_TEST_SUITE_P(
     Cases, GazeReaderBad,
     ::testing::Values(

@@ -17,8 +17,6 @@
 namespace dtec::oracle {
 namespace {
 
-constexpr double kRelTol = 1e-9;
-
 void expect_valid(const model::SystemParams& p, const model::Allocation& a) {
   double sb = 0, sf = 0;
   for (int k = 0; k < a.users(); ++k) {
