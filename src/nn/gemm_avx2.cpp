@@ -22,6 +22,27 @@ namespace {
 using Index = KIndex;
 constexpr Index kLanes = 8;
 
+// The vector operations gemm_transpose.inc and update_kernels.inc are
+// written in.
+using Vec = __m256;
+using Mask = __m256i;
+[[gnu::always_inline]] inline Vec vset1(float x) { return _mm256_set1_ps(x); }
+[[gnu::always_inline]] inline Vec vload(const float* p) { return _mm256_loadu_ps(p); }
+[[gnu::always_inline]] inline void vstore(float* p, Vec x) { _mm256_storeu_ps(p, x); }
+[[gnu::always_inline]] inline Vec vload_tail(const float* p, Mask m) { return _mm256_maskload_ps(p, m); }
+[[gnu::always_inline]] inline void vstore_tail(float* p, Vec x, Mask m) { _mm256_maskstore_ps(p, m, x); }
+[[gnu::always_inline]] inline Vec vfmadd(Vec a, Vec b, Vec c) { return _mm256_fmadd_ps(a, b, c); }
+[[gnu::always_inline]] inline Vec vmul(Vec a, Vec b) { return _mm256_mul_ps(a, b); }
+[[gnu::always_inline]] inline Vec vadd(Vec a, Vec b) { return _mm256_add_ps(a, b); }
+[[gnu::always_inline]] inline Vec vsub(Vec a, Vec b) { return _mm256_sub_ps(a, b); }
+[[gnu::always_inline]] inline Vec vdiv(Vec a, Vec b) { return _mm256_div_ps(a, b); }
+[[gnu::always_inline]] inline Vec vsqrt(Vec a) { return _mm256_sqrt_ps(a); }
+/// x where y > 0, +0 where y ≤ 0 or NaN, as the AVX-512 kernels' zero-masked
+/// move.
+[[gnu::always_inline]] inline Vec vwhere_positive(Vec y, Vec x) {
+  return _mm256_and_ps(_mm256_cmp_ps(y, _mm256_setzero_ps(), _CMP_GT_OQ), x);
+}
+
 constexpr Index min_index(Index a, Index b) { return b < a ? b : a; }
 
 /// Lanes [0, rows) of the last vector of a panel (rows in 1..8), as the
@@ -163,7 +184,7 @@ void drive_transposed(PrefetchQueue& queue, Index m, Index n, Index k, const flo
 }
 
 /// Rows r[0..7] of an 8×8 block become its columns, in place.
-[[gnu::always_inline]] inline void transpose8(__m256 r[8]) {
+[[gnu::always_inline]] inline void transpose_block(__m256 r[8]) {
   __m256 t[8], u[8];
   for (int i = 0; i < 4; ++i) {
     t[2 * i] = _mm256_unpacklo_ps(r[2 * i], r[2 * i + 1]);
@@ -181,85 +202,13 @@ void drive_transposed(PrefetchQueue& queue, Index m, Index n, Index k, const flo
   }
 }
 
-/// What a transposition does with dst: store, add, or store where the ReLU
-/// output y (shaped like dst) is positive and zero elsewhere.
-enum class Out { kStore, kAdd, kReluMask };
-
-template <Out O>
-inline __m256 combine(const float* d, const float* y, __m256 x) {
-  if constexpr (O == Out::kAdd) return _mm256_add_ps(_mm256_loadu_ps(d), x);
-  if constexpr (O == Out::kReluMask) {
-    // +0 where y ≤ 0 or NaN, as the AVX-512 kernels' zero-masked move.
-    return _mm256_and_ps(_mm256_cmp_ps(_mm256_loadu_ps(y), _mm256_setzero_ps(), _CMP_GT_OQ), x);
-  }
-  return x;
-}
-
-template <Out O>
-inline float combine(float d, float y, float x) {
-  if constexpr (O == Out::kAdd) return d + x;
-  if constexpr (O == Out::kReluMask) return y > 0.0f ? x : 0.0f;
-  return x;
-}
-
-/// dst(j, i) = src(i, j), combined per O, for src rows×cols (lds); y(j, i)
-/// at y + j + i·ldy (only kReluMask reads it).
-template <Out O>
-void transpose(Index rows, Index cols, const float* src, Index lds, float* dst, Index ldd,
-               const float* y = nullptr, Index ldy = 0) {
-  Index j0 = 0;
-  for (; j0 + kLanes <= cols; j0 += kLanes) {
-    Index i0 = 0;
-    for (; i0 + kLanes <= rows; i0 += kLanes) {
-      __m256 r[8];
-      for (int j = 0; j < 8; ++j) r[j] = _mm256_loadu_ps(src + i0 + (j0 + j) * lds);
-      transpose8(r);
-      for (int i = 0; i < 8; ++i) {
-        float* d = dst + j0 + (i0 + i) * ldd;
-        // y exists only for kReluMask (no pointer arithmetic on a null y).
-        const float* yi = O == Out::kReluMask ? y + j0 + (i0 + i) * ldy : nullptr;
-        _mm256_storeu_ps(d, combine<O>(d, yi, r[i]));
-      }
-    }
-    for (; i0 < rows; ++i0) {
-      for (Index j = j0; j < j0 + kLanes; ++j) {
-        float& d = dst[j + i0 * ldd];
-        d = combine<O>(d, O == Out::kReluMask ? y[j + i0 * ldy] : 0.0f, src[i0 + j * lds]);
-      }
-    }
-  }
-  for (; j0 < cols; ++j0) {
-    for (Index i = 0; i < rows; ++i) {
-      float& d = dst[j0 + i * ldd];
-      d = combine<O>(d, O == Out::kReluMask ? y[j0 + i * ldy] : 0.0f, src[i + j0 * lds]);
-    }
-  }
-}
+#include "gemm_transpose.inc"
 
 Index round_to_lanes(Index n) { return (n + kLanes - 1) / kLanes * kLanes; }
 
 }  // namespace
 
 #include "gemm_entries.inc"
-
-namespace {
-
-// The vector operations update_kernels.inc is written in.
-using Vec = __m256;
-using Mask = __m256i;
-[[gnu::always_inline]] inline Vec vset1(float x) { return _mm256_set1_ps(x); }
-[[gnu::always_inline]] inline Vec vload(const float* p) { return _mm256_loadu_ps(p); }
-[[gnu::always_inline]] inline void vstore(float* p, Vec x) { _mm256_storeu_ps(p, x); }
-[[gnu::always_inline]] inline Vec vload_tail(const float* p, Mask m) { return _mm256_maskload_ps(p, m); }
-[[gnu::always_inline]] inline void vstore_tail(float* p, Vec x, Mask m) { _mm256_maskstore_ps(p, m, x); }
-[[gnu::always_inline]] inline Vec vfmadd(Vec a, Vec b, Vec c) { return _mm256_fmadd_ps(a, b, c); }
-[[gnu::always_inline]] inline Vec vmul(Vec a, Vec b) { return _mm256_mul_ps(a, b); }
-[[gnu::always_inline]] inline Vec vadd(Vec a, Vec b) { return _mm256_add_ps(a, b); }
-[[gnu::always_inline]] inline Vec vsub(Vec a, Vec b) { return _mm256_sub_ps(a, b); }
-[[gnu::always_inline]] inline Vec vdiv(Vec a, Vec b) { return _mm256_div_ps(a, b); }
-[[gnu::always_inline]] inline Vec vsqrt(Vec a) { return _mm256_sqrt_ps(a); }
-
-}  // namespace
 
 #include "update_kernels.inc"
 
