@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <stdexcept>
 #include <string>
 
+#include "dtec/util/cpu_guard.hpp"
 #include "gemm_kernels.hpp"
 
 namespace dtec::nn {
@@ -31,30 +33,19 @@ constexpr bool kHaveAvx2 = true;
 constexpr bool kHaveAvx2 = false;
 #endif
 
-/// cpuid through libgcc's / compiler-rt's feature table, which also checks
-/// that the OS saves the ymm / zmm registers (XCR0). The x86-64-v3 level's
-/// AVX2, FMA, BMI1/2 (its F16C, LZCNT, MOVBE come with every such CPU);
-/// x86-64-v4's AVX-512 F, BW, CD, DQ, VL (the -march of the kernels' TUs).
-bool cpu_has_v3() {
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
-         __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2");
-#else
-  return false;
-#endif
-}
+/// From cpuid (util::cpu_features, the load-time check's probe: libgcc's /
+/// compiler-rt's feature table, which also checks that the OS saves the
+/// ymm / zmm registers). The x86-64-v3 level's AVX2, FMA, BMI1/2 (its F16C,
+/// LZCNT, MOVBE come with every such CPU); x86-64-v4's AVX-512 F, BW, CD, DQ,
+/// VL (the -march of the kernels' TUs).
+bool cpu_has(std::uint32_t features) { return (util::cpu_features() & features) == features; }
 
-bool cpu_has_v4() {
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-  __builtin_cpu_init();
-  return cpu_has_v3() && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-         __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
-         __builtin_cpu_supports("avx512vl");
-#else
-  return false;
-#endif
-}
+constexpr std::uint32_t kV3 = util::kAvx2 | util::kFma | util::kBmi | util::kBmi2;
+constexpr std::uint32_t kV4 =
+    kV3 | util::kAvx512f | util::kAvx512bw | util::kAvx512cd | util::kAvx512dq | util::kAvx512vl;
+
+bool cpu_has_v3() { return cpu_has(kV3); }
+bool cpu_has_v4() { return cpu_has(kV4); }
 
 constexpr int kUnset = -1;
 std::atomic<int> g_path{kUnset};
