@@ -303,38 +303,39 @@ double DdpgAgent::critic_step(nn::Mlp& critic, nn::Mlp& target, nn::Adam& opt, f
   return loss;
 }
 
-std::string DdpgAgent::diagnose(const std::string& seen_as) const {
+const char* DdpgAgent::non_finite_origin() const {
   // In the order an update computes them, so the first one found is the
   // origin: a critic gradient, the critic's Adam step (its second moment
   // can overflow float for a huge but finite gradient), then the actor's.
-  const char* origin = nullptr;
-  if (!nn::all_finite(buf_.critic_grads)) {
-    origin = "a critic gradient";
-  } else if (!nn::all_finite(critic_opt_)) {
-    origin = "a critic Adam moment";
-  } else if (!nn::all_finite(critic_)) {
-    origin = "a critic weight";
-  } else if (!nn::all_finite(buf_.actor_grads)) {
-    origin = "an actor gradient";
-  } else if (!nn::all_finite(actor_opt_)) {
-    origin = "an actor Adam moment";
-  } else if (!nn::all_finite(actor_)) {
-    origin = "an actor weight";
-  } else if (!nn::all_finite(target_actor_) || !nn::all_finite(target_critic_)) {
-    origin = "a target-network weight";
-  } else if (critic2_ && (!nn::all_finite(critic2_->net) || !nn::all_finite(critic2_->opt) ||
-                          !nn::all_finite(critic2_->target))) {
-    origin = "a second-critic weight or moment";
-  } else if (!std::isfinite(replay_.max_priority())) {
-    origin = "a replay priority";
+  if (!nn::all_finite(buf_.critic_grads)) return "a critic gradient";
+  if (!nn::all_finite(critic_opt_)) return "a critic Adam moment";
+  if (!nn::all_finite(critic_)) return "a critic weight";
+  if (!nn::all_finite(buf_.actor_grads)) return "an actor gradient";
+  if (!nn::all_finite(actor_opt_)) return "an actor Adam moment";
+  if (!nn::all_finite(actor_)) return "an actor weight";
+  if (!nn::all_finite(target_actor_) || !nn::all_finite(target_critic_)) {
+    return "a target-network weight";
   }
+  if (critic2_ && (!nn::all_finite(critic2_->net) || !nn::all_finite(critic2_->opt) ||
+                   !nn::all_finite(critic2_->target))) {
+    return "a second-critic weight or moment";
+  }
+  if (!std::isfinite(replay_.max_priority())) return "a replay priority";
+  return nullptr;
+}
+
+std::string DdpgAgent::diagnose(const std::string& seen_as) const {
+  const char* origin = non_finite_origin();
   if (!origin) return seen_as + " is not finite";
   return std::string(origin) + " is not finite (seen as " + seen_as + ")";
 }
 
 void DdpgAgent::check_finite() const {
-  const std::string what = diagnose("the check after update " + std::to_string(updates_));
-  if (what.find(" (seen as ") != std::string::npos) throw DivergenceError(what);
+  // The message is built only on failure: the check runs every round and
+  // allocates nothing when all is finite.
+  if (non_finite_origin()) {
+    throw DivergenceError(diagnose("the check after update " + std::to_string(updates_)));
+  }
 }
 
 template <class A, class Self>

@@ -128,6 +128,9 @@ private:
   /// 7") is not finite: the first non-finite gradient, moment, weight or
   /// priority, which is where the divergence began.
   std::string diagnose(const std::string& seen_as) const;
+  /// The first non-finite gradient, moment, weight or priority in update
+  /// order (nullptr: all finite). Allocates nothing.
+  const char* non_finite_origin() const;
 
   /// TD3's second critic with its target and optimiser.
   struct SecondCritic {
