@@ -225,6 +225,10 @@ void validate(const Config& c) {
   for (const auto& [name, profile] : {std::pair{"paper", &c.agent.paper}, std::pair{"tuned", &c.agent.tuned}}) {
     const auto& r = profile->learner.guided_miss_risk_range;
     check(r[0] <= r[1], c, fmt::format("agent.{}.guided_miss_risk_range: expected lo <= hi", name));
+    // A state-only baseline keeps the greedy action only when the critic
+    // learns the one-slot reward; with γ > 0 it would reweight future slots.
+    check(profile->learner.reward_baseline == RewardBaseline::kNone || profile->ddpg.gamma == 0.0, c,
+          fmt::format("agent.{}.reward_baseline = \"dt_opt\" needs agent.{}.gamma = 0", name, name));
   }
   check(c.gaze.source != GazeSource::kDataset || !c.gaze.dataset_dir.empty(), c,
         "gaze.dataset_dir: required when gaze.source = \"dataset\"");

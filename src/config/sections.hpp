@@ -14,6 +14,7 @@ inline const Choices kHorizonChoices{"run", "window", "round"};
 inline const Choices kNoiseChoices{"total", "psd"};
 inline const Choices kGazeSourceChoices{"synthetic", "dataset", "cache"};
 inline const Choices kRewardSourceChoices{"twin", "physical", "twin_expected"};
+inline const Choices kRewardBaselineChoices{"none", "dt_opt"};
 inline const Choices kActionSpaceChoices{"direct", "guided", "residual"};
 inline const Choices kNeighbourhoodChoices{"chebyshev", "manhattan"};
 inline const Choices kAttentionPredictionChoices{"perfect", "lag"};
@@ -195,6 +196,9 @@ void describe_agent_profile(V& v, S& c) {
           Range{1, 1e7});
   v.field("reward_source", l.reward_source,
           "twin (Algorithm 1) | physical | twin_expected: the reward the critic learns from", kRewardSourceChoices);
+  v.field("reward_baseline", l.reward_baseline,
+          "none | dt_opt: subtract the twin's expected reward of dt-opt's plan (needs gamma = 0)",
+          kRewardBaselineChoices);
   v.field("action_space", l.action_space,
           "direct (the paper's 4K values) | guided (per-user miss risks) | residual (dt-opt + correction)",
           kActionSpaceChoices);

@@ -32,6 +32,10 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
           ActionMapping::dim_for(agent.learner.action_space, config.system.users))),
       twin_expected_(params_),
       twin_view_(config.system.users),
+      baseline_planner_(oracle::make_twin_planner(config)),
+      baseline_risks_(static_cast<std::size_t>(config.system.users),
+                      config.baseline.dt_opt_miss_risk),
+      baseline_allocation_(config.system.users),
       executed_allocation_(config.system.users),
       mapping_(config, agent.learner),
       agent_(ActionMapping::adapt(agent), replay_of(info), state_dim, mapping_.dim(), seed),
@@ -59,13 +63,23 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
   greedy_reward_ = greedy_evaluator_.reward(truth_, greedy_allocation_, &env.physical_fairness());
   agent_.explore(state_, action_);
   mapping_.map(env, action_, executed_allocation_);
-  double expected = 0;
+  const bool baseline = learner_.reward_baseline == RewardBaseline::kDtOpt;
+  double expected = 0, baseline_reward = 0;
+  if (learner_.reward_source == RewardSource::kTwinExpected || baseline) {
+    env.twin().conditions(env.slot(), twin_view_);
+  }
   if (learner_.reward_source == RewardSource::kTwinExpected) {
     // The twin's reward integrated over the fading (oracle::ExpectedReward)
     // on the twin's view before the slot: smooth in the action, and it
     // still prices the risk of a miss.
-    env.twin().conditions(env.slot(), twin_view_);
     expected = twin_expected_.evaluate(twin_view_, executed_allocation_, &env.twin_fairness());
+  }
+  if (baseline) {
+    // The same expected reward of dt-opt's plan for this view: it depends on
+    // the state, not on the action, so it leaves the critic only the part
+    // of the reward that the action decides.
+    baseline_planner_.solve_at(twin_view_, baseline_risks_, baseline_allocation_);
+    baseline_reward = twin_expected_.evaluate(twin_view_, baseline_allocation_, &env.twin_fairness());
   }
   const env::StepResult r = env.step_allocation(executed_allocation_);
   // Rounds end by truncation: never a terminal state, always bootstrap.
@@ -75,6 +89,7 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
     case RewardSource::kPhysical: reward = r.info->physical_reward; break;
     case RewardSource::kTwinExpected: reward = expected; break;
   }
+  reward -= baseline_reward;
   agent_.store(state_, action_, reward, r.state, r.terminated);
   for (int i = 0; i < learner_.gradient_steps; ++i) {
     const agent::UpdateStats u = agent_.update();

@@ -164,5 +164,40 @@ TEST(RoundAccumulator, SimulationRoundsAllocateNothingAfterTheFirst) {
   EXPECT_GE(test::g_allocations.load(), 2);
 }
 
+TEST(RoundAccumulator, LearnerRoundsAllocateNothingAfterTheFirst) {
+  // The default learner (guided, twin_expected) with the dt-opt reward
+  // baseline: act, explore, plan, both expected rewards, store and update.
+  Config c = small_config();
+  AgentConfig& a = c.agent.tuned;
+  a.learner.reward_baseline = RewardBaseline::kDtOpt;
+  a.ddpg.hidden_units = 16;
+  a.ddpg.batch_size = 8;
+  a.ddpg.learning_starts = 10;
+  env::DtecEnv env(c, make_attention_trace(c, 4 * c.system.slots_per_round, 2));
+  env.reset(2);
+  policy::PolicyOptions po;
+  po.profile = "tuned";
+  po.seed = 2;
+  po.state_dim = env.state_dim();
+  po.action_dim = env.action_dim();
+  auto policy = make_policy("fper-cddpg", c, po);
+  RunOptions o;
+  o.algorithm = "fper-cddpg";
+  o.profile = "tuned";
+  o.rounds = 4;
+  o.seed = 2;
+  RunResult result;
+  run_rounds(c, o, *policy, env, result, [](int round) {
+    if (round == 0) {
+      test::g_allocations = 0;
+      test::g_count_allocations = true;
+    }
+  });
+  test::g_count_allocations = false;
+  EXPECT_EQ(test::g_allocations.load(), 0);
+  ASSERT_EQ(result.rounds.size(), 4u);
+  EXPECT_GT(result.rounds.back().updates, 0u);
+}
+
 }  // namespace
 }  // namespace dtec::experiment

@@ -8,6 +8,7 @@
 
 #include "../support/trace_fixture.hpp"
 #include "dtec/experiment/attention_trace.hpp"
+#include "dtec/experiment/learner.hpp"
 #include "dtec/experiment/output_dir.hpp"
 #include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/summary.hpp"
@@ -152,6 +153,65 @@ TEST(Simulation, GuidedAndResidualLearnersActThroughTheSolver) {
     EXPECT_GT(r.rounds[1].reward, direct.rounds[1].reward + 5.0) << "action space " << to_string(space);
     EXPECT_GT(r.rounds[1].delivery_rate, 0.9) << "action space " << to_string(space);
   }
+}
+
+/// The rewards a guided FPER-CDDPG learner stored over `rounds` rounds of 20
+/// slots, with an actor that outputs 0 (dt-opt's planned risk) and never
+/// updates, so that runs of one seed take the same actions.
+std::vector<float> stored_rewards(Config c, RewardBaseline baseline, double noise_std) {
+  AgentConfig& a = c.agent.tuned;
+  a.learner.reward_source = RewardSource::kTwinExpected;
+  a.learner.action_space = ActionSpace::kGuided;
+  a.learner.reward_baseline = baseline;
+  a.ddpg.gamma = 0;
+  a.ddpg.reward_offset = 0;
+  a.ddpg.reward_scale = 1;
+  a.ddpg.hidden_units = 16;
+  a.ddpg.actor_final_layer_bound = 0;  // μ(s) = 0
+  a.ddpg.uniform_warmup = false;
+  a.ddpg.learning_starts = 1000000;    // never updates
+  a.ddpg.noise_std_start = a.ddpg.noise_std_end = noise_std;
+  c.system.slots_per_round = 20;
+  const int rounds = 2;
+  auto trace = make_attention_trace(c, rounds * c.system.slots_per_round, 1);
+  env::DtecEnv env(c, trace);
+  policy::PolicyOptions po;
+  po.profile = "tuned";
+  po.seed = 1;
+  po.state_dim = env.state_dim();
+  po.action_dim = env.action_dim();
+  auto policy = make_policy("fper-cddpg", c, po);
+  RunOptions o;
+  o.algorithm = "fper-cddpg";
+  o.profile = "tuned";
+  o.rounds = rounds;
+  o.seed = 1;
+  simulate(c, o, *policy, env);
+  const auto& store = dynamic_cast<const LearnerPolicy&>(*policy).agent().replay().store();
+  std::vector<float> rewards;
+  for (std::size_t i = 0; i < store.size(); ++i) rewards.push_back(store.reward(i));
+  return rewards;
+}
+
+// reward_baseline = dt_opt subtracts dt-opt's expected reward on the slot's
+// twin view: an actor that plays dt-opt's risk stores 0 (to the rounding of
+// the risk's log scale), and on one seed's exploring actions the baseline
+// is the same per slot whatever the actions earn.
+TEST(Simulation, DtOptBaselineIsTheExpectedRewardOfDtOptsPlan) {
+  const Config c = default_config();
+  for (const float r : stored_rewards(c, RewardBaseline::kDtOpt, 0.0)) EXPECT_NEAR(r, 0.0, 1e-4);
+  const std::vector<float> raw = stored_rewards(c, RewardBaseline::kNone, 0.3);
+  const std::vector<float> relative = stored_rewards(c, RewardBaseline::kDtOpt, 0.3);
+  ASSERT_EQ(raw.size(), 40u);
+  ASSERT_EQ(relative.size(), raw.size());
+  int moved = 0;
+  for (std::size_t t = 0; t < raw.size(); ++t) {
+    const double baseline = raw[t] - relative[t];
+    EXPECT_GT(baseline, 20.0) << "slot " << t;  // a reward's size, not a correction's
+    EXPECT_LT(baseline, 80.0) << "slot " << t;
+    moved += std::abs(relative[t]) > 1e-3;
+  }
+  EXPECT_GT(moved, 30) << "exploring actions should earn other than dt-opt's plan";
 }
 
 TEST(Simulation, OutputsAreWrittenAndAFinishedRunIsNotOverwritten) {

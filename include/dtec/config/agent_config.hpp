@@ -63,6 +63,15 @@ struct ReplayBufferConfig {
 /// (docs/learning.md, "Reward source").
 enum class RewardSource { kTwin, kPhysical, kTwinExpected };
 
+/// What the learner subtracts from each reward before the critic sees it
+/// (docs/learning.md, "Reward baseline").
+/// - kNone: nothing (the paper).
+/// - kDtOpt: the twin's expected reward (oracle::ExpectedReward) of dt-opt's
+///   planned allocation on the same twin view: a function of the slot's
+///   state only, so with γ = 0 it moves no argmax, and it removes from the
+///   critic's targets the part of the reward that no action changes.
+enum class RewardBaseline { kNone, kDtOpt };
+
 /// What the actor's output means (docs/learning.md, "Action spaces").
 /// - kDirect: the paper's 4K values, resolutions and share weights.
 /// - kGuided: one miss risk per user; the DT controller's solver turns the
@@ -74,6 +83,7 @@ enum class ActionSpace { kDirect, kGuided, kResidual };
 /// How a learner drives its agent through a run.
 struct LearnerConfig {
   RewardSource reward_source = RewardSource::kTwin;
+  RewardBaseline reward_baseline = RewardBaseline::kNone;
   ActionSpace action_space = ActionSpace::kDirect;
   /// kGuided: the actor's [−1, 1] maps log-linearly onto these miss risks.
   std::array<double, 2> guided_miss_risk_range = {1e-4, 0.09};

@@ -17,6 +17,7 @@
 #include "dtec/model/system.hpp"
 #include "dtec/oracle/expected_reward.hpp"
 #include "dtec/oracle/oracle.hpp"
+#include "dtec/oracle/risk_planner.hpp"
 #include "dtec/policy/policy.hpp"
 #include "dtec/policy/policy_info.hpp"
 
@@ -74,8 +75,11 @@ private:
   model::Allocation greedy_allocation_;
   std::vector<float> greedy_action_;
   std::optional<double> greedy_reward_;
-  oracle::ExpectedReward twin_expected_;  ///< reward_source = twin_expected
+  oracle::ExpectedReward twin_expected_;  ///< reward_source = twin_expected, reward_baseline
   model::SlotConditions twin_view_;
+  oracle::RiskPlanner baseline_planner_;  ///< reward_baseline = dt_opt: dt-opt's solver
+  std::vector<double> baseline_risks_;    ///< dt-opt's planned risk, per user
+  model::Allocation baseline_allocation_;
   model::Allocation executed_allocation_;
   ActionMapping mapping_;
   agent::DdpgAgent agent_;
