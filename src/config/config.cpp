@@ -54,8 +54,10 @@ Config default_config() {
   d.actor_learning_rate = 1e-4;
   d.critic_learning_rate = 1e-3;
   d.gamma = 0.0;
-  d.reward_offset = 50.0;
-  d.reward_scale = 0.1;
+  // The critic learns the reward relative to dt-opt's plan on the same twin
+  // view (reward_baseline below): O(1) without an offset or a scale.
+  d.reward_offset = 0.0;
+  d.reward_scale = 1.0;
   d.noise_std_start = 0.1;
   d.noise_std_end = 0.02;
   d.noise_decay_slots = 20000;
@@ -63,6 +65,7 @@ Config default_config() {
   // the critic learns the twin's expected reward (docs/learning.md).
   c.agent.tuned.learner.action_space = ActionSpace::kGuided;
   c.agent.tuned.learner.reward_source = RewardSource::kTwinExpected;
+  c.agent.tuned.learner.reward_baseline = RewardBaseline::kDtOpt;
   return c;
 }
 
