@@ -22,7 +22,7 @@ set rmargin at screen 0.313780261
 set bmargin at screen 0.368663594
 set tmargin at screen 0.769585253
 set xrange [1:60]
-set yrange [52.0439031:56.7294167]
+set yrange [52.0422171:56.8997085]
 set xtics 10
 set ytics 2
 set xlabel 'DT-update round'
@@ -35,7 +35,7 @@ set rmargin at screen 0.647113594
 set bmargin at screen 0.368663594
 set tmargin at screen 0.769585253
 set xrange [1:60]
-set yrange [52.0439031:56.7294167]
+set yrange [52.0422171:56.8997085]
 set xtics 10
 set ytics 2
 set xlabel 'DT-update round'
@@ -48,7 +48,7 @@ set rmargin at screen 0.980446927
 set bmargin at screen 0.368663594
 set tmargin at screen 0.769585253
 set xrange [1:60]
-set yrange [52.0439031:56.7294167]
+set yrange [52.0422171:56.8997085]
 set xtics 10
 set ytics 2
 set xlabel 'DT-update round'
@@ -127,7 +127,7 @@ set rmargin at screen 0.313780261
 set bmargin at screen 0.368663594
 set tmargin at screen 0.769585253
 set xrange [1:60]
-set yrange [52.0439031:56.7294167]
+set yrange [52.0422171:56.8997085]
 set xtics 10
 set ytics 2
 set xlabel 'DT-update round'
@@ -140,7 +140,7 @@ set rmargin at screen 0.647113594
 set bmargin at screen 0.368663594
 set tmargin at screen 0.769585253
 set xrange [1:60]
-set yrange [52.0439031:56.7294167]
+set yrange [52.0422171:56.8997085]
 set xtics 10
 set ytics 2
 set xlabel 'DT-update round'
@@ -153,7 +153,7 @@ set rmargin at screen 0.980446927
 set bmargin at screen 0.368663594
 set tmargin at screen 0.769585253
 set xrange [1:60]
-set yrange [52.0439031:56.7294167]
+set yrange [52.0422171:56.8997085]
 set xtics 10
 set ytics 2
 set xlabel 'DT-update round'
@@ -232,7 +232,7 @@ set rmargin at screen 0.313780261
 set bmargin at screen 0.368663594
 set tmargin at screen 0.769585253
 set xrange [1:60]
-set yrange [52.0439031:56.7294167]
+set yrange [52.0422171:56.8997085]
 set xtics 10
 set ytics 2
 set xlabel 'DT-update round'
@@ -245,7 +245,7 @@ set rmargin at screen 0.647113594
 set bmargin at screen 0.368663594
 set tmargin at screen 0.769585253
 set xrange [1:60]
-set yrange [52.0439031:56.7294167]
+set yrange [52.0422171:56.8997085]
 set xtics 10
 set ytics 2
 set xlabel 'DT-update round'
@@ -258,7 +258,7 @@ set rmargin at screen 0.980446927
 set bmargin at screen 0.368663594
 set tmargin at screen 0.769585253
 set xrange [1:60]
-set yrange [52.0439031:56.7294167]
+set yrange [52.0422171:56.8997085]
 set xtics 10
 set ytics 2
 set xlabel 'DT-update round'
@@ -337,7 +337,7 @@ set rmargin at screen 0.96
 set bmargin at screen 0.745631068
 set tmargin at screen 0.875728155
 set xrange [1:60]
-set yrange [52.0439031:56.7294167]
+set yrange [52.0422171:56.8997085]
 set xtics 10
 set ytics 2
 unset xlabel
@@ -350,7 +350,7 @@ set rmargin at screen 0.96
 set bmargin at screen 0.436893204
 set tmargin at screen 0.566990291
 set xrange [1:60]
-set yrange [52.0439031:56.7294167]
+set yrange [52.0422171:56.8997085]
 set xtics 10
 set ytics 2
 unset xlabel
@@ -363,7 +363,7 @@ set rmargin at screen 0.96
 set bmargin at screen 0.12815534
 set tmargin at screen 0.258252427
 set xrange [1:60]
-set yrange [52.0439031:56.7294167]
+set yrange [52.0422171:56.8997085]
 set xtics 10
 set ytics 2
 set xlabel 'DT-update round'

@@ -64,7 +64,7 @@ unset mxtics
 unset logscale x
 set xrange [9:21]
 set logscale y
-set yrange [91.1568223:236262.008]
+set yrange [91.1568223:222375.226]
 set ytics ("100" 100, "1000" 1000, "10^{4}" 10000, "10^{5}" 100000)
 set mytics default
 plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig9-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig9-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig9-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig9-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
@@ -200,7 +200,7 @@ unset mxtics
 unset logscale x
 set xrange [9:21]
 set logscale y
-set yrange [91.1568223:236262.008]
+set yrange [91.1568223:222375.226]
 set ytics ("100" 100, "1000" 1000, "10^{4}" 10000, "10^{5}" 100000)
 set mytics default
 plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig9-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig9-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig9-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig9-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
@@ -336,7 +336,7 @@ unset mxtics
 unset logscale x
 set xrange [9:21]
 set logscale y
-set yrange [91.1568223:236262.008]
+set yrange [91.1568223:222375.226]
 set ytics ("100" 100, "1000" 1000, "10^{4}" 10000, "10^{5}" 100000)
 set mytics default
 plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig9-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig9-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig9-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig9-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
@@ -472,7 +472,7 @@ unset mxtics
 unset logscale x
 set xrange [9:21]
 set logscale y
-set yrange [91.1568223:236262.008]
+set yrange [91.1568223:222375.226]
 set ytics ("100" 100, "1000" 1000, "10^{4}" 10000, "10^{5}" 100000)
 set mytics default
 plot 150 with lines dt 2 lw 0.6 lc rgb '#808080' notitle, 'fig9-3.dat' index 0 using 1:2:3:4 with yerrorlines lw 1 dt 1 pt 7 lc rgb '#D55E00' notitle, 'fig9-3.dat' index 1 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#E69F00' notitle, 'fig9-3.dat' index 2 using 1:2:3:4 with yerrorlines lw 1 dt 2 pt 7 lc rgb '#56B4E9' notitle, 'fig9-3.dat' index 3 using 1:2:3:4 with yerrorlines lw 1 dt 4 pt 7 lc rgb '#6A3D9A' notitle
