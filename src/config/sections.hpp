@@ -13,7 +13,7 @@ namespace dtec::config_detail {
 inline const Choices kHorizonChoices{"run", "window", "round"};
 inline const Choices kNoiseChoices{"total", "psd"};
 inline const Choices kGazeSourceChoices{"synthetic", "dataset", "cache"};
-inline const Choices kRewardSourceChoices{"twin", "physical", "twin_expected"};
+inline const Choices kRewardSourceChoices{"twin", "physical", "twin_expected", "twin_hindsight"};
 inline const Choices kRewardBaselineChoices{"none", "dt_opt"};
 inline const Choices kActionSpaceChoices{"direct", "guided", "residual"};
 inline const Choices kNeighbourhoodChoices{"chebyshev", "manhattan"};
@@ -195,7 +195,8 @@ void describe_agent_profile(V& v, S& c) {
   v.field("offline_rounds", l.offline_rounds, "offline DDPG: rounds of twin data it trains on",
           Range{1, 1e7});
   v.field("reward_source", l.reward_source,
-          "twin (Algorithm 1) | physical | twin_expected: the reward the critic learns from", kRewardSourceChoices);
+          "twin (Algorithm 1) | physical | twin_expected | twin_hindsight: the reward the critic learns from",
+          kRewardSourceChoices);
   v.field("reward_baseline", l.reward_baseline,
           "none | dt_opt: subtract the twin's expected reward of dt-opt's plan (needs gamma = 0)",
           kRewardBaselineChoices);

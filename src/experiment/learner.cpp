@@ -40,7 +40,24 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
       mapping_(config, agent.learner),
       agent_(ActionMapping::adapt(agent), replay_of(info), state_dim, mapping_.dim(), seed),
       state_(static_cast<std::size_t>(state_dim)),
-      action_(greedy_action_.size()) {}
+      action_(greedy_action_.size()) {
+  if (learner_.reward_source == RewardSource::kTwinHindsight) {
+    pending_.reserve(static_cast<std::size_t>(config.system.slots_per_round));
+    for (int i = 0; i < config.system.slots_per_round; ++i) {
+      pending_.emplace_back(state_dim, mapping_.dim(), config);
+    }
+  }
+}
+
+LearnerPolicy::PendingSlot::PendingSlot(int state_dim, int action_dim, const Config& config)
+    : state(static_cast<std::size_t>(state_dim)),
+      action(static_cast<std::size_t>(action_dim)),
+      next_state(static_cast<std::size_t>(state_dim)),
+      view(config.system.users),
+      executed(config.system.users),
+      baseline(config.system.users),
+      fairness(config.system.users, config.system.hfqoe_horizon,
+               config.system.hfqoe_window_slots) {}
 
 void LearnerPolicy::decide(const env::DtecEnv& env, model::Allocation& out) {
   const auto obs = env.observation();
@@ -64,6 +81,28 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
   agent_.explore(state_, action_);
   mapping_.map(env, action_, executed_allocation_);
   const bool baseline = learner_.reward_baseline == RewardBaseline::kDtOpt;
+  if (learner_.reward_source == RewardSource::kTwinHindsight) {
+    // Held until the round's feedback has updated the twin's bias estimates
+    // (store_pending, at the round's end): what the slot decided on, and
+    // where it led.
+    if (pending_count_ == pending_.size()) {
+      throw std::logic_error("LearnerPolicy: a round's transitions were not stored before the next");
+    }
+    PendingSlot& p = pending_[pending_count_];
+    env.twin().conditions(env.slot(), p.view);
+    p.executed = executed_allocation_;  // same sizes: copies, allocates nothing
+    p.fairness = env.twin_fairness();
+    if (baseline) baseline_planner_.solve_at(p.view, baseline_risks_, p.baseline);
+    const env::StepResult r = env.step_allocation(executed_allocation_);
+    std::copy(state_.begin(), state_.end(), p.state.begin());
+    std::copy(action_.begin(), action_.end(), p.action.begin());
+    std::copy(r.state.begin(), r.state.end(), p.next_state.begin());
+    p.terminated = r.terminated;
+    ++pending_count_;
+    env_ = &env;
+    train();
+    return r;
+  }
   double expected = 0, baseline_reward = 0;
   if (learner_.reward_source == RewardSource::kTwinExpected || baseline) {
     env.twin().conditions(env.slot(), twin_view_);
@@ -88,9 +127,15 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
     case RewardSource::kTwin: break;
     case RewardSource::kPhysical: reward = r.info->physical_reward; break;
     case RewardSource::kTwinExpected: reward = expected; break;
+    case RewardSource::kTwinHindsight: break;  // handled above
   }
   reward -= baseline_reward;
   agent_.store(state_, action_, reward, r.state, r.terminated);
+  train();
+  return r;
+}
+
+void LearnerPolicy::train() {
   for (int i = 0; i < learner_.gradient_steps; ++i) {
     const agent::UpdateStats u = agent_.update();
     if (u.updated) {
@@ -100,7 +145,25 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
       ++stats_.updates;
     }
   }
-  return r;
+}
+
+void LearnerPolicy::store_pending(const env::DtecEnv& env) {
+  // Hindsight: the round's feedback has updated the twin's bias estimates
+  // (DigitalTwin::begin_round); each slot's expected reward is priced on
+  // them, with the tiles and hfQoE horizon it was decided on. The baseline
+  // is dt-opt's plan of that slot, priced the same way.
+  const bool baseline = learner_.reward_baseline == RewardBaseline::kDtOpt;
+  for (std::size_t i = 0; i < pending_count_; ++i) {
+    PendingSlot& p = pending_[i];
+    for (int k = 0; k < p.view.users(); ++k) {
+      p.view.rate_bias[static_cast<std::size_t>(k)] = env.twin().rate_bias_estimate(k);
+      p.view.cpu_bias[static_cast<std::size_t>(k)] = env.twin().cpu_bias_estimate(k);
+    }
+    double reward = twin_expected_.evaluate(p.view, p.executed, &p.fairness);
+    if (baseline) reward -= twin_expected_.evaluate(p.view, p.baseline, &p.fairness);
+    agent_.store(p.state, p.action, reward, p.next_state, p.terminated);
+  }
+  pending_count_ = 0;
 }
 
 env::StepResult LearnerPolicy::step(env::DtecEnv& env) {
@@ -127,7 +190,12 @@ void LearnerPolicy::prepare(const Config& config,
   offline.reset(seed);
   long long t = 0;
   try {
-    for (; t < slots; ++t) learn_step(offline);
+    for (; t < slots; ++t) {
+      learn_step(offline);
+      if (pending_count_ == pending_.size() && !pending_.empty()) store_pending(offline);
+    }
+    pending_count_ = 0;  // a last partial round of twin data is not learnt from
+    env_ = nullptr;
     agent_.check_finite();
   } catch (const agent::DivergenceError& e) {
     throw RunFailure(fmt::format("offline training diverged in round {} of its {}: {}",
@@ -156,6 +224,7 @@ void LearnerPolicy::load(std::istream& in) {
 }
 
 policy::RoundStats LearnerPolicy::on_round_end() {
+  if (pending_count_ > 0) store_pending(*env_);
   agent_.check_finite();
   policy::RoundStats s = stats_;
   if (s.updates > 0) {

@@ -111,7 +111,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"[agent.paper]\ntrain_freq = 2\n",
                 "bad.toml:2: agent.paper.train_freq was renamed: write agent.paper.gradient_steps"},
         BadCase{"[agent.tuned]\nreward_source = \"both\"\n",
-                "agent.tuned.reward_source: expected one of \"twin\", \"physical\", \"twin_expected\", got \"both\""},
+                "agent.tuned.reward_source: expected one of \"twin\", \"physical\", \"twin_expected\", "
+                "\"twin_hindsight\", got \"both\""},
         BadCase{"[agent.tuned]\nreward_baseline = \"mean\"\n",
                 "agent.tuned.reward_baseline: expected one of \"none\", \"dt_opt\", got \"mean\""},
         BadCase{"[agent.paper]\nreward_baseline = \"dt_opt\"\n",

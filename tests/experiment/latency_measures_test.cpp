@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../support/allocation_counter.hpp"
+#include "../support/learner_fixture.hpp"
 #include "dtec/experiment/attention_trace.hpp"
 #include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/round_accumulator.hpp"
@@ -165,38 +166,37 @@ TEST(RoundAccumulator, SimulationRoundsAllocateNothingAfterTheFirst) {
 }
 
 TEST(RoundAccumulator, LearnerRoundsAllocateNothingAfterTheFirst) {
-  // The default learner (guided, twin_expected) with the dt-opt reward
-  // baseline: act, explore, plan, both expected rewards, store and update.
-  Config c = small_config();
-  AgentConfig& a = c.agent.tuned;
-  a.learner.reward_baseline = RewardBaseline::kDtOpt;
-  a.ddpg.hidden_units = 16;
-  a.ddpg.batch_size = 8;
-  a.ddpg.learning_starts = 10;
-  env::DtecEnv env(c, make_attention_trace(c, 4 * c.system.slots_per_round, 2));
-  env.reset(2);
-  policy::PolicyOptions po;
-  po.profile = "tuned";
-  po.seed = 2;
-  po.state_dim = env.state_dim();
-  po.action_dim = env.action_dim();
-  auto policy = make_policy("fper-cddpg", c, po);
-  RunOptions o;
-  o.algorithm = "fper-cddpg";
-  o.profile = "tuned";
-  o.rounds = 4;
-  o.seed = 2;
-  RunResult result;
-  run_rounds(c, o, *policy, env, result, [](int round) {
-    if (round == 0) {
-      test::g_allocations = 0;
-      test::g_count_allocations = true;
-    }
-  });
-  test::g_count_allocations = false;
-  EXPECT_EQ(test::g_allocations.load(), 0);
-  ASSERT_EQ(result.rounds.size(), 4u);
-  EXPECT_GT(result.rounds.back().updates, 0u);
+  // The default learner (guided, twin_expected, the dt-opt reward baseline)
+  // and its hindsight variant: act, explore, plan, the expected rewards,
+  // store (at once, or at the round's end) and update. Counted after the
+  // round of the first update: hindsight stores its first transitions at
+  // the end of round 1, so its updates (and their first-use buffers) begin
+  // in round 2.
+  for (const RewardSource source : {RewardSource::kTwinExpected, RewardSource::kTwinHindsight}) {
+    Config c = small_config();
+    AgentConfig& a = c.agent.tuned;
+    a.learner.reward_source = source;
+    a.learner.reward_baseline = RewardBaseline::kDtOpt;
+    a.ddpg.hidden_units = 16;
+    a.ddpg.batch_size = 8;
+    a.ddpg.learning_starts = 10;
+    const int warm = source == RewardSource::kTwinHindsight ? 2 : 1;
+    env::DtecEnv env(c, make_attention_trace(c, 5 * c.system.slots_per_round, 2));
+    env.reset(2);
+    auto policy = test::make_tuned_fper(c, env, 2);
+    const RunOptions o = test::tuned_fper_run(5, 2);
+    RunResult result;
+    run_rounds(c, o, *policy, env, result, [warm](int round) {
+      if (round == warm - 1) {
+        test::g_allocations = 0;
+        test::g_count_allocations = true;
+      }
+    });
+    test::g_count_allocations = false;
+    EXPECT_EQ(test::g_allocations.load(), 0) << to_string(source);
+    ASSERT_EQ(result.rounds.size(), 5u);
+    EXPECT_GT(result.rounds[static_cast<std::size_t>(warm)].updates, 0u) << to_string(source);
+  }
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/learner_fixture.hpp"
 #include "../support/trace_fixture.hpp"
 #include "dtec/experiment/attention_trace.hpp"
 #include "dtec/experiment/learner.hpp"
@@ -87,17 +88,8 @@ RunResult run_learner(Config c, int rounds, bool noise_free,
   if (noise_free) c.agent.tuned.ddpg.noise_std_start = c.agent.tuned.ddpg.noise_std_end = 0;
   auto trace = make_attention_trace(c, rounds * c.system.slots_per_round, 1);
   env::DtecEnv env(c, trace);
-  policy::PolicyOptions po;
-  po.profile = "tuned";
-  po.seed = 1;
-  po.state_dim = env.state_dim();
-  po.action_dim = env.action_dim();
-  auto policy = make_policy("fper-cddpg", c, po);
-  RunOptions o;
-  o.algorithm = "fper-cddpg";
-  o.profile = "tuned";
-  o.rounds = rounds;
-  o.seed = 1;
+  auto policy = test::make_tuned_fper(c, env, 1);
+  const RunOptions o = test::tuned_fper_run(rounds, 1);
   return simulate(c, o, *policy, env);
 }
 
@@ -155,12 +147,13 @@ TEST(Simulation, GuidedAndResidualLearnersActThroughTheSolver) {
   }
 }
 
-/// The rewards a guided FPER-CDDPG learner stored over `rounds` rounds of 20
+/// The rewards a guided FPER-CDDPG learner stored over 3 rounds of 20
 /// slots, with an actor that outputs 0 (dt-opt's planned risk) and never
 /// updates, so that runs of one seed take the same actions.
-std::vector<float> stored_rewards(Config c, RewardBaseline baseline, double noise_std) {
+std::vector<float> stored_rewards(Config c, RewardBaseline baseline, double noise_std,
+                                  RewardSource source = RewardSource::kTwinExpected) {
   AgentConfig& a = c.agent.tuned;
-  a.learner.reward_source = RewardSource::kTwinExpected;
+  a.learner.reward_source = source;
   a.learner.action_space = ActionSpace::kGuided;
   a.learner.reward_baseline = baseline;
   a.ddpg.gamma = 0;
@@ -172,20 +165,11 @@ std::vector<float> stored_rewards(Config c, RewardBaseline baseline, double nois
   a.ddpg.learning_starts = 1000000;    // never updates
   a.ddpg.noise_std_start = a.ddpg.noise_std_end = noise_std;
   c.system.slots_per_round = 20;
-  const int rounds = 2;
+  const int rounds = 3;
   auto trace = make_attention_trace(c, rounds * c.system.slots_per_round, 1);
   env::DtecEnv env(c, trace);
-  policy::PolicyOptions po;
-  po.profile = "tuned";
-  po.seed = 1;
-  po.state_dim = env.state_dim();
-  po.action_dim = env.action_dim();
-  auto policy = make_policy("fper-cddpg", c, po);
-  RunOptions o;
-  o.algorithm = "fper-cddpg";
-  o.profile = "tuned";
-  o.rounds = rounds;
-  o.seed = 1;
+  auto policy = test::make_tuned_fper(c, env, 1);
+  const RunOptions o = test::tuned_fper_run(rounds, 1);
   simulate(c, o, *policy, env);
   const auto& store = dynamic_cast<const LearnerPolicy&>(*policy).agent().replay().store();
   std::vector<float> rewards;
@@ -202,7 +186,7 @@ TEST(Simulation, DtOptBaselineIsTheExpectedRewardOfDtOptsPlan) {
   for (const float r : stored_rewards(c, RewardBaseline::kDtOpt, 0.0)) EXPECT_NEAR(r, 0.0, 1e-4);
   const std::vector<float> raw = stored_rewards(c, RewardBaseline::kNone, 0.3);
   const std::vector<float> relative = stored_rewards(c, RewardBaseline::kDtOpt, 0.3);
-  ASSERT_EQ(raw.size(), 40u);
+  ASSERT_EQ(raw.size(), 60u);
   ASSERT_EQ(relative.size(), raw.size());
   int moved = 0;
   for (std::size_t t = 0; t < raw.size(); ++t) {
@@ -212,6 +196,28 @@ TEST(Simulation, DtOptBaselineIsTheExpectedRewardOfDtOptsPlan) {
     moved += std::abs(relative[t]) > 1e-3;
   }
   EXPECT_GT(moved, 30) << "exploring actions should earn other than dt-opt's plan";
+}
+
+// twin_hindsight labels each round's slots at the round's end, on the bias
+// estimates of that round's feedback: every slot is stored (3 rounds of 20),
+// dt-opt's plan still scores 0 against itself, and the labels differ from
+// twin_expected's, which priced the slots on the estimates before the round.
+// (The run's last round has no later feedback: its labels are the same.)
+TEST(Simulation, HindsightLabelsUseTheRoundsOwnFeedback) {
+  const Config c = default_config();
+  const std::vector<float> own =
+      stored_rewards(c, RewardBaseline::kDtOpt, 0.0, RewardSource::kTwinHindsight);
+  ASSERT_EQ(own.size(), 60u);
+  for (const float r : own) EXPECT_NEAR(r, 0.0, 1e-4);
+  const std::vector<float> before =
+      stored_rewards(c, RewardBaseline::kNone, 0.3, RewardSource::kTwinExpected);
+  const std::vector<float> after =
+      stored_rewards(c, RewardBaseline::kNone, 0.3, RewardSource::kTwinHindsight);
+  ASSERT_EQ(after.size(), before.size());
+  int differ = 0;
+  for (std::size_t t = 0; t < 40; ++t) differ += std::abs(after[t] - before[t]) > 1e-3;
+  EXPECT_GT(differ, 30) << "hindsight labels should move with the round's feedback";
+  for (std::size_t t = 40; t < 60; ++t) EXPECT_NEAR(after[t], before[t], 1e-4) << "slot " << t;
 }
 
 TEST(Simulation, OutputsAreWrittenAndAFinishedRunIsNotOverwritten) {

@@ -61,7 +61,10 @@ struct ReplayBufferConfig {
 /// Reward the critic learns from: the DT environment's (Algorithm 1), the
 /// measured outcome's, or the DT environment's expected over the fading
 /// (docs/learning.md, "Reward source").
-enum class RewardSource { kTwin, kPhysical, kTwinExpected };
+/// kTwinHindsight: kTwinExpected, labelled at the round's end on the bias
+/// estimates that the round's own feedback gives (docs/learning.md,
+/// "Hindsight labels").
+enum class RewardSource { kTwin, kPhysical, kTwinExpected, kTwinHindsight };
 
 /// What the learner subtracts from each reward before the critic sees it
 /// (docs/learning.md, "Reward baseline").

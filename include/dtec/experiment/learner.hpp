@@ -13,6 +13,7 @@
 
 #include "dtec/agent/ddpg.hpp"
 #include "dtec/experiment/action_space.hpp"
+#include "dtec/model/fairness.hpp"
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
 #include "dtec/oracle/expected_reward.hpp"
@@ -65,6 +66,21 @@ public:
 
 private:
   env::StepResult learn_step(env::DtecEnv& env);
+  /// gradient_steps updates, their statistics into stats_.
+  void train();
+  /// reward_source = twin_hindsight: labels and stores the round's pending
+  /// transitions on the twin's bias estimates after the round's feedback.
+  void store_pending(const env::DtecEnv& env);
+
+  /// One transition of the current round, held until its label is known.
+  struct PendingSlot {
+    std::vector<float> state, action, next_state;
+    bool terminated = false;
+    model::SlotConditions view;      ///< the twin's view when the slot was decided
+    model::Allocation executed, baseline;
+    model::HorizonFairness fairness; ///< the twin's hfQoE horizon before the slot
+    PendingSlot(int state_dim, int action_dim, const Config& config);
+  };
 
   std::string name_;
   bool offline_;
@@ -86,6 +102,9 @@ private:
   bool training_ = true;
   std::vector<float> state_, action_;
   policy::RoundStats stats_;
+  std::vector<PendingSlot> pending_;  ///< twin_hindsight: one per slot of a round
+  std::size_t pending_count_ = 0;
+  const env::DtecEnv* env_ = nullptr; ///< the environment the pending slots ran in
 };
 
 }  // namespace dtec::experiment
