@@ -154,5 +154,38 @@ TEST(ActionSpace, ResidualStartsFromDtOpt) {
   EXPECT_THROW(m.map(s.env, zero, out), std::logic_error);  // a new slot, not read
 }
 
+// What a mapping read for the slot is what the learner prices it on: the
+// twin's view (guided, residual) and, in residual, dt-opt's plan at its
+// planned risk, exactly as a fresh read and solve give them. direct reads
+// neither.
+TEST(ActionSpace, SharesTheViewAndPlanItRead) {
+  Slot s;
+  model::SlotConditions view(4);
+  s.env.twin().conditions(s.env.slot(), view);
+  oracle::RiskPlanner reference = oracle::make_twin_planner(s.config);
+  model::Allocation dt_opt(4);
+  reference.solve_at(view, std::vector<double>(4, s.config.baseline.dt_opt_miss_risk), dt_opt);
+  for (const ActionSpace space : {ActionSpace::kDirect, ActionSpace::kGuided, ActionSpace::kResidual}) {
+    ActionMapping m(s.config, learner_for(space));
+    m.begin_slot(s.env);
+    const model::SlotConditions* v = m.twin_view();
+    ASSERT_EQ(v != nullptr, space != ActionSpace::kDirect) << to_string(space);
+    if (v) {
+      EXPECT_EQ(v->tiles, view.tiles);
+      EXPECT_EQ(v->channel_gain, view.channel_gain);
+      EXPECT_EQ(v->rate_bias, view.rate_bias);
+      EXPECT_EQ(v->cpu_bias, view.cpu_bias);
+      EXPECT_EQ(v->bias_unit, view.bias_unit);
+    }
+    const model::Allocation* plan = m.dt_opt_allocation();
+    ASSERT_EQ(plan != nullptr, space == ActionSpace::kResidual) << to_string(space);
+    if (plan) {
+      EXPECT_EQ(plan->resolution, dt_opt.resolution);
+      EXPECT_EQ(plan->bandwidth_hz, dt_opt.bandwidth_hz);
+      EXPECT_EQ(plan->cpu_hz, dt_opt.cpu_hz);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace dtec::experiment

@@ -46,6 +46,18 @@ public:
   /// guided: the miss risk that actor value `a` stands for.
   double miss_risk(float a) const;
 
+  /// The twin's view of the slot begin_slot() read (guided, residual), or
+  /// nullptr (direct reads none). Lets the learner price the slot without
+  /// building the view a second time.
+  const model::SlotConditions* twin_view() const {
+    return space_ == ActionSpace::kDirect ? nullptr : &twin_view_;
+  }
+  /// residual: dt-opt's allocation at baseline.dt_opt_miss_risk for that
+  /// slot; nullptr otherwise.
+  const model::Allocation* dt_opt_allocation() const {
+    return space_ == ActionSpace::kResidual ? &base_ : nullptr;
+  }
+
 private:
   ActionSpace space_;
   int dim_;
