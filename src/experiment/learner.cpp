@@ -89,20 +89,10 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
       throw std::logic_error("LearnerPolicy: a round's transitions were not stored before the next");
     }
     PendingSlot& p = pending_[pending_count_];
-    if (const model::SlotConditions* v = mapping_.twin_view()) {
-      p.view = *v;  // same sizes: copies, allocates nothing
-    } else {
-      env.twin().conditions(env.slot(), p.view);
-    }
+    p.view = slot_view(env);  // same sizes: copies, allocate nothing
     p.executed = executed_allocation_;
     p.fairness = env.twin_fairness();
-    if (baseline) {
-      if (const model::Allocation* a = mapping_.dt_opt_allocation()) {
-        p.baseline = *a;
-      } else {
-        baseline_planner_.solve_at(p.view, baseline_risks_, p.baseline);
-      }
-    }
+    if (baseline) p.baseline = dt_opt_plan(p.view);
     const env::StepResult r = env.step_allocation(executed_allocation_);
     std::copy(state_.begin(), state_.end(), p.state.begin());
     std::copy(action_.begin(), action_.end(), p.action.begin());
@@ -114,28 +104,21 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
     return r;
   }
   double expected = 0, baseline_reward = 0;
-  // The twin's view before the slot: the mapping's, where it read one.
-  const model::SlotConditions* view = mapping_.twin_view();
-  if (!view && (learner_.reward_source == RewardSource::kTwinExpected || baseline)) {
-    env.twin().conditions(env.slot(), twin_view_);
-    view = &twin_view_;
-  }
-  if (learner_.reward_source == RewardSource::kTwinExpected) {
+  const bool twin_expected = learner_.reward_source == RewardSource::kTwinExpected;
+  if (twin_expected || baseline) {
+    const model::SlotConditions& view = slot_view(env);
     // The twin's reward integrated over the fading (oracle::ExpectedReward)
     // on the twin's view before the slot: smooth in the action, and it
     // still prices the risk of a miss.
-    expected = twin_expected_.evaluate(*view, executed_allocation_, &env.twin_fairness());
-  }
-  if (baseline) {
+    if (twin_expected) {
+      expected = twin_expected_.evaluate(view, executed_allocation_, &env.twin_fairness());
+    }
     // The same expected reward of dt-opt's plan for this view: it depends on
     // the state, not on the action, so it leaves the critic only the part
-    // of the reward that the action decides. residual has solved it already.
-    const model::Allocation* plan = mapping_.dt_opt_allocation();
-    if (!plan) {
-      baseline_planner_.solve_at(*view, baseline_risks_, baseline_allocation_);
-      plan = &baseline_allocation_;
+    // of the reward that the action decides.
+    if (baseline) {
+      baseline_reward = twin_expected_.evaluate(view, dt_opt_plan(view), &env.twin_fairness());
     }
-    baseline_reward = twin_expected_.evaluate(*view, *plan, &env.twin_fairness());
   }
   const env::StepResult r = env.step_allocation(executed_allocation_);
   // Rounds end by truncation: never a terminal state, always bootstrap.
@@ -150,6 +133,18 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
   agent_.store(state_, action_, reward, r.state, r.terminated);
   train();
   return r;
+}
+
+const model::SlotConditions& LearnerPolicy::slot_view(const env::DtecEnv& env) {
+  if (const model::SlotConditions* v = mapping_.twin_view()) return *v;
+  env.twin().conditions(env.slot(), twin_view_);
+  return twin_view_;
+}
+
+const model::Allocation& LearnerPolicy::dt_opt_plan(const model::SlotConditions& view) {
+  if (const model::Allocation* a = mapping_.dt_opt_allocation()) return *a;
+  baseline_planner_.solve_at(view, baseline_risks_, baseline_allocation_);
+  return baseline_allocation_;
 }
 
 void LearnerPolicy::train() {

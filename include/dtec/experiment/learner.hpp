@@ -68,6 +68,12 @@ private:
   env::StepResult learn_step(env::DtecEnv& env);
   /// gradient_steps updates, their statistics into stats_.
   void train();
+  /// The twin's view of the slot about to execute: the action mapping's
+  /// where it read one (guided, residual), else read into twin_view_.
+  const model::SlotConditions& slot_view(const env::DtecEnv& env);
+  /// dt-opt's plan at its planned risk on `view`: the mapping's where it
+  /// solved one (residual), else solved into baseline_allocation_.
+  const model::Allocation& dt_opt_plan(const model::SlotConditions& view);
   /// reward_source = twin_hindsight: labels and stores the round's pending
   /// transitions on the twin's bias estimates after the round's feedback.
   void store_pending(const env::DtecEnv& env);
