@@ -5,8 +5,8 @@
 #   scripts/golden.sh record BUILD_DIR OUT_DIR    # with the reference build
 #   scripts/golden.sh compare BUILD_DIR OUT_DIR   # with the changed build
 #
-# compare exits 1 naming each case whose metrics.csv differs (the wall-time
-# columns excepted: they are measurements, not results). It also compares
+# compare exits 1 naming each case whose metrics.csv differs in any column
+# the reference has (columns added since are not compared), and compares
 # the smoke reproduction's aggregates.
 set -euo pipefail
 mode=${1:?record|compare}
@@ -15,27 +15,27 @@ ref=${3:?reference dir}
 dtec="$build/dtec"
 here=$(cd "$(dirname "$0")/.." && pwd)
 config="$here/configs/paper.toml"
-rounds=${GOLDEN_ROUNDS:-4}
+rounds=${GOLDEN_ROUNDS:-15}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 # name|algorithm|profile|extra --set values (space separated)
 cases=(
   "avg|avg||"
-  "avg-2k|avg-2k||"
+  "avg2k|avg2k||"
   "oracle|oracle||"
   "causal|causal||"
   "dt-opt|dt-opt||"
   "dt-opt-ewma|dt-opt||twin.bias_estimator=\"ewma\""
-  "dt-opt-k8|dt-opt||system.users=8"
+  "dt-opt-k8|dt-opt||system.users=8 system.user_placement=\"extend_uniform\""
   "fper-tuned|fper-cddpg|tuned|"
   "per-tuned|per-cddpg|tuned|"
   "cddpg-tuned|cddpg|tuned|"
-  "offline-tuned|offline-ddpg|tuned|agent.tuned.offline_rounds=3"
+  "offline-tuned|ddpg|tuned|agent.tuned.offline_rounds=12"
   "fper-paper|fper-cddpg|paper|"
   "per-paper|per-cddpg|paper|"
   "cddpg-paper|cddpg|paper|"
-  "offline-paper|offline-ddpg|paper|agent.paper.offline_rounds=3"
+  "offline-paper|ddpg|paper|agent.paper.offline_rounds=12"
   "fper-residual|fper-cddpg|tuned|agent.tuned.action_space=\"residual\""
   "fper-direct|fper-cddpg|tuned|agent.tuned.action_space=\"direct\""
   "fper-hindsight|fper-cddpg|tuned|agent.tuned.reward_source=\"twin_hindsight\""
@@ -46,10 +46,11 @@ cases=(
   "fper-window|fper-cddpg|tuned|system.hfqoe_horizon=\"window\""
 )
 
-# metrics.csv without the columns that are timings.
-strip_timing() {
-  awk -F, 'NR==1{for(i=1;i<=NF;i++) if($i ~ /(_ms|_s)$/ && $i ~ /wall|time|update/) skip[i]=1}
-           {out=""; for(i=1;i<=NF;i++) if(!skip[i]) out=out (out==""?"":",") $i; print out}' "$1"
+# The columns of $1 that $2's header names, in $2's order.
+project() {
+  awk -F, -v want="$(head -n1 "$2")" 'BEGIN{n=split(want, w, ",")}
+    NR==1{for(i=1;i<=NF;i++) at[$i]=i}
+    {out=""; for(j=1;j<=n;j++) out=out (j>1?",":"") $(at[w[j]]); print out}' "$1"
 }
 
 mkdir -p "$ref"
@@ -60,10 +61,9 @@ for c in "${cases[@]}"; do
   [ -n "$profile" ] && args+=(--profile "$profile")
   for s in $sets; do args+=(--set "$s"); done
   "$dtec" -q "${args[@]}" >/dev/null
-  strip_timing "$work/$name/metrics.csv" >"$work/$name.csv"
   if [ "$mode" = record ]; then
-    cp "$work/$name.csv" "$ref/$name.csv"
-  elif ! cmp -s "$work/$name.csv" "$ref/$name.csv"; then
+    cp "$work/$name/metrics.csv" "$ref/$name.csv"
+  elif ! project "$work/$name/metrics.csv" "$ref/$name.csv" | cmp -s - "$ref/$name.csv"; then
     echo "DIFFERS: $name"; fail=1
   else
     echo "same: $name"
