@@ -176,7 +176,7 @@ dtec_module(model    DEPS util config)
 dtec_module(gaze     DEPS util config)
 dtec_module(world    DEPS util config model gaze)
 dtec_module(twin     DEPS util config model world)
-dtec_module(env      DEPS util config model world twin)
+dtec_module(env      DEPS util config model world twin policy)
 dtec_module(nn       DEPS util EXTERNAL Eigen3::Eigen)
 # The product kernels, one translation unit per target, each compiled for its
 # own instruction set (after the build's -march, so it wins) and run only
@@ -198,7 +198,7 @@ endif()
 dtec_module(replay   DEPS util)
 # The interface of every controller and its registry row (the table itself
 # is experiment's): below the baselines, the oracle and the learners.
-dtec_module(policy   DEPS util config model gaze env replay)
+dtec_module(policy   DEPS util config model gaze world twin replay)
 dtec_module(baseline DEPS util config model env policy)
 # baseline: the oracle's header still names the interface baseline::Policy.
 dtec_module(oracle   DEPS util config model env policy baseline)

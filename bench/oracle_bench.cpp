@@ -22,7 +22,7 @@ void BM_Oracle_Decide(benchmark::State& state) {
   const dtec::Config c = dtec::bench::config_for(users);
   dtec::env::DtecEnv env(c, dtec::bench::trace_for(users, slots));
   env.reset(1);
-  dtec::oracle::OraclePolicy oracle(c);
+  dtec::oracle::OraclePolicy oracle(c, env);
   dtec::model::Allocation a(users);
   // Past the first rounds, where a young hfQoE horizon keeps the penalty
   // searches busy: the steady state is what a long run costs.
@@ -60,14 +60,15 @@ namespace {
 // The expected-reward controllers (docs/oracle.md): dt-opt's decision, the
 // deployable one (goal: ≤ 200 µs at K = 4, ≤ 2 ms at K = 16 on one core),
 // and the causal bound's, measured like the oracle's above.
-template <dtec::oracle::ExpectedRewardPolicy::Knowledge knowledge>
+template <bool kCausal>
 void BM_RiskPolicy_Decide(benchmark::State& state) {
   const int users = static_cast<int>(state.range(0));
   const int slots = 4000;
   const dtec::Config c = dtec::bench::config_for(users);
   dtec::env::DtecEnv env(c, dtec::bench::trace_for(users, slots));
   env.reset(1);
-  dtec::oracle::ExpectedRewardPolicy policy(c, knowledge);
+  auto policy = kCausal ? dtec::oracle::ExpectedRewardPolicy(c, env)
+                        : dtec::oracle::ExpectedRewardPolicy(c);
   dtec::model::Allocation a(users);
   const auto warm_up = [&] {
     for (int s = 0; s < 200; ++s) {
@@ -94,9 +95,9 @@ void BM_RiskPolicy_Decide(benchmark::State& state) {
   state.counters["solves_per_slot"] = solves / decisions;
   state.counters["expected_reward"] = expected / decisions;  // on the policy's own view
 }
-BENCHMARK(BM_RiskPolicy_Decide<dtec::oracle::ExpectedRewardPolicy::Knowledge::kTwin>)
+BENCHMARK(BM_RiskPolicy_Decide<false>)
     ->Name("BM_DtOpt_Decide")->Arg(4)->Arg(16)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_RiskPolicy_Decide<dtec::oracle::ExpectedRewardPolicy::Knowledge::kWorld>)
+BENCHMARK(BM_RiskPolicy_Decide<true>)
     ->Name("BM_Causal_Decide")->Arg(4)->Arg(16)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -442,7 +442,7 @@ public:
     EnvCore& c = env.core();
     const std::string profile = profile_in.empty() ? c.config().agent.default_profile : profile_in;
     policy_ = experiment::make_policy(
-        name, c.config(), policy_options(c.config(), profile, c.seed(), c.rounds(), name));
+        name, c.config(), policy_options(c.config(), profile, c.seed(), c.rounds(), name), c.env());
     policy_->prepare(c.config(), c.trace(), c.seed());
     allocation_.resize(c.env().params().users());
   }
@@ -492,15 +492,15 @@ public:
         fn_(std::move(fn)),
         action_dim_(action_dim) {}
   std::string_view name() const override { return name_; }
-  void decide(const env::DtecEnv& env, model::Allocation& out) override {
+  void decide(const policy::DecisionContext& context, model::Allocation& out) override {
     py::gil_scoped_acquire gil;
-    const py::object result = fn_(copy_obs(env.observation()));
+    const py::object result = fn_(copy_obs(context.observation()));
     const py::array arr = py::array::ensure(result);
     if (!arr)
       throw py::value_error(name_ + ": the policy must return an array of " +
                             std::to_string(action_dim_) + " floats");
     const auto a = as_action(arr, {action_dim_}, what_);
-    env.map_action(std::span<const float>(a.data(), a.size()), out);
+    context.map_action(std::span<const float>(a.data(), a.size()), out);
   }
 
 private:
@@ -532,7 +532,6 @@ void register_callable(const std::string& name, py::object fn) {
     r.name = name;
     r.display_name = name;
     r.make = &make_callable;
-    r.deployable = true;
     r.round_cost = &callable_cost;
     experiment::register_policy(std::move(r));
   }

@@ -31,15 +31,18 @@ void scripted_action(int t, std::vector<float>& a) {
 class Scripted final : public dtec::policy::Policy {
 public:
   std::string_view name() const override { return "scripted"; }
-  void decide(const dtec::env::DtecEnv&, dtec::model::Allocation&) override {}
-  dtec::env::StepResult step(dtec::env::DtecEnv& env) override {
+  void decide(const dtec::policy::DecisionContext&, dtec::model::Allocation&) override {}
+  dtec::policy::StepResult step(dtec::policy::Environment& env) override {
     action_.resize(env.action_dim());
+    if (allocation_.users() != env.params().users()) allocation_.resize(env.params().users());
     scripted_action(env.slot(), action_);
-    return env.step(action_);
+    env.map_action(action_, allocation_);  // as DtecEnv::step(action) does
+    return env.execute(allocation_);
   }
 
 private:
   std::vector<float> action_;
+  dtec::model::Allocation allocation_;
 };
 
 }  // namespace

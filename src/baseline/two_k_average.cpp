@@ -4,8 +4,8 @@
 
 namespace dtec::baseline {
 
-void TwoKAverage::decide(const env::DtecEnv& env, model::Allocation& out) {
-  average_shares(env.params(), out);
+void TwoKAverage::decide(const policy::DecisionContext& context, model::Allocation& out) {
+  average_shares(context.params(), out);
   for (auto& r : out.resolution) r = {resolution_, resolution_, resolution_};
 }
 

@@ -133,7 +133,7 @@ void run_command(const RunArgs& a, const char* algorithm_flag) {
   const std::string dir =
       a.out.empty() ? fmt::format("out/{}-seed{}", a.algorithm, spec.seed) : a.out;
   const policy::PolicyInfo& row = experiment::policy_info(a.algorithm);
-  if (!row.deployable) {
+  if (!row.deployable()) {
     spdlog::info("{}: not deployable (it reads what the DTEC cannot know): a reference bound",
                  a.algorithm);
   }

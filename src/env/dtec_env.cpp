@@ -29,7 +29,8 @@ float clip_latency(double t_over_th) {
 DtecEnv::DtecEnv(const Config& config, std::shared_ptr<const gaze::AttentionTrace> trace)
     : config_(config),
       params_(config.system),
-      world_(params_, config.world, std::move(trace), 0),
+      attention_(std::move(trace)),
+      world_(params_, config.world, attention_, 0),
       twin_(params_, config.twin),
       physical_fairness_(config.system.users, config.system.hfqoe_horizon,
                          config.system.hfqoe_window_slots),
@@ -63,7 +64,7 @@ std::span<const float> DtecEnv::reset(std::uint64_t seed) {
   for (double& b : allocation_.bandwidth_hz) b = 0;
   for (double& f : allocation_.cpu_hz) f = 0;
   world_.begin_slot(0);
-  twin_.begin_round(0, world_);
+  twin_.begin_round(0, *attention_);
   for (int k = 0; k < params_.users(); ++k) previous_tiles_[k] = twin_.tiles(0, k);
   write_state();
   return state_;
@@ -201,7 +202,7 @@ void DtecEnv::advance() {
   world_.begin_slot(slot_);
   if (slot_ % params_.config.slots_per_round == 0) {
     // Algorithm 1, lines 1–2: DT update at the start of every round.
-    twin_.begin_round(round(), world_);
+    twin_.begin_round(round(), *attention_);
     physical_fairness_.begin_round();
     twin_fairness_.begin_round();
   }
@@ -318,52 +319,18 @@ void DtecEnv::visit_state(A& a, Self& self) {
   });
   std::int32_t slot = self.slot_;
   a.field("environment", slot);
-  world::PhysicalWorld::State w = self.world_.state();
-  a.field("world", w.slot);
-  a.field("channel gains", w.gain, bin::exactly(k));
-  a.field("rate drift", w.drift.rate_level, bin::exactly(k));
-  a.field("rate drift", w.drift.rate_regime, bin::exactly(k));
-  a.field("cpu drift", w.drift.cpu_level, bin::exactly(k));
-  a.field("cpu drift", w.drift.cpu_regime);
-  a.field("fading stream", w.fading);
-  a.field("rate drift stream", w.rate_drift);
-  a.field("cpu drift stream", w.cpu_drift);
-  world::Feedback feedback = self.world_.feedback();
-  a.field("feedback", feedback.channel_gain, bin::exactly(k));
-  a.field("feedback", feedback.rate_bias_fraction, bin::exactly(k));
-  a.field("feedback", feedback.cpu_bias_fraction, bin::exactly(k));
-  twin::DigitalTwin::State t = self.twin_.state();
-  a.field("twin", t.round_first_slot);
-  a.field("twin tiles", t.round_tiles, bin::exactly(k * per_round));
-  a.field("twin biases", t.rate_bias, bin::exactly(k));
-  a.field("twin biases", t.cpu_bias, bin::exactly(k));
-  a.field("twin feedback", t.rate_sum, bin::exactly(k));
-  a.field("twin feedback", t.cpu_sum, bin::exactly(k));
-  a.field("twin", t.feedback_count);
+  bin::component(a, self.world_);
+  bin::component(a, self.twin_);
   if constexpr (A::kReading) {
     // advance() draws slot t's world and round unless the run is over (slot
     // = slots_available), when they stay at the last slot's.
     const int available = self.world_.slots_available();
     if (slot < 0 || slot > available) corrupt("slot outside the attention data");
     const int drawn = std::min(slot, available - 1);
-    if (w.slot != drawn) corrupt("the world's slot does not match the environment's");
-    if (t.round_first_slot != drawn / per_round * per_round) {
+    if (self.world_.slot() != drawn) corrupt("the world's slot does not match the environment's");
+    if (self.twin_.round_first_slot() != drawn / per_round * per_round) {
       corrupt("the twin's round does not match the slot");
     }
-    if (t.feedback_count < 0 || t.feedback_count > per_round) {
-      corrupt("the twin's feedback count is out of range");
-    }
-    for (const auto* v : {&w.gain, &w.drift.rate_level, &w.drift.rate_regime, &w.drift.cpu_level,
-                          &feedback.channel_gain, &feedback.rate_bias_fraction,
-                          &feedback.cpu_bias_fraction, &t.rate_bias, &t.cpu_bias, &t.rate_sum,
-                          &t.cpu_sum}) {
-      require_finite(*v, "world or twin");
-    }
-    require_finite({w.drift.cpu_regime}, "world");
-    require_tiles(t.round_tiles, s.tiles(), "twin tiles");
-    self.world_.set_state(w);
-    self.world_.set_feedback(feedback);
-    self.twin_.set_state(t);
   }
   visit_fairness(a, self.physical_fairness_, s);
   visit_fairness(a, self.twin_fairness_, s);

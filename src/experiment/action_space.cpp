@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "dtec/env/dtec_env.hpp"
+
 namespace dtec::experiment {
 
 ActionMapping::ActionMapping(const Config& config, const LearnerConfig& learner)
@@ -37,7 +39,7 @@ double ActionMapping::miss_risk(float a) const {
   return std::exp(log_risk_lo_ + unit * (log_risk_hi_ - log_risk_lo_));
 }
 
-void ActionMapping::begin_slot(const env::DtecEnv& env) {
+void ActionMapping::begin_slot(const policy::DecisionContext& env) {
   slot_ = env.slot();
   switch (space_) {
     case ActionSpace::kDirect: break;
@@ -52,7 +54,7 @@ void ActionMapping::begin_slot(const env::DtecEnv& env) {
   }
 }
 
-void ActionMapping::map(const env::DtecEnv& env, std::span<const float> action,
+void ActionMapping::map(const policy::DecisionContext& env, std::span<const float> action,
                         model::Allocation& out) {
   if (static_cast<int>(action.size()) != dim_) {
     throw std::invalid_argument("ActionMapping::map: action has " + std::to_string(action.size()) +

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "dtec/env/dtec_env.hpp"
 #include "dtec/util/binary_io.hpp"
 #include "dtec/util/error.hpp"
 
@@ -25,8 +26,6 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
       offline_(info.training == policy::Training::kOffline),
       learner_(agent.learner),
       params_(config.system),
-      greedy_evaluator_(params_),
-      truth_(config.system.users),
       greedy_allocation_(config.system.users),
       greedy_action_(static_cast<std::size_t>(
           ActionMapping::dim_for(agent.learner.action_space, config.system.users))),
@@ -59,7 +58,7 @@ LearnerPolicy::PendingSlot::PendingSlot(int state_dim, int action_dim, const Con
       fairness(config.system.users, config.system.hfqoe_horizon,
                config.system.hfqoe_window_slots) {}
 
-void LearnerPolicy::decide(const env::DtecEnv& env, model::Allocation& out) {
+void LearnerPolicy::decide(const policy::DecisionContext& env, model::Allocation& out) {
   const auto obs = env.observation();
   std::copy(obs.begin(), obs.end(), state_.begin());
   mapping_.begin_slot(env);
@@ -67,17 +66,15 @@ void LearnerPolicy::decide(const env::DtecEnv& env, model::Allocation& out) {
   mapping_.map(env, action_, out);
 }
 
-env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
+policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
   const auto obs = env.observation();
   std::copy(obs.begin(), obs.end(), state_.begin());
-  // The greedy action's reward in this very slot (same fading, biases and
-  // hfQoE horizon; the evaluation the world makes), before exploring: what
-  // the learner would score without its noise. act() draws no randomness.
+  // The greedy action's allocation in this very slot, before exploring: the
+  // run loop prices it in the world (what the learner would score without
+  // its noise). act() draws no randomness.
   mapping_.begin_slot(env);
   agent_.act(state_, greedy_action_);
   mapping_.map(env, greedy_action_, greedy_allocation_);
-  env.world().conditions(truth_);
-  greedy_reward_ = greedy_evaluator_.reward(truth_, greedy_allocation_, &env.physical_fairness());
   agent_.explore(state_, action_);
   mapping_.map(env, action_, executed_allocation_);
   const bool baseline = learner_.reward_baseline == RewardBaseline::kDtOpt;
@@ -93,7 +90,7 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
     p.executed = executed_allocation_;
     p.fairness = env.twin_fairness();
     if (baseline) p.baseline = dt_opt_plan(p.view);
-    const env::StepResult r = env.step_allocation(executed_allocation_);
+    const policy::StepResult r = env.execute(executed_allocation_);
     std::copy(state_.begin(), state_.end(), p.state.begin());
     std::copy(action_.begin(), action_.end(), p.action.begin());
     std::copy(r.state.begin(), r.state.end(), p.next_state.begin());
@@ -120,7 +117,7 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
       baseline_reward = twin_expected_.evaluate(view, dt_opt_plan(view), &env.twin_fairness());
     }
   }
-  const env::StepResult r = env.step_allocation(executed_allocation_);
+  const policy::StepResult r = env.execute(executed_allocation_);
   // Rounds end by truncation: never a terminal state, always bootstrap.
   double reward = r.reward;  // RewardSource::kTwin, Algorithm 1
   switch (learner_.reward_source) {
@@ -135,7 +132,7 @@ env::StepResult LearnerPolicy::learn_step(env::DtecEnv& env) {
   return r;
 }
 
-const model::SlotConditions& LearnerPolicy::slot_view(const env::DtecEnv& env) {
+const model::SlotConditions& LearnerPolicy::slot_view(const policy::DecisionContext& env) {
   if (const model::SlotConditions* v = mapping_.twin_view()) return *v;
   env.twin().conditions(env.slot(), twin_view_);
   return twin_view_;
@@ -159,7 +156,7 @@ void LearnerPolicy::train() {
   }
 }
 
-void LearnerPolicy::store_pending(const env::DtecEnv& env) {
+void LearnerPolicy::store_pending(const policy::DecisionContext& env) {
   // Hindsight: the round's feedback has updated the twin's bias estimates
   // (DigitalTwin::begin_round); each slot's expected reward is priced on
   // them, with the tiles and hfQoE horizon it was decided on. The baseline
@@ -178,11 +175,10 @@ void LearnerPolicy::store_pending(const env::DtecEnv& env) {
   pending_count_ = 0;
 }
 
-env::StepResult LearnerPolicy::step(env::DtecEnv& env) {
+policy::StepResult LearnerPolicy::step(policy::Environment& env) {
   if (training_) return learn_step(env);
-  greedy_reward_.reset();  // frozen: the executed action is the greedy one
-  decide(env, executed_allocation_);
-  return env.step_allocation(executed_allocation_);
+  decide(env, executed_allocation_);  // frozen: the executed action is the greedy one
+  return env.execute(executed_allocation_);
 }
 
 void LearnerPolicy::prepare(const Config& config,

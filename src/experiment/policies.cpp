@@ -22,9 +22,12 @@ std::size_t policy_bytes(std::string_view name, const Config& config,
 }
 
 std::unique_ptr<policy::Policy> make_policy(std::string_view name, const Config& config,
-                                            const PolicyOptions& options) {
+                                            const PolicyOptions& options,
+                                            const policy::WorldTruth& truth) {
   const policy::PolicyInfo& row = policy_info(name);
-  return row.make(row, config, options);
+  // A deployable row's factory has no parameter for the truth.
+  if (row.deployable()) return row.make(row, config, options);
+  return row.make_with_truth(row, config, options, truth);
 }
 
 int rounds_of_data(std::string_view name, const Config& config, const std::string& profile,

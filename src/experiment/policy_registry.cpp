@@ -31,8 +31,9 @@ double causal_round(double users) { return (6 + 5 * users) * oracle_round(users)
 
 /// The full-knowledge per-slot upper bound (docs/oracle.md).
 std::unique_ptr<policy::Policy> make_oracle(const PolicyInfo&, const Config& config,
-                                            const policy::PolicyOptions&) {
-  return std::make_unique<oracle::OraclePolicy>(config);
+                                            const policy::PolicyOptions&,
+                                            const policy::WorldTruth& truth) {
+  return std::make_unique<oracle::OraclePolicy>(config, truth);
 }
 
 /// The built-in policies, in the order of messages and help. Colours are
@@ -43,29 +44,27 @@ std::deque<PolicyInfo> builtin_policies() {
   return {
       {.name = policy::kFperCddpg, .display_name = "FPER-CDDPG", .style = {"#D55E00", 1},
        .make = L::make, .replay = ReplayKind::kFreshness, .training = Training::kContinual,
-       .deployable = true, .in_paper = true, .round_cost = learner_round, .bytes = L::bytes},
+       .in_paper = true, .round_cost = learner_round, .bytes = L::bytes},
       {.name = policy::kPerCddpg, .display_name = "PER-CDDPG", .style = {"#0072B2", 1},
        .make = L::make, .replay = ReplayKind::kPrioritized, .training = Training::kContinual,
-       .deployable = true, .in_paper = true, .round_cost = learner_round, .bytes = L::bytes},
+       .in_paper = true, .round_cost = learner_round, .bytes = L::bytes},
       {.name = policy::kCddpg, .display_name = "CDDPG", .style = {"#009E73", 1},
        .make = L::make, .replay = ReplayKind::kUniform, .training = Training::kContinual,
-       .deployable = true, .in_paper = true, .round_cost = learner_round, .bytes = L::bytes},
+       .in_paper = true, .round_cost = learner_round, .bytes = L::bytes},
       {.name = policy::kOfflineDdpg, .display_name = "offline DDPG", .style = {"#CC79A7", 1},
        .make = L::make, .replay = ReplayKind::kUniform, .training = Training::kOffline,
-       .deployable = true, .in_paper = true, .round_cost = learner_round, .bytes = L::bytes},
+       .in_paper = true, .round_cost = learner_round, .bytes = L::bytes},
       {.name = policy::kAvg, .display_name = "Average Allocation", .style = {"#E69F00", 2},
-       .make = policy::from_config<baseline::AdaptiveAverage>, .deployable = true,
-       .in_paper = true, .round_cost = rule_round},
+       .make = policy::from_config<baseline::AdaptiveAverage>, .in_paper = true, .round_cost = rule_round},
       {.name = policy::kAvg2k, .display_name = "2K + Average Allocation",
        .style = {"#56B4E9", 2}, .make = policy::from_config<baseline::TwoKAverage>,
-       .deployable = true, .in_paper = true, .round_cost = rule_round},
+       .in_paper = true, .round_cost = rule_round},
       {.name = policy::kOracle, .display_name = "Oracle (myopic)", .style = {"#000000", 3},
-       .make = make_oracle, .round_cost = oracle_round},
+       .make_with_truth = make_oracle, .round_cost = oracle_round},
       {.name = policy::kCausal, .display_name = "Causal bound", .style = {"#777777", 3},
-       .make = oracle::make_causal, .round_cost = causal_round},
+       .make_with_truth = oracle::make_causal, .round_cost = causal_round},
       {.name = policy::kDtOpt, .display_name = "DT-Opt", .style = {"#6A3D9A", 4},
-       .make = oracle::make_dt_opt, .deployable = true,
-       .round_cost = dt_opt_round},
+       .make = oracle::make_dt_opt, .round_cost = dt_opt_round},
   };
 }
 
@@ -86,7 +85,7 @@ void check_row(const PolicyInfo& row) {
   }
   if (find_policy(row.name)) bad("the name is taken");
   if (row.display_name.empty()) bad("no display name");
-  if (!row.make) bad("no factory");
+  if (!row.make == !row.make_with_truth) bad("not exactly one factory (make or make_with_truth)");
   if (!row.round_cost) bad("no round cost");
   if (row.training != Training::kNone && !row.replay) bad("a learner without a replay");
 }

@@ -18,7 +18,7 @@ namespace {
 using M = RoundMetrics;
 using F = MetricColumn::Format;
 
-constexpr std::array<MetricColumn, 22> kColumns = {{
+constexpr std::array<MetricColumn, 23> kColumns = {{
     {"round", &M::round, F::kRound, false},
     {"reward", &M::reward, F::kFixed, true},
     {"greedy_reward", &M::greedy_reward, F::kFixed, true},
@@ -41,6 +41,7 @@ constexpr std::array<MetricColumn, 22> kColumns = {{
     {"critic_loss", &M::critic_loss, F::kGeneral, false},
     {"mean_abs_td", &M::mean_abs_td, F::kGeneral, false},
     {"updates", &M::updates, F::kCount, false},
+    {"actor_q", &M::actor_q, F::kGeneral, false},
 }};
 
 void append_cell(std::string& out, const MetricColumn& c, const RoundMetrics& m) {

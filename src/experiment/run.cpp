@@ -112,7 +112,7 @@ Prepared prepare(const Config& config, const RunSpec& spec, const fs::path& dir,
   check_memory(config, spec, slots, po);
   p.trace = make_attention_trace(config, static_cast<int>(slots), spec.seed);
   p.env = std::make_unique<env::DtecEnv>(config, p.trace);
-  p.policy = make_policy(spec.algorithm, config, po);
+  p.policy = make_policy(spec.algorithm, config, po, *p.env);
   return p;
 }
 

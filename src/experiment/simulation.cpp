@@ -5,12 +5,48 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "dtec/agent/ddpg.hpp"
 #include "dtec/experiment/round_accumulator.hpp"
+#include "dtec/oracle/oracle.hpp"
 #include "dtec/util/error.hpp"
 
 namespace dtec::experiment {
+namespace {
+
+/// metrics.csv's greedy_reward: the physical reward (eq. 13) that a
+/// policy's greedy allocation would have had in the slot it explored, under
+/// the same fading, biases and hfQoE history. The run loop keeps the slot's
+/// truth before the policy's step; the policy never sees it.
+class GreedyPricing {
+public:
+  explicit GreedyPricing(const Config& config)
+      : params_(config.system),
+        evaluator_(params_),
+        truth_(config.system.users),
+        fairness_(config.system.users, config.system.hfqoe_horizon,
+                  config.system.hfqoe_window_slots) {}
+
+  /// Before the step: the slot's true conditions and the hfQoE history.
+  void keep_truth(const env::DtecEnv& env) {
+    env.world().conditions(truth_);
+    fairness_ = env.fairness();  // same sizes: copies into the existing storage
+  }
+  /// After it: the greedy allocation's reward, or nullopt if none was given.
+  std::optional<double> reward(const model::Allocation* greedy) {
+    if (!greedy) return std::nullopt;
+    return evaluator_.reward(truth_, *greedy, &fairness_);
+  }
+
+private:
+  model::SystemParams params_;
+  oracle::SlotEvaluator evaluator_;
+  model::SlotConditions truth_;
+  model::HorizonFairness fairness_;
+};
+
+}  // namespace
 
 void run_rounds(const Config& config, const RunOptions& options, policy::Policy& policy,
                 env::DtecEnv& env, RunResult& result,
@@ -19,13 +55,16 @@ void run_rounds(const Config& config, const RunOptions& options, policy::Policy&
   const int first = static_cast<int>(result.rounds.size());
   result.rounds.reserve(static_cast<std::size_t>(options.rounds));
   RoundAccumulator acc(env.params().config);  // sized here: no allocation per round
+  GreedyPricing greedy(config);
   const int per_round = config.system.slots_per_round;
   for (int round = first; round < options.rounds; ++round) {
     policy::RoundStats stats;
     try {
       for (int i = 0; i < per_round; ++i) {
+        const bool explores = policy.explores();
+        if (explores) greedy.keep_truth(env);
         const env::StepResult r = policy.step(env);
-        acc.add(env, *r.info, policy.greedy_reward());
+        acc.add(env, *r.info, explores ? greedy.reward(policy.greedy_allocation()) : std::nullopt);
       }
       // Before the round's row and checkpoint: only finite states are kept.
       stats = policy.on_round_end();
@@ -36,6 +75,7 @@ void run_rounds(const Config& config, const RunOptions& options, policy::Policy&
     RoundMetrics m = acc.finish(round);
     m.critic_loss = stats.critic_loss;
     m.mean_abs_td = stats.mean_abs_td;
+    m.actor_q = stats.actor_q;
     m.updates = stats.updates;
     result.rounds.push_back(m);
     if (after_round) after_round(round);

@@ -48,14 +48,7 @@ double delivery_gain_threshold(const SystemParams& p, const SlotConditions& c, i
 
 double delivery_probability(const SystemParams& p, const SlotConditions& c, int k,
                             const Allocation& a) {
-  return std::exp(-delivery_gain_threshold(p, c, k, a));
-}
-
-double gain_quantile(double miss_risk) {
-  if (!(miss_risk >= 0 && miss_risk < 1)) {
-    throw std::invalid_argument("gain_quantile: miss_risk must be in [0, 1)");
-  }
-  return -std::log1p(-miss_risk);
+  return c.fading->survival(k, delivery_gain_threshold(p, c, k, a));
 }
 
 double delivered_qoe(const SystemParams& p, const gaze::TileCounts& tiles,

@@ -118,14 +118,16 @@ OracleOptions with_twok_resolution(OracleOptions o, const Config& config) {
 }
 }  // namespace
 
-OraclePolicy::OraclePolicy(const Config& config, const OracleOptions& options)
-    : params_(config.system),
+OraclePolicy::OraclePolicy(const Config& config, const policy::WorldTruth& truth,
+                           const OracleOptions& options)
+    : world_(&truth),
+      params_(config.system),
       oracle_(params_, with_twok_resolution(options, config)),
       truth_(config.system.users) {}
 
-void OraclePolicy::decide(const env::DtecEnv& env, model::Allocation& out) {
-  env.world().conditions(truth_);
-  oracle_.solve(truth_, &env.physical_fairness(), out);
+void OraclePolicy::decide(const policy::DecisionContext& context, model::Allocation& out) {
+  world_->world().conditions(truth_);
+  oracle_.solve(truth_, &context.fairness(), out);
 }
 
 }  // namespace dtec::oracle

@@ -19,13 +19,17 @@ RiskPlanner::RiskPlanner(const model::SystemParams& params, const OracleOptions&
       candidate_(params.users()),
       risk_index_(static_cast<std::size_t>(params.users()), 0) {
   if (options_.miss_risks.empty()) throw std::invalid_argument("RiskPlanner: no miss risks");
-  for (const double q : options_.miss_risks) gains_.push_back(model::gain_quantile(q));
+  for (const double q : options_.miss_risks) {
+    if (!(q >= 0 && q < 1)) throw std::invalid_argument("RiskPlanner: a miss risk outside [0, 1)");
+  }
 }
 
 void RiskPlanner::try_risks(const model::SlotConditions& known,
                             const model::HorizonFairness* fairness, model::Allocation& out) {
   const int users = params_.users();
-  for (int k = 0; k < users; ++k) at_risk_.channel_gain[k] = gains_[risk_index_[k]];
+  for (int k = 0; k < users; ++k) {
+    at_risk_.channel_gain[k] = known.fading->quantile(k, options_.miss_risks[risk_index_[k]]);
+  }
   solver_.solve(at_risk_, options_.hfqoe_in_solver ? fairness : nullptr, candidate_);
   ++stats_.solves;
   keep_if_better(known, fairness, candidate_, options_.miss_risks[risk_index_[0]], out);
@@ -50,6 +54,7 @@ void RiskPlanner::take_conditions(const model::SlotConditions& known) {
     throw std::invalid_argument("RiskPlanner: conditions not for K users with bias fractions");
   }
   at_risk_.bias_unit = known.bias_unit;
+  at_risk_.fading = known.fading;
   for (int k = 0; k < users; ++k) {
     at_risk_.tiles[k] = known.tiles[k];
     at_risk_.rate_bias[k] = known.rate_bias[k];
@@ -64,7 +69,9 @@ void RiskPlanner::solve_at(const model::SlotConditions& known, std::span<const d
     throw std::invalid_argument("RiskPlanner::solve_at: one miss risk per user expected");
   }
   take_conditions(known);
-  for (int k = 0; k < users; ++k) at_risk_.channel_gain[k] = model::gain_quantile(miss_risks[k]);
+  for (int k = 0; k < users; ++k) {
+    at_risk_.channel_gain[k] = known.fading->quantile(k, miss_risks[k]);
+  }
   solver_.solve(at_risk_, nullptr, out);
   stats_ = RiskPlanStats{};
   stats_.miss_risk = miss_risks[0];
@@ -133,51 +140,57 @@ RiskPlannerOptions dt_opt_options(const Config& config) {
   return o;
 }
 
-RiskPlanner make_planner(const Config& config, ExpectedRewardPolicy::Knowledge knowledge) {
-  const model::SystemParams params(config.system);
-  if (knowledge == ExpectedRewardPolicy::Knowledge::kWorld) {
-    return RiskPlanner(params, solver_options(config, OracleOptions{}.max_search_solves),
-                       causal_options());
-  }
-  return RiskPlanner(params, solver_options(config, kDtOptSearchSolves), dt_opt_options(config));
+RiskPlanner make_causal_planner(const Config& config) {
+  return RiskPlanner(model::SystemParams(config.system),
+                     solver_options(config, OracleOptions{}.max_search_solves), causal_options());
 }
 
 }  // namespace
 
 RiskPlanner make_twin_planner(const Config& config) {
-  return make_planner(config, ExpectedRewardPolicy::Knowledge::kTwin);
+  return RiskPlanner(model::SystemParams(config.system),
+                     solver_options(config, kDtOptSearchSolves), dt_opt_options(config));
 }
 
-ExpectedRewardPolicy::ExpectedRewardPolicy(const Config& config, Knowledge knowledge)
-    : knowledge_(knowledge),
-      planner_(make_planner(config, knowledge)),
+ExpectedRewardPolicy::ExpectedRewardPolicy(const Config& config)
+    : world_(nullptr),
+      planner_(make_twin_planner(config)),
+      twok_(config),
+      known_(config.system.users),
+      fallback_(config.system.users) {}
+
+ExpectedRewardPolicy::ExpectedRewardPolicy(const Config& config, const policy::WorldTruth& truth)
+    : world_(&truth),
+      planner_(make_causal_planner(config)),
       twok_(config),
       known_(config.system.users),
       fallback_(config.system.users) {}
 
 std::string_view ExpectedRewardPolicy::name() const {
-  return knowledge_ == Knowledge::kWorld ? policy::kCausal : policy::kDtOpt;
+  return world_ ? policy::kCausal : policy::kDtOpt;
 }
 
-void ExpectedRewardPolicy::decide(const env::DtecEnv& env, model::Allocation& out) {
-  if (knowledge_ == Knowledge::kWorld) {
-    env.world().conditions(known_);
+void ExpectedRewardPolicy::decide(const policy::DecisionContext& context,
+                                  model::Allocation& out) {
+  if (world_) {
+    world_->world().conditions(known_);
   } else {
-    env.twin().conditions(env.slot(), known_);
+    context.twin().conditions(context.slot(), known_);
   }
-  twok_.decide(env, fallback_);
+  twok_.decide(context, fallback_);
   const model::Allocation* fallbacks[] = {&fallback_};
-  planner_.plan(known_, &env.physical_fairness(), fallbacks, out);
+  planner_.plan(known_, &context.fairness(), fallbacks, out);
 }
 
 std::unique_ptr<policy::Policy> make_causal(const policy::PolicyInfo&, const Config& config,
-                                            const policy::PolicyOptions&) {
-  return std::make_unique<ExpectedRewardPolicy>(config, ExpectedRewardPolicy::Knowledge::kWorld);
+                                            const policy::PolicyOptions&,
+                                            const policy::WorldTruth& truth) {
+  return std::make_unique<ExpectedRewardPolicy>(config, truth);
 }
 
 std::unique_ptr<policy::Policy> make_dt_opt(const policy::PolicyInfo&, const Config& config,
                                             const policy::PolicyOptions&) {
-  return std::make_unique<ExpectedRewardPolicy>(config, ExpectedRewardPolicy::Knowledge::kTwin);
+  return std::make_unique<ExpectedRewardPolicy>(config);
 }
 
 }  // namespace dtec::oracle

@@ -2,15 +2,16 @@
 
 namespace dtec::policy {
 
-env::StepResult Policy::step(env::DtecEnv& env) {
+StepResult Policy::step(Environment& env) {
   if (allocation_.users() != env.params().users()) allocation_.resize(env.params().users());
   decide(env, allocation_);
-  return env.step_allocation(allocation_);
+  return env.execute(allocation_);
 }
 
 void Policy::prepare(const Config&, std::shared_ptr<const gaze::AttentionTrace>, std::uint64_t) {}
 RoundStats Policy::on_round_end() { return {}; }
-std::optional<double> Policy::greedy_reward() const { return std::nullopt; }
+bool Policy::explores() const { return false; }
+const model::Allocation* Policy::greedy_allocation() const { return nullptr; }
 void Policy::save(std::ostream&) const {}
 void Policy::load(std::istream&) {}
 

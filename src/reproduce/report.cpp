@@ -194,7 +194,7 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
     md += "| algorithm | deployable | reward | gap to the oracle | gap (% of the oracle's reward) |";
     md += causal ? " gap to causal |\n|---|---|---|---|---|---|\n" : "\n|---|---|---|---|---|\n";
     md += fmt::format("| {} | {} | {} | 0 | 0 |{}\n", display_name(policy::kOracle),
-                      experiment::policy_info(policy::kOracle).deployable ? "yes" : "no",
+                      experiment::policy_info(policy::kOracle).deployable() ? "yes" : "no",
                       pm(a.fig5[static_cast<std::size_t>(a.curve_index(policy::kOracle))].reward),
                       causal ? " |" : "");
     for (const GapRow& g : a.gaps) {

@@ -26,17 +26,17 @@ void DigitalTwin::reset() {
   round_first_slot_ = 0;
 }
 
-void DigitalTwin::begin_round(int round, const world::PhysicalWorld& world) {
+void DigitalTwin::begin_round(int round, const gaze::AttentionTrace& attention) {
   const int users = params_.users();
   const int per_round = params_.config.slots_per_round;
   round_first_slot_ = round * per_round;
   // Users' DT update: the round's attention data.
   const int lag = config_.attention_prediction == AttentionPrediction::kLag ? config_.attention_lag_slots : 0;
   for (int i = 0; i < per_round; ++i) {
-    const int slot = std::min(round_first_slot_ + i, world.slots_available() - 1);
+    const int slot = std::min(round_first_slot_ + i, attention.slots - 1);
     const int source = std::max(0, slot - lag);
     for (int k = 0; k < users; ++k) {
-      round_tiles_[static_cast<std::size_t>(i) * users + k] = world.attention_data(source, k);
+      round_tiles_[static_cast<std::size_t>(i) * users + k] = attention.at(source, k);
     }
   }
   // DTEC update: bias estimates are the previous round's mean feedback.
@@ -73,6 +73,7 @@ void DigitalTwin::conditions(int slot, model::SlotConditions& out) const {
   const int users = params_.users();
   if (out.users() != users) out.resize(users);
   out.bias_unit = model::BiasUnit::kFraction;
+  out.fading = &fading_;
   for (int k = 0; k < users; ++k) {
     out.tiles[k] = tiles(slot, k);
     out.channel_gain[k] = config_.channel_gain_estimate;
@@ -103,22 +104,42 @@ void DigitalTwin::record_feedback(const world::Feedback& f) {
   ++feedback_count_;
 }
 
-DigitalTwin::State DigitalTwin::state() const {
-  return State{round_first_slot_, round_tiles_, rate_bias_, cpu_bias_,
-               rate_sum_,         cpu_sum_,     feedback_count_};
+template <class A, class Self>
+void DigitalTwin::visit_state(A& a, Self& self) {
+  const long long k = self.params_.users();
+  const int per_round = self.params_.config.slots_per_round;
+  std::int32_t first = self.round_first_slot_, count = self.feedback_count_;
+  std::vector<gaze::TileCounts> tiles = self.round_tiles_;
+  std::vector<double> rate = self.rate_bias_, cpu = self.cpu_bias_;
+  std::vector<double> rate_sum = self.rate_sum_, cpu_sum = self.cpu_sum_;
+  a.field("twin", first);
+  a.field("twin tiles", tiles, bin::exactly(k * per_round));
+  a.field("twin biases", rate, bin::exactly(k));
+  a.field("twin biases", cpu, bin::exactly(k));
+  a.field("twin feedback", rate_sum, bin::exactly(k));
+  a.field("twin feedback", cpu_sum, bin::exactly(k));
+  a.field("twin", count);
+  if constexpr (A::kReading) {
+    if (first < 0 || first % per_round != 0) a.fail("the twin's round does not start a round");
+    if (count < 0 || count > per_round) a.fail("the twin's feedback count is out of range");
+    for (const auto* v : {&rate, &cpu, &rate_sum, &cpu_sum}) {
+      if (!bin::all_finite(*v)) a.fail("the twin holds a non-finite value");
+    }
+    const int n = self.params_.config.tiles();
+    for (const gaze::TileCounts& c : tiles) {
+      if (c[0] + c[1] + c[2] != n) a.fail("twin tiles: N_1 + N_2 + N_3 != N");
+    }
+    self.round_first_slot_ = first;
+    self.feedback_count_ = count;
+    self.round_tiles_ = tiles;  // same sizes: copies into the existing storage
+    self.rate_bias_ = rate;
+    self.cpu_bias_ = cpu;
+    self.rate_sum_ = rate_sum;
+    self.cpu_sum_ = cpu_sum;
+  }
 }
 
-void DigitalTwin::set_state(const State& s) {
-  if (s.round_tiles.size() != round_tiles_.size() || s.rate_bias.size() != rate_bias_.size()) {
-    throw std::invalid_argument("DigitalTwin::set_state: shape mismatch");
-  }
-  round_first_slot_ = s.round_first_slot;
-  round_tiles_ = s.round_tiles;
-  rate_bias_ = s.rate_bias;
-  cpu_bias_ = s.cpu_bias;
-  rate_sum_ = s.rate_sum;
-  cpu_sum_ = s.cpu_sum;
-  feedback_count_ = s.feedback_count;
-}
+void DigitalTwin::save_state(bin::ArchiveWriter& archive) const { visit_state(archive, *this); }
+void DigitalTwin::load_state(bin::ArchiveReader& archive) { visit_state(archive, *this); }
 
 }  // namespace dtec::twin

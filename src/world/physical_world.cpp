@@ -20,7 +20,10 @@ double ou_step(double x, double mean, double reversion, double stationary_std, R
 
 PhysicalWorld::PhysicalWorld(const model::SystemParams& params, const WorldConfig& config,
                              std::shared_ptr<const gaze::AttentionTrace> trace, std::uint64_t seed)
-    : params_(params), config_(config), trace_(std::move(trace)) {
+    : params_(params),
+      config_(config),
+      trace_(std::move(trace)),
+      channel_(make_channel_process(params, config)) {
   if (!trace_ || trace_->users != params_.users()) {
     throw std::invalid_argument("PhysicalWorld: attention trace has " +
                                 std::to_string(trace_ ? trace_->users : 0) + " users, system has " +
@@ -36,7 +39,7 @@ PhysicalWorld::PhysicalWorld(const model::SystemParams& params, const WorldConfi
 }
 
 void PhysicalWorld::reset(std::uint64_t seed) {
-  fading_ = make_rng(seed, RngStream::kFading);
+  channel_->reset(seed);
   rate_drift_ = make_rng(seed, RngStream::kRateDrift);
   cpu_drift_ = make_rng(seed, RngStream::kCpuDrift);
   const auto k = static_cast<std::size_t>(params_.users());
@@ -80,7 +83,7 @@ void PhysicalWorld::begin_slot(int slot) {
                             " slots)");
   }
   slot_ = slot;
-  for (double& h : gain_) h = fading_.exponential();  // Rayleigh fading: unit-mean power gain
+  channel_->draw(gain_);
   step_drift();
 }
 
@@ -96,6 +99,7 @@ void PhysicalWorld::conditions(model::SlotConditions& out) const {
   const int users = params_.users();
   if (out.users() != users) out.resize(users);
   out.bias_unit = model::BiasUnit::kFraction;
+  out.fading = &channel_->distribution();
   for (int k = 0; k < users; ++k) {
     out.tiles[k] = tiles(k);
     out.channel_gain[k] = gain_[k];
@@ -113,28 +117,46 @@ void PhysicalWorld::execute(const model::Allocation& a, model::SlotOutcome& out)
   feedback_.cpu_bias_fraction = conditions_.cpu_bias;
 }
 
-PhysicalWorld::State PhysicalWorld::state() const {
-  return State{slot_, gain_, drift_, fading_.state(), rate_drift_.state(), cpu_drift_.state()};
+template <class A, class Self>
+void PhysicalWorld::visit_state(A& a, Self& self) {
+  const long long k = self.params_.users();
+  std::int32_t slot = self.slot_;
+  a.field("world", slot);
+  std::vector<double> gain = self.gain_;
+  DriftState drift = self.drift_;
+  Feedback feedback = self.feedback_;
+  Rng::State rate = self.rate_drift_.state(), cpu = self.cpu_drift_.state();
+  a.field("channel gains", gain, bin::exactly(k));
+  a.field("rate drift", drift.rate_level, bin::exactly(k));
+  a.field("rate drift", drift.rate_regime, bin::exactly(k));
+  a.field("cpu drift", drift.cpu_level, bin::exactly(k));
+  a.field("cpu drift", drift.cpu_regime);
+  a.field("rate drift stream", rate);
+  a.field("cpu drift stream", cpu);
+  a.field("feedback", feedback.channel_gain, bin::exactly(k));
+  a.field("feedback", feedback.rate_bias_fraction, bin::exactly(k));
+  a.field("feedback", feedback.cpu_bias_fraction, bin::exactly(k));
+  bin::component(a, *self.channel_);
+  if constexpr (A::kReading) {
+    if (slot < -1 || slot >= self.slots_available()) {
+      a.fail("the world's slot is outside the attention data");
+    }
+    for (const auto* v : {&gain, &drift.rate_level, &drift.rate_regime, &drift.cpu_level,
+                          &feedback.channel_gain, &feedback.rate_bias_fraction,
+                          &feedback.cpu_bias_fraction}) {
+      if (!bin::all_finite(*v)) a.fail("the world holds a non-finite value");
+    }
+    if (!std::isfinite(drift.cpu_regime)) a.fail("the world holds a non-finite value");
+    self.slot_ = slot;
+    self.gain_ = gain;  // same sizes: copies into the existing storage
+    self.drift_ = drift;
+    self.feedback_ = feedback;
+    self.rate_drift_.set_state(rate);
+    self.cpu_drift_.set_state(cpu);
+  }
 }
 
-void PhysicalWorld::set_state(const State& s) {
-  if (s.gain.size() != gain_.size() || s.drift.rate_level.size() != gain_.size()) {
-    throw std::invalid_argument("PhysicalWorld::set_state: wrong number of users");
-  }
-  slot_ = s.slot;
-  gain_ = s.gain;
-  drift_ = s.drift;
-  fading_.set_state(s.fading);
-  rate_drift_.set_state(s.rate_drift);
-  cpu_drift_.set_state(s.cpu_drift);
-}
-
-void PhysicalWorld::set_feedback(const Feedback& f) {
-  if (f.channel_gain.size() != gain_.size() || f.rate_bias_fraction.size() != gain_.size() ||
-      f.cpu_bias_fraction.size() != gain_.size()) {
-    throw std::invalid_argument("PhysicalWorld::set_feedback: wrong number of users");
-  }
-  feedback_ = f;
-}
+void PhysicalWorld::save_state(bin::ArchiveWriter& archive) const { visit_state(archive, *this); }
+void PhysicalWorld::load_state(bin::ArchiveReader& archive) { visit_state(archive, *this); }
 
 }  // namespace dtec::world

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/trace_fixture.hpp"
+#include "dtec/env/dtec_env.hpp"
 
 namespace dtec::baseline {
 namespace {

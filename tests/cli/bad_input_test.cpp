@@ -261,7 +261,8 @@ TEST_F(BadInputs, Checkpoint) {
   std::string flipped = good, version = good, previous = good;
   flipped[flipped.size() / 2] ^= 0x5A;
   put32(version, 8, 9);
-  put32(previous, 8, experiment::kCheckpointVersion - 1);  // a run of the build before
+  const std::uint32_t v = experiment::kCheckpointVersion;
+  put32(previous, 8, v - 1);  // a run of the build before
   const std::vector<BadInput> cases = {
       {"a directory", "", {f + ": is a directory"}, Place::kDirectory},
       {"unreadable", good, {f + ": cannot open for reading"}, Place::kUnreadable},
@@ -270,9 +271,11 @@ TEST_F(BadInputs, Checkpoint) {
       {"truncated to 10 bytes", good.substr(0, 10), {f + ": not a dtec checkpoint"}},
       {"padded", good + "x", {f + ": truncated or padded checkpoint"}},
       {"not a checkpoint", "hello world, not a checkpoint at all", {f + ": not a dtec checkpoint"}},
-      {"another version", version, {f + ": checkpoint format version 9, this dtec reads version 4"}},
+      {"another version", version,
+       {f + ": checkpoint format version 9, this dtec reads version " + std::to_string(v)}},
       {"the previous version", previous,
-       {f + ": checkpoint format version 3, this dtec reads version 4"}},
+       {f + ": checkpoint format version " + std::to_string(v - 1) +
+        ", this dtec reads version " + std::to_string(v)}},
       {"bad checksum", flipped, {f + ": checkpoint checksum mismatch"}},
       {"another run's", test::slurp(other / "checkpoint.bin"), {f + ": written by another run", "seed 6"}},
       // Sealed with a valid checksum: what only a bug or a hand-made file gives.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../support/trace_fixture.hpp"
+#include "dtec/env/dtec_env.hpp"
 #include "dtec/model/fading.hpp"
 
 namespace dtec::experiment {

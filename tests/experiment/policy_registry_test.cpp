@@ -37,8 +37,8 @@ class UniformLowest final : public policy::Policy {
 public:
   explicit UniformLowest(const Config&) {}
   std::string_view name() const override { return "uniform-lowest"; }
-  void decide(const env::DtecEnv& env, model::Allocation& out) override {
-    const model::SystemParams& p = env.params();
+  void decide(const policy::DecisionContext& context, model::Allocation& out) override {
+    const model::SystemParams& p = context.params();
     baseline::average_shares(p, out);
     for (auto& r : out.resolution) {
       for (int a = 0; a < model::kLevels; ++a) r[a] = p.resolution_lo(a);
@@ -53,7 +53,6 @@ const PolicyInfo& uniform_lowest() {
       .display_name = "Uniform, lowest resolutions",
       .style = {"#F0E442", 4, 5},
       .make = policy::from_config<UniformLowest>,
-      .deployable = true,
       .round_cost = [](double) { return 0.005; },
   });
   return row;
@@ -64,19 +63,26 @@ policy::PolicyOptions options_for(const Config& c) {
           env::DtecEnv::action_dim_for(c.system.users), 500};
 }
 
+/// An environment of the default configuration, for the factories' truth.
+env::DtecEnv& default_env() {
+  static const Config c = default_config();
+  static env::DtecEnv env(c, make_attention_trace(c, 2 * c.system.slots_per_round, 1));
+  return env;
+}
+
 TEST(PolicyRegistry, EveryBuiltInRowBuildsThePolicyOfItsName) {
   const Config c = default_config();
   ASSERT_GE(policies().size(), 7u);
   for (const PolicyInfo& row : policies()) {
-    const auto p = make_policy(row.name, c, options_for(c));
+    const auto p = make_policy(row.name, c, options_for(c), default_env());
     EXPECT_EQ(p->name(), row.name);
     EXPECT_FALSE(row.display_name.empty()) << row.name;
     EXPECT_EQ(row.training != Training::kNone, row.replay.has_value()) << row.name;
     EXPECT_EQ(policy_bytes(row.name, c, options_for(c)) > 0, row.training != Training::kNone)
         << row.name;
   }
-  EXPECT_EQ(make_policy("avg2k", c, {})->name(), "avg2k");
-  EXPECT_EQ(make_policy("avg", c, {})->name(), "avg");
+  EXPECT_EQ(make_policy("avg2k", c, {}, default_env())->name(), "avg2k");
+  EXPECT_EQ(make_policy("avg", c, {}, default_env())->name(), "avg");
   EXPECT_EQ(policy_info("avg").training, Training::kNone);  // a baseline, not a learner
   EXPECT_NE(policy_info("fper-cddpg").training, Training::kNone);
 }
@@ -93,10 +99,12 @@ TEST(PolicyRegistry, TheRowsSayWhatEachAlgorithmIs) {
   // Only the oracle reads what the DTEC cannot know; it is ours, not the paper's.
   for (const char* name : {policy::kFperCddpg, policy::kPerCddpg, policy::kCddpg,
                            policy::kOfflineDdpg, policy::kAvg, policy::kAvg2k}) {
-    EXPECT_TRUE(policy_info(name).deployable) << name;
+    EXPECT_TRUE(policy_info(name).deployable()) << name;
     EXPECT_TRUE(policy_info(name).in_paper) << name;
   }
-  EXPECT_FALSE(policy_info(policy::kOracle).deployable);
+  EXPECT_FALSE(policy_info(policy::kOracle).deployable());
+  EXPECT_FALSE(policy_info(policy::kCausal).deployable());
+  EXPECT_TRUE(policy_info(policy::kDtOpt).deployable());
   EXPECT_FALSE(policy_info(policy::kOracle).in_paper);
 }
 
@@ -123,7 +131,7 @@ TEST(PolicyRegistry, UnknownNamesAreInputErrorsNamingTheAccepted) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(make_policy("nope", default_config(), {}), InputError);
+  EXPECT_THROW(make_policy("nope", default_config(), {}, default_env()), InputError);
 }
 
 TEST(PolicyRegistry, RejectsRowsThatWouldBreakIt) {
@@ -146,8 +154,8 @@ class Reporting final : public policy::Policy {
 public:
   explicit Reporting(int diverge_in) : diverge_in_(diverge_in) {}
   std::string_view name() const override { return "reporting"; }
-  void decide(const env::DtecEnv& env, model::Allocation& out) override {
-    baseline::average_shares(env.params(), out);
+  void decide(const policy::DecisionContext& context, model::Allocation& out) override {
+    baseline::average_shares(context.params(), out);
     for (auto& r : out.resolution) r = {0.125, 0.25, 1.0};
   }
   policy::RoundStats on_round_end() override {

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "dtec/baseline/policy.hpp"
+#include "dtec/env/dtec_env.hpp"
 #include "dtec/model/fading.hpp"
 #include "dtec/oracle/risk_planner.hpp"
 #include "oracle_fixture.hpp"
@@ -55,10 +56,10 @@ TEST(Fading, DeliveredExactlyAboveTheThresholdGain) {
 }
 
 TEST(Fading, GainQuantile) {
-  EXPECT_EQ(model::gain_quantile(0.0), 0.0);
-  EXPECT_NEAR(std::exp(-model::gain_quantile(0.01)), 0.99, 1e-15);
-  EXPECT_THROW(model::gain_quantile(1.0), std::invalid_argument);
-  EXPECT_THROW(model::gain_quantile(-0.1), std::invalid_argument);
+  EXPECT_EQ(model::rayleigh_fading().quantile(0, 0.0), 0.0);
+  EXPECT_NEAR(std::exp(-model::rayleigh_fading().quantile(0, 0.01)), 0.99, 1e-15);
+  EXPECT_THROW(model::rayleigh_fading().quantile(0, 1.0), std::invalid_argument);
+  EXPECT_THROW(model::rayleigh_fading().quantile(0, -0.1), std::invalid_argument);
 }
 
 // E[eq. 13] against the mean reward of 40 000 slots that differ only in the
@@ -149,8 +150,8 @@ TEST(RiskPolicies, DecideDoesNotAllocateAfterWarmUp) {
     }
     env::DtecEnv env(c, trace);
     env.reset(1);
-    ExpectedRewardPolicy causal(c, ExpectedRewardPolicy::Knowledge::kWorld);
-    ExpectedRewardPolicy dt_opt(c, ExpectedRewardPolicy::Knowledge::kTwin);
+    ExpectedRewardPolicy causal(c, env);
+    ExpectedRewardPolicy dt_opt(c);
     EXPECT_EQ(causal.name(), "causal");
     EXPECT_EQ(dt_opt.name(), "dt-opt");
     model::Allocation a(users), b(users);

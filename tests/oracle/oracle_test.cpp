@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "dtec/baseline/policy.hpp"
+#include "dtec/env/dtec_env.hpp"
 #include "dtec/model/equations.hpp"
 #include "oracle_fixture.hpp"
 #include "../support/allocation_counter.hpp"
@@ -273,7 +274,7 @@ void compare_with_baselines(bool twok_stream) {
   env.reset(3);
   OracleOptions options;
   options.twok_stream = twok_stream;
-  OraclePolicy oracle(c, options);
+  OraclePolicy oracle(c, env, options);
   baseline::TwoKAverage avg2k(c.baseline);
   baseline::AdaptiveAverage avg(c.baseline);
   SlotEvaluator ev(env.params());
@@ -283,7 +284,7 @@ void compare_with_baselines(bool twok_stream) {
   int below_avg2k = 0;
   for (int s = 0; s < 400; ++s) {
     env.world().conditions(t);
-    const auto* fair = &env.physical_fairness();
+    const auto* fair = &env.fairness();
     avg2k.decide(env, b);
     const double r2k = ev.reward(t, b, fair);
     avg.decide(env, b);
@@ -379,7 +380,7 @@ TEST(Oracle, DecideDoesNotAllocateAfterWarmUp) {
       }
       env::DtecEnv env(c, trace);
       env.reset(1);
-      OraclePolicy oracle(c);
+      OraclePolicy oracle(c, env);
       model::Allocation a(users);
       // K = 16 (not every user fits) costs ~100 times more per slot: fewer slots.
       const int warm = users > 4 ? 5 : 20, end = users > 4 ? 40 : 200;

@@ -16,8 +16,8 @@ TEST(Twin, PerfectAndLaggedAttention) {
   c.twin.attention_prediction = AttentionPrediction::kLag;
   c.twin.attention_lag_slots = 3;
   DigitalTwin lagged(p, c.twin);
-  perfect.begin_round(2, w);
-  lagged.begin_round(2, w);
+  perfect.begin_round(2, w.attention());
+  lagged.begin_round(2, w.attention());
   for (int t = 20; t < 30; ++t) {
     for (int k = 0; k < 4; ++k) {
       EXPECT_EQ(perfect.tiles(t, k), w.attention_data(t, k));
@@ -44,7 +44,7 @@ TEST(Twin, BiasEstimateIsThePreviousRoundsMeanFeedback) {
   const model::SystemParams p(c.system);
   world::PhysicalWorld w(p, c.world, test::table3_trace(4, 100), 1);
   DigitalTwin twin(p, c.twin);
-  twin.begin_round(0, w);
+  twin.begin_round(0, w.attention());
   EXPECT_EQ(twin.rate_bias_estimate(0), 0.0);  // no feedback yet
   const model::Allocation a = equal_shares();
   model::SlotOutcome out(4);
@@ -56,14 +56,14 @@ TEST(Twin, BiasEstimateIsThePreviousRoundsMeanFeedback) {
     rate_sum += w.rate_bias_fraction(1);
     cpu_sum += w.cpu_bias_fraction(1);
   }
-  twin.begin_round(1, w);
+  twin.begin_round(1, w.attention());
   EXPECT_NEAR(twin.rate_bias_estimate(1), rate_sum / 10, 1e-15);
   EXPECT_NEAR(twin.cpu_bias_estimate(1), cpu_sum / 10, 1e-15);
 
   c.twin.bias_estimator = BiasEstimator::kNone;
   DigitalTwin blind(p, c.twin);
   blind.record_feedback(w.feedback());
-  blind.begin_round(1, w);
+  blind.begin_round(1, w.attention());
   EXPECT_EQ(blind.rate_bias_estimate(1), 0.0);
 }
 
@@ -79,8 +79,8 @@ TEST(Twin, EwmaBiasEstimatorFollowsEverySlot) {
   DigitalTwin ewma(p, c.twin);
   c.twin.bias_ewma_weight = 1.0;
   DigitalTwin last(p, c.twin);
-  ewma.begin_round(0, w);
-  last.begin_round(0, w);
+  ewma.begin_round(0, w.attention());
+  last.begin_round(0, w.attention());
   const model::Allocation a = equal_shares();
   model::SlotOutcome out(4);
   double expected = 0;
@@ -93,7 +93,7 @@ TEST(Twin, EwmaBiasEstimatorFollowsEverySlot) {
     ASSERT_NEAR(ewma.rate_bias_estimate(2), expected, 1e-15);
     ASSERT_EQ(last.cpu_bias_estimate(2), w.cpu_bias_fraction(2));
   }
-  ewma.begin_round(1, w);
+  ewma.begin_round(1, w.attention());
   EXPECT_NEAR(ewma.rate_bias_estimate(2), expected, 1e-15);
 }
 
@@ -103,7 +103,7 @@ struct TwinAtRoundZero {
   explicit TwinAtRoundZero(double gain_estimate)
       : c(config(gain_estimate)), p(c.system), w(p, c.world, test::table3_trace(4, 100), 1),
         twin(p, c.twin) {
-    twin.begin_round(0, w);
+    twin.begin_round(0, w.attention());
   }
   static Config config(double gain_estimate) {
     Config c = default_config();
@@ -150,7 +150,7 @@ TEST(Twin, PredictIsEvaluateSlotOfItsConditions) {
     w.execute(a, out);
     twin.record_feedback(w.feedback());
   }
-  twin.begin_round(1, w);  // nonzero bias estimates from here
+  twin.begin_round(1, w.attention());  // nonzero bias estimates from here
   model::SlotConditions cond;
   twin.conditions(12, cond);
   ASSERT_EQ(cond.users(), 4);

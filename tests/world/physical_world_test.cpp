@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "../support/trace_fixture.hpp"
 
@@ -139,7 +140,11 @@ TEST(World, StateRoundTripContinuesIdentically) {
   PhysicalWorld a(p, c.world, test::table3_trace(4, 200), 5);
   for (int t = 0; t < 100; ++t) a.begin_slot(t);
   PhysicalWorld b(p, c.world, test::table3_trace(4, 200), 99);
-  b.set_state(a.state());
+  std::stringstream bytes;
+  bin::ArchiveWriter out(bytes, "test");
+  a.save_state(out);
+  bin::ArchiveReader in(bytes, "test");
+  b.load_state(in);
   for (int t = 100; t < 200; ++t) {
     a.begin_slot(t);
     b.begin_slot(t);

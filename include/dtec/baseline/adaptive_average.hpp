@@ -18,7 +18,7 @@ public:
   /// From the run's configuration (its [baseline] section).
   explicit AdaptiveAverage(const Config& config) : AdaptiveAverage(config.baseline) {}
   std::string_view name() const override { return policy::kAvg; }
-  void decide(const env::DtecEnv& env, model::Allocation& out) override;
+  void decide(const policy::DecisionContext& context, model::Allocation& out) override;
 
 private:
   double margin_;

@@ -16,7 +16,7 @@ public:
   /// From the run's configuration (its [baseline] section).
   explicit TwoKAverage(const Config& config) : TwoKAverage(config.baseline) {}
   std::string_view name() const override { return policy::kAvg2k; }
-  void decide(const env::DtecEnv& env, model::Allocation& out) override;
+  void decide(const policy::DecisionContext& context, model::Allocation& out) override;
 
 private:
   double resolution_;

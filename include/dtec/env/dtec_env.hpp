@@ -15,34 +15,19 @@
 #include "dtec/gaze/gaze.hpp"
 #include "dtec/model/fairness.hpp"
 #include "dtec/model/system.hpp"
+#include "dtec/policy/decision_context.hpp"
 #include "dtec/twin/digital_twin.hpp"
 #include "dtec/world/physical_world.hpp"
 
 namespace dtec::env {
 
-/// Everything measured in one step.
-struct StepInfo {
-  int slot = 0;               ///< the slot just executed
-  int round = 0;              ///< its DT-update round
-  const model::SlotOutcome* physical = nullptr;
-  const model::SlotOutcome* twin = nullptr;
-  double physical_reward = 0;  ///< eq. (13) with physical QoE and hfQoE
-  double twin_reward = 0;      ///< eq. (13) in the twin: the learning signal
-  double physical_hfqoe = 1;
-  double twin_hfqoe = 1;
-  double desync_s = 0;         ///< mean over users of |T_k twin − T_k physical| (finite ones)
-  int infinite_latencies = 0;  ///< physical users with T_k = +∞
-};
+using StepInfo = policy::StepInfo;
+using StepResult = policy::StepResult;
 
-struct StepResult {
-  std::span<const float> state;  ///< normalised S(t+1)
-  double reward = 0;             ///< the twin's reward (Algorithm 1, line 8)
-  bool terminated = false;       ///< never: the system runs on
-  bool truncated = false;        ///< true at the end of a DT-update round
-  const StepInfo* info = nullptr;
-};
-
-class DtecEnv {
+/// The environment the run loop drives: the deployable policies see it as
+/// a policy::DecisionContext (or policy::Environment, to execute), and only
+/// the bounds' factories as a policy::WorldTruth.
+class DtecEnv final : public policy::Environment, public policy::WorldTruth {
 public:
   /// `trace` holds the true attention data of every slot the run may reach.
   DtecEnv(const Config& config, std::shared_ptr<const gaze::AttentionTrace> trace);
@@ -56,33 +41,38 @@ public:
 
   /// One slot with an allocation chosen directly (baselines).
   StepResult step_allocation(const model::Allocation& allocation);
+  StepResult execute(const model::Allocation& allocation) override {
+    return step_allocation(allocation);
+  }
 
   /// Actor output → allocation: per user (r_{k,1}, r_{k,2}, bandwidth
   /// weight, CPU weight); r in its range, shares normalised over users.
-  void map_action(std::span<const float> action, model::Allocation& out) const;
+  void map_action(std::span<const float> action, model::Allocation& out) const override;
 
   /// The inverse of map_action: the actor output in [−1, 1]^(4K) whose
   /// mapping has `allocation`'s resolutions (clamped to their ranges) and
   /// its shares' proportions, the whole budget spread in them. Exact on
   /// map_action's image; a share under the floor's proportion rises to it.
-  void action_of(const model::Allocation& allocation, std::span<float> action) const;
+  void action_of(const model::Allocation& allocation, std::span<float> action) const override;
 
-  int state_dim() const { return state_dim_; }
-  int action_dim() const { return 4 * params_.users(); }
+  int state_dim() const override { return state_dim_; }
+  int action_dim() const override { return 4 * params_.users(); }
   /// The same for `users` users, before an environment exists.
   static int state_dim_for(int users);
   static int action_dim_for(int users) { return 4 * users; }
-  int slot() const { return slot_; }    ///< the slot the next step executes
+  int slot() const override { return slot_; }  ///< the slot the next step executes
   int round() const { return slot_ / params_.config.slots_per_round; }
   int total_slots() const { return world_.slots_available(); }
-  std::span<const float> observation() const { return state_; }
-  const model::SystemParams& params() const { return params_; }
-  const twin::DigitalTwin& twin() const { return twin_; }
-  /// The physical truth of the slot about to execute: for the oracle and
-  /// for tests only; a deployable policy sees the twin.
-  const world::PhysicalWorld& world() const { return world_; }
-  const model::HorizonFairness& physical_fairness() const { return physical_fairness_; }
-  const model::HorizonFairness& twin_fairness() const { return twin_fairness_; }
+  std::span<const float> observation() const override { return state_; }
+  const model::SystemParams& params() const override { return params_; }
+  const twin::DigitalTwin& twin() const override { return twin_; }
+  /// The physical truth of the slot about to execute: for the bounds, the
+  /// run loop's measures and tests; a deployable policy sees the twin.
+  const world::PhysicalWorld& world() const override { return world_; }
+  /// The hfQoE history of the QoE the users experienced.
+  const model::HorizonFairness& fairness() const override { return physical_fairness_; }
+  const model::HorizonFairness& twin_fairness() const override { return twin_fairness_; }
+  const world::Feedback& last_feedback() const override { return world_.feedback(); }
 
   /// Full state (world, twins, fairness trackers, the last slot's outcomes
   /// that the next state is built from), for checkpoints. load() expects an
@@ -102,6 +92,9 @@ private:
 
   Config config_;
   model::SystemParams params_;
+  /// The users' attention data: the world shows it, the twin receives it
+  /// as the users' reports.
+  std::shared_ptr<const gaze::AttentionTrace> attention_;
   world::PhysicalWorld world_;
   twin::DigitalTwin twin_;
   model::HorizonFairness physical_fairness_, twin_fairness_;

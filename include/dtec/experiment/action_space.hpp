@@ -16,7 +16,7 @@
 
 #include "dtec/config/agent_config.hpp"
 #include "dtec/config/config.hpp"
-#include "dtec/env/dtec_env.hpp"
+#include "dtec/policy/decision_context.hpp"
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
 #include "dtec/oracle/risk_planner.hpp"
@@ -38,10 +38,11 @@ public:
 
   /// Reads what the slot about to execute needs (guided: the twin's view;
   /// residual: dt-opt's allocation). Once per slot, before map().
-  void begin_slot(const env::DtecEnv& env);
+  void begin_slot(const policy::DecisionContext& context);
   /// The actor output → the allocation, for the slot begin_slot() read.
   /// Allocates nothing.
-  void map(const env::DtecEnv& env, std::span<const float> action, model::Allocation& out);
+  void map(const policy::DecisionContext& context, std::span<const float> action,
+           model::Allocation& out);
 
   /// guided: the miss risk that actor value `a` stands for.
   double miss_risk(float a) const;

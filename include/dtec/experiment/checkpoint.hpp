@@ -11,8 +11,9 @@ namespace dtec::experiment {
 
 /// Checkpoint format version this build writes and reads.
 // 2: two random streams; 3: the TD3 flag; 4: RoundMetrics's delivered_latency_ms
-// and p95_latency_ms (the rows are stored as bytes).
-inline constexpr std::uint32_t kCheckpointVersion = 4;
+// and p95_latency_ms (the rows are stored as bytes); 5: RoundMetrics's actor_q, the
+// world's channel process and twin as components of their own.
+inline constexpr std::uint32_t kCheckpointVersion = 5;
 
 /// The file's bytes: magic, version, payload size, payload and its FNV-1a
 /// checksum.

@@ -43,18 +43,21 @@ public:
   std::string_view name() const override { return name_; }
   /// μ(s) of the current observation, mapped to an allocation by the
   /// profile's action space.
-  void decide(const env::DtecEnv& env, model::Allocation& out) override;
+  void decide(const policy::DecisionContext& context, model::Allocation& out) override;
   /// Algorithm 1, lines 6–22 for one slot (only act and execute once frozen).
-  env::StepResult step(env::DtecEnv& env) override;
+  policy::StepResult step(policy::Environment& env) override;
   /// Offline DDPG: trains on offline_rounds rounds of twin data, then freezes.
   void prepare(const Config& config, std::shared_ptr<const gaze::AttentionTrace> trace,
                std::uint64_t seed) override;
 
   void save(std::ostream& out) const override;
   void load(std::istream& in) override;
-  /// While training: the greedy action's physical reward in the slot just
-  /// explored (docs/learning.md, "Greedy and executed reward").
-  std::optional<double> greedy_reward() const override { return greedy_reward_; }
+  /// While training (docs/learning.md, "Greedy and executed reward").
+  bool explores() const override { return training_; }
+  /// While training: the greedy action's allocation in the slot just explored.
+  const model::Allocation* greedy_allocation() const override {
+    return training_ ? &greedy_allocation_ : nullptr;
+  }
 
   bool training() const { return training_; }
   agent::DdpgAgent& agent() { return agent_; }
@@ -65,18 +68,18 @@ public:
   policy::RoundStats on_round_end() override;
 
 private:
-  env::StepResult learn_step(env::DtecEnv& env);
+  policy::StepResult learn_step(policy::Environment& env);
   /// gradient_steps updates, their statistics into stats_.
   void train();
   /// The twin's view of the slot about to execute: the action mapping's
   /// where it read one (guided, residual), else read into twin_view_.
-  const model::SlotConditions& slot_view(const env::DtecEnv& env);
+  const model::SlotConditions& slot_view(const policy::DecisionContext& context);
   /// dt-opt's plan at its planned risk on `view`: the mapping's where it
   /// solved one (residual), else solved into baseline_allocation_.
   const model::Allocation& dt_opt_plan(const model::SlotConditions& view);
   /// reward_source = twin_hindsight: labels and stores the round's pending
   /// transitions on the twin's bias estimates after the round's feedback.
-  void store_pending(const env::DtecEnv& env);
+  void store_pending(const policy::DecisionContext& context);
 
   /// One transition of the current round, held until its label is known.
   struct PendingSlot {
@@ -92,11 +95,8 @@ private:
   bool offline_;
   LearnerConfig learner_;
   model::SystemParams params_;
-  oracle::SlotEvaluator greedy_evaluator_;  ///< the world's eq. 13 for the greedy allocation
-  model::SlotConditions truth_;
   model::Allocation greedy_allocation_;
   std::vector<float> greedy_action_;
-  std::optional<double> greedy_reward_;
   oracle::ExpectedReward twin_expected_;  ///< reward_source = twin_expected, reward_baseline
   model::SlotConditions twin_view_;
   oracle::RiskPlanner baseline_planner_;  ///< reward_baseline = dt_opt: dt-opt's solver
@@ -110,7 +110,8 @@ private:
   policy::RoundStats stats_;
   std::vector<PendingSlot> pending_;  ///< twin_hindsight: one per slot of a round
   std::size_t pending_count_ = 0;
-  const env::DtecEnv* env_ = nullptr; ///< the environment the pending slots ran in
+  /// The environment the pending slots ran in.
+  const policy::DecisionContext* env_ = nullptr;
 };
 
 }  // namespace dtec::experiment

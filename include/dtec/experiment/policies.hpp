@@ -27,9 +27,12 @@ long long transitions_stored(std::string_view name, const Config& config,
 std::size_t policy_bytes(std::string_view name, const Config& config,
                          const PolicyOptions& options);
 
-/// The policy called `name`; throws InputError naming the accepted ones.
+/// The policy called `name`, for a run in the environment whose truth is
+/// `truth` (handed only to the rows that are not deployable; it must
+/// outlive the policy); throws InputError naming the accepted ones.
 std::unique_ptr<policy::Policy> make_policy(std::string_view name, const Config& config,
-                                            const PolicyOptions& options);
+                                            const PolicyOptions& options,
+                                            const policy::WorldTruth& truth);
 
 /// Rounds of attention data a run of `name` needs (offline DDPG trains on
 /// the first agent.offline_rounds rounds, so it may need more than `rounds`).

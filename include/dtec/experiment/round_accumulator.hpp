@@ -16,7 +16,8 @@ public:
   explicit RoundAccumulator(const SystemConfig& system);
   /// Adds the slot just executed in `env`, whose step reported `info`.
   /// `greedy_reward`: what the policy reported for this slot
-  /// (policy::Policy::greedy_reward; nullopt: the executed reward).
+  /// (the run loop prices policy::Policy::greedy_allocation; nullopt: the
+  /// executed reward).
   /// std::logic_error past the (user, slot) pairs it was sized for.
   void add(const env::DtecEnv& env, const env::StepInfo& info,
            std::optional<double> greedy_reward = std::nullopt);

@@ -45,6 +45,7 @@ struct RoundMetrics {
   double critic_loss = 0;       ///< learners: mean critic loss of the round's updates
   double mean_abs_td = 0;       ///< learners: mean |δ|
   std::uint64_t updates = 0;    ///< learners: gradient updates in the round
+  double actor_q = 0;           ///< learners: mean Q(s, μ(s)) of the round's updates
 };
 
 /// Where p95_latency_ms caps T_k (1000 s): +∞ (never delivered) must rank

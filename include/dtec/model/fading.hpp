@@ -1,14 +1,17 @@
 #pragma once
-/// What a slot's outcome is before its fading is drawn. The world draws each
-/// user's channel power gain h_k ~ Exp(1) (Rayleigh fading, unit mean) and
-/// everything else a slot depends on (tiles, biases, the allocation) is
-/// fixed before it. Eqs. (5)–(8) make the latency fall as h_k grows, so user
-/// k is delivered iff h_k ≥ h*_k, the gain at which T_k = T_th, and
+/// What a slot's outcome is before its fading is drawn. Everything else a
+/// slot depends on (tiles, biases, the allocation) is fixed before the
+/// channel power gain h_k. Eqs. (5)–(8) make the latency fall as h_k grows,
+/// so user k is delivered iff h_k ≥ h*_k, the gain at which T_k = T_th, and
 ///
-///     P(delivered_k) = P(h_k ≥ h*_k) = exp(−h*_k).
+///     P(delivered_k) = P(h_k ≥ h*_k) = S_k(h*_k),
 ///
-/// This is derived from the paper's model, not one of its equations; it
-/// makes the expected reward of an allocation exact (oracle::ExpectedReward).
+/// S_k the survival function of user k's gain as the controller knows it
+/// (a FadingDistribution, carried by SlotConditions::fading). For the
+/// paper's Rayleigh fading, h_k ~ Exp(1) and S_k(h) = exp(−h). This is
+/// derived from the paper's model, not one of its equations; it makes the
+/// expected reward of an allocation exact (oracle::ExpectedReward).
+#include "dtec/model/fading_distribution.hpp"
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
 
@@ -21,14 +24,10 @@ namespace dtec::model {
 double delivery_gain_threshold(const SystemParams& p, const SlotConditions& c, int k,
                                const Allocation& a);
 
-/// exp(−h*_k): the probability that user k is delivered, over h_k ~ Exp(1).
+/// S_k(h*_k): the probability that user k is delivered, over c.fading's
+/// distribution of h_k.
 double delivery_probability(const SystemParams& p, const SlotConditions& c, int k,
                             const Allocation& a);
-
-/// The gain that h ~ Exp(1) stays above with probability 1 − miss_risk:
-/// −ln(1 − miss_risk). An allocation delivered at this gain misses with
-/// probability at most miss_risk. miss_risk in [0, 1).
-double gain_quantile(double miss_risk);
 
 /// Eq. (3) of user k when delivered (PSNR of eq. 2 with MSE 0); a missed
 /// user's QoE is 0 (PSNR 0 dB).

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "dtec/gaze/tile_counts.hpp"
+#include "dtec/model/fading_distribution.hpp"
 
 namespace dtec::model {
 
@@ -34,6 +35,11 @@ struct SlotConditions {
   std::vector<double> rate_bias;        ///< ρ_R,k, or ΔR_k (bit/s) when kAbsolute
   std::vector<double> cpu_bias;         ///< ρ_f,k, or Δf_k (Hz) when kAbsolute
   BiasUnit bias_unit = BiasUnit::kFraction;
+  /// The distribution of h_k as whoever filled these knows it (the gains
+  /// above are then a draw or a point estimate); never null. Not owned: the
+  /// world's channel process or the twin holds it. Default: the paper's
+  /// Rayleigh fading.
+  const FadingDistribution* fading = &rayleigh_fading();
 
   /// Conditions for `users` users: no tiles, unit gains, no bias.
   explicit SlotConditions(int users = 0) { resize(users); }

@@ -1,8 +1,9 @@
 #pragma once
 /// The exact expected reward (eq. 13) of an allocation over the slot's
 /// fading, for a controller that knows everything about the slot but the
-/// draw of h_k ~ Exp(1) (docs/oracle.md, "Expected reward"). User k is
-/// delivered with probability p_k = exp(−h*_k) (model::delivery_probability),
+/// draw of h_k, which it knows as the conditions' model::FadingDistribution
+/// (docs/oracle.md, "Expected reward"). User k is delivered with probability
+/// p_k = S_k(h*_k) (model::delivery_probability; exp(−h*_k) for Rayleigh),
 /// independently of the others, and then has its delivered QoE Q_k, else 0:
 ///
 ///     E[r] = Σ_k p_k·Q_k − ϖ1·Σ_k E[q_k^QoE] − ϖ2·P(hfQoE < hfQoE_th)

@@ -22,7 +22,7 @@
 
 #include "dtec/baseline/policy.hpp"
 #include "dtec/config/config.hpp"
-#include "dtec/env/dtec_env.hpp"
+#include "dtec/policy/decision_context.hpp"
 #include "dtec/gaze/tile_counts.hpp"
 #include "dtec/model/fairness.hpp"
 #include "dtec/model/slot_conditions.hpp"
@@ -117,20 +117,24 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
-/// The oracle as a policy ("--algorithm oracle"): reads env.world() and
-/// env.physical_fairness(), i.e. what no deployable policy may see.
+/// The oracle as a policy ("--algorithm oracle"): reads the world's truth
+/// of the slot (`truth`, given at construction), which no deployable policy
+/// may see, and the experienced hfQoE history of the context.
 class OraclePolicy final : public baseline::Policy {
 public:
   /// For `config`'s system; the 2K stream's resolution from config.baseline.
-  explicit OraclePolicy(const Config& config, const OracleOptions& options = {});
+  /// `truth` must outlive the policy.
+  OraclePolicy(const Config& config, const policy::WorldTruth& truth,
+               const OracleOptions& options = {});
   std::string_view name() const override { return "oracle"; }
-  /// The oracle's allocation for the slot `env` executes next, from
-  /// env.world().conditions() (no allocation).
-  void decide(const env::DtecEnv& env, model::Allocation& out) override;
+  /// The oracle's allocation for the slot `context` executes next, from
+  /// the truth's world().conditions() (no allocation).
+  void decide(const policy::DecisionContext& context, model::Allocation& out) override;
   /// What the last decide() did.
   const OracleStats& stats() const { return oracle_.stats(); }
 
 private:
+  const policy::WorldTruth* world_;
   model::SystemParams params_;
   SlotOracle oracle_;
   model::SlotConditions truth_;

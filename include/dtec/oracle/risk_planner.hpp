@@ -4,8 +4,8 @@
 /// that does not see the current fading can do.
 ///
 /// Method: a miss risk q turns the unknown gain into a known one, the gain
-/// h_q = −ln(1 − q) that the fading exceeds with probability 1 − q
-/// (model::gain_quantile). The full-knowledge solver (SlotOracle) at gains
+/// h_q that the fading exceeds with probability 1 − q (the quantile of the
+/// known conditions' model::FadingDistribution; −ln(1 − q) for Rayleigh). The full-knowledge solver (SlotOracle) at gains
 /// h_q gives the best allocation that misses each user with probability at
 /// most q; its exact expected reward (ExpectedReward) prices that risk. The
 /// planner searches q over a grid (one q for all users, then, optionally,
@@ -86,33 +86,35 @@ private:
   ExpectedReward expected_;
   model::SlotConditions at_risk_;
   model::Allocation candidate_;
-  std::vector<double> gains_;      ///< h_q per grid point
   std::vector<int> risk_index_;    ///< per user, into miss_risks
   RiskPlanStats stats_;
   double best_ = 0;
 };
 
 /// The two policies on a RiskPlanner; they differ only in what they know.
-/// - `--algorithm causal` (Knowledge::kWorld), the causal upper bound: the
-///   slot's true tiles and bias fractions (env.world()), the fading only as
-///   its distribution; risks searched in common and per user. A bound, not
-///   deployable.
-/// - `--algorithm dt-opt` (Knowledge::kTwin), the deployable DT controller:
-///   the user twins' predicted tiles and the DTEC's bias estimates
-///   (env.twin().conditions); one planned risk, baseline.dt_opt_miss_risk.
-/// Both read the hfQoE horizon of the QoE the users experienced
-/// (env.physical_fairness(): the DTEC learns each slot's delivery from the
+/// - `--algorithm causal`, the causal upper bound (built with the world's
+///   truth): the slot's true tiles and bias fractions and the channel's
+///   distribution of the fading given the past (world().conditions());
+///   risks searched in common and per user. A bound, not deployable.
+/// - `--algorithm dt-opt`, the deployable DT controller (built without it):
+///   the user twins' predicted tiles, the DTEC's bias estimates and the
+///   fading the twin believes (twin().conditions()); one planned risk,
+///   baseline.dt_opt_miss_risk.
+/// Both read the hfQoE history of the QoE the users experienced (the
+/// context's fairness(): the DTEC learns each slot's delivery from the
 /// users' acknowledgements) and keep the 2K allocation as a candidate.
 class ExpectedRewardPolicy final : public policy::Policy {
 public:
-  enum class Knowledge { kWorld, kTwin };
-  ExpectedRewardPolicy(const Config& config, Knowledge knowledge);
+  /// dt-opt: decides on the twin.
+  explicit ExpectedRewardPolicy(const Config& config);
+  /// The causal bound: decides on `truth`'s world, which must outlive it.
+  ExpectedRewardPolicy(const Config& config, const policy::WorldTruth& truth);
   std::string_view name() const override;
-  void decide(const env::DtecEnv& env, model::Allocation& out) override;
+  void decide(const policy::DecisionContext& context, model::Allocation& out) override;
   const RiskPlanStats& stats() const { return planner_.stats(); }
 
 private:
-  Knowledge knowledge_;
+  const policy::WorldTruth* world_;  ///< the causal bound's; nullptr for dt-opt
   RiskPlanner planner_;
   baseline::TwoKAverage twok_;
   model::SlotConditions known_;
@@ -125,7 +127,8 @@ RiskPlanner make_twin_planner(const Config& config);
 
 /// The registry's factories of the two rows.
 std::unique_ptr<policy::Policy> make_causal(const policy::PolicyInfo&, const Config& config,
-                                            const policy::PolicyOptions&);
+                                            const policy::PolicyOptions&,
+                                            const policy::WorldTruth& truth);
 std::unique_ptr<policy::Policy> make_dt_opt(const policy::PolicyInfo&, const Config& config,
                                             const policy::PolicyOptions&);
 

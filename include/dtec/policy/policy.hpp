@@ -6,13 +6,12 @@
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
-#include <optional>
 #include <string_view>
 
 #include "dtec/config/config.hpp"
-#include "dtec/env/dtec_env.hpp"
 #include "dtec/gaze/gaze.hpp"
 #include "dtec/model/system.hpp"
+#include "dtec/policy/decision_context.hpp"
 
 namespace dtec::policy {
 
@@ -31,11 +30,12 @@ public:
   virtual ~Policy() = default;
   /// The `--algorithm` value of the policy (its registry row's name).
   virtual std::string_view name() const = 0;
-  /// Fills `out` (sized for the env's users). Must not allocate.
-  virtual void decide(const env::DtecEnv& env, model::Allocation& out) = 0;
-  /// Runs one slot: decide, then execute in the env. Learning policies
-  /// override it (act, execute, store the transition, train).
-  virtual env::StepResult step(env::DtecEnv& env);
+  /// Fills `out` (sized for the context's users) from what a deployable
+  /// DTEC knows. Must not allocate.
+  virtual void decide(const DecisionContext& context, model::Allocation& out) = 0;
+  /// Runs one slot: decide, then execute. Learning policies override it
+  /// (act, execute, store the transition, train).
+  virtual StepResult step(Environment& env);
   /// Called once before a run's first slot with the run's attention data
   /// (offline training happens here). Default: nothing.
   virtual void prepare(const Config& config, std::shared_ptr<const gaze::AttentionTrace> trace,
@@ -46,12 +46,15 @@ public:
   /// throws agent::DivergenceError if not, so that only finite states are
   /// kept. Default: zeros.
   virtual RoundStats on_round_end();
-  /// The physical reward (eq. 13) that the greedy action would have had in
-  /// the slot just executed, under the same fading, biases and hfQoE
-  /// horizon, when the executed action was not greedy (a learner's
-  /// exploration); nullopt when the executed action was the policy's
-  /// greedy one. metrics.csv's greedy_reward column.
-  virtual std::optional<double> greedy_reward() const;
+  /// Whether the next step() may execute another allocation than the
+  /// policy's greedy one (a learner's exploration). The run loop then keeps
+  /// the slot's truth, to price greedy_allocation() on it.
+  virtual bool explores() const;
+  /// After a step() that explored: the allocation the policy's greedy
+  /// action stood for in that slot; nullptr when the executed allocation
+  /// was the greedy one. The run loop prices it in the world (metrics.csv's
+  /// greedy_reward) — the policy itself never sees the truth.
+  virtual const model::Allocation* greedy_allocation() const;
   /// Full learning state, for checkpoints (stateless policies write nothing).
   virtual void save(std::ostream& out) const;
   /// Restores what save() wrote.

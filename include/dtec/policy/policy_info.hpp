@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dtec/config/config.hpp"
+#include "dtec/policy/decision_context.hpp"
 #include "dtec/policy/policy.hpp"
 #include "dtec/policy/policy_options.hpp"
 #include "dtec/replay/replay_config.hpp"
@@ -30,9 +31,18 @@ enum class Training {
 
 struct PolicyInfo;
 
-/// Builds the policy of row `self` for a run.
+/// Builds the policy of a deployable row `self` for a run: from the
+/// configuration and the run's options only. It decides on a
+/// DecisionContext, so it cannot read the world.
 using PolicyFactory = std::unique_ptr<Policy> (*)(const PolicyInfo& self, const Config& config,
                                                   const PolicyOptions& options);
+
+/// Builds the policy of a row that is not deployable (a bound): it also
+/// receives the physical world's truth of the environment it will run in.
+using TruthPolicyFactory = std::unique_ptr<Policy> (*)(const PolicyInfo& self,
+                                                       const Config& config,
+                                                       const PolicyOptions& options,
+                                                       const WorldTruth& truth);
 
 /// Bytes the policy of row `self` allocates, estimated without building it
 /// (the memory pre-flight of a run).
@@ -49,20 +59,24 @@ struct PolicyInfo {
   std::string name;          ///< the `--algorithm` value ([a-z0-9-], also in run directory names)
   std::string display_name;  ///< as the plots and REPORT.md name it
   PlotStyle style{};
+  /// The factory of a deployable row: it uses only what the DTEC knows
+  /// (the twin, its estimates, the past) and could run in a real system.
   PolicyFactory make = nullptr;
+  /// The factory of a row that reads the world's truth (the oracle, the
+  /// causal bound). A row has exactly one of the two factories.
+  TruthPolicyFactory make_with_truth = nullptr;
   /// Replay of its agent (uniform for CDDPG, PER, FPER); none for rules.
   std::optional<replay::ReplayKind> replay = std::nullopt;
   Training training = Training::kNone;
-  /// Uses only what the DTEC knows (the twin, its estimates, the past):
-  /// could run in a real system. The oracle, which reads the physical
-  /// world's truth, is not.
-  bool deployable = false;
   /// Among the algorithms the paper compares (the report checks the
   /// paper's statements about them).
   bool in_paper = false;
   RoundCost round_cost = nullptr;
   /// Memory beyond per-user scratch; nullptr: negligible.
   PolicyBytes bytes = nullptr;
+
+  /// Whether the policy is built without the world's truth.
+  bool deployable() const { return make_with_truth == nullptr; }
 };
 
 /// The factory of a policy built from the configuration alone (P(const Config&)).

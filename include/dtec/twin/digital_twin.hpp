@@ -3,14 +3,24 @@
 /// and the DTEC D_e = {R_k, f_k, hfQoE} with its bias estimates. What the
 /// twin cannot know: the current slot's fading gain and the current true
 /// biases. It predicts with a gain estimate (E[h] = 1 by default) and the
-/// biases it estimated from the previous round's physical feedback.
+/// biases it estimated from the previous round's physical feedback, and it
+/// holds the distribution of the gain that it believes
+/// (model::FadingDistribution, the paper's Rayleigh fading), which the
+/// planners that decide on its view price the fading with.
+///
+/// The twin learns the world only through what a real DTEC receives: the
+/// users' attention reports (gaze::AttentionTrace, begin_round) and the
+/// physical feedback of each executed slot (record_feedback).
 #include <vector>
 
 #include "dtec/config/config.hpp"
+#include "dtec/gaze/attention_trace.hpp"
 #include "dtec/gaze/tile_counts.hpp"
+#include "dtec/model/fading_distribution.hpp"
 #include "dtec/model/fairness.hpp"
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
+#include "dtec/util/archive.hpp"
 #include "dtec/world/physical_world.hpp"
 
 namespace dtec::twin {
@@ -23,9 +33,9 @@ public:
   void reset();
 
   /// Algorithm 1, lines 1–2, at the start of round `round`: the users' DTs
-  /// receive the round's attention data (perfect, or lagged) and the DTEC
-  /// re-estimates ΔR_k, Δf_k from the previous round's feedback.
-  void begin_round(int round, const world::PhysicalWorld& world);
+  /// receive the round's attention reports (perfect, or lagged) and the
+  /// DTEC re-estimates ΔR_k, Δf_k from the previous round's feedback.
+  void begin_round(int round, const gaze::AttentionTrace& attention);
 
   /// The twin's N_{k,a}(t) for slot `slot` of the current round.
   const gaze::TileCounts& tiles(int slot, int user) const;
@@ -35,8 +45,8 @@ public:
   void predict(int slot, const model::Allocation& allocation, model::SlotOutcome& out);
 
   /// What the twin expects of slot `slot` (current round): its N_{k,a}, the
-  /// gain estimate for every h_k and the bias estimates as fractions.
-  /// Resizes `out` only if it is not for K users.
+  /// gain estimate for every h_k, the bias estimates as fractions and its
+  /// fading distribution. Resizes `out` only if it is not for K users.
   void conditions(int slot, model::SlotConditions& out) const;
 
   /// Records the physical feedback of one executed slot.
@@ -45,24 +55,28 @@ public:
   double rate_bias_estimate(int user) const { return rate_bias_[static_cast<std::size_t>(user)]; }
   double cpu_bias_estimate(int user) const { return cpu_bias_[static_cast<std::size_t>(user)]; }
   double channel_gain_estimate() const { return config_.channel_gain_estimate; }
+  /// The distribution of h_k the twin believes.
+  const model::FadingDistribution& fading() const { return fading_; }
   /// Effective rate (1 − ρ̂_R,k)·R_k and CPU (1 − ρ̂_f,k)·f_k the twin
   /// expects (model::effective_amount).
   double expected_rate_bps(int user, double bandwidth_hz) const;
   double expected_cpu_hz(int user, double cpu_hz) const;
 
-  /// Full state, for checkpoints.
-  struct State {
-    int round_first_slot;
-    std::vector<gaze::TileCounts> round_tiles;
-    std::vector<double> rate_bias, cpu_bias, rate_sum, cpu_sum;
-    int feedback_count;
-  };
-  State state() const;
-  void set_state(const State& s);
+  int round_first_slot() const { return round_first_slot_; }
+
+  /// Full state (the round's tiles, the estimates and the round's feedback
+  /// so far) as checkpoint fields (util/archive.hpp), each checked on
+  /// reading; expects a twin of the same configuration.
+  void save_state(bin::ArchiveWriter& archive) const;
+  void load_state(bin::ArchiveReader& archive);
 
 private:
+  template <class A, class Self>
+  static void visit_state(A& archive, Self& self);
+
   const model::SystemParams& params_;
   TwinConfig config_;
+  model::RayleighFading fading_;
   int round_first_slot_ = 0;
   std::vector<gaze::TileCounts> round_tiles_;  ///< [slot in round · K + user]
   std::vector<double> rate_bias_, cpu_bias_;   ///< ρ̂_R,k, ρ̂_f,k

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <istream>
@@ -176,5 +177,22 @@ private:
   std::istream& in_;
   std::string_view context_;
 };
+
+/// Whether every value read is finite (a component's check on loading).
+inline bool all_finite(std::span<const double> values) {
+  return std::all_of(values.begin(), values.end(), [](double x) { return std::isfinite(x); });
+}
+
+/// A component that lists its state in save_state(ArchiveWriter&) const and
+/// load_state(ArchiveReader&) (an interface's implementations, whose
+/// visit_state cannot be a template), visited like a field.
+template <class A, class C>
+void component(A& archive, C& c) {
+  if constexpr (A::kReading) {
+    c.load_state(archive);
+  } else {
+    c.save_state(archive);
+  }
+}
 
 }  // namespace dtec::bin

@@ -1,8 +1,9 @@
 #pragma once
 /// The physical world: the ground truth the twins drift away from
-/// (docs/model.md). True attention data, a fresh Rayleigh power gain every slot,
-/// and true biases that drift: the real rate is (1 − ρ_R,k)·R_k (eq. 5) and
-/// the real CPU (1 − ρ_f,k)·f_k. Drift model: docs/model.md.
+/// (docs/model.md). True attention data, the channel's power gains (its
+/// world::ChannelProcess: a fresh Rayleigh gain every slot in the paper's
+/// world), and true biases that drift: the real rate is (1 − ρ_R,k)·R_k
+/// (eq. 5) and the real CPU (1 − ρ_f,k)·f_k. Drift model: docs/model.md.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -11,7 +12,9 @@
 #include "dtec/gaze/gaze.hpp"
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
+#include "dtec/util/archive.hpp"
 #include "dtec/util/rng.hpp"
+#include "dtec/world/channel_process.hpp"
 
 namespace dtec::world {
 
@@ -39,8 +42,8 @@ public:
   /// Back to slot 0 with fresh streams for `seed`.
   void reset(std::uint64_t seed);
 
-  /// Advances to slot `slot` (must be the next one): draws h_k(t) and moves
-  /// the biases one step.
+  /// Advances to slot `slot` (must be the next one): draws h_k(t) from the
+  /// channel process and moves the biases one step.
   void begin_slot(int slot);
 
   /// Executes an allocation with the true tiles, gains and biases (this
@@ -49,14 +52,17 @@ public:
   void execute(const model::Allocation& allocation, model::SlotOutcome& out);
 
   /// The current slot's true conditions: N_{k,a}, h_k(t), ρ_R,k and ρ_f,k
-  /// as fractions (what the oracle sees). Resizes `out` only if it is not
-  /// for K users.
+  /// as fractions (what the oracle sees), and as their fading the channel's
+  /// distribution of h_k(t) given the slots before (what the causal bound
+  /// plans on). Resizes `out` only if it is not for K users.
   void conditions(model::SlotConditions& out) const;
 
   int slot() const { return slot_; }
   int slots_available() const { return trace_->slots; }
   const gaze::TileCounts& tiles(int user) const { return trace_->at(slot_, user); }
-  /// Attention data of any slot, for the users' DT update.
+  /// The attention data the world shows (what the users' reports carry).
+  const gaze::AttentionTrace& attention() const { return *trace_; }
+  /// Attention data of any slot.
   const gaze::TileCounts& attention_data(int slot, int user) const {
     return trace_->at(slot, user);
   }
@@ -65,26 +71,24 @@ public:
   double cpu_bias_fraction(int user) const;
   const Feedback& feedback() const { return feedback_; }
   const DriftState& drift() const { return drift_; }
+  const ChannelProcess& channel() const { return *channel_; }
 
-  /// Full state, for checkpoints.
-  struct State {
-    int slot;
-    std::vector<double> gain;
-    DriftState drift;
-    Rng::State fading, rate_drift, cpu_drift;
-  };
-  State state() const;
-  void set_state(const State& s);
-  /// Restores the last slot's feedback (checkpoints).
-  void set_feedback(const Feedback& f);
+  /// Full state (slot, gains, drift, the last feedback, every stream and
+  /// the channel process's state) as checkpoint fields (util/archive.hpp),
+  /// each checked on reading; expects a world of the same configuration.
+  void save_state(bin::ArchiveWriter& archive) const;
+  void load_state(bin::ArchiveReader& archive);
 
 private:
   void step_drift();
+  template <class A, class Self>
+  static void visit_state(A& archive, Self& self);
 
   const model::SystemParams& params_;
   WorldConfig config_;
   std::shared_ptr<const gaze::AttentionTrace> trace_;
-  Rng fading_, rate_drift_, cpu_drift_;
+  std::unique_ptr<ChannelProcess> channel_;
+  Rng rate_drift_, cpu_drift_;
   int slot_ = -1;
   std::vector<double> gain_;
   DriftState drift_;

@@ -1,0 +1,64 @@
+#pragma once
+/// The physical channel: how each user's power gain h_k(t) of eq. (5) comes
+/// about, slot after slot. A channel model is one implementation of this
+/// interface plus one name in make_channel_process (docs/extending.md,
+/// "Adding a channel model"). PhysicalWorld owns one and draws from it at
+/// every slot; nothing else draws the fading.
+///
+/// Each implementation draws from its own seeded stream (reset), says what
+/// its next draw's distribution is given the draws so far (distribution(),
+/// what the causal bound plans on), and writes its whole state into
+/// checkpoints, so that a resumed run draws the same gains.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string_view>
+
+#include "dtec/config/config.hpp"
+#include "dtec/model/fading_distribution.hpp"
+#include "dtec/model/system.hpp"
+#include "dtec/util/archive.hpp"
+#include "dtec/util/rng.hpp"
+
+namespace dtec::world {
+
+class ChannelProcess {
+public:
+  virtual ~ChannelProcess() = default;
+  /// The model's name, as in messages.
+  virtual std::string_view name() const = 0;
+  /// Back to before the first slot, with the streams of `seed`.
+  virtual void reset(std::uint64_t seed) = 0;
+  /// Draws the next slot's h_k for every user into `gains` (K values).
+  /// Allocates nothing.
+  virtual void draw(std::span<double> gains) = 0;
+  /// The distribution of the next draw given the draws so far.
+  virtual const model::FadingDistribution& distribution() const = 0;
+  /// The whole state as checkpoint fields (util/archive.hpp).
+  virtual void save_state(bin::ArchiveWriter& archive) const = 0;
+  /// Restores what save_state wrote; std::runtime_error naming the field if
+  /// it is not such a state.
+  virtual void load_state(bin::ArchiveReader& archive) = 0;
+};
+
+/// The paper's channel: Rayleigh fading, a fresh unit-mean power gain
+/// h_k ~ Exp(1) for every user and slot, independent of everything else.
+class RayleighChannel final : public ChannelProcess {
+public:
+  std::string_view name() const override { return "rayleigh"; }
+  void reset(std::uint64_t seed) override;
+  void draw(std::span<double> gains) override;
+  const model::FadingDistribution& distribution() const override { return fading_; }
+  void save_state(bin::ArchiveWriter& archive) const override;
+  void load_state(bin::ArchiveReader& archive) override;
+
+private:
+  Rng stream_;
+  model::RayleighFading fading_;
+};
+
+/// The channel process the world's configuration names.
+std::unique_ptr<ChannelProcess> make_channel_process(const model::SystemParams& params,
+                                                     const WorldConfig& config);
+
+}  // namespace dtec::world
