@@ -15,6 +15,7 @@
 
 #include "dtec/cli/cli.hpp"
 #include "dtec/config/config.hpp"
+#include "dtec/experiment/episode.hpp"
 #include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/run.hpp"
 #include "dtec/experiment/summary.hpp"
@@ -121,8 +122,8 @@ void run_command(const RunArgs& a, const char* algorithm_flag) {
   if (a.algorithm.empty()) {
     throw InputError(fmt::format("{} is required (or --resume DIR)", algorithm_flag));
   }
-  if (a.rounds < 1) throw InputError("--rounds is required: a positive number of rounds");
-  experiment::check_policy_name(a.algorithm);
+  // Before any file is read (the episode builder checks these again).
+  experiment::check_episode_arguments({a.algorithm, "", a.rounds, 0}, experiment::kCliArguments);
   const Config config = apply_overrides(load_config(a.config), a.sets);
   experiment::RunSpec spec;
   spec.algorithm = a.algorithm;

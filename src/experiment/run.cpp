@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "dtec/env/dtec_env.hpp"
-#include "dtec/experiment/attention_trace.hpp"
 #include "dtec/experiment/checkpoint.hpp"
+#include "dtec/experiment/episode.hpp"
 #include "dtec/experiment/output_dir.hpp"
 #include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/summary.hpp"
@@ -46,7 +46,7 @@ void write_run_spec(const fs::path& dir, const RunSpec& spec) {
 /// available, naming the keys that drive it. Without the check such a run
 /// dies of std::bad_alloc, or is killed by the kernel mid-run.
 void check_memory(const Config& config, const RunSpec& spec, long long slots,
-                  const PolicyOptions& po) {
+                  const PolicyOptions& po, const ArgumentNames& names) {
   const auto available = available_memory();
   if (!available) return;  // no figure to check against (not Linux)
   const double trace = static_cast<double>(slots) * config.system.users * sizeof(gaze::TileCounts);
@@ -68,11 +68,11 @@ void check_memory(const Config& config, const RunSpec& spec, long long slots,
                              spec.profile, a.replay.capacity, po.max_transitions,
                              config.system.users));
   }
-  part(trace, fmt::format("the attention data (system.users = {} x {} slots: --rounds {} x "
+  const std::string rounds = names.given(names.rounds, std::to_string(spec.rounds));
+  part(trace, fmt::format("the attention data (system.users = {} x {} slots: {} x "
                           "system.slots_per_round = {})",
-                          config.system.users, slots, spec.rounds,
-                          config.system.slots_per_round));
-  part(metrics, fmt::format("the per-round metrics (--rounds {})", spec.rounds));
+                          config.system.users, slots, rounds, config.system.slots_per_round));
+  part(metrics, fmt::format("the per-round metrics ({})", rounds));
   throw InputError(fmt::format("{}: the run needs about {} of memory but {} are available ({}): "
                                "{}; lower these",
                                spec.algorithm, bytes_text(total),
@@ -89,7 +89,15 @@ struct Prepared {
   std::unique_ptr<policy::Policy> policy;
 };
 
-Prepared prepare(const Config& config, const RunSpec& spec, const fs::path& dir, bool progress) {
+/// The run's episode (experiment/episode.hpp).
+EpisodeSpec episode_of(const RunSpec& spec) {
+  return {spec.algorithm, spec.profile, spec.rounds, spec.seed};
+}
+
+/// The run's episode, with the memory pre-flight between the builder's
+/// checks and its allocations.
+Prepared prepare(const Config& config, const RunSpec& spec, const fs::path& dir, bool progress,
+                 const ArgumentNames& names) {
   Prepared p;
   p.options.algorithm = spec.algorithm;
   p.options.profile = spec.profile;
@@ -97,22 +105,13 @@ Prepared prepare(const Config& config, const RunSpec& spec, const fs::path& dir,
   p.options.seed = spec.seed;
   p.options.out_dir = dir;
   p.options.progress = progress;
-  const long long slots =
-      static_cast<long long>(rounds_of_data(spec.algorithm, config, spec.profile, spec.rounds)) *
-      config.system.slots_per_round;
-  if (slots > 2'000'000'000LL) {
-    throw InputError(fmt::format("--rounds {}: {} slots of {} per round are too many for one run "
-                                 "(at most 2e9 slots)",
-                                 spec.rounds, slots, config.system.slots_per_round));
-  }
-  const int users = config.system.users;
-  PolicyOptions po{spec.profile, spec.seed, env::DtecEnv::state_dim_for(users),
-                   env::DtecEnv::action_dim_for(users),
-                   transitions_stored(spec.algorithm, config, spec.profile, spec.rounds)};
-  check_memory(config, spec, slots, po);
-  p.trace = make_attention_trace(config, static_cast<int>(slots), spec.seed);
-  p.env = std::make_unique<env::DtecEnv>(config, p.trace);
-  p.policy = make_policy(spec.algorithm, config, po);
+  const EpisodeSpec episode = episode_of(spec);
+  const long long slots = check_episode(config, episode, names);
+  check_memory(config, spec, slots, episode_policy_options(config, episode), names);
+  Episode e = build_episode(config, episode, names);
+  p.trace = std::move(e.trace);
+  p.env = std::move(e.env);
+  p.policy = std::move(e.policy);
   return p;
 }
 
@@ -294,11 +293,10 @@ RunSpec read_run_spec(const fs::path& dir) {
 }
 
 RunResult start_run(const Config& config, const RunSpec& spec, const fs::path& dir, bool force,
-                    bool progress, const RoundObserver& on_round) {
-  check_policy_name(spec.algorithm);
-  config.agent.profile(spec.profile);
+                    bool progress, const RoundObserver& on_round, const ArgumentNames& names) {
+  check_episode(config, episode_of(spec), names);
   check_output_dir(dir, force);
-  Prepared p = prepare(config, spec, dir, progress);
+  Prepared p = prepare(config, spec, dir, progress, names);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create output directory (" + ec.message() + ")");
@@ -331,7 +329,7 @@ RunResult resume_run(const fs::path& dir, bool progress, bool* finished,
     if (finished) *finished = true;
     return {};
   }
-  Prepared p = prepare(config, spec, dir, progress);
+  Prepared p = prepare(config, spec, dir, progress, kCliArguments);
   RunResult result;
   const fs::path checkpoint = dir / kCheckpointFile;
   int checkpointed = 0;

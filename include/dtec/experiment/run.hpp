@@ -10,6 +10,7 @@
 
 #include "dtec/config/config.hpp"
 #include "dtec/env/dtec_env.hpp"
+#include "dtec/experiment/episode.hpp"
 #include "dtec/experiment/simulation.hpp"
 #include "dtec/policy/policy.hpp"
 
@@ -34,9 +35,11 @@ using RoundObserver = std::function<void(int round)>;
 /// run.json, checkpoint.bin every checkpoint_every rounds (with metrics.csv
 /// so far), and at the end metrics.csv and summary.json, each atomically.
 /// A run whose training diverges throws RunFailure naming the round and
-/// leaves the last checkpoint as it was.
+/// leaves the last checkpoint as it was. Bad arguments are InputErrors
+/// naming them as `names` spells them (the CLI's flags, or Python's).
 RunResult start_run(const Config& config, const RunSpec& spec, const std::filesystem::path& dir,
-                    bool force, bool progress, const RoundObserver& on_round = {});
+                    bool force, bool progress, const RoundObserver& on_round = {},
+                    const ArgumentNames& names = kCliArguments);
 
 /// Continues the run stored in `dir` from its last checkpoint, or from its
 /// beginning if it has none yet; the result equals an uninterrupted run's.

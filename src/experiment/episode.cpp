@@ -1,0 +1,91 @@
+#include "dtec/experiment/episode.hpp"
+
+#include <fmt/format.h>
+
+#include "dtec/experiment/attention_trace.hpp"
+#include "dtec/experiment/policies.hpp"
+#include "dtec/experiment/policy_registry.hpp"
+#include "dtec/util/error.hpp"
+
+namespace dtec::experiment {
+namespace {
+
+void check_algorithm(const std::string& algorithm, const ArgumentNames& names) {
+  // The registry's check_policy_name names the CLI's flag; the same words
+  // with the caller's.
+  if (find_policy(algorithm) == nullptr) {
+    throw InputError(fmt::format("{}: unknown algorithm '{}' (expected one of: {})",
+                                 names.algorithm, algorithm, policy_names()));
+  }
+}
+
+void check_profile(const Config& config, const std::string& profile, const ArgumentNames& names) {
+  try {
+    config.agent.profile(profile);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", names.profile, e.what()));
+  }
+}
+
+}  // namespace
+
+std::string ArgumentNames::given(std::string_view name, std::string_view value) const {
+  return fmt::format("{}{}{}", name, assign, value);
+}
+
+void check_episode_arguments(const EpisodeSpec& spec, const ArgumentNames& names) {
+  if (spec.rounds == 0) {
+    throw InputError(fmt::format("{} is required: a positive number of rounds", names.rounds));
+  }
+  if (spec.rounds < 0) {
+    throw InputError(fmt::format("{}: expected a positive number of rounds",
+                                 names.given(names.rounds, std::to_string(spec.rounds))));
+  }
+  if (!spec.algorithm.empty()) check_algorithm(spec.algorithm, names);
+}
+
+long long check_episode(const Config& config, const EpisodeSpec& spec, const ArgumentNames& names) {
+  check_episode_arguments(spec, names);
+  const int spr = config.system.slots_per_round;
+  long long slots = static_cast<long long>(spec.rounds) * spr;
+  if (!spec.algorithm.empty()) {
+    check_profile(config, spec.profile, names);
+    slots = static_cast<long long>(rounds_of_data(spec.algorithm, config, spec.profile,
+                                                  spec.rounds)) *
+            spr;
+  }
+  if (slots > kMaxEpisodeSlots) {
+    throw InputError(fmt::format("{}: {} slots of {} per round are too many for one run "
+                                 "(at most 2e9 slots)",
+                                 names.given(names.rounds, std::to_string(spec.rounds)), slots,
+                                 spr));
+  }
+  return slots;
+}
+
+policy::PolicyOptions episode_policy_options(const Config& config, const EpisodeSpec& spec) {
+  const int users = config.system.users;
+  return {spec.profile, spec.seed, env::DtecEnv::state_dim_for(users),
+          env::DtecEnv::action_dim_for(users),
+          transitions_stored(spec.algorithm, config, spec.profile, spec.rounds)};
+}
+
+Episode build_episode(const Config& config, const EpisodeSpec& spec, const ArgumentNames& names) {
+  const long long slots = check_episode(config, spec, names);
+  Episode e;
+  e.trace = make_attention_trace(config, static_cast<int>(slots), spec.seed);
+  e.env = std::make_unique<env::DtecEnv>(config, e.trace);
+  if (!spec.algorithm.empty()) {
+    e.policy = make_policy(spec.algorithm, config, episode_policy_options(config, spec));
+  }
+  return e;
+}
+
+std::unique_ptr<policy::Policy> build_episode_policy(const Config& config, const EpisodeSpec& spec,
+                                                     const ArgumentNames& names) {
+  check_algorithm(spec.algorithm, names);
+  check_profile(config, spec.profile, names);
+  return make_policy(spec.algorithm, config, episode_policy_options(config, spec));
+}
+
+}  // namespace dtec::experiment
