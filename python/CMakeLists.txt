@@ -14,7 +14,8 @@ find_package(pybind11 2.10 REQUIRED CONFIG)
 
 set(dtec_py_dir ${PROJECT_BINARY_DIR}/python/dtec)
 # NO_EXTRAS: no LTO pass (it only slows the link; the libraries are not LTO objects).
-pybind11_add_module(_dtec NO_EXTRAS ${CMAKE_CURRENT_SOURCE_DIR}/src/module.cpp)
+file(GLOB dtec_py_module_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+pybind11_add_module(_dtec NO_EXTRAS ${dtec_py_module_srcs})
 target_link_libraries(_dtec PRIVATE dtec_experiment dtec_options)
 set_target_properties(_dtec PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${dtec_py_dir})
 

@@ -1,0 +1,205 @@
+// dtec.policy and dtec.run (docs/python.md): the registry's policies on a
+// Python Env, Python callables as policies, and runs through start_run.
+#include <pybind11/stl.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <regex>
+#include <shared_mutex>
+#include <string>
+
+#include "dtec/experiment/policies.hpp"
+#include "dtec/experiment/policy_registry.hpp"
+#include "dtec/experiment/run.hpp"
+#include "dtec/util/error.hpp"
+#include "env.hpp"
+
+namespace dtec::python {
+namespace {
+
+policy::PolicyOptions policy_options(const Config& config, const std::string& profile,
+                                     std::uint64_t seed, int rounds, std::string_view name) {
+  const int users = config.system.users;
+  return {profile, seed, env::DtecEnv::state_dim_for(users), env::DtecEnv::action_dim_for(users),
+          experiment::transitions_stored(name, config, profile, rounds)};
+}
+
+std::unique_ptr<policy::Policy> make_callable(const policy::PolicyInfo& self, const Config&,
+                                              const policy::PolicyOptions& o);
+
+/// check_policy_name, and no row that a Python callable's run registered:
+/// such a row calls the last callable run under its name.
+void check_builtin_name(const std::string& name) {
+  experiment::check_policy_name(name);
+  if (experiment::policy_info(name).make == &make_callable) {
+    throw InputError("'" + name +
+                     "' is a Python policy (a callable's run): pass the callable "
+                     "itself with name=\"" +
+                     name + "\"");
+  }
+}
+
+/// A registry policy driving a Python Env.
+class PyPolicy {
+public:
+  PyPolicy(const std::string& name, PyEnv& env, const std::string& profile_in) : env_(env) {
+    check_builtin_name(name);
+    EnvCore& c = env.core();
+    const std::string profile = profile_in.empty() ? c.config().agent.default_profile : profile_in;
+    policy_ = experiment::make_policy(
+        name, c.config(), policy_options(c.config(), profile, c.seed(), c.rounds(), name));
+    policy_->prepare(c.config(), c.trace(), c.seed());
+    allocation_.resize(c.env().params().users());
+  }
+  /// The allocation for the environment's current slot.
+  model::Allocation decide() {
+    policy_->decide(env_.core().env(), allocation_);
+    return allocation_;
+  }
+  /// decide() as an actor output (DtecEnv::action_of: exact on
+  /// map_action's image, close elsewhere).
+  FloatArray action() { return env_.action_of(decide()); }
+  /// One slot through the policy's own step (learners act, store, train).
+  py::tuple step() {
+    if (env_.core().at_end()) env_.core().step_allocation(allocation_);  // throws the message
+    return step_tuple(env_.core(), policy_->step(env_.core().env()));
+  }
+  std::string name() const { return std::string(policy_->name()); }
+
+private:
+  PyEnv& env_;
+  std::unique_ptr<policy::Policy> policy_;
+  model::Allocation allocation_;
+};
+
+/// The registry is not thread-safe (register_policy: "register before runs
+/// start"): runs of registry policies, which run without the GIL, hold this
+/// shared; registering a Python policy's row holds it exclusively.
+std::shared_mutex& registry_mutex() {
+  static auto* m = new std::shared_mutex();
+  return *m;
+}
+
+/// The Python callables behind registry rows registered from Python, by
+/// name. Never destroyed: the interpreter may be gone at static destruction.
+std::map<std::string, py::object>& callables() {
+  static auto* m = new std::map<std::string, py::object>();
+  return *m;
+}
+
+/// A Python callable as a Policy: callable(obs) -> action, mapped like an
+/// actor's output. The run loop and the metrics are the C++ ones.
+class CallablePolicy final : public policy::Policy {
+public:
+  CallablePolicy(std::string name, py::object fn, int action_dim)
+      : name_(std::move(name)),
+        what_(name_ + ": the policy's action"),
+        fn_(std::move(fn)),
+        action_dim_(action_dim) {}
+  std::string_view name() const override { return name_; }
+  void decide(const env::DtecEnv& env, model::Allocation& out) override {
+    py::gil_scoped_acquire gil;
+    const py::object result = fn_(copy_obs(env.observation()));
+    const py::array arr = py::array::ensure(result);
+    if (!arr)
+      throw py::value_error(name_ + ": the policy must return an array of " +
+                            std::to_string(action_dim_) + " floats");
+    const auto a = as_action(arr, {action_dim_}, what_);
+    env.map_action(std::span<const float>(a.data(), a.size()), out);
+  }
+
+private:
+  std::string name_, what_;
+  py::object fn_;
+  int action_dim_;
+};
+
+std::unique_ptr<policy::Policy> make_callable(const policy::PolicyInfo& self, const Config&,
+                                              const policy::PolicyOptions& o) {
+  return std::make_unique<CallablePolicy>(self.name, callables().at(self.name), o.action_dim);
+}
+double callable_cost(double users) { return users / 4; }
+
+/// The registry row of a Python policy called `name` (added on first use).
+void register_callable(const std::string& name, py::object fn) {
+  const policy::PolicyInfo* row = experiment::find_policy(name);
+  if (row && row->make != &make_callable) {
+    throw InputError("name: '" + name +
+                     "' is a built-in algorithm; give the Python policy another name");
+  }
+  if (!std::regex_match(name, std::regex("[a-z0-9-]+"))) {
+    throw InputError("name: '" + name + "': expected lower-case letters, digits and '-'");
+  }
+  callables()[name] = std::move(fn);
+  if (!row) {
+    const std::unique_lock lock(registry_mutex());
+    policy::PolicyInfo r;
+    r.name = name;
+    r.display_name = name;
+    r.make = &make_callable;
+    r.deployable = true;
+    r.round_cost = &callable_cost;
+    experiment::register_policy(std::move(r));
+  }
+}
+
+std::string run(const std::string& config_path, py::object policy, int rounds, std::uint64_t seed,
+                const std::string& out, const std::vector<std::string>& overrides,
+                const std::string& profile, bool force, const std::string& name,
+                int checkpoint_every) {
+  if (rounds < 1) throw InputError("--rounds is required: a positive number of rounds");
+  const Config config = make_config(config_path, overrides);
+  experiment::RunSpec spec;
+  const bool is_name = py::isinstance<py::str>(policy);
+  if (is_name) {
+    spec.algorithm = policy.cast<std::string>();
+    check_builtin_name(spec.algorithm);
+  } else {
+    if (name.empty())
+      throw InputError(
+          "name: a run of a Python callable needs name=\"...\" (its algorithm in run.json)");
+    register_callable(name, policy);
+    spec.algorithm = name;
+  }
+  spec.profile = profile.empty() ? config.agent.default_profile : profile;
+  spec.rounds = rounds;
+  spec.seed = seed;
+  spec.checkpoint_every = checkpoint_every;
+  const std::string dir =
+      out.empty() ? "out/" + spec.algorithm + "-seed" + std::to_string(seed) : out;
+  if (is_name) {
+    py::gil_scoped_release release;
+    const std::shared_lock lock(registry_mutex());  // released before the GIL is taken back
+    experiment::start_run(config, spec, dir, force, false);
+  } else {
+    // The callable needs the GIL at every slot: keep it. Afterwards the row
+    // keeps its name but not the callable (nor what it holds, a network).
+    struct Forget {
+      const std::string& name;
+      ~Forget() { callables().erase(name); }
+    } forget{name};
+    experiment::start_run(config, spec, dir, force, false);
+  }
+  return dir;
+}
+
+}  // namespace
+
+void bind_policies(py::module_& m) {
+  py::class_<PyPolicy>(m, "_Policy")
+      .def(py::init<const std::string&, PyEnv&, const std::string&>(), py::arg("name"),
+           py::arg("env"), py::arg("profile"), py::keep_alive<1, 3>())
+      .def("__call__", &PyPolicy::decide, "The allocation for the environment's current slot")
+      .def("decide", &PyPolicy::decide)
+      .def("action", &PyPolicy::action)
+      .def("step", &PyPolicy::step)
+      .def_property_readonly("name", &PyPolicy::name);
+
+  m.def("_run", &run, py::arg("config"), py::arg("policy"), py::arg("rounds"), py::arg("seed"),
+        py::arg("out"), py::arg("overrides"), py::arg("profile"), py::arg("force"), py::arg("name"),
+        py::arg("checkpoint_every"));
+  m.def("policy_names", [] { return experiment::policy_names(); });
+}
+
+}  // namespace dtec::python
