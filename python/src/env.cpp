@@ -8,9 +8,6 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "dtec/experiment/attention_trace.hpp"
-#include "dtec/util/error.hpp"
-
 namespace dtec::python {
 namespace {
 
@@ -90,23 +87,15 @@ FloatArray copy_obs(std::span<const float> s) {
   return out;
 }
 
-EnvCore::EnvCore(Config config, int rounds, std::uint64_t seed)
-    : config_(std::move(config)), rounds_(rounds) {
-  if (rounds < 1)
-    throw InputError("rounds: expected a positive number of rounds, got " +
-                     std::to_string(rounds));
-  // As a run's limit (experiment::start_run): slot numbers are ints.
-  if (static_cast<long long>(rounds) * config_.system.slots_per_round > 2'000'000'000LL)
-    throw InputError("rounds: " + std::to_string(rounds) + " rounds of " +
-                     std::to_string(config_.system.slots_per_round) +
-                     " slots are too many for one episode (at most 2e9 slots)");
+EnvCore::EnvCore(Config config, int rounds, std::uint64_t seed) : config_(std::move(config)) {
+  episode_.rounds = rounds;
   build(seed);
   env_->reset(seed);
   seed_ = seed;
 }
 
 void EnvCore::reset(std::uint64_t seed) {
-  if (seed != trace_seed_) build(seed);
+  if (seed != episode_.seed) build(seed);
   env_->reset(seed);
   seed_ = seed;
 }
@@ -114,17 +103,19 @@ void EnvCore::reset(std::uint64_t seed) {
 void EnvCore::check_not_at_end() const {
   if (at_end()) {
     throw std::out_of_range("step: the episode ended at slot " + std::to_string(env_->slot()) +
-                            " (" + std::to_string(rounds_) + " rounds of " +
+                            " (" + std::to_string(episode_.rounds) + " rounds of " +
                             std::to_string(config_.system.slots_per_round) +
                             " slots); call reset()");
   }
 }
 
 void EnvCore::build(std::uint64_t seed) {
-  trace_ =
-      experiment::make_attention_trace(config_, rounds_ * config_.system.slots_per_round, seed);
-  env_ = std::make_unique<env::DtecEnv>(config_, trace_);
-  trace_seed_ = seed;
+  experiment::EpisodeSpec spec = episode_;
+  spec.seed = seed;
+  experiment::Episode e = experiment::build_episode(config_, spec, experiment::kPythonArguments);
+  trace_ = std::move(e.trace);
+  env_ = std::move(e.env);
+  episode_ = spec;
 }
 
 py::tuple step_tuple(EnvCore& core, const env::StepResult& r) {

@@ -16,6 +16,7 @@
 
 #include "dtec/config/config.hpp"
 #include "dtec/env/dtec_env.hpp"
+#include "dtec/experiment/episode.hpp"
 
 namespace dtec::python {
 
@@ -37,15 +38,17 @@ FloatArray as_action(const py::array& a, std::initializer_list<py::ssize_t> shap
 
 FloatArray copy_obs(std::span<const float> s);
 
-/// One environment with its attention data: DtecEnv plus the episode
-/// (`rounds` DT-update rounds of data, built as `dtec run --rounds` builds it).
+/// One environment and its episode (experiment::build_episode without an
+/// algorithm: `rounds` DT-update rounds of data, as `dtec run --rounds`
+/// builds them). Which seed the next episode gets is the caller's (Env's
+/// reset, VectorEnv's autoreset).
 class EnvCore {
 public:
   EnvCore(Config config, int rounds, std::uint64_t seed);
 
   /// Positions at slot 0 with streams for `seed`; the attention data
-  /// depends on the seed too (the run seed picks the files), so a new seed
-  /// rebuilds it (allocates: resets are not the hot path).
+  /// depend on the seed too (the run seed picks the files), so a new seed
+  /// rebuilds them (allocates: resets are not the hot path).
   void reset(std::uint64_t seed);
 
   bool at_end() const { return env_->slot() >= env_->total_slots(); }
@@ -59,7 +62,7 @@ public:
   }
   env::DtecEnv& env() { return *env_; }
   const Config& config() const { return config_; }
-  int rounds() const { return rounds_; }
+  int rounds() const { return episode_.rounds; }
   std::uint64_t seed() const { return seed_; }
   const std::shared_ptr<const gaze::AttentionTrace>& trace() const { return trace_; }
 
@@ -67,8 +70,8 @@ private:
   void check_not_at_end() const;
   void build(std::uint64_t seed);
   Config config_;
-  int rounds_;
-  std::uint64_t seed_ = 0, trace_seed_ = 0;
+  experiment::EpisodeSpec episode_;  ///< its seed: the one the data were built for
+  std::uint64_t seed_ = 0;           ///< the seed of the last reset
   std::shared_ptr<const gaze::AttentionTrace> trace_;
   std::unique_ptr<env::DtecEnv> env_;
 };

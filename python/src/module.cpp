@@ -2,8 +2,9 @@
 // module's exceptions and its parts, the environment (env.cpp), its
 // vectorised form (vector_env.cpp), the registry's policies and runs
 // (policies.cpp). The pure-Python part (python/dtec/__init__.py) adds the
-// spaces and the friendlier signatures; everything that decides an outcome
-// is the C++ library's own code, so results are bit-identical to `dtec run`.
+// spaces and the friendlier signatures. Episodes are built by the library's
+// episode builder and every outcome is the library's own code, so results
+// are bit-identical to `dtec run`.
 #include <pybind11/pybind11.h>
 
 #include <exception>
@@ -16,7 +17,8 @@ namespace py = pybind11;
 PYBIND11_MODULE(_dtec, m) {
   using namespace dtec;
   m.doc() = "dtec: the digital-twin edge-computing VR simulator (compiled part)";
-  // Same text as the CLI's "dtec: error: ..." line; a ValueError to Python.
+  // The text the CLI prints after "dtec: " (with the arguments as Python
+  // names them); a ValueError to Python.
   static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {

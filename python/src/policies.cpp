@@ -9,7 +9,7 @@
 #include <shared_mutex>
 #include <string>
 
-#include "dtec/experiment/policies.hpp"
+#include "dtec/experiment/episode.hpp"
 #include "dtec/experiment/policy_registry.hpp"
 #include "dtec/experiment/run.hpp"
 #include "dtec/util/error.hpp"
@@ -18,22 +18,19 @@
 namespace dtec::python {
 namespace {
 
-policy::PolicyOptions policy_options(const Config& config, const std::string& profile,
-                                     std::uint64_t seed, int rounds, std::string_view name) {
-  const int users = config.system.users;
-  return {profile, seed, env::DtecEnv::state_dim_for(users), env::DtecEnv::action_dim_for(users),
-          experiment::transitions_stored(name, config, profile, rounds)};
-}
+using experiment::kPythonArguments;
+using experiment::kPythonPolicyArguments;
 
 std::unique_ptr<policy::Policy> make_callable(const policy::PolicyInfo& self, const Config&,
                                               const policy::PolicyOptions& o);
 
-/// check_policy_name, and no row that a Python callable's run registered:
-/// such a row calls the last callable run under its name.
-void check_builtin_name(const std::string& name) {
-  experiment::check_policy_name(name);
-  if (experiment::policy_info(name).make == &make_callable) {
-    throw InputError("'" + name +
+/// Refuses a row that a Python callable's run registered: such a row calls
+/// the last callable run under its name. `argument` is the caller's name
+/// for the policy; an unknown name is the episode builder's to report.
+void refuse_callable_row(const std::string& name, std::string_view argument) {
+  const policy::PolicyInfo* row = experiment::find_policy(name);
+  if (row != nullptr && row->make == &make_callable) {
+    throw InputError(std::string(argument) + ": '" + name +
                      "' is a Python policy (a callable's run): pass the callable "
                      "itself with name=\"" +
                      name + "\"");
@@ -43,12 +40,13 @@ void check_builtin_name(const std::string& name) {
 /// A registry policy driving a Python Env.
 class PyPolicy {
 public:
-  PyPolicy(const std::string& name, PyEnv& env, const std::string& profile_in) : env_(env) {
-    check_builtin_name(name);
+  PyPolicy(const std::string& name, PyEnv& env, const std::string& profile) : env_(env) {
+    refuse_callable_row(name, kPythonPolicyArguments.algorithm);
     EnvCore& c = env.core();
-    const std::string profile = profile_in.empty() ? c.config().agent.default_profile : profile_in;
-    policy_ = experiment::make_policy(
-        name, c.config(), policy_options(c.config(), profile, c.seed(), c.rounds(), name));
+    // Built for the data the env holds now: its rounds and current seed.
+    const experiment::EpisodeSpec spec{
+        name, profile.empty() ? c.config().agent.default_profile : profile, c.rounds(), c.seed()};
+    policy_ = experiment::build_episode_policy(c.config(), spec, kPythonPolicyArguments);
     policy_->prepare(c.config(), c.trace(), c.seed());
     allocation_.resize(c.env().params().users());
   }
@@ -148,14 +146,14 @@ std::string run(const std::string& config_path, py::object policy, int rounds, s
                 const std::string& out, const std::vector<std::string>& overrides,
                 const std::string& profile, bool force, const std::string& name,
                 int checkpoint_every) {
-  if (rounds < 1) throw InputError("--rounds is required: a positive number of rounds");
-  const Config config = make_config(config_path, overrides);
-  experiment::RunSpec spec;
   const bool is_name = py::isinstance<py::str>(policy);
-  if (is_name) {
-    spec.algorithm = policy.cast<std::string>();
-    check_builtin_name(spec.algorithm);
-  } else {
+  experiment::RunSpec spec;
+  spec.algorithm = is_name ? policy.cast<std::string>() : std::string();
+  // Before the configuration is read, as `dtec run` checks its flags.
+  experiment::check_episode_arguments({spec.algorithm, "", rounds, seed}, kPythonArguments);
+  if (is_name) refuse_callable_row(spec.algorithm, kPythonArguments.algorithm);
+  const Config config = make_config(config_path, overrides);
+  if (!is_name) {
     if (name.empty())
       throw InputError(
           "name: a run of a Python callable needs name=\"...\" (its algorithm in run.json)");
@@ -171,7 +169,7 @@ std::string run(const std::string& config_path, py::object policy, int rounds, s
   if (is_name) {
     py::gil_scoped_release release;
     const std::shared_lock lock(registry_mutex());  // released before the GIL is taken back
-    experiment::start_run(config, spec, dir, force, false);
+    experiment::start_run(config, spec, dir, force, false, {}, kPythonArguments);
   } else {
     // The callable needs the GIL at every slot: keep it. Afterwards the row
     // keeps its name but not the callable (nor what it holds, a network).
@@ -179,7 +177,7 @@ std::string run(const std::string& config_path, py::object policy, int rounds, s
       const std::string& name;
       ~Forget() { callables().erase(name); }
     } forget{name};
-    experiment::start_run(config, spec, dir, force, false);
+    experiment::start_run(config, spec, dir, force, false, {}, kPythonArguments);
   }
   return dir;
 }

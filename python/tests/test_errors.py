@@ -35,7 +35,8 @@ def test_bad_config_path_has_the_cli_message(dtec_binary, tmp_path):
                                        "avg2k", "--rounds", "1", "--out", str(tmp_path / "x"))
 
 
-def test_unknown_algorithm_has_the_cli_message(config, dtec_binary, tmp_path):
+def test_unknown_algorithm_has_the_cli_message_with_the_python_name(config, dtec_binary,
+                                                                   tmp_path):
     # In a fresh interpreter: the message lists the accepted names, and the
     # Python policies that other tests ran by name are accepted here too.
     code = ("import dtec, sys\n"
@@ -45,9 +46,11 @@ def test_unknown_algorithm_has_the_cli_message(config, dtec_binary, tmp_path):
             "    sys.stdout.write(str(e))\n")
     got = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout
-    assert got == cli_message(dtec_binary, "run", "--config", config, "--algorithm",
-                                       "nope", "--rounds", "1", "--out", str(tmp_path / "x"))
-    with pytest.raises(dtec.InputError, match="unknown algorithm 'nope'"):
+    cli = cli_message(dtec_binary, "run", "--config", config, "--algorithm", "nope",
+                      "--rounds", "1", "--out", str(tmp_path / "x"))
+    assert cli.startswith("--algorithm: unknown algorithm 'nope'")
+    assert got == "policy: " + cli[len("--algorithm: "):]
+    with pytest.raises(dtec.InputError, match="^name: unknown algorithm 'nope'"):
         dtec.policy("nope", dtec.Env(config, rounds=1))
 
 
@@ -73,7 +76,7 @@ def test_bad_seed_and_rounds(config):
         dtec.Env(config, seed=-1)
     with pytest.raises(ValueError, match="rounds"):
         dtec.Env(config, rounds=0)
-    with pytest.raises(dtec.InputError, match="too many for one episode"):
+    with pytest.raises(dtec.InputError, match="too many for one run"):
         dtec.Env(config, rounds=30_000_000)
     with pytest.raises(ValueError, match="seeds: expected 2 seeds, got 1"):
         dtec.VectorEnv(2, config, seeds=[1], rounds=1)
@@ -101,3 +104,46 @@ def test_python_policy_names_are_not_built_in_names(config, tmp_path):
         dtec.run(config, policy="zeros-agent", rounds=1, out=tmp_path / "b")
     with pytest.raises(dtec.InputError, match="'zeros-agent' is a Python policy"):
         dtec.policy("zeros-agent", dtec.Env(config, rounds=1))
+
+
+def _message(call):
+    with pytest.raises(dtec.InputError) as e:
+        call()
+    return str(e.value)
+
+
+def test_messages_name_the_python_arguments_not_the_cli_flags(config, tmp_path):
+    """The episode builder's checks name each argument as the Python call
+    spells it (rounds, policy, profile; dtec.policy's name)."""
+    out = str(tmp_path / "r")
+    cases = [
+        # dtec.run without rounds, as `dtec run` without --rounds
+        (lambda: dtec.run(config, policy="avg2k", out=out),
+         "rounds is required: a positive number of rounds"),
+        (lambda: dtec.run(config, policy="avg2k", rounds=-2, out=out),
+         "rounds=-2: expected a positive number of rounds"),
+        (lambda: dtec.Env(config, rounds=0), "rounds is required"),
+        (lambda: dtec.Env(config, rounds=30_000_000),
+         "rounds=30000000: 3000000000 slots of 100 per round are too many for one run"),
+        (lambda: dtec.run(config, policy="avg2k", rounds=30_000_000, out=out),
+         "rounds=30000000: 3000000000 slots"),
+        (lambda: dtec.run(config, policy="nope", rounds=1, out=out),
+         "policy: unknown algorithm 'nope'"),
+        (lambda: dtec.policy("nope", dtec.Env(config, rounds=1)),
+         "name: unknown algorithm 'nope'"),
+        (lambda: dtec.run(config, policy="avg2k", rounds=1, out=out, profile="fast"),
+         "profile: unknown agent profile 'fast' (expected paper or tuned)"),
+        (lambda: dtec.policy("avg2k", dtec.Env(config, rounds=1), profile="fast"),
+         "profile: unknown agent profile 'fast'"),
+        # The run's memory pre-flight names rounds too.
+        (lambda: dtec.run(config, policy="avg", rounds=20_000_000, out=out,
+                          overrides={"system.users": 1024,
+                                     "system.user_placement": "extend_uniform"}),
+         "slots: rounds=20000000 x system.slots_per_round = 100)"),
+    ]
+    for call, says in cases:
+        m = _message(call)
+        assert says in m, m
+        for flag in ("--rounds", "--algorithm", "--policy", "--profile"):
+            assert flag not in m, m
+    assert not (tmp_path / "r").exists()  # refused before anything is written
