@@ -57,8 +57,11 @@ set(DTEC_ARCH "portable" CACHE STRING "portable | auto | none | a -march value")
 if(DTEC_ARCH STREQUAL "portable")
   set(dtec_march "x86-64-v3")
 elseif(DTEC_ARCH STREQUAL "auto")
+  # The probe reads the load-time check's list of features and levels.
   try_run(dtec_level dtec_level_compiled ${PROJECT_BINARY_DIR}/cpu-check
-          SOURCES ${PROJECT_SOURCE_DIR}/cmake/cpu_x86_level.cpp)
+          SOURCES ${PROJECT_SOURCE_DIR}/cmake/cpu_x86_level.cpp
+          CMAKE_FLAGS "-DINCLUDE_DIRECTORIES=${PROJECT_SOURCE_DIR}/include"
+          CXX_STANDARD 20)
   if(dtec_level_compiled AND dtec_level EQUAL 4)
     set(dtec_march "x86-64-v4")
   elseif(dtec_level_compiled AND dtec_level EQUAL 3)

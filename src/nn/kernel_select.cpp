@@ -35,17 +35,11 @@ constexpr bool kHaveAvx2 = false;
 
 /// From cpuid (util::cpu_features, the load-time check's probe: libgcc's /
 /// compiler-rt's feature table, which also checks that the OS saves the
-/// ymm / zmm registers). The x86-64-v3 level's AVX2, FMA, BMI1/2 (its F16C,
-/// LZCNT, MOVBE come with every such CPU); x86-64-v4's AVX-512 F, BW, CD, DQ,
-/// VL (the -march of the kernels' TUs).
+/// ymm / zmm registers), at the levels the kernels' TUs are compiled for.
 bool cpu_has(std::uint32_t features) { return (util::cpu_features() & features) == features; }
 
-constexpr std::uint32_t kV3 = util::kAvx2 | util::kFma | util::kBmi | util::kBmi2;
-constexpr std::uint32_t kV4 =
-    kV3 | util::kAvx512f | util::kAvx512bw | util::kAvx512cd | util::kAvx512dq | util::kAvx512vl;
-
-bool cpu_has_v3() { return cpu_has(kV3); }
-bool cpu_has_v4() { return cpu_has(kV4); }
+bool cpu_has_v3() { return cpu_has(util::kX86_64_v3); }
+bool cpu_has_v4() { return cpu_has(util::kX86_64_v4); }
 
 constexpr int kUnset = -1;
 std::atomic<int> g_path{kUnset};

@@ -8,76 +8,16 @@ namespace dtec::util {
 namespace {
 
 constexpr std::uint32_t kBuilt = 0u
-#if defined(__SSE4_2__)
-    | kSse42
-#endif
-#if defined(__POPCNT__)
-    | kPopcnt
-#endif
-#if defined(__AVX__)
-    | kAvx
-#endif
-#if defined(__AVX2__)
-    | kAvx2
-#endif
-#if defined(__FMA__)
-    | kFma
-#endif
-#if defined(__BMI__)
-    | kBmi
-#endif
-#if defined(__BMI2__)
-    | kBmi2
-#endif
-#if defined(__AES__)
-    | kAes
-#endif
-#if defined(__PCLMUL__)
-    | kPclmul
-#endif
-#if defined(__AVX512F__)
-    | kAvx512f
-#endif
-#if defined(__AVX512BW__)
-    | kAvx512bw
-#endif
-#if defined(__AVX512CD__)
-    | kAvx512cd
-#endif
-#if defined(__AVX512DQ__)
-    | kAvx512dq
-#endif
-#if defined(__AVX512VL__)
-    | kAvx512vl
-#endif
-#if defined(__AVX512VBMI__)
-    | kAvx512vbmi
-#endif
-#if defined(__AVX512VBMI2__)
-    | kAvx512vbmi2
-#endif
-#if defined(__AVX512VNNI__)
-    | kAvx512vnni
-#endif
-#if defined(__AVX512BF16__)
-    | kAvx512bf16
-#endif
-#if defined(__AVX512IFMA__)
-    | kAvx512ifma
-#endif
-#if defined(__AVX512BITALG__)
-    | kAvx512bitalg
-#endif
-#if defined(__AVX512VPOPCNTDQ__)
-    | kAvx512vpopcntdq
-#endif
-#if defined(__GFNI__)
-    | kGfni
-#endif
-#if defined(__VPCLMULQDQ__)
-    | kVpclmulqdq
-#endif
+#define DTEC_CPU_FEATURE_BUILT(id, name, macro) | (DTEC_PREDEFINED(macro) ? k##id : 0u)
+    DTEC_CPU_FEATURES(DTEC_CPU_FEATURE_BUILT)
+#undef DTEC_CPU_FEATURE_BUILT
     ;
+
+// DTEC_PREDEFINED needs the macros defined as 1, as GCC and clang define
+// them: a build for x86-64-v2 or above has SSE4.2 and must say so.
+#if defined(__SSE4_2__)
+static_assert((kBuilt & kSse42) != 0, "a predefined feature macro is not 1");
+#endif
 
 }  // namespace
 

@@ -21,44 +21,16 @@ struct Named {
 };
 
 constexpr Named kNames[] = {
-    {kSse42, "sse4.2"},        {kPopcnt, "popcnt"},          {kAvx, "avx"},
-    {kAvx2, "avx2"},           {kFma, "fma"},                {kBmi, "bmi"},
-    {kBmi2, "bmi2"},           {kAes, "aes"},                {kPclmul, "pclmul"},
-    {kAvx512f, "avx512f"},     {kAvx512bw, "avx512bw"},      {kAvx512cd, "avx512cd"},
-    {kAvx512dq, "avx512dq"},   {kAvx512vl, "avx512vl"},      {kAvx512vbmi, "avx512vbmi"},
-    {kAvx512vbmi2, "avx512vbmi2"}, {kAvx512vnni, "avx512vnni"}, {kAvx512bf16, "avx512bf16"},
-    {kAvx512ifma, "avx512ifma"}, {kAvx512bitalg, "avx512bitalg"},
-    {kAvx512vpopcntdq, "avx512vpopcntdq"}, {kGfni, "gfni"}, {kVpclmulqdq, "vpclmulqdq"},
+#define DTEC_CPU_FEATURE_NAME(id, name, macro) {k##id, name},
+    DTEC_CPU_FEATURES(DTEC_CPU_FEATURE_NAME)
+#undef DTEC_CPU_FEATURE_NAME
 };
 
 std::uint32_t cpuid_features() {
   std::uint32_t f = 0;
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-  __builtin_cpu_init();
-  // __builtin_cpu_supports takes only literals: one line per feature.
-  if (__builtin_cpu_supports("sse4.2")) f |= kSse42;
-  if (__builtin_cpu_supports("popcnt")) f |= kPopcnt;
-  if (__builtin_cpu_supports("avx")) f |= kAvx;
-  if (__builtin_cpu_supports("avx2")) f |= kAvx2;
-  if (__builtin_cpu_supports("fma")) f |= kFma;
-  if (__builtin_cpu_supports("bmi")) f |= kBmi;
-  if (__builtin_cpu_supports("bmi2")) f |= kBmi2;
-  if (__builtin_cpu_supports("aes")) f |= kAes;
-  if (__builtin_cpu_supports("pclmul")) f |= kPclmul;
-  if (__builtin_cpu_supports("avx512f")) f |= kAvx512f;
-  if (__builtin_cpu_supports("avx512bw")) f |= kAvx512bw;
-  if (__builtin_cpu_supports("avx512cd")) f |= kAvx512cd;
-  if (__builtin_cpu_supports("avx512dq")) f |= kAvx512dq;
-  if (__builtin_cpu_supports("avx512vl")) f |= kAvx512vl;
-  if (__builtin_cpu_supports("avx512vbmi")) f |= kAvx512vbmi;
-  if (__builtin_cpu_supports("avx512vbmi2")) f |= kAvx512vbmi2;
-  if (__builtin_cpu_supports("avx512vnni")) f |= kAvx512vnni;
-  if (__builtin_cpu_supports("avx512bf16")) f |= kAvx512bf16;
-  if (__builtin_cpu_supports("avx512ifma")) f |= kAvx512ifma;
-  if (__builtin_cpu_supports("avx512bitalg")) f |= kAvx512bitalg;
-  if (__builtin_cpu_supports("avx512vpopcntdq")) f |= kAvx512vpopcntdq;
-  if (__builtin_cpu_supports("gfni")) f |= kGfni;
-  if (__builtin_cpu_supports("vpclmulqdq")) f |= kVpclmulqdq;
+  // __builtin_cpu_supports takes only literals: one statement per feature.
+  DTEC_CPUID_PROBE(f);
 #endif
   return f;
 }

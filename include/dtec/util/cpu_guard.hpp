@@ -11,19 +11,33 @@
 #include <cstdint>
 #include <string>
 
+#include "dtec/util/cpu_feature_list.hpp"
+
 namespace dtec::util {
 
-/// The instruction-set features the check knows, one bit each: those that
-/// both GCC's and clang's __builtin_cpu_supports name.
-enum CpuFeature : std::uint32_t {
-  kSse42 = 1u << 0, kPopcnt = 1u << 1, kAvx = 1u << 2, kAvx2 = 1u << 3, kFma = 1u << 4,
-  kBmi = 1u << 5, kBmi2 = 1u << 6, kAes = 1u << 7, kPclmul = 1u << 8,
-  kAvx512f = 1u << 9, kAvx512bw = 1u << 10, kAvx512cd = 1u << 11, kAvx512dq = 1u << 12,
-  kAvx512vl = 1u << 13, kAvx512vbmi = 1u << 14, kAvx512vbmi2 = 1u << 15,
-  kAvx512vnni = 1u << 16, kAvx512bf16 = 1u << 17, kAvx512ifma = 1u << 18,
-  kAvx512bitalg = 1u << 19, kAvx512vpopcntdq = 1u << 20, kGfni = 1u << 21,
-  kVpclmulqdq = 1u << 22,
+/// The instruction-set features the check knows, one bit each, in the
+/// order of cpu_feature_list.hpp (those that both GCC's and clang's
+/// __builtin_cpu_supports name).
+enum CpuFeatureIndex : unsigned {
+#define DTEC_CPU_FEATURE_INDEX(id, name, macro) kIndex##id,
+  DTEC_CPU_FEATURES(DTEC_CPU_FEATURE_INDEX)
+#undef DTEC_CPU_FEATURE_INDEX
+  kCpuFeatureCount
 };
+static_assert(kCpuFeatureCount <= 32, "one bit per feature in a std::uint32_t");
+enum CpuFeature : std::uint32_t {
+#define DTEC_CPU_FEATURE_BIT(id, name, macro) k##id = 1u << kIndex##id,
+  DTEC_CPU_FEATURES(DTEC_CPU_FEATURE_BIT)
+#undef DTEC_CPU_FEATURE_BIT
+};
+
+/// The x86-64 levels as the product kernels' translation units are compiled
+/// for them (-march=x86-64-v3 / -v4), by the features that tell them apart:
+/// v3's AVX2, FMA, BMI1/2 (its F16C, LZCNT, MOVBE come with every such CPU);
+/// v4's AVX-512 F, BW, CD, DQ, VL on top.
+inline constexpr std::uint32_t kX86_64_v3 = kAvx2 | kFma | kBmi | kBmi2;
+inline constexpr std::uint32_t kX86_64_v4 =
+    kX86_64_v3 | kAvx512f | kAvx512bw | kAvx512cd | kAvx512dq | kAvx512vl;
 
 /// The features the rest of the build was compiled to use (its predefined
 /// macros, cpu_features_built.cpp).
