@@ -9,6 +9,7 @@
 
 #include <exception>
 
+#include "dtec/nn/kernels.hpp"
 #include "dtec/util/error.hpp"
 #include "env.hpp"
 
@@ -16,6 +17,10 @@ namespace py = pybind11;
 
 PYBIND11_MODULE(_dtec, m) {
   using namespace dtec;
+  // As the dtec binary does: a DTEC_KERNELS that forces no path this CPU
+  // runs is refused now (ImportError with its message), not at the first
+  // product in the middle of a run.
+  nn::init_kernel_path_from_environment();
   m.doc() = "dtec: the digital-twin edge-computing VR simulator (compiled part)";
   // The text the CLI prints after "dtec: " (with the arguments as Python
   // names them); a ValueError to Python.

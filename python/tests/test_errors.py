@@ -1,5 +1,6 @@
 """Bad input raises ValueError (dtec.InputError for what the CLI reports as
 bad input, with the CLI's message text)."""
+import os
 import subprocess
 import sys
 
@@ -147,3 +148,12 @@ def test_messages_name_the_python_arguments_not_the_cli_flags(config, tmp_path):
         for flag in ("--rounds", "--algorithm", "--policy", "--profile"):
             assert flag not in m, m
     assert not (tmp_path / "r").exists()  # refused before anything is written
+
+
+def test_a_bad_dtec_kernels_is_refused_at_import():
+    env = dict(os.environ, DTEC_KERNELS="avx1024")
+    p = subprocess.run([sys.executable, "-c", "import dtec"], capture_output=True, text=True,
+                       env=env)
+    assert p.returncode != 0
+    assert ('ImportError: DTEC_KERNELS: unknown kernel path "avx1024"; expected avx512, avx2 '
+            'or generic') in p.stderr, p.stderr

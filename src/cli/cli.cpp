@@ -85,7 +85,7 @@ int run_cli(int argc, char** argv) {
   // forced path the CPU lacks is bad input, before anything runs.
   try {
     nn::init_kernel_path_from_environment();
-  } catch (const std::invalid_argument& e) {
+  } catch (const nn::KernelPathError& e) {
     std::fprintf(stderr, "dtec: %s\n", e.what());
     return kExitBadInput;
   }

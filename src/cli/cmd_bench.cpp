@@ -69,7 +69,7 @@ void run_bench(const BenchArgs& a) {
   if (!a.kernels.empty()) {
     try {
       nn::set_kernel_path(std::string_view(a.kernels));
-    } catch (const std::invalid_argument& e) {
+    } catch (const nn::KernelPathError& e) {
       throw InputError(std::string("bench --kernels: ") + e.what());
     }
   }

@@ -7,8 +7,8 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -47,37 +47,39 @@ std::once_flag g_init;
 
 std::string choices() { return "avx512, avx2 or generic"; }
 
-KernelPath checked(std::string_view name, const char* source) {
+/// The one refusal of a path this CPU cannot run, after `source` (the
+/// variable, the option or the caller that asked for it).
+std::string cannot_run(std::string_view source, KernelPath path) {
+  const KernelPath best = best_kernel_path();
+  return std::string(source) + ": this CPU cannot run the " + std::string(to_string(path)) +
+         " kernels (it runs: " + std::string(to_string(best)) +
+         (best == KernelPath::kGeneric ? "" : " and below") + ")";
+}
+
+KernelPath checked(std::string_view name, std::string_view source) {
   const std::optional<KernelPath> path = parse_kernel_path(name);
   if (!path) {
-    throw std::invalid_argument(std::string(source) + ": unknown kernel path \"" +
-                                std::string(name) + "\"; expected " + choices());
+    throw KernelPathError(std::string(source) + ": unknown kernel path \"" + std::string(name) +
+                          "\"; expected " + choices());
   }
-  if (!cpu_supports(*path)) {
-    throw std::invalid_argument(std::string(source) + ": this CPU cannot run the " +
-                                std::string(to_string(*path)) + " kernels (it runs: " +
-                                std::string(to_string(best_kernel_path())) +
-                                (best_kernel_path() == KernelPath::kGeneric ? "" : " and below") +
-                                ")");
-  }
+  if (!cpu_supports(*path)) throw KernelPathError(cannot_run(source, *path));
   return *path;
 }
 
+/// The path DTEC_KERNELS forces, if it is set: the one reading of it, for
+/// the first kernel_path() and for init_kernel_path_from_environment.
+std::optional<KernelPath> environment_path() {
+  const char* env = std::getenv("DTEC_KERNELS");
+  if (env == nullptr || *env == '\0') return std::nullopt;
+  return checked(env, "DTEC_KERNELS");
+}
+
 void init_once() {
+  // A bad DTEC_KERNELS throws out of call_once, which then counts as not
+  // called: every kernel_path() refuses until the variable is fixed.
   std::call_once(g_init, [] {
     if (g_path.load(std::memory_order_relaxed) != kUnset) return;  // set_kernel_path first
-    KernelPath path = best_kernel_path();
-    if (const char* env = std::getenv("DTEC_KERNELS"); env != nullptr && *env != '\0') {
-      try {
-        path = checked(env, "DTEC_KERNELS");
-      } catch (const std::invalid_argument& e) {
-        // Reached only where no caller checked the variable first (the dtec
-        // binary does, init_kernel_path_from_environment): refuse rather
-        // than run another path than the one asked for.
-        std::fprintf(stderr, "dtec: %s\n", e.what());
-        std::exit(2);
-      }
-    }
+    const KernelPath path = environment_path().value_or(best_kernel_path());
     int expected = kUnset;
     g_path.compare_exchange_strong(expected, static_cast<int>(path));
   });
@@ -126,21 +128,14 @@ KernelPath kernel_path() {
 }
 
 void set_kernel_path(KernelPath path) {
-  if (!cpu_supports(path)) {
-    throw std::invalid_argument("kernels: this CPU cannot run the " + std::string(to_string(path)) +
-                                " kernels (it runs: " + std::string(to_string(best_kernel_path())) +
-                                (best_kernel_path() == KernelPath::kGeneric ? "" : " and below") +
-                                ")");
-  }
+  if (!cpu_supports(path)) throw KernelPathError(cannot_run("kernels", path));
   g_path.store(static_cast<int>(path), std::memory_order_relaxed);
 }
 
 void set_kernel_path(std::string_view name) { set_kernel_path(checked(name, "kernels")); }
 
 void init_kernel_path_from_environment() {
-  if (const char* env = std::getenv("DTEC_KERNELS"); env != nullptr && *env != '\0') {
-    set_kernel_path(checked(env, "DTEC_KERNELS"));
-  }
+  if (const std::optional<KernelPath> path = environment_path()) set_kernel_path(*path);
 }
 
 std::string_view product_kernels() {
@@ -178,10 +173,7 @@ double fma_peak_gflops(KernelPath path, double seconds, int trials) {
     if (bits == 0 || (bits == 512 && !kHaveAvx512) || (bits == 256 && !kHaveAvx2)) return 0.0;
     path = bits == 512 ? KernelPath::kAvx512 : KernelPath::kAvx2;
   }
-  if (!cpu_supports(path)) {
-    throw std::invalid_argument("fma peak: this CPU cannot run the " +
-                                std::string(to_string(path)) + " kernels");
-  }
+  if (!cpu_supports(path)) throw std::invalid_argument(cannot_run("fma peak", path));
   const auto loop = [path](detail::KIndex iterations) {
 #if defined(DTEC_NN_KERNELS_AVX512)
     if (path == KernelPath::kAvx512) return detail::avx512::fma_loop(iterations);

@@ -12,19 +12,27 @@
 //    within Adam's bound of 2·lr per step);
 //  - Adam and the soft update give the same bits on the AVX-512 and AVX2
 //    paths, and agree to rounding with the generic one;
-//  - a path the CPU lacks, or a name that is none, is refused.
+//  - a path the CPU lacks, or a name that is none, is refused, by
+//    set_kernel_path and by DTEC_KERNELS alike (KernelPathError, also on
+//    the first kernel_path() where no front end checked the variable).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <array>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 #include <vector>
 
 #include "../../src/nn/gemm.hpp"
+#include "../support/run_command.hpp"
 #include "dtec/nn/adam.hpp"
 #include "dtec/nn/kernels.hpp"
 #include "dtec/nn/mlp.hpp"
@@ -137,13 +145,75 @@ TEST_F(KernelPaths, ForcingSetsThePathAndRefusesWhatTheCpuLacks) {
                                    : p == KernelPath::kAvx2 ? "dtec-avx2"
                                                             : "eigen");
     } else {
-      EXPECT_THROW(set_kernel_path(p), std::invalid_argument) << to_string(p);
+      EXPECT_THROW(set_kernel_path(p), KernelPathError) << to_string(p);
       EXPECT_EQ(kernel_path(), before) << "a refused path changes nothing";
     }
   }
-  EXPECT_THROW(set_kernel_path(std::string_view("avx1024")), std::invalid_argument);
+  EXPECT_THROW(set_kernel_path(std::string_view("avx1024")), KernelPathError);
   set_kernel_path(std::string_view("generic"));
   EXPECT_EQ(kernel_path(), KernelPath::kGeneric);
+}
+
+/// Runs `body` with DTEC_KERNELS=value, then unsets it again.
+template <class F>
+void with_dtec_kernels(const char* value, F body) {
+  ::setenv("DTEC_KERNELS", value, 1);
+  body();
+  ::unsetenv("DTEC_KERNELS");
+}
+
+std::string kernel_error(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const KernelPathError& e) {
+    return e.what();
+  }
+  return "(no KernelPathError)";
+}
+
+TEST_F(KernelPaths, DtecKernelsIsCheckedWithOneMessage) {
+  with_dtec_kernels("avx1024", [] {
+    EXPECT_EQ(kernel_error([] { init_kernel_path_from_environment(); }),
+              "DTEC_KERNELS: unknown kernel path \"avx1024\"; expected avx512, avx2 or generic");
+  });
+  for (KernelPath p : {KernelPath::kAvx512, KernelPath::kAvx2}) {
+    if (cpu_supports(p)) continue;
+    with_dtec_kernels(std::string(to_string(p)).c_str(), [p] {
+      const std::string m = kernel_error([] { init_kernel_path_from_environment(); });
+      EXPECT_EQ(m.rfind("DTEC_KERNELS: this CPU cannot run the " + std::string(to_string(p)) +
+                            " kernels (it runs: ",
+                        0),
+                0u)
+          << m;
+      // The same words as forcing it in code, after what asked.
+      const std::string forced = kernel_error([p] { set_kernel_path(p); });
+      EXPECT_EQ(m.substr(m.find(':')), forced.substr(forced.find(':')));
+    });
+  }
+}
+
+// Without a front end's check first, kernel_path() throws on a bad
+// DTEC_KERNELS (it used to end the process): run in a fresh process, where
+// no path is chosen yet; the test runs itself as that process.
+TEST(KernelChoice, ABadDtecKernelsThrowsFromTheFirstKernelPath) {
+  if (std::getenv("DTEC_KERNEL_CHOICE_CHILD") != nullptr) {
+    for (int i = 0; i < 2; ++i) {  // refused again: nothing was chosen
+      EXPECT_EQ(kernel_error([] { kernel_path(); }),
+                "DTEC_KERNELS: unknown kernel path \"avx1024\"; expected avx512, avx2 or "
+                "generic");
+    }
+    ::unsetenv("DTEC_KERNELS");
+    EXPECT_EQ(kernel_path(), best_kernel_path());
+    return;
+  }
+  std::array<char, 4096> self{};
+  const ssize_t n = ::readlink("/proc/self/exe", self.data(), self.size() - 1);
+  ASSERT_GT(n, 0);
+  const auto r = test::run_command(
+      "DTEC_KERNEL_CHOICE_CHILD=1 DTEC_KERNELS=avx1024 '" + std::string(self.data()) +
+      "' --gtest_filter=KernelChoice.ABadDtecKernelsThrowsFromTheFirstKernelPath");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("[  PASSED  ] 1 test"), std::string::npos) << r.output;
 }
 
 TEST_F(KernelPaths, ProductsOfEveryPathAgree) {

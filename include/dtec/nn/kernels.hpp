@@ -7,16 +7,26 @@
 /// ("generic"). Double precision always runs Eigen's.
 ///
 /// The environment variable DTEC_KERNELS=avx512|avx2|generic forces a path
-/// (tests, benchmarks); forcing one the CPU lacks is refused. The AVX-512
+/// (tests, benchmarks); forcing one the CPU lacks is refused (KernelPathError,
+/// bad input: the dtec binary exits with code 2). The AVX-512
 /// and AVX2 kernels give the same bits (docs/nn.md); the generic path rounds
 /// differently. The choice is recorded in run.json (product_kernels).
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "dtec/util/error.hpp"
+
 namespace dtec::nn {
 
 enum class KernelPath { kAvx512, kAvx2, kGeneric };
+
+/// A kernel path asked for (DTEC_KERNELS, --kernels) that does not exist or
+/// that this CPU cannot run; the message names what asked and the choices.
+class KernelPathError : public InputError {
+public:
+  using InputError::InputError;
+};
 
 /// "avx512", "avx2", "generic".
 std::string_view to_string(KernelPath path);
@@ -31,18 +41,19 @@ KernelPath best_kernel_path();
 
 /// The path the products run. Chosen on the first call: DTEC_KERNELS if set,
 /// else best_kernel_path(). A DTEC_KERNELS that names no path or one the CPU
-/// lacks stops the process with a message and exit status 2 (the dtec
-/// binary checks it first, init_kernel_path_from_environment).
+/// lacks throws KernelPathError, from this call and every later one until a
+/// path is chosen (front ends check the variable first, with
+/// init_kernel_path_from_environment, so that it is refused before any work).
 KernelPath kernel_path();
-/// Forces the path (tests, dtec bench --kernels); throws
-/// std::invalid_argument, and changes nothing, if !cpu_supports(path). Not
-/// to be called while products run on other threads.
+/// Forces the path (tests, dtec bench --kernels); throws KernelPathError,
+/// and changes nothing, if !cpu_supports(path). Not to be called while
+/// products run on other threads.
 void set_kernel_path(KernelPath path);
 /// set_kernel_path(parse_kernel_path(name)), with a message naming the
-/// choices or what the CPU lacks on std::invalid_argument.
+/// choices or what the CPU lacks on KernelPathError.
 void set_kernel_path(std::string_view name);
 /// Reads DTEC_KERNELS now (a no-op when unset): as set_kernel_path(name),
-/// throwing std::invalid_argument with a message that names the variable.
+/// throwing KernelPathError with a message that names the variable.
 void init_kernel_path_from_environment();
 
 /// For the provenance of results (run.json, summary.json, REPORT.md):
