@@ -56,10 +56,10 @@ void table_iv_claims(std::vector<Claim>& out, const nlohmann::json& timing) {
                  "Prioritised replay makes an update much dearer: " + paper +
                      ", on an RTX 3060 laptop GPU.",
                  ours + ", one CPU core",
-                 (p > 2 * c && f > p) ? Verdict::kAgrees : Verdict::kDiffers,
+                 (p > kPerCostFactor * c && f > p) ? Verdict::kAgrees : Verdict::kDiffers,
                  fmt::format("our prioritised updates cost {} and {} over uniform (rule: PER-CDDPG "
-                             "over 2× CDDPG, FPER-CDDPG above PER-CDDPG)",
-                             percent(p - c, c), percent(f - c, c))});
+                             "over {:g}× CDDPG, FPER-CDDPG above PER-CDDPG)",
+                             percent(p - c, c), percent(f - c, c), kPerCostFactor)});
   const std::vector<const TableIvRow*> by_k = rows_by_users(kFperCddpg);
   std::string paper_ms, users, ours_ms;
   std::vector<double> ms;
@@ -80,10 +80,12 @@ void table_iv_claims(std::vector<Claim>& out, const nlohmann::json& timing) {
                              100.0 * (hi.paper_ms - lo.paper_ms) / lo.paper_ms, lo.users,
                              hi.users),
                  ours_ms + " ms",
-                 grows && ms.back() / ms.front() < 2.0 ? Verdict::kAgrees : Verdict::kDiffers,
-                 fmt::format("{} from {} to {} users (rule: never falling, under 2× from the "
+                 grows && ms.back() / ms.front() < kUsersCostFactor ? Verdict::kAgrees
+                                                                    : Verdict::kDiffers,
+                 fmt::format("{} from {} to {} users (rule: never falling, under {:g}× from the "
                              "fewest to the most users)",
-                             percent(ms.back() - ms.front(), ms.front()), lo.users, hi.users)});
+                             percent(ms.back() - ms.front(), ms.front()), lo.users, hi.users,
+                             kUsersCostFactor)});
 }
 
 void headline_claims(std::vector<Claim>& out, const CurveView& v) {
@@ -132,11 +134,13 @@ void headline_claims(std::vector<Claim>& out, const CurveView& v) {
     }
   }
   if (v.has(kOfflineDdpg) && v.has(kAvg)) {
-    const std::string statement =
-        "After 2000 DT update rounds, DDPG mostly outperforms Average Allocation.";
-    if (v.window_start() < 2000) {
-      out.push_back(not_testable("Headline", statement, v,
-                                 "needs means over rounds after round 2000"));
+    const std::string statement = fmt::format(
+        "After {} DT update rounds, DDPG mostly outperforms Average Allocation.",
+        kDdpgBeatsAvgRound);
+    if (v.window_start() < kDdpgBeatsAvgRound) {
+      out.push_back(not_testable(
+          "Headline", statement, v,
+          fmt::format("needs means over rounds after round {}", kDdpgBeatsAvgRound)));
     } else {
       const MeanCi d = paired_difference(v.of(kOfflineDdpg).reward, v.of(kAvg).reward);
       out.push_back({"Headline", statement, values_of(v, {kOfflineDdpg, kAvg}, &Tail::reward, 2),
@@ -149,20 +153,26 @@ void headline_claims(std::vector<Claim>& out, const CurveView& v) {
 void fig4_claims(std::vector<Claim>& out, const CurveView& v) {
   if (v.has(kAvg2k)) {
     const MeanCi& m = v.of(kAvg2k).reward;
-    out.push_back({"Fig. 4", "The 2K baseline's reward stays steady, fluctuating around 53.",
-                   "2K + Average Allocation: " + pm(m),
-                   within(m, 53.0, kFig4LevelTolerance * 53.0),
-                   fmt::format("{:+.2f} ({}) from 53; the interval must lie within ±2% ({:.2f} to "
-                               "{:.2f})",
-                               m.mean - 53.0, percent(m.mean - 53.0, 53.0),
-                               53.0 * (1 - kFig4LevelTolerance), 53.0 * (1 + kFig4LevelTolerance))});
+    out.push_back(
+        {"Fig. 4",
+         fmt::format("The 2K baseline's reward stays steady, fluctuating around {:g}.", kFig4Level),
+         "2K + Average Allocation: " + pm(m),
+         within(m, kFig4Level, kFig4LevelTolerance * kFig4Level),
+         fmt::format("{:+.2f} ({}) from {:g}; the interval must lie within ±{:g}% ({:.2f} to "
+                     "{:.2f})",
+                     m.mean - kFig4Level, percent(m.mean - kFig4Level, kFig4Level), kFig4Level,
+                     100 * kFig4LevelTolerance, kFig4Level * (1 - kFig4LevelTolerance),
+                     kFig4Level * (1 + kFig4LevelTolerance))});
   }
   if (v.has(kAvg) && v.has(kAvg2k)) {
-    const std::string statement =
+    const std::string statement = fmt::format(
         "Average Allocation (attention-based adaptive resolution) beats the 2K baseline after "
-        "about 500 rounds.";
-    if (v.window_start() < 500) {
-      out.push_back(not_testable("Fig. 4", statement, v, "needs means over rounds after round 500"));
+        "about {} rounds.",
+        kAvgBeats2kRound);
+    if (v.window_start() < kAvgBeats2kRound) {
+      out.push_back(not_testable(
+          "Fig. 4", statement, v,
+          fmt::format("needs means over rounds after round {}", kAvgBeats2kRound)));
     } else {
       const MeanCi d = paired_difference(v.of(kAvg).reward, v.of(kAvg2k).reward);
       out.push_back({"Fig. 4", statement, values_of(v, {kAvg, kAvg2k}, &Tail::reward, 2),

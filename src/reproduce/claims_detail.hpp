@@ -18,9 +18,29 @@ namespace dtec::reproduce::claims_detail {
 
 using policy::kFperCddpg;
 
+// The numbers a statement names and its test uses, each written once so
+// that the text cannot disagree with the test.
+inline constexpr double kFig4Level = 53.0;       ///< the 2K reward "fluctuating around 53"
+inline constexpr int kAvgBeats2kRound = 500;     ///< Average beats 2K "after about 500 rounds"
+inline constexpr int kDdpgBeatsAvgRound = 2000;  ///< DDPG beats Average "after 2000 DT update rounds"
+/// "Prioritised replay makes an update much dearer": PER-CDDPG's update
+/// costs more than this many times CDDPG's.
+inline constexpr double kPerCostFactor = 2.0;
+/// "grows only slightly with the users": under this factor from the fewest
+/// to the most users.
+inline constexpr double kUsersCostFactor = 2.0;
+
+// Table II's settings, which the sweeps of μ, f_max and B_max compare
+// against (the configuration's defaults; tests/reproduce checks they agree).
+inline constexpr double kTableIiMu = 0.95;
+inline constexpr double kTableIiCpuMaxHz = 15e9;
+inline constexpr double kTableIiBandwidthMaxHz = 10e6;
+/// "values of μ close to 1": those at or above this.
+inline constexpr double kMuCloseToOne = 0.9;
+
 // Fixed tolerances of the statements that say "about" or "the same level"
 // (docs/reproduce.md): set by what the statement means, never by the data.
-inline constexpr double kFig4LevelTolerance = 0.02;    ///< "fluctuating around 53": ±2% of 53
+inline constexpr double kFig4LevelTolerance = 0.02;    ///< "fluctuating around 53": ±2% of kFig4Level
 inline constexpr double kDeliveryLevelTolerance = 0.01;  ///< "the same level of delivery rate"
 inline constexpr double kMuRewardTolerance = 0.01;     ///< "not significant" between μ: ±1% of the reward
 inline constexpr double kQoeLevelTolerance = 0.05;     ///< "keeps its QoE level": ±5% of the QoE

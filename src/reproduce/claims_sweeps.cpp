@@ -89,11 +89,11 @@ void fig6_claims(std::vector<Claim>& out, const Aggregates& a) {
   }
   const SweepResult* r = a.sweep(SweepParameter::kMu);
   if (!r) return;
-  const std::size_t ref = nearest_value(*r, 0.95);  // Table II's μ
+  const std::size_t ref = nearest_value(*r, kTableIiMu);
   std::vector<Verdict> parts;
   std::string diffs;
   for (std::size_t v = 0; v < r->values.size(); ++v) {
-    if (v == ref || r->values[v] < 0.9) continue;
+    if (v == ref || r->values[v] < kMuCloseToOne) continue;
     const MeanCi d = paired_relative_difference(r->tail[0][v].reward, r->tail[0][ref].reward);
     parts.push_back(within(d, 0.0, kMuRewardTolerance));
     diffs += fmt::format("{}μ = {:g}: {:+.2f}% ± {:.2f}%", diffs.empty() ? "" : ", ", r->values[v],
@@ -107,8 +107,8 @@ void fig6_claims(std::vector<Claim>& out, const Aggregates& a) {
                              r->values[ref], diffs, 100 * kMuRewardTolerance)});
 }
 
-/// Figs. 9b and 10b: FPER-CDDPG's QoE stays within ±5% of its QoE at the
-/// paper's setting, and hfQoE meets its threshold, at every value.
+/// Figs. 9b and 10b: FPER-CDDPG's QoE stays within kQoeLevelTolerance of its
+/// QoE at the paper's setting, and hfQoE meets its threshold, at every value.
 void qoe_level_claim(std::vector<Claim>& out, const Aggregates& a, SweepParameter p,
                      double paper_value, double hfqoe_th) {
   const SweepResult* r = a.sweep(p);
@@ -168,8 +168,8 @@ void sweep_claims(std::vector<Claim>& out, const Aggregates& a, double hfqoe_th)
               "A higher f_max lowers the average latency.", &Tail::latency_ms, false, 1);
   trend_claim(out, a, SweepParameter::kBandwidthMax, "Fig. 10a",
               "A higher B_max lowers the average latency.", &Tail::latency_ms, false, 1);
-  qoe_level_claim(out, a, SweepParameter::kCpuMax, 15e9, hfqoe_th);        // Table II
-  qoe_level_claim(out, a, SweepParameter::kBandwidthMax, 10e6, hfqoe_th);  // Table II
+  qoe_level_claim(out, a, SweepParameter::kCpuMax, kTableIiCpuMaxHz, hfqoe_th);
+  qoe_level_claim(out, a, SweepParameter::kBandwidthMax, kTableIiBandwidthMaxHz, hfqoe_th);
 }
 
 }  // namespace dtec::reproduce::claims_detail

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "../../src/reproduce/claims_detail.hpp"
 #include "dtec/config/config.hpp"
 #include "dtec/policy/names.hpp"
 #include "dtec/reproduce/claims.hpp"
@@ -165,6 +166,35 @@ TEST(Departures, ListTheAgentProfileAgainstTableIIAndTheOverrides) {
   p.agent_profile = "paper";
   d = profile_departures(p);
   EXPECT_EQ(has("agent.paper.gamma"), nullptr);
+}
+
+// The sweeps compare against Table II's settings: the paper profile's
+// configuration defaults.
+TEST(Claims, TheTableIiSettingsAreTheConfigurationsDefaults) {
+  const Config c = default_config();
+  EXPECT_EQ(claims_detail::kTableIiCpuMaxHz, c.system.cpu_max_hz);
+  EXPECT_EQ(claims_detail::kTableIiBandwidthMaxHz, c.system.bandwidth_max_hz);
+  EXPECT_EQ(claims_detail::kTableIiMu, c.agent.paper.replay.mu);
+}
+
+// A statement's number and its test's are one constant: the text shows it.
+TEST(Claims, StatementsShowTheNumbersTheirTestsUse) {
+  Tail t;
+  t.reward = mean_ci95(std::vector<double>{53.0, 53.1, 52.9});
+  const Aggregates a = fig5_of({policy::kAvg2k, policy::kAvg, policy::kOfflineDdpg}, {t, t, t});
+  const std::vector<Claim> claims = check_claims(a, Plan{});
+  const std::string level = fmt::format("{:g}", claims_detail::kFig4Level);
+  EXPECT_NE(find(claims, "The 2K baseline's reward stays steady").statement.find(level),
+            std::string::npos);
+  const Claim& avg = find(claims, "Average Allocation (attention-based");
+  EXPECT_NE(avg.statement.find(std::to_string(claims_detail::kAvgBeats2kRound)), std::string::npos);
+  EXPECT_EQ(avg.verdict, Verdict::kNotTestable);  // 200 rounds
+  EXPECT_EQ(avg.by, "needs means over rounds after round " +
+                        std::to_string(claims_detail::kAvgBeats2kRound));
+  const Claim& ddpg = find(claims, "After " + std::to_string(claims_detail::kDdpgBeatsAvgRound));
+  EXPECT_EQ(ddpg.verdict, Verdict::kNotTestable);
+  EXPECT_EQ(ddpg.by, "needs means over rounds after round " +
+                         std::to_string(claims_detail::kDdpgBeatsAvgRound));
 }
 
 }  // namespace
