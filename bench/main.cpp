@@ -4,7 +4,6 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
-#include <stdexcept>
 #include <string>
 
 #include "dtec/nn/kernels.hpp"
@@ -12,7 +11,7 @@
 int main(int argc, char** argv) {
   try {
     dtec::nn::init_kernel_path_from_environment();
-  } catch (const std::invalid_argument& e) {
+  } catch (const dtec::nn::KernelPathError& e) {
     std::fprintf(stderr, "dtec-bench: %s\n", e.what());
     return 2;
   }
