@@ -180,6 +180,7 @@ dtec_module(gaze     DEPS util config)
 dtec_module(world    DEPS util config model gaze)
 dtec_module(twin     DEPS util config model world)
 dtec_module(env      DEPS util config model world twin policy)
+# policy (below) is the interface env implements: DecisionContext, Environment, WorldTruth.
 dtec_module(nn       DEPS util EXTERNAL Eigen3::Eigen)
 # The product kernels, one translation unit per target, each compiled for its
 # own instruction set (after the build's -march, so it wins) and run only
@@ -206,7 +207,10 @@ dtec_module(baseline DEPS util config model env policy)
 # baseline: the oracle's header still names the interface baseline::Policy.
 dtec_module(oracle   DEPS util config model env policy baseline)
 dtec_module(agent    DEPS util config nn replay)
-dtec_module(experiment DEPS util config env policy baseline oracle agent EXTERNAL nlohmann_json::nlohmann_json)
+# The learners: a DDPG agent on the DTEC environment (action mapping, reward
+# labels); the only module that knows both the agent and the paper.
+dtec_module(learner  DEPS util config model env policy oracle agent)
+dtec_module(experiment DEPS util config env policy baseline oracle agent learner EXTERNAL nlohmann_json::nlohmann_json)
 dtec_module(reproduce DEPS util config policy experiment
                      EXTERNAL nlohmann_json::nlohmann_json PkgConfig::TOMLPP spdlog::spdlog)
 target_compile_definitions(dtec_reproduce PRIVATE DTEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,7 +5,7 @@
 
 #include "dtec/baseline/adaptive_average.hpp"
 #include "dtec/baseline/two_k_average.hpp"
-#include "dtec/experiment/learner.hpp"
+#include "dtec/learner/learner_policy.hpp"
 #include "dtec/oracle/oracle.hpp"
 #include "dtec/oracle/risk_planner.hpp"
 #include "dtec/policy/names.hpp"
@@ -40,7 +40,7 @@ std::unique_ptr<policy::Policy> make_oracle(const PolicyInfo&, const Config& con
 /// Okabe-Ito (distinguishable in colour-blind vision and in grey); learners
 /// are solid, rules dashed, the bound dotted.
 std::deque<PolicyInfo> builtin_policies() {
-  using L = LearnerPolicy;
+  using L = learner::LearnerPolicy;
   return {
       {.name = policy::kFperCddpg, .display_name = "FPER-CDDPG", .style = {"#D55E00", 1},
        .make = L::make, .replay = ReplayKind::kFreshness, .training = Training::kContinual,

@@ -64,8 +64,10 @@ TEST(Episode, ComplaintsNameTheCallersArguments) {
   EXPECT_EQ(message_of([&] { check_episode(c, {"fper", "paper", 1, 1}, kPythonArguments); })
                 .substr(0, 32),
             "policy: unknown algorithm 'fper'");
-  EXPECT_EQ(message_of([&] { build_episode_policy(c, {"fper", "", 1, 1}, kPythonPolicyArguments); })
-                .substr(0, 30),
+  const Episode existing = build_episode(c, {"", "", 1, 1}, kPythonArguments);
+  EXPECT_EQ(message_of([&] {
+              build_episode_policy(c, {"fper", "", 1, 1}, kPythonPolicyArguments, *existing.env);
+            }).substr(0, 30),
             "name: unknown algorithm 'fper'");
   EXPECT_EQ(message_of([&] { check_episode(c, {"avg", "fast", 1, 1}, kPythonArguments); }),
             "profile: unknown agent profile 'fast' (expected paper or tuned)");

@@ -9,7 +9,7 @@
 #include "../support/learner_fixture.hpp"
 #include "../support/trace_fixture.hpp"
 #include "dtec/experiment/attention_trace.hpp"
-#include "dtec/experiment/learner.hpp"
+#include "dtec/learner/learner_policy.hpp"
 #include "dtec/experiment/output_dir.hpp"
 #include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/summary.hpp"
@@ -171,7 +171,7 @@ std::vector<float> stored_rewards(Config c, RewardBaseline baseline, double nois
   auto policy = test::make_tuned_fper(c, env, 1);
   const RunOptions o = test::tuned_fper_run(rounds, 1);
   simulate(c, o, *policy, env);
-  const auto& store = dynamic_cast<const LearnerPolicy&>(*policy).agent().replay().store();
+  const auto& store = dynamic_cast<const learner::LearnerPolicy&>(*policy).agent().replay().store();
   std::vector<float> rewards;
   for (std::size_t i = 0; i < store.size(); ++i) rewards.push_back(store.reward(i));
   return rewards;

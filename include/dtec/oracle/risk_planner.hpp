@@ -64,7 +64,7 @@ public:
   /// One solve at a miss risk per user (`miss_risks`, each in (0, 1)): the
   /// best allocation that misses user k with probability at most q_k on
   /// `known`'s tiles and biases (the guided learners' action space,
-  /// experiment/action_space.hpp). Allocates nothing.
+  /// learner/action_mapping.hpp). Allocates nothing.
   void solve_at(const model::SlotConditions& known, std::span<const double> miss_risks,
                 model::Allocation& out);
 
@@ -122,7 +122,7 @@ private:
 };
 
 /// dt-opt's planner (its solver settings and planned risk), for the
-/// learners that plan through it (experiment/action_space.hpp).
+/// learners that plan through it (learner/action_mapping.hpp).
 RiskPlanner make_twin_planner(const Config& config);
 
 /// The registry's factories of the two rows.

@@ -1,6 +1,6 @@
 // The learners' action spaces: what the actor's values mean and that each
 // becomes a valid allocation of the slot it was read for.
-#include "dtec/experiment/action_space.hpp"
+#include "dtec/learner/action_mapping.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include "dtec/env/dtec_env.hpp"
 #include "dtec/model/fading.hpp"
 
-namespace dtec::experiment {
+namespace dtec::learner {
 namespace {
 
 /// Half the bandwidth of Table III, so that the deadline binds and the
@@ -189,4 +189,4 @@ TEST(ActionSpace, SharesTheViewAndPlanItRead) {
 }
 
 }  // namespace
-}  // namespace dtec::experiment
+}  // namespace dtec::learner

@@ -1,4 +1,4 @@
-#include "dtec/experiment/action_space.hpp"
+#include "dtec/learner/action_mapping.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "dtec/env/dtec_env.hpp"
 
-namespace dtec::experiment {
+namespace dtec::learner {
 
 ActionMapping::ActionMapping(const Config& config, const LearnerConfig& learner)
     : space_(learner.action_space),
@@ -85,4 +85,4 @@ void ActionMapping::map(const policy::DecisionContext& env, std::span<const floa
   }
 }
 
-}  // namespace dtec::experiment
+}  // namespace dtec::learner

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "dtec/agent/ddpg.hpp"
-#include "dtec/experiment/action_space.hpp"
+#include "dtec/learner/action_mapping.hpp"
 #include "dtec/model/fairness.hpp"
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
@@ -22,7 +22,7 @@
 #include "dtec/policy/policy.hpp"
 #include "dtec/policy/policy_info.hpp"
 
-namespace dtec::experiment {
+namespace dtec::learner {
 
 /// A DDPG agent on the DTEC environment; which learner (its name, replay and
 /// whether it trains offline) comes from its registry row.
@@ -114,4 +114,4 @@ private:
   const policy::DecisionContext* env_ = nullptr;
 };
 
-}  // namespace dtec::experiment
+}  // namespace dtec::learner

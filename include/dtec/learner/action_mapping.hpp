@@ -21,7 +21,7 @@
 #include "dtec/model/system.hpp"
 #include "dtec/oracle/risk_planner.hpp"
 
-namespace dtec::experiment {
+namespace dtec::learner {
 
 class ActionMapping {
 public:
@@ -72,4 +72,4 @@ private:
   int slot_ = -1;                        ///< the slot begin_slot() read
 };
 
-}  // namespace dtec::experiment
+}  // namespace dtec::learner

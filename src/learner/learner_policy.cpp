@@ -1,4 +1,4 @@
-#include "dtec/experiment/learner.hpp"
+#include "dtec/learner/learner_policy.hpp"
 
 #include <fmt/format.h>
 
@@ -9,7 +9,7 @@
 #include "dtec/util/binary_io.hpp"
 #include "dtec/util/error.hpp"
 
-namespace dtec::experiment {
+namespace dtec::learner {
 namespace {
 
 /// A learner row's replay (a row without one is a registry bug).
@@ -274,4 +274,4 @@ std::size_t LearnerPolicy::bytes(const policy::PolicyInfo& info, const Config& c
                                                             config.system.users));
 }
 
-}  // namespace dtec::experiment
+}  // namespace dtec::learner
