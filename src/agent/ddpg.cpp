@@ -102,12 +102,14 @@ TrainingBuffers::TrainingBuffers(const nn::Mlp& actor, const nn::Mlp& critic, in
 }
 
 DdpgAgent::DdpgAgent(const AgentConfig& profile, replay::ReplayKind kind, int state_dim,
-                     int action_dim, std::uint64_t seed)
-    : DdpgAgent(profile.ddpg, replay_config(profile.replay, kind), state_dim, action_dim, seed) {}
+                     int action_dim, std::uint64_t seed, ActorStart start)
+    : DdpgAgent(profile.ddpg, replay_config(profile.replay, kind), state_dim, action_dim, seed,
+                start) {}
 
 DdpgAgent::DdpgAgent(const DdpgConfig& config, const replay::ReplayConfig& buffer, int state_dim,
-                     int action_dim, std::uint64_t seed)
+                     int action_dim, std::uint64_t seed, ActorStart start)
     : config_(config),
+      uniform_warmup_(start.uniform_warmup),
       state_dim_(state_dim),
       action_dim_(action_dim),
       actor_(layer_sizes(state_dim, action_dim, config), nn::Activation::kTanh),
@@ -122,7 +124,7 @@ DdpgAgent::DdpgAgent(const DdpgConfig& config, const replay::ReplayConfig& buffe
       buf_(actor_, critic_, config.batch_size, state_dim, action_dim) {
   Rng init = make_rng(seed, RngStream::kPolicy);
   nn::MlpInit actor_init;
-  actor_init.final_layer_bound = config.actor_final_layer_bound;
+  actor_init.final_layer_bound = start.final_layer_bound;
   actor_.initialize(init, actor_init);
   critic_.initialize(init);
   nn::hard_update(target_actor_, actor_);
@@ -150,7 +152,7 @@ double DdpgAgent::noise_std() const {
 }
 
 void DdpgAgent::explore(std::span<const float> state, std::span<float> action) {
-  if (config_.uniform_warmup && replay_.size() < static_cast<std::size_t>(config_.learning_starts)) {
+  if (uniform_warmup_ && replay_.size() < static_cast<std::size_t>(config_.learning_starts)) {
     // Warm-up: uniform random actions fill the buffer before learning starts.
     for (float& a : action) a = static_cast<float>(exploration_rng_.uniform(-1.0, 1.0));
   } else {

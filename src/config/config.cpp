@@ -10,6 +10,7 @@
 
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
+#include "learner_combinations.hpp"
 #include "sections.hpp"
 #include "toml_reader.hpp"
 #include "toml_writer.hpp"
@@ -228,10 +229,8 @@ void validate(const Config& c) {
   for (const auto& [name, profile] : {std::pair{"paper", &c.agent.paper}, std::pair{"tuned", &c.agent.tuned}}) {
     const auto& r = profile->learner.guided_miss_risk_range;
     check(r[0] <= r[1], c, fmt::format("agent.{}.guided_miss_risk_range: expected lo <= hi", name));
-    // A state-only baseline keeps the greedy action only when the critic
-    // learns the one-slot reward; with γ > 0 it would reweight future slots.
-    check(profile->learner.reward_baseline == RewardBaseline::kNone || profile->ddpg.gamma == 0.0, c,
-          fmt::format("agent.{}.reward_baseline = \"dt_opt\" needs agent.{}.gamma = 0", name, name));
+    // The table of legal learner settings (learner_combinations.hpp).
+    if (const auto why = detail::illegal_combination(*profile, name)) check(false, c, *why);
   }
   check(c.gaze.source != GazeSource::kDataset || !c.gaze.dataset_dir.empty(), c,
         "gaze.dataset_dir: required when gaze.source = \"dataset\"");

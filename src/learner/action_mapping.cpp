@@ -9,29 +9,30 @@
 
 namespace dtec::learner {
 
-ActionMapping::ActionMapping(const Config& config, const LearnerConfig& learner)
+ActionMapping::ActionMapping(const Config& config, const LearnerConfig& learner,
+                             PlannedRiskSolve& planned)
     : space_(learner.action_space),
       dim_(dim_for(learner.action_space, config.system.users)),
       log_risk_lo_(std::log(learner.guided_miss_risk_range[0])),
       log_risk_hi_(std::log(learner.guided_miss_risk_range[1])),
       planner_(oracle::make_twin_planner(config)),
+      planned_(planned),
       twin_view_(config.system.users),
-      base_(config.system.users),
       base_action_(static_cast<std::size_t>(env::DtecEnv::action_dim_for(config.system.users))),
       total_(base_action_.size()),
-      risks_(static_cast<std::size_t>(config.system.users)),
-      base_risks_(risks_.size(), config.baseline.dt_opt_miss_risk) {}
+      risks_(static_cast<std::size_t>(config.system.users)) {}
 
 int ActionMapping::dim_for(ActionSpace space, int users) {
   return space == ActionSpace::kGuided ? users : env::DtecEnv::action_dim_for(users);
 }
 
-AgentConfig ActionMapping::adapt(AgentConfig agent) {
-  if (agent.learner.action_space == ActionSpace::kResidual) {
-    agent.ddpg.actor_final_layer_bound = 0.0;
-    agent.ddpg.uniform_warmup = false;
+agent::ActorStart ActionMapping::actor_start(ActionSpace space) {
+  agent::ActorStart start;
+  if (space == ActionSpace::kResidual) {
+    start.final_layer_bound = 0.0;
+    start.uniform_warmup = false;
   }
-  return agent;
+  return start;
 }
 
 double ActionMapping::miss_risk(float a) const {
@@ -41,6 +42,7 @@ double ActionMapping::miss_risk(float a) const {
 
 void ActionMapping::begin_slot(const policy::DecisionContext& env) {
   slot_ = env.slot();
+  planned_.new_slot();
   switch (space_) {
     case ActionSpace::kDirect: break;
     case ActionSpace::kGuided: env.twin().conditions(env.slot(), twin_view_); break;
@@ -48,8 +50,7 @@ void ActionMapping::begin_slot(const policy::DecisionContext& env) {
       // dt-opt's solve at its planned risk: its 2K fallback has a UHD level
       // below r_{k,3}, outside what 4K values can express.
       env.twin().conditions(env.slot(), twin_view_);
-      planner_.solve_at(twin_view_, base_risks_, base_);
-      env.action_of(base_, base_action_);
+      env.action_of(planned_.at(twin_view_), base_action_);
       break;
   }
 }

@@ -21,49 +21,35 @@ replay::ReplayKind replay_of(const policy::PolicyInfo& info) {
 }  // namespace
 
 LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& config,
-                             const AgentConfig& agent, int state_dim, std::uint64_t seed)
+                             const AgentConfig& agent, int state_dim, std::uint64_t seed,
+                             std::optional<agent::ActorStart> start)
     : name_(info.name),
       offline_(info.training == policy::Training::kOffline),
       learner_(agent.learner),
-      params_(config.system),
-      greedy_allocation_(config.system.users),
-      greedy_action_(static_cast<std::size_t>(
-          ActionMapping::dim_for(agent.learner.action_space, config.system.users))),
-      twin_expected_(params_),
-      twin_view_(config.system.users),
-      baseline_planner_(oracle::make_twin_planner(config)),
-      baseline_risks_(static_cast<std::size_t>(config.system.users),
-                      config.baseline.dt_opt_miss_risk),
-      baseline_allocation_(config.system.users),
-      executed_allocation_(config.system.users),
-      mapping_(config, agent.learner),
-      agent_(ActionMapping::adapt(agent), replay_of(info), state_dim, mapping_.dim(), seed),
+      planned_(config),
+      mapping_(config, agent.learner, planned_),
+      label_(make_reward_label(agent.learner, model::SystemParams(config.system), planned_)),
+      agent_(agent, replay_of(info), state_dim, mapping_.dim(), seed,
+             start.value_or(ActionMapping::actor_start(agent.learner.action_space))),
       state_(static_cast<std::size_t>(state_dim)),
-      action_(greedy_action_.size()) {
-  if (learner_.reward_source == RewardSource::kTwinHindsight) {
+      action_(static_cast<std::size_t>(mapping_.dim())),
+      greedy_action_(action_.size()),
+      greedy_allocation_(config.system.users),
+      current_(config, state_dim, mapping_.dim()) {
+  if (label_->waits_for_round_end()) {
     pending_.reserve(static_cast<std::size_t>(config.system.slots_per_round));
     for (int i = 0; i < config.system.slots_per_round; ++i) {
-      pending_.emplace_back(state_dim, mapping_.dim(), config);
+      pending_.emplace_back(config, state_dim, mapping_.dim());
     }
   }
 }
 
-LearnerPolicy::PendingSlot::PendingSlot(int state_dim, int action_dim, const Config& config)
-    : state(static_cast<std::size_t>(state_dim)),
-      action(static_cast<std::size_t>(action_dim)),
-      next_state(static_cast<std::size_t>(state_dim)),
-      view(config.system.users),
-      executed(config.system.users),
-      baseline(config.system.users),
-      fairness(config.system.users, config.system.hfqoe_horizon,
-               config.system.hfqoe_window_slots) {}
-
-void LearnerPolicy::decide(const policy::DecisionContext& env, model::Allocation& out) {
-  const auto obs = env.observation();
+void LearnerPolicy::decide(const policy::DecisionContext& context, model::Allocation& out) {
+  const auto obs = context.observation();
   std::copy(obs.begin(), obs.end(), state_.begin());
-  mapping_.begin_slot(env);
+  mapping_.begin_slot(context);
   agent_.act(state_, action_);
-  mapping_.map(env, action_, out);
+  mapping_.map(context, action_, out);
 }
 
 policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
@@ -76,72 +62,46 @@ policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
   agent_.act(state_, greedy_action_);
   mapping_.map(env, greedy_action_, greedy_allocation_);
   agent_.explore(state_, action_);
-  mapping_.map(env, action_, executed_allocation_);
-  const bool baseline = learner_.reward_baseline == RewardBaseline::kDtOpt;
-  if (learner_.reward_source == RewardSource::kTwinHindsight) {
-    // Held until the round's feedback has updated the twin's bias estimates
-    // (store_pending, at the round's end): what the slot decided on, and
-    // where it led.
-    if (pending_count_ == pending_.size()) {
-      throw std::logic_error("LearnerPolicy: a round's transitions were not stored before the next");
-    }
-    PendingSlot& p = pending_[pending_count_];
-    p.view = slot_view(env);  // same sizes: copies, allocate nothing
-    p.executed = executed_allocation_;
-    p.fairness = env.twin_fairness();
-    if (baseline) p.baseline = dt_opt_plan(p.view);
-    const policy::StepResult r = env.execute(executed_allocation_);
-    std::copy(state_.begin(), state_.end(), p.state.begin());
-    std::copy(action_.begin(), action_.end(), p.action.begin());
-    std::copy(r.state.begin(), r.state.end(), p.next_state.begin());
-    p.terminated = r.terminated;
+  DecidedSlot& slot = next_slot();
+  mapping_.map(env, action_, slot.executed);
+  if (label_->prices_view()) {
+    read_view(env, slot.view);
+    slot.fairness = env.twin_fairness();  // same sizes: copies, allocates nothing
+  }
+  label_->decided(slot);
+  const policy::StepResult r = env.execute(slot.executed);
+  slot.twin_reward = r.reward;
+  slot.physical_reward = r.info->physical_reward;
+  // Rounds end by truncation: never a terminal state, always bootstrap.
+  if (label_->waits_for_round_end()) {
+    std::copy(state_.begin(), state_.end(), slot.state.begin());
+    std::copy(action_.begin(), action_.end(), slot.action.begin());
+    std::copy(r.state.begin(), r.state.end(), slot.next_state.begin());
+    slot.terminated = r.terminated;
     ++pending_count_;
     env_ = &env;
-    train();
-    return r;
+  } else {
+    agent_.store(state_, action_, label_->value(slot), r.state, r.terminated);
   }
-  double expected = 0, baseline_reward = 0;
-  const bool twin_expected = learner_.reward_source == RewardSource::kTwinExpected;
-  if (twin_expected || baseline) {
-    const model::SlotConditions& view = slot_view(env);
-    // The twin's reward integrated over the fading (oracle::ExpectedReward)
-    // on the twin's view before the slot: smooth in the action, and it
-    // still prices the risk of a miss.
-    if (twin_expected) {
-      expected = twin_expected_.evaluate(view, executed_allocation_, &env.twin_fairness());
-    }
-    // The same expected reward of dt-opt's plan for this view: it depends on
-    // the state, not on the action, so it leaves the critic only the part
-    // of the reward that the action decides.
-    if (baseline) {
-      baseline_reward = twin_expected_.evaluate(view, dt_opt_plan(view), &env.twin_fairness());
-    }
-  }
-  const policy::StepResult r = env.execute(executed_allocation_);
-  // Rounds end by truncation: never a terminal state, always bootstrap.
-  double reward = r.reward;  // RewardSource::kTwin, Algorithm 1
-  switch (learner_.reward_source) {
-    case RewardSource::kTwin: break;
-    case RewardSource::kPhysical: reward = r.info->physical_reward; break;
-    case RewardSource::kTwinExpected: reward = expected; break;
-    case RewardSource::kTwinHindsight: break;  // handled above
-  }
-  reward -= baseline_reward;
-  agent_.store(state_, action_, reward, r.state, r.terminated);
   train();
   return r;
 }
 
-const model::SlotConditions& LearnerPolicy::slot_view(const policy::DecisionContext& env) {
-  if (const model::SlotConditions* v = mapping_.twin_view()) return *v;
-  env.twin().conditions(env.slot(), twin_view_);
-  return twin_view_;
+DecidedSlot& LearnerPolicy::next_slot() {
+  if (!label_->waits_for_round_end()) return current_;
+  if (pending_count_ == pending_.size()) {
+    throw std::logic_error("LearnerPolicy: a round's transitions were not stored before the next");
+  }
+  return pending_[pending_count_];
 }
 
-const model::Allocation& LearnerPolicy::dt_opt_plan(const model::SlotConditions& view) {
-  if (const model::Allocation* a = mapping_.dt_opt_allocation()) return *a;
-  baseline_planner_.solve_at(view, baseline_risks_, baseline_allocation_);
-  return baseline_allocation_;
+void LearnerPolicy::read_view(const policy::DecisionContext& context,
+                              model::SlotConditions& out) const {
+  if (const model::SlotConditions* v = mapping_.twin_view()) {
+    out = *v;  // same sizes: copies, allocates nothing
+  } else {
+    context.twin().conditions(context.slot(), out);
+  }
 }
 
 void LearnerPolicy::train() {
@@ -156,29 +116,19 @@ void LearnerPolicy::train() {
   }
 }
 
-void LearnerPolicy::store_pending(const policy::DecisionContext& env) {
-  // Hindsight: the round's feedback has updated the twin's bias estimates
-  // (DigitalTwin::begin_round); each slot's expected reward is priced on
-  // them, with the tiles and hfQoE horizon it was decided on. The baseline
-  // is dt-opt's plan of that slot, priced the same way.
-  const bool baseline = learner_.reward_baseline == RewardBaseline::kDtOpt;
+void LearnerPolicy::store_pending(const policy::DecisionContext& context) {
   for (std::size_t i = 0; i < pending_count_; ++i) {
-    PendingSlot& p = pending_[i];
-    for (int k = 0; k < p.view.users(); ++k) {
-      p.view.rate_bias[static_cast<std::size_t>(k)] = env.twin().rate_bias_estimate(k);
-      p.view.cpu_bias[static_cast<std::size_t>(k)] = env.twin().cpu_bias_estimate(k);
-    }
-    double reward = twin_expected_.evaluate(p.view, p.executed, &p.fairness);
-    if (baseline) reward -= twin_expected_.evaluate(p.view, p.baseline, &p.fairness);
-    agent_.store(p.state, p.action, reward, p.next_state, p.terminated);
+    DecidedSlot& p = pending_[i];
+    label_->round_ended(context, p);
+    agent_.store(p.state, p.action, label_->value(p), p.next_state, p.terminated);
   }
   pending_count_ = 0;
 }
 
 policy::StepResult LearnerPolicy::step(policy::Environment& env) {
   if (training_) return learn_step(env);
-  decide(env, executed_allocation_);  // frozen: the executed action is the greedy one
-  return env.execute(executed_allocation_);
+  decide(env, current_.executed);  // frozen: the executed action is the greedy one
+  return env.execute(current_.executed);
 }
 
 void LearnerPolicy::prepare(const Config& config,
@@ -250,7 +200,7 @@ namespace {
 /// that are never written change nothing: sampling and weights use the
 /// number of stored rows, and the trees' unused leaves are zeros.
 AgentConfig sized_agent(const Config& config, const policy::PolicyOptions& options) {
-  AgentConfig a = ActionMapping::adapt(config.agent.profile(options.profile));
+  AgentConfig a = config.agent.profile(options.profile);
   if (options.max_transitions > 0 && options.max_transitions < a.replay.capacity) {
     a.replay.capacity = static_cast<int>(options.max_transitions);
   }

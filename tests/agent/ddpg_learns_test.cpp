@@ -242,9 +242,7 @@ TEST(Ddpg, ZeroActorAndWarmUpAroundThePolicy) {
   AgentConfig c = small_config();
   c.ddpg.learning_starts = 50;
   c.ddpg.noise_std_start = c.ddpg.noise_std_end = 0.05;
-  c.ddpg.actor_final_layer_bound = 0.0;
-  c.ddpg.uniform_warmup = false;
-  DdpgAgent agent(c, replay::ReplayKind::kUniform, 3, 2, 8);
+  DdpgAgent agent(c, replay::ReplayKind::kUniform, 3, 2, 8, ActorStart{0.0, false});
   std::vector<float> s{0.3f, -0.2f, 0.9f}, a(2);
   agent.act(s, a);
   EXPECT_EQ(a[0], 0.0f);
@@ -256,8 +254,7 @@ TEST(Ddpg, ZeroActorAndWarmUpAroundThePolicy) {
   }
   EXPECT_GT(largest, 0.0);
   EXPECT_LT(largest, 0.05 * 6);  // noise around 0, not U(-1, 1)
-  c.ddpg.uniform_warmup = true;
-  DdpgAgent uniform(c, replay::ReplayKind::kUniform, 3, 2, 8);
+  DdpgAgent uniform(c, replay::ReplayKind::kUniform, 3, 2, 8, ActorStart{0.0, true});
   largest = 0;
   for (int t = 0; t < 40; ++t) {
     uniform.explore(s, a);

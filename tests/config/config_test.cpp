@@ -132,6 +132,39 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"", "bad.toml: empty configuration"},
         BadCase{"# nothing but a comment\n\n", "bad.toml: empty configuration"}));
 
+// Every action space with every reward source is legal; the dt_opt baseline
+// only with gamma = 0. The refusal names the profile's four keys.
+TEST(Config, LearnerCombinationsAreTheTablesRows) {
+  int refused = 0;
+  for (const char* space : {"direct", "guided", "residual"}) {
+    for (const char* source : {"twin", "physical", "twin_expected", "twin_hindsight"}) {
+      for (const char* baseline : {"none", "dt_opt"}) {
+        for (const char* gamma : {"0.0", "0.5"}) {
+          const std::string text = std::string("[agent.paper]\naction_space = \"") + space +
+                                   "\"\nreward_source = \"" + source +
+                                   "\"\nreward_baseline = \"" + baseline + "\"\ngamma = " +
+                                   gamma + "\n";
+          const bool legal = std::string(baseline) == "none" || std::string(gamma) == "0.0";
+          try {
+            (void)parse_config(text, "combo.toml");
+            EXPECT_TRUE(legal) << text;
+          } catch (const InputError& e) {
+            ++refused;
+            EXPECT_FALSE(legal) << text;
+            const std::string m = e.what();
+            for (const std::string key :
+                 {std::string("agent.paper.gamma = 0"), "action_space = \"" + std::string(space),
+                  "reward_source = \"" + std::string(source), std::string("gamma = 0.5")}) {
+              EXPECT_NE(m.find(key), std::string::npos) << m;
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(refused, 12);
+}
+
 TEST(Config, ProfileKeysReachTheirOwners) {
   const Config c = parse_config(
       "[agent.tuned]\nalpha = 0.5\nbeta = 0.25\nepsilon = 0.01\nfreshness_epsilon = 0.02\n"

@@ -13,6 +13,7 @@
 #include "dtec/experiment/output_dir.hpp"
 #include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/summary.hpp"
+#include "dtec/policy/names.hpp"
 #include "dtec/util/error.hpp"
 
 namespace dtec::experiment {
@@ -160,18 +161,18 @@ std::vector<float> stored_rewards(Config c, RewardBaseline baseline, double nois
   a.ddpg.reward_offset = 0;
   a.ddpg.reward_scale = 1;
   a.ddpg.hidden_units = 16;
-  a.ddpg.actor_final_layer_bound = 0;  // μ(s) = 0
-  a.ddpg.uniform_warmup = false;
   a.ddpg.learning_starts = 1000000;    // never updates
   a.ddpg.noise_std_start = a.ddpg.noise_std_end = noise_std;
   c.system.slots_per_round = 20;
   const int rounds = 3;
   auto trace = make_attention_trace(c, rounds * c.system.slots_per_round, 1);
   env::DtecEnv env(c, trace);
-  auto policy = test::make_tuned_fper(c, env, 1);
+  // μ(s) = 0, and exploration around it from the first slot.
+  learner::LearnerPolicy policy(policy_info(policy::kFperCddpg), c, a, env.state_dim(), 1,
+                                agent::ActorStart{0.0, false});
   const RunOptions o = test::tuned_fper_run(rounds, 1);
-  simulate(c, o, *policy, env);
-  const auto& store = dynamic_cast<const learner::LearnerPolicy&>(*policy).agent().replay().store();
+  simulate(c, o, policy, env);
+  const auto& store = policy.agent().replay().store();
   std::vector<float> rewards;
   for (std::size_t i = 0; i < store.size(); ++i) rewards.push_back(store.reward(i));
   return rewards;

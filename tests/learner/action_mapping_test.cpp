@@ -27,6 +27,7 @@ Config tight_config() {
 struct Slot {
   Config config = tight_config();
   env::DtecEnv env{config, test::table3_trace(4, 50)};
+  PlannedRiskSolve planned{config};
   Slot() {
     env.reset(7);
     std::vector<float> a(16, 0.0f);
@@ -57,20 +58,19 @@ TEST(ActionSpace, SizesAndAgentSettings) {
   EXPECT_EQ(ActionMapping::dim_for(ActionSpace::kDirect, 4), 16);
   EXPECT_EQ(ActionMapping::dim_for(ActionSpace::kGuided, 4), 4);
   EXPECT_EQ(ActionMapping::dim_for(ActionSpace::kResidual, 4), 16);
-  AgentConfig a;
-  a.learner.action_space = ActionSpace::kResidual;
-  const AgentConfig residual = ActionMapping::adapt(a);
-  EXPECT_EQ(residual.ddpg.actor_final_layer_bound, 0.0);
-  EXPECT_FALSE(residual.ddpg.uniform_warmup);
-  a.learner.action_space = ActionSpace::kGuided;
-  const AgentConfig guided = ActionMapping::adapt(a);
-  EXPECT_EQ(guided.ddpg.actor_final_layer_bound, a.ddpg.actor_final_layer_bound);
-  EXPECT_TRUE(guided.ddpg.uniform_warmup);
+  const agent::ActorStart residual = ActionMapping::actor_start(ActionSpace::kResidual);
+  EXPECT_EQ(residual.final_layer_bound, 0.0);
+  EXPECT_FALSE(residual.uniform_warmup);
+  for (const ActionSpace space : {ActionSpace::kGuided, ActionSpace::kDirect}) {
+    const agent::ActorStart start = ActionMapping::actor_start(space);
+    EXPECT_EQ(start.final_layer_bound, agent::ActorStart{}.final_layer_bound);
+    EXPECT_TRUE(start.uniform_warmup);
+  }
 }
 
 TEST(ActionSpace, DirectIsTheEnvironmentsMapping) {
   Slot s;
-  ActionMapping m(s.config, learner_for(ActionSpace::kDirect));
+  ActionMapping m(s.config, learner_for(ActionSpace::kDirect), s.planned);
   std::vector<float> a(16);
   for (int i = 0; i < 16; ++i) a[static_cast<std::size_t>(i)] = -1.0f + 0.12f * static_cast<float>(i);
   model::Allocation ours(4), env_s(4);
@@ -86,7 +86,7 @@ TEST(ActionSpace, DirectIsTheEnvironmentsMapping) {
 // twin's view it was planned on.
 TEST(ActionSpace, GuidedPlansEachUserAtItsMissRisk) {
   Slot s;
-  ActionMapping m(s.config, learner_for(ActionSpace::kGuided));
+  ActionMapping m(s.config, learner_for(ActionSpace::kGuided), s.planned);
   EXPECT_NEAR(m.miss_risk(-1.0f), 1e-4, 1e-12);
   EXPECT_NEAR(m.miss_risk(1.0f), 0.09, 1e-12);
   EXPECT_NEAR(m.miss_risk(0.0f), 3e-3, 1e-9);
@@ -126,7 +126,7 @@ TEST(ActionSpace, GuidedPlansEachUserAtItsMissRisk) {
 // mapping refuses a slot it has not read.
 TEST(ActionSpace, ResidualStartsFromDtOpt) {
   Slot s;
-  ActionMapping m(s.config, learner_for(ActionSpace::kResidual));
+  ActionMapping m(s.config, learner_for(ActionSpace::kResidual), s.planned);
   model::Allocation out(4), dt_opt(4);
   const std::vector<float> zero(16, 0.0f);
   EXPECT_THROW(m.map(s.env, zero, out), std::logic_error);
@@ -167,7 +167,7 @@ TEST(ActionSpace, SharesTheViewAndPlanItRead) {
   model::Allocation dt_opt(4);
   reference.solve_at(view, std::vector<double>(4, s.config.baseline.dt_opt_miss_risk), dt_opt);
   for (const ActionSpace space : {ActionSpace::kDirect, ActionSpace::kGuided, ActionSpace::kResidual}) {
-    ActionMapping m(s.config, learner_for(space));
+    ActionMapping m(s.config, learner_for(space), s.planned);
     m.begin_slot(s.env);
     const model::SlotConditions* v = m.twin_view();
     ASSERT_EQ(v != nullptr, space != ActionSpace::kDirect) << to_string(space);
@@ -178,13 +178,12 @@ TEST(ActionSpace, SharesTheViewAndPlanItRead) {
       EXPECT_EQ(v->cpu_bias, view.cpu_bias);
       EXPECT_EQ(v->bias_unit, view.bias_unit);
     }
-    const model::Allocation* plan = m.dt_opt_allocation();
-    ASSERT_EQ(plan != nullptr, space == ActionSpace::kResidual) << to_string(space);
-    if (plan) {
-      EXPECT_EQ(plan->resolution, dt_opt.resolution);
-      EXPECT_EQ(plan->bandwidth_hz, dt_opt.bandwidth_hz);
-      EXPECT_EQ(plan->cpu_hz, dt_opt.cpu_hz);
-    }
+    // The learner's one planned-risk solve (residual solved it in
+    // begin_slot; the baseline reads the same), as a fresh solve gives it.
+    const model::Allocation& plan = s.planned.at(view);
+    EXPECT_EQ(plan.resolution, dt_opt.resolution) << to_string(space);
+    EXPECT_EQ(plan.bandwidth_hz, dt_opt.bandwidth_hz) << to_string(space);
+    EXPECT_EQ(plan.cpu_hz, dt_opt.cpu_hz) << to_string(space);
   }
 }
 

@@ -57,14 +57,23 @@ struct TrainingBuffers {
                   int action_dim);
 };
 
+/// How the actor begins: what a user of the agent derives from what its
+/// actions mean (learner::ActionMapping::actor_start), not configuration.
+struct ActorStart {
+  /// Half-width of the actor's last-layer init (0: the actor starts at μ = 0).
+  double final_layer_bound = 3e-3;
+  /// Warm-up acts uniformly at random; otherwise with μ(s) plus the noise.
+  bool uniform_warmup = true;
+};
+
 class DdpgAgent {
 public:
   /// Networks initialised from `seed`, replay configured by `buffer`.
   DdpgAgent(const DdpgConfig& config, const replay::ReplayConfig& buffer, int state_dim,
-            int action_dim, std::uint64_t seed);
+            int action_dim, std::uint64_t seed, ActorStart start = {});
   /// The DDPG and replay parts of a profile, with a replay of kind `kind`.
   DdpgAgent(const AgentConfig& profile, replay::ReplayKind kind, int state_dim, int action_dim,
-            std::uint64_t seed);
+            std::uint64_t seed, ActorStart start = {});
 
   /// Bytes an agent of this configuration allocates, estimated without
   /// allocating: the replay buffer exactly, the networks with their targets,
@@ -79,7 +88,7 @@ public:
   void act(std::span<const float> state, std::span<float> action);
 
   /// The action to execute while learning: uniform random before
-  /// learning_starts transitions (unless config.uniform_warmup is false),
+  /// learning_starts transitions (unless the ActorStart said otherwise),
   /// then μ(s) + N(0, σ(t)²) clipped to [−1, 1],
   /// σ decaying linearly from noise_std_start to noise_std_end.
   void explore(std::span<const float> state, std::span<float> action);
@@ -147,6 +156,7 @@ private:
   double critic_step(nn::Mlp& critic, nn::Mlp& target, nn::Adam& opt, float* td);
 
   DdpgConfig config_;
+  bool uniform_warmup_;
   int state_dim_, action_dim_;
   nn::Mlp actor_, critic_, target_actor_, target_critic_;
   nn::Adam actor_opt_, critic_opt_;

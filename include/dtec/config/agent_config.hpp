@@ -38,11 +38,6 @@ struct DdpgConfig {
   int policy_delay = 2;                 ///< actor (and its target) updated every this many updates
   double target_policy_noise = 0.2;     ///< σ of the target action's Gaussian smoothing
   double target_noise_clip = 0.5;       ///< the smoothing noise clipped to ±this
-  // Set by the learner for its action space, not read from a file.
-  /// Half-width of the actor's last-layer init (0: the actor starts at μ = 0).
-  double actor_final_layer_bound = 3e-3;
-  /// Warm-up acts uniformly at random; otherwise with μ(s) plus the noise.
-  bool uniform_warmup = true;
 };
 
 /// The replay buffer's parameters (Table II). agent::replay_config() adds

@@ -8,14 +8,17 @@
 ///   turns them into resolutions and shares on the twin's view of the slot.
 ///   Every action respects the deadline at its risk: exploring costs little.
 /// - residual: 4K values added to dt-opt's planned allocation (its solve at
-///   baseline.dt_opt_miss_risk) written as 4K values (DtecEnv::action_of),
-///   then mapped as direct. The actor starts at zero, so the learner starts
-///   as dt-opt and learns a correction.
+///   baseline.dt_opt_miss_risk, learner::PlannedRiskSolve) written as 4K
+///   values (DtecEnv::action_of), then mapped as direct. The actor starts at
+///   zero (actor_start), so the learner starts as dt-opt and learns a
+///   correction.
 #include <span>
 #include <vector>
 
+#include "dtec/agent/ddpg.hpp"
 #include "dtec/config/agent_config.hpp"
 #include "dtec/config/config.hpp"
+#include "dtec/learner/planned_risk.hpp"
 #include "dtec/policy/decision_context.hpp"
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
@@ -25,19 +28,23 @@ namespace dtec::learner {
 
 class ActionMapping {
 public:
-  ActionMapping(const Config& config, const LearnerConfig& learner);
+  /// `planned` is the learner's dt-opt plan at the planned risk (residual's
+  /// base); it must outlive the mapping.
+  ActionMapping(const Config& config, const LearnerConfig& learner, PlannedRiskSolve& planned);
 
   /// The actor's output size for `users` users.
   static int dim_for(ActionSpace space, int users);
-  /// The agent settings the action space needs: residual starts its actor
-  /// at zero and warms up around it (uniform corrections would undo dt-opt).
-  static AgentConfig adapt(AgentConfig agent);
+  /// How the actor begins in `space`: residual starts at zero and warms up
+  /// around it (uniform corrections would undo dt-opt); the others as the
+  /// agent's defaults. Derived, never written into the configuration.
+  static agent::ActorStart actor_start(ActionSpace space);
 
   ActionSpace space() const { return space_; }
   int dim() const { return dim_; }
 
-  /// Reads what the slot about to execute needs (guided: the twin's view;
-  /// residual: dt-opt's allocation). Once per slot, before map().
+  /// A new slot: reads what it needs (guided: the twin's view; residual:
+  /// dt-opt's allocation) and starts the planned-risk solve's slot. Once
+  /// per slot, before map().
   void begin_slot(const policy::DecisionContext& context);
   /// The actor output → the allocation, for the slot begin_slot() read.
   /// Allocates nothing.
@@ -53,22 +60,15 @@ public:
   const model::SlotConditions* twin_view() const {
     return space_ == ActionSpace::kDirect ? nullptr : &twin_view_;
   }
-  /// residual: dt-opt's allocation at baseline.dt_opt_miss_risk for that
-  /// slot; nullptr otherwise.
-  const model::Allocation* dt_opt_allocation() const {
-    return space_ == ActionSpace::kResidual ? &base_ : nullptr;
-  }
-
 private:
   ActionSpace space_;
   int dim_;
   double log_risk_lo_, log_risk_hi_;
-  oracle::RiskPlanner planner_;          ///< dt-opt's solver
+  oracle::RiskPlanner planner_;          ///< guided: dt-opt's solver at the actor's risks
+  PlannedRiskSolve& planned_;            ///< residual: the base it corrects
   model::SlotConditions twin_view_;
-  model::Allocation base_;
   std::vector<float> base_action_, total_;
   std::vector<double> risks_;
-  std::vector<double> base_risks_;       ///< residual: dt-opt's planned risk, per user
   int slot_ = -1;                        ///< the slot begin_slot() read
 };
 

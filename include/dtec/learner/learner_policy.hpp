@@ -13,12 +13,10 @@
 
 #include "dtec/agent/ddpg.hpp"
 #include "dtec/learner/action_mapping.hpp"
-#include "dtec/model/fairness.hpp"
+#include "dtec/learner/planned_risk.hpp"
+#include "dtec/learner/reward_label.hpp"
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
-#include "dtec/oracle/expected_reward.hpp"
-#include "dtec/oracle/oracle.hpp"
-#include "dtec/oracle/risk_planner.hpp"
 #include "dtec/policy/policy.hpp"
 #include "dtec/policy/policy_info.hpp"
 
@@ -28,9 +26,11 @@ namespace dtec::learner {
 /// whether it trains offline) comes from its registry row.
 class LearnerPolicy final : public policy::Policy {
 public:
-  /// The actor's output size comes from the profile's action space.
+  /// The actor's output size and how it begins come from the profile's
+  /// action space (ActionMapping); `start` overrides the latter (tests).
   LearnerPolicy(const policy::PolicyInfo& info, const Config& config, const AgentConfig& agent,
-                int state_dim, std::uint64_t seed);
+                int state_dim, std::uint64_t seed,
+                std::optional<agent::ActorStart> start = std::nullopt);
 
   /// The registry's factory of every learner row: the agent profile with
   /// its replay sized to what the run can fill.
@@ -71,44 +71,29 @@ private:
   policy::StepResult learn_step(policy::Environment& env);
   /// gradient_steps updates, their statistics into stats_.
   void train();
-  /// The twin's view of the slot about to execute: the action mapping's
-  /// where it read one (guided, residual), else read into twin_view_.
-  const model::SlotConditions& slot_view(const policy::DecisionContext& context);
-  /// dt-opt's plan at its planned risk on `view`: the mapping's where it
-  /// solved one (residual), else solved into baseline_allocation_.
-  const model::Allocation& dt_opt_plan(const model::SlotConditions& view);
-  /// reward_source = twin_hindsight: labels and stores the round's pending
-  /// transitions on the twin's bias estimates after the round's feedback.
+  /// Where this slot's decision is kept: the round's next pending slot if
+  /// the label waits for the round's end, else the one reused slot.
+  DecidedSlot& next_slot();
+  /// The twin's view of the slot about to execute into `out`: the action
+  /// mapping's where it read one (guided, residual), else read.
+  void read_view(const policy::DecisionContext& context, model::SlotConditions& out) const;
+  /// Labels and stores the round's pending transitions (labels that wait
+  /// for the round's end), with the context after the round's feedback.
   void store_pending(const policy::DecisionContext& context);
-
-  /// One transition of the current round, held until its label is known.
-  struct PendingSlot {
-    std::vector<float> state, action, next_state;
-    bool terminated = false;
-    model::SlotConditions view;      ///< the twin's view when the slot was decided
-    model::Allocation executed, baseline;
-    model::HorizonFairness fairness; ///< the twin's hfQoE horizon before the slot
-    PendingSlot(int state_dim, int action_dim, const Config& config);
-  };
 
   std::string name_;
   bool offline_;
   LearnerConfig learner_;
-  model::SystemParams params_;
-  model::Allocation greedy_allocation_;
-  std::vector<float> greedy_action_;
-  oracle::ExpectedReward twin_expected_;  ///< reward_source = twin_expected, reward_baseline
-  model::SlotConditions twin_view_;
-  oracle::RiskPlanner baseline_planner_;  ///< reward_baseline = dt_opt: dt-opt's solver
-  std::vector<double> baseline_risks_;    ///< dt-opt's planned risk, per user
-  model::Allocation baseline_allocation_;
-  model::Allocation executed_allocation_;
+  PlannedRiskSolve planned_;      ///< dt-opt's plan: residual's base, the dt_opt baseline
   ActionMapping mapping_;
+  std::unique_ptr<RewardLabel> label_;
   agent::DdpgAgent agent_;
   bool training_ = true;
-  std::vector<float> state_, action_;
+  std::vector<float> state_, action_, greedy_action_;
+  model::Allocation greedy_allocation_;
   policy::RoundStats stats_;
-  std::vector<PendingSlot> pending_;  ///< twin_hindsight: one per slot of a round
+  DecidedSlot current_;               ///< the slot, for labels given at once
+  std::vector<DecidedSlot> pending_;  ///< labels that wait: one per slot of a round
   std::size_t pending_count_ = 0;
   /// The environment the pending slots ran in.
   const policy::DecisionContext* env_ = nullptr;

@@ -1,0 +1,64 @@
+#pragma once
+/// The reward a learner's critic learns for one slot (docs/learning.md,
+/// "Reward source" and "Reward baseline"): a strategy chosen once, when the
+/// learner is built, from agent.PROFILE.reward_source, and the dt_opt
+/// baseline as a decorator around it (agent.PROFILE.reward_baseline).
+/// - twin: eq. (13) in the twin, as executed (Algorithm 1).
+/// - physical: eq. (13) in the world, as executed.
+/// - twin_expected: the twin's reward integrated over the fading
+///   (oracle::ExpectedReward) on the view the slot was decided on.
+/// - twin_hindsight: the same, priced at the round's end on the bias
+///   estimates that the round's own feedback gave.
+/// - dt_opt baseline: minus the same expected reward of dt-opt's planned
+///   allocation on that view (learner::PlannedRiskSolve).
+#include <memory>
+#include <vector>
+
+#include "dtec/config/agent_config.hpp"
+#include "dtec/config/config.hpp"
+#include "dtec/learner/planned_risk.hpp"
+#include "dtec/model/fairness.hpp"
+#include "dtec/model/slot_conditions.hpp"
+#include "dtec/model/system.hpp"
+#include "dtec/policy/decision_context.hpp"
+
+namespace dtec::learner {
+
+/// One decided slot, as far as its label needs it; preallocated, reused.
+struct DecidedSlot {
+  model::SlotConditions view;       ///< the twin's view the slot was decided on
+  model::HorizonFairness fairness;  ///< the twin's hfQoE history before the slot
+  model::Allocation executed;       ///< what was executed
+  model::Allocation baseline;       ///< dt_opt baseline: dt-opt's planned allocation on view
+  double twin_reward = 0;           ///< eq. (13) of the executed slot in the twin
+  double physical_reward = 0;       ///< and in the world
+  /// The transition, held while its label waits for the round's end.
+  std::vector<float> state, action, next_state;
+  bool terminated = false;
+  DecidedSlot(const Config& config, int state_dim, int action_dim);
+};
+
+class RewardLabel {
+public:
+  virtual ~RewardLabel() = default;
+  /// Whether value() prices the decision's view: the learner then fills
+  /// the slot's view and fairness before decided().
+  virtual bool prices_view() const { return false; }
+  /// Whether labels are given at the round's end, after round_ended().
+  virtual bool waits_for_round_end() const { return false; }
+  /// Before the slot executes.
+  virtual void decided(DecidedSlot& slot);
+  /// At the round's end, with the context after the round's feedback,
+  /// before value() (labels that wait only).
+  virtual void round_ended(const policy::DecisionContext& context, DecidedSlot& slot);
+  /// The reward the critic learns for the slot. Allocates nothing.
+  virtual double value(const DecidedSlot& slot) = 0;
+};
+
+/// The label of `learner` (source, then the baseline around it). `planned`
+/// must outlive it.
+std::unique_ptr<RewardLabel> make_reward_label(const LearnerConfig& learner,
+                                               const model::SystemParams& params,
+                                               PlannedRiskSolve& planned);
+
+}  // namespace dtec::learner

@@ -1,0 +1,116 @@
+#include "dtec/learner/reward_label.hpp"
+
+#include <stdexcept>
+
+#include "dtec/oracle/expected_reward.hpp"
+
+namespace dtec::learner {
+
+DecidedSlot::DecidedSlot(const Config& config, int state_dim, int action_dim)
+    : view(config.system.users),
+      fairness(config.system.users, config.system.hfqoe_horizon,
+               config.system.hfqoe_window_slots),
+      executed(config.system.users),
+      baseline(config.system.users),
+      state(static_cast<std::size_t>(state_dim)),
+      action(static_cast<std::size_t>(action_dim)),
+      next_state(static_cast<std::size_t>(state_dim)) {}
+
+void RewardLabel::decided(DecidedSlot&) {}
+void RewardLabel::round_ended(const policy::DecisionContext&, DecidedSlot&) {}
+
+namespace {
+
+/// Algorithm 1: the twin's reward of the executed slot.
+class TwinLabel final : public RewardLabel {
+public:
+  double value(const DecidedSlot& slot) override { return slot.twin_reward; }
+};
+
+/// The world's reward of the executed slot.
+class PhysicalLabel final : public RewardLabel {
+public:
+  double value(const DecidedSlot& slot) override { return slot.physical_reward; }
+};
+
+/// The twin's expected reward over the fading on the decision's view:
+/// smooth in the action, and it still prices the risk of a miss.
+class TwinExpectedLabel : public RewardLabel {
+public:
+  explicit TwinExpectedLabel(const model::SystemParams& params) : expected_(params) {}
+  bool prices_view() const override { return true; }
+  double value(const DecidedSlot& slot) override {
+    return expected_.evaluate(slot.view, slot.executed, &slot.fairness);
+  }
+
+private:
+  oracle::ExpectedReward expected_;
+};
+
+/// twin_expected priced at the round's end: the round's feedback has
+/// updated the twin's bias estimates (DigitalTwin::begin_round), and each
+/// slot is priced on them with the tiles and hfQoE history it was decided on.
+class TwinHindsightLabel final : public TwinExpectedLabel {
+public:
+  using TwinExpectedLabel::TwinExpectedLabel;
+  bool waits_for_round_end() const override { return true; }
+  void round_ended(const policy::DecisionContext& context, DecidedSlot& slot) override {
+    for (int k = 0; k < slot.view.users(); ++k) {
+      slot.view.rate_bias[static_cast<std::size_t>(k)] = context.twin().rate_bias_estimate(k);
+      slot.view.cpu_bias[static_cast<std::size_t>(k)] = context.twin().cpu_bias_estimate(k);
+    }
+  }
+};
+
+/// The dt_opt baseline around any label: minus the twin's expected reward of
+/// dt-opt's planned allocation on the same view and history. It depends on
+/// the state, not the action, so with γ = 0 it moves no argmax; it leaves
+/// the critic only the part of the reward that the action decides.
+class DtOptBaseline final : public RewardLabel {
+public:
+  DtOptBaseline(std::unique_ptr<RewardLabel> inner, const model::SystemParams& params,
+                PlannedRiskSolve& planned)
+      : inner_(std::move(inner)), planned_(planned), expected_(params) {}
+  bool prices_view() const override { return true; }
+  bool waits_for_round_end() const override { return inner_->waits_for_round_end(); }
+  void decided(DecidedSlot& slot) override {
+    inner_->decided(slot);
+    slot.baseline = planned_.at(slot.view);  // same sizes: copies, allocates nothing
+  }
+  void round_ended(const policy::DecisionContext& context, DecidedSlot& slot) override {
+    inner_->round_ended(context, slot);
+  }
+  double value(const DecidedSlot& slot) override {
+    const double reward = inner_->value(slot);
+    return reward - expected_.evaluate(slot.view, slot.baseline, &slot.fairness);
+  }
+
+private:
+  std::unique_ptr<RewardLabel> inner_;
+  PlannedRiskSolve& planned_;
+  oracle::ExpectedReward expected_;
+};
+
+}  // namespace
+
+std::unique_ptr<RewardLabel> make_reward_label(const LearnerConfig& learner,
+                                               const model::SystemParams& params,
+                                               PlannedRiskSolve& planned) {
+  std::unique_ptr<RewardLabel> label;
+  switch (learner.reward_source) {
+    case RewardSource::kTwin: label = std::make_unique<TwinLabel>(); break;
+    case RewardSource::kPhysical: label = std::make_unique<PhysicalLabel>(); break;
+    case RewardSource::kTwinExpected: label = std::make_unique<TwinExpectedLabel>(params); break;
+    case RewardSource::kTwinHindsight: label = std::make_unique<TwinHindsightLabel>(params); break;
+  }
+  if (!label) throw std::logic_error("make_reward_label: unknown reward source");
+  switch (learner.reward_baseline) {
+    case RewardBaseline::kNone: break;
+    case RewardBaseline::kDtOpt:
+      label = std::make_unique<DtOptBaseline>(std::move(label), params, planned);
+      break;
+  }
+  return label;
+}
+
+}  // namespace dtec::learner
