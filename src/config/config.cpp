@@ -38,6 +38,7 @@ std::string_view to_string(AttentionPrediction p) {
 std::string_view to_string(BiasEstimator e) {
   return kBiasEstimatorChoices.at(static_cast<int>(e));
 }
+std::string_view to_string(ChannelModel m) { return kChannelModelChoices.at(static_cast<int>(m)); }
 std::string_view to_string(UserPlacement p) {
   return kUserPlacementChoices.at(static_cast<int>(p));
 }

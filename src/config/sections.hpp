@@ -20,6 +20,7 @@ inline const Choices kNeighbourhoodChoices{"chebyshev", "manhattan"};
 inline const Choices kAttentionPredictionChoices{"perfect", "lag"};
 inline const Choices kBiasEstimatorChoices{"previous_round", "none", "ewma"};
 inline const Choices kUserPlacementChoices{"listed", "extend_uniform"};
+inline const Choices kChannelModelChoices{"rayleigh"};
 
 // One description per section: the single place that names a key, its help
 // text (symbol and unit) and its range. Reading and writing both use it.
@@ -108,6 +109,8 @@ void describe_gaze(V& v, S& c) {
 
 template <class V, class S>
 void describe_world(V& v, S& c) {
+  v.field("channel", c.channel, "channel model of h_k (world::ChannelProcess): rayleigh",
+          kChannelModelChoices);
   v.field("rate_bias_mean", c.rate_bias_mean, "initial mean of rho_R (real rate = (1-rho_R) R_k)",
           kUnit);
   v.field("rate_bias_noise_std", c.rate_bias_noise_std, "stationary std of rho_R's slow noise",

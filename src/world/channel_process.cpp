@@ -1,5 +1,7 @@
 #include "dtec/world/channel_process.hpp"
 
+#include <stdexcept>
+
 namespace dtec::world {
 
 void RayleighChannel::reset(std::uint64_t seed) { stream_ = make_rng(seed, RngStream::kFading); }
@@ -19,9 +21,12 @@ void RayleighChannel::load_state(bin::ArchiveReader& archive) {
 }
 
 std::unique_ptr<ChannelProcess> make_channel_process(const model::SystemParams&,
-                                                     const WorldConfig&) {
-  // One model so far; the configuration will name the others.
-  return std::make_unique<RayleighChannel>();
+                                                     const WorldConfig& config) {
+  // One row per model of [world] channel.
+  switch (config.channel) {
+    case ChannelModel::kRayleigh: return std::make_unique<RayleighChannel>();
+  }
+  throw std::logic_error("make_channel_process: a channel model without a row");
 }
 
 }  // namespace dtec::world

@@ -20,10 +20,13 @@ double ou_step(double x, double mean, double reversion, double stationary_std, R
 
 PhysicalWorld::PhysicalWorld(const model::SystemParams& params, const WorldConfig& config,
                              std::shared_ptr<const gaze::AttentionTrace> trace, std::uint64_t seed)
-    : params_(params),
-      config_(config),
-      trace_(std::move(trace)),
-      channel_(make_channel_process(params, config)) {
+    : PhysicalWorld(params, config, std::move(trace), seed, make_channel_process(params, config)) {}
+
+PhysicalWorld::PhysicalWorld(const model::SystemParams& params, const WorldConfig& config,
+                             std::shared_ptr<const gaze::AttentionTrace> trace, std::uint64_t seed,
+                             std::unique_ptr<ChannelProcess> channel)
+    : params_(params), config_(config), trace_(std::move(trace)), channel_(std::move(channel)) {
+  if (!channel_) throw std::invalid_argument("PhysicalWorld: no channel process");
   if (!trace_ || trace_->users != params_.users()) {
     throw std::invalid_argument("PhysicalWorld: attention trace has " +
                                 std::to_string(trace_ ? trace_->users : 0) + " users, system has " +

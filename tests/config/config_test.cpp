@@ -152,7 +152,7 @@ TEST(Config, LearnerCombinationsAreTheTablesRows) {
             ++refused;
             EXPECT_FALSE(legal) << text;
             const std::string m = e.what();
-            for (const std::string key :
+            for (const std::string& key :
                  {std::string("agent.paper.gamma = 0"), "action_space = \"" + std::string(space),
                   "reward_source = \"" + std::string(source), std::string("gamma = 0.5")}) {
               EXPECT_NE(m.find(key), std::string::npos) << m;

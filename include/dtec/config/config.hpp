@@ -29,6 +29,8 @@ enum class AttentionPrediction { kPerfect, kLag };
 /// (Algorithm 1's DT update), none (0), or an exponentially weighted mean
 /// of every slot's feedback (docs/model.md, "Bias estimators").
 enum class BiasEstimator { kPreviousRound, kNone, kEwma };
+/// The physical channel of h_k (world::make_channel_process).
+enum class ChannelModel { kRayleigh };
 /// Where users stand (docs/model.md, "Scenario"): listed = one position of
 /// user_positions_m per user; extend_uniform = the listed ones, then users
 /// beyond them drawn by placed_user_positions_m.
@@ -107,6 +109,7 @@ struct GazeConfig {
 /// The physical world's drift (docs/model.md). Biases are
 /// fractions: real rate = (1 − ρ_R)·R_k (eq. 5), real CPU = (1 − ρ_f)·f_k.
 struct WorldConfig {
+  ChannelModel channel = ChannelModel::kRayleigh;  ///< rayleigh: h_k ~ Exp(1) every slot (the paper)
   double rate_bias_mean = 0.05;          ///< initial regime mean of ρ_R
   double rate_bias_noise_std = 0.01;     ///< stationary std of the slow OU noise
   double rate_bias_reversion = 0.01;     ///< OU mean-reversion per slot
@@ -196,6 +199,7 @@ std::string_view to_string(GazeSource s);
 std::string_view to_string(Neighbourhood n);
 std::string_view to_string(AttentionPrediction p);
 std::string_view to_string(BiasEstimator e);
+std::string_view to_string(ChannelModel m);
 std::string_view to_string(UserPlacement p);
 
 }  // namespace dtec

@@ -4,10 +4,10 @@
 /// threshold h*_k into a delivery probability (model::delivery_probability)
 /// and a miss risk into the gain to plan for (the risk planners).
 ///
-/// The world's channel process (world::ChannelProcess) says which
-/// distribution its next draw has given the past (the causal bound plans on
-/// it); the digital twin holds the one it believes (dt-opt and the learners
-/// plan on that). The paper's channel is Rayleigh fading, h_k ~ Exp(1)
+/// The world's channel process (world::ChannelProcess) says from which
+/// distribution, given the past, the current slot's gains came (the causal
+/// bound plans on it); the digital twin holds the one it believes (dt-opt
+/// and the learners plan on that). The paper's channel is Rayleigh fading, h_k ~ Exp(1)
 /// independently every slot: RayleighFading. A distribution conditioned on
 /// the last measured gain (a correlated channel) implements the same
 /// interface with per-user parameters that its owner updates from the

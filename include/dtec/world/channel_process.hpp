@@ -5,10 +5,10 @@
 /// "Adding a channel model"). PhysicalWorld owns one and draws from it at
 /// every slot; nothing else draws the fading.
 ///
-/// Each implementation draws from its own seeded stream (reset), says what
-/// its next draw's distribution is given the draws so far (distribution(),
-/// what the causal bound plans on), and writes its whole state into
-/// checkpoints, so that a resumed run draws the same gains.
+/// Each implementation draws from its own seeded stream (reset), says from
+/// which distribution, given the slots before, the current draw came
+/// (distribution(), what the causal bound plans on), and writes its whole
+/// state into checkpoints, so that a resumed run draws the same gains.
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -32,7 +32,9 @@ public:
   /// Draws the next slot's h_k for every user into `gains` (K values).
   /// Allocates nothing.
   virtual void draw(std::span<double> gains) = 0;
-  /// The distribution of the next draw given the draws so far.
+  /// The distribution the current slot's gains were drawn from, given the
+  /// slots before it: what a causal controller may know of h_k(t) (the
+  /// causal bound plans on it). Before the first draw: the first slot's.
   virtual const model::FadingDistribution& distribution() const = 0;
   /// The whole state as checkpoint fields (util/archive.hpp).
   virtual void save_state(bin::ArchiveWriter& archive) const = 0;

@@ -36,8 +36,14 @@ struct DriftState {
 class PhysicalWorld {
 public:
   /// `trace` holds the true N_{k,a} of every slot the run may reach.
+  /// The channel is the one config.channel names (make_channel_process).
   PhysicalWorld(const model::SystemParams& params, const WorldConfig& config,
                 std::shared_ptr<const gaze::AttentionTrace> trace, std::uint64_t seed);
+  /// The same with a channel process of the caller's (a model being
+  /// written, in its tests: docs/extending.md).
+  PhysicalWorld(const model::SystemParams& params, const WorldConfig& config,
+                std::shared_ptr<const gaze::AttentionTrace> trace, std::uint64_t seed,
+                std::unique_ptr<ChannelProcess> channel);
 
   /// Back to slot 0 with fresh streams for `seed`.
   void reset(std::uint64_t seed);
