@@ -85,6 +85,9 @@ public:
   void expect(std::string_view name, const T& value, Explain&&... /*explain*/) {
     field(name, value);
   }
+  /// The stream itself, for a component that writes itself to one
+  /// (policy::Policy::save).
+  std::ostream& stream() { return out_; }
 
 private:
   void put(const void* data, std::size_t bytes) {
@@ -164,6 +167,9 @@ public:
   [[noreturn]] void fail(const std::string& message) const {
     throw std::runtime_error(fmt::format("{}: {}", context_, message));
   }
+  /// The stream itself, for a component that reads itself from one
+  /// (policy::Policy::load).
+  std::istream& stream() { return in_; }
 
 private:
   void get(void* data, std::size_t bytes, std::string_view name) {
