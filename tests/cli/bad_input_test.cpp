@@ -3,21 +3,18 @@
 // what was expected (tests/support/bad_input.hpp has the contract and the
 // pattern for a new reader). The readers' unit tests (tests/config,
 // tests/gaze, ...) cover finer cases; these check the program end to end.
+// What --resume reads (checkpoint.bin, run.json): bad_resume_input_test.cpp.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "../support/bad_input.hpp"
-#include "../support/run_command.hpp"
-#include "../support/temp_dir.hpp"
+#include "bad_inputs_fixture.hpp"
 #include "dtec/config/config.hpp"
-#include "dtec/experiment/checkpoint.hpp"
 #include "dtec/gaze/gaze.hpp"
-#include "dtec/util/binary_io.hpp"
 
 namespace dtec {
 namespace {
@@ -25,14 +22,10 @@ namespace {
 namespace fs = std::filesystem;
 using test::BadCommand;
 using test::BadInput;
+using test::BadInputs;
 using test::Place;
-
-
-void write(const fs::path& p, const std::string& bytes) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << bytes;
-}
-
+using test::put32;
+using test::write;
 
 /// Table III's first slot (tests/cli/eval_cli_test.cpp has its outputs).
 std::string good_slot() {
@@ -46,48 +39,6 @@ std::string good_slot() {
                         {"cpu_bias_hz", {0, 0, 0, 0}}}
       .dump();
 }
-
-/// Four bytes little-endian at `at`.
-void put32(std::string& b, std::size_t at, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) b[at + i] = static_cast<char>((v >> (8 * i)) & 0xFF);
-}
-
-class BadInputs : public ::testing::Test {
-protected:
-  /// `dtec -q ARGS`, run unprivileged (on a copy of the binary) when
-  /// `prefix` is test::unprivileged().
-  test::CommandResult dtec(const std::string& prefix, const std::string& args) {
-    const std::string binary = prefix.empty() ? test::dtec_binary() : test::runnable_copy(dir_.path());
-    return test::run_command(prefix + binary + " -q " + args);
-  }
-  /// configs/paper.toml, copied where an unprivileged run can read it.
-  std::string paper_toml() const { return path("paper.toml"); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  /// A finished short run of `algorithm` with a checkpoint after every round
-  /// but the last, made resumable again by removing its summary.
-  fs::path resumable_run(const std::string& name, const std::string& algorithm, int seed) {
-    write(dir_ / "small.toml",
-          "[system]\nslots_per_round = 10\n"
-          "[agent.paper]\nhidden_layers = 1\nhidden_units = 8\nbatch_size = 4\n"
-          "buffer_size = 50\nlearning_starts = 8\n");
-    const fs::path run = dir_ / name;
-    const auto r = dtec("", "run --config " + path("small.toml") + " --algorithm " + algorithm +
-                                " --profile paper --rounds 3 --seed " + std::to_string(seed) +
-                                " --checkpoint-every 1 --out " + run.string());
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    fs::remove(run / "summary.json");
-    test::world_writable(run);
-    return run;
-  }
-
-  void SetUp() override {
-    test::world_writable(dir_.path());
-    fs::copy_file(test::source_dir() + "/configs/paper.toml", dir_ / "paper.toml");
-  }
-
-  test::TempDir dir_{"dtec-bad-input"};
-};
 
 TEST_F(BadInputs, ConfigFile) {
   write(dir_ / "slot.json", good_slot());
@@ -249,88 +200,6 @@ TEST_F(BadInputs, GazeTraceCache) {
   });
   // The cache is read before the output directory is created.
   EXPECT_FALSE(fs::exists(dir_ / "run"));
-}
-
-TEST_F(BadInputs, Checkpoint) {
-  const fs::path run = resumable_run("run", "fper-cddpg", 5);
-  const fs::path other = resumable_run("other", "fper-cddpg", 6);
-  const fs::path file = run / "checkpoint.bin";
-  const std::string f = file.string();
-  const std::string good = test::slurp(file);
-  const std::string payload = experiment::decode_checkpoint(good, "good");
-  std::string flipped = good, version = good, previous = good;
-  flipped[flipped.size() / 2] ^= 0x5A;
-  put32(version, 8, 9);
-  const std::uint32_t v = experiment::kCheckpointVersion;
-  put32(previous, 8, v - 1);  // a run of the build before
-  const std::vector<BadInput> cases = {
-      {"a directory", "", {f + ": is a directory"}, Place::kDirectory},
-      {"unreadable", good, {f + ": cannot open for reading"}, Place::kUnreadable},
-      {"empty", "", {f + ": not a dtec checkpoint"}},
-      {"truncated", good.substr(0, good.size() - 100), {f + ": truncated or padded checkpoint"}},
-      {"truncated to 10 bytes", good.substr(0, 10), {f + ": not a dtec checkpoint"}},
-      {"padded", good + "x", {f + ": truncated or padded checkpoint"}},
-      {"not a checkpoint", "hello world, not a checkpoint at all", {f + ": not a dtec checkpoint"}},
-      {"another version", version,
-       {f + ": checkpoint format version 9, this dtec reads version " + std::to_string(v)}},
-      {"the previous version", previous,
-       {f + ": checkpoint format version " + std::to_string(v - 1) +
-        ", this dtec reads version " + std::to_string(v)}},
-      {"bad checksum", flipped, {f + ": checkpoint checksum mismatch"}},
-      {"another run's", test::slurp(other / "checkpoint.bin"), {f + ": written by another run", "seed 6"}},
-      // Sealed with a valid checksum: what only a bug or a hand-made file gives.
-      {"payload cut short", experiment::encode_checkpoint(payload.substr(0, payload.size() - 9)),
-       {f + ": ", "truncated"}},
-      {"payload with trailing data", experiment::encode_checkpoint(payload + "extra"),
-       {f + ": has trailing data"}},
-      {"payload of garbage", experiment::encode_checkpoint(std::string(64, '\xff')),
-       {f + ": checkpoint: algorithm has"}},
-  };
-  test::expect_all_rejected(cases, file, [&](const std::string& prefix) {
-    return dtec(prefix, "run --resume " + run.string());
-  });
-  EXPECT_FALSE(fs::exists(run / "summary.json"));
-}
-
-TEST_F(BadInputs, RunJsonOfResume) {
-  const fs::path run = resumable_run("run", "avg", 5);
-  const fs::path file = run / "run.json";
-  const std::string f = file.string();
-  const nlohmann::json good = nlohmann::json::parse(test::slurp(file));
-  auto edited = [&](const std::function<void(nlohmann::json&)>& edit) {
-    nlohmann::json j = good;
-    edit(j);
-    return j.dump(2);
-  };
-  const std::vector<BadInput> cases = {
-      {"missing", "", {f + ": no such file"}, Place::kMissing},
-      {"a directory", "", {f + ": is a directory"}, Place::kDirectory},
-      {"unreadable", good.dump(), {f + ": cannot open for reading"}, Place::kUnreadable},
-      {"empty", "", {f + ":1: invalid JSON"}},
-      {"truncated", good.dump(2).substr(0, 40), {f + ":", "invalid JSON"}},
-      {"not an object", "[\"avg\"]", {f + ": /: expected a JSON object"}},
-      {"missing key", edited([](auto& j) { j.erase("rounds"); }), {f + ": /rounds: missing"}},
-      {"unknown key", edited([](auto& j) { j["colour"] = "red"; }), {f + ": /colour: unknown key"}},
-      {"key given twice", "{\"rounds\": 3, \"rounds\": 4}", {f + ": /rounds: duplicate key"}},
-      {"wrong type", edited([](auto& j) { j["rounds"] = "three"; }),
-       {f + ": /rounds: expected an integer in [1, 100000000], got \"three\""}},
-      {"out of range", edited([](auto& j) { j["rounds"] = 0; }), {f + ": /rounds: expected an integer"}},
-      {"negative", edited([](auto& j) { j["checkpoint_every"] = -1; }),
-       {f + ": /checkpoint_every: expected an integer in [0, 100000000], got -1"}},
-      {"fractional seed", edited([](auto& j) { j["seed"] = 1.5; }), {f + ": /seed: expected an integer"}},
-      {"NaN (not JSON)", "{\"rounds\": NaN}", {f + ":1: invalid JSON"}},
-      {"Inf (overflowing literal)", "{\"seed\": 1e999}", {f + ": invalid JSON: number overflow"}},
-      {"unknown algorithm", edited([](auto& j) { j["algorithm"] = "fper"; }),
-       {f + ": /algorithm: unknown algorithm 'fper'"}},
-      {"unknown profile", edited([](auto& j) { j["profile"] = "fast"; }),
-       {f + ": /profile: expected \"paper\" or \"tuned\", got \"fast\""}},
-      {"another dtec version", edited([](auto& j) { j["dtec_version"] = "0.0.9"; }),
-       {f + ": /dtec_version: expected \"0.1.0\"", "got \"0.0.9\""}},
-  };
-  test::expect_all_rejected(cases, file, [&](const std::string& prefix) {
-    return dtec(prefix, "run --resume " + run.string());
-  });
-  EXPECT_FALSE(fs::exists(run / "summary.json"));
 }
 
 TEST_F(BadInputs, CommandLineArguments) {
