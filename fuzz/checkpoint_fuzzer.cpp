@@ -3,11 +3,12 @@
 // policy built for the run, then the rest of the run from there.
 //
 // The first byte picks the mode. Even: the rest is a checkpoint file. Odd:
-// the rest is a payload, sealed by encode_checkpoint first, because a mutated
-// file almost never keeps a valid checksum and the fuzzer would never get
-// past it to the state behind. The run is fuzz/checkpoint.toml, profile
-// paper, seed 1, 3 rounds; its algorithm is the one the payload names (if it
-// names one), so that every policy's state is reached.
+// the rest is a payload (its sections), sealed by encode_checkpoint first,
+// because a mutated file almost never keeps a valid checksum and the fuzzer
+// would never get past it to the state behind. The run is
+// fuzz/checkpoint.toml, profile paper, seed 1, 3 rounds; its algorithm is
+// the one the payload's run section names (if it names one), so that every
+// policy's state is reached.
 #include <map>
 #include <memory>
 #include <sstream>
@@ -18,6 +19,7 @@
 #include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/run.hpp"
 #include "dtec/util/binary_io.hpp"
+#include "dtec/util/sections.hpp"
 #include "fuzz_support.hpp"
 
 namespace {
@@ -29,16 +31,19 @@ const Config& fuzz_config() {
   return c;
 }
 
-/// The algorithm a payload names, or fper-cddpg.
+/// The algorithm a payload's run section names, or fper-cddpg.
 std::string algorithm_of(const std::string& payload) {
-  std::istringstream in(payload);
   try {
-    const std::string name = bin::read_string(in, "algorithm");
-    experiment::check_policy_name(name);
-    return name;
+    for (const bin::Section& s : bin::list_sections(payload)) {
+      if (s.tag != experiment::kRunSection) continue;
+      std::istringstream in(payload.substr(s.offset, s.size));
+      const std::string name = bin::read_string(in, "algorithm");
+      experiment::check_policy_name(name);
+      return name;
+    }
   } catch (const std::exception&) {
-    return "fper-cddpg";
   }
+  return "fper-cddpg";
 }
 
 /// The attention data of a run, built once per algorithm (as a resume does).

@@ -9,6 +9,7 @@
 
 #include "dtec/model/equations.hpp"
 #include "dtec/util/archive.hpp"
+#include "dtec/util/sections.hpp"
 
 namespace dtec::env {
 namespace {
@@ -238,14 +239,13 @@ void DtecEnv::write_state() {
 
 namespace {
 
-constexpr std::uint32_t kEnvMagic = 0x44454E56;  // "DENV"
-
 // A checkpoint's payload is checksummed, so these checks guard against a
 // bug or a hand-made file rather than disk damage: every size, index and
 // count is checked before it is used, so that a checkpoint either restores
-// a state the simulation can continue from or is refused.
+// a state the simulation can continue from or is refused. The section
+// reader puts the section's name in front.
 [[noreturn]] void corrupt(const std::string& what) {
-  throw std::runtime_error("checkpoint: inconsistent environment state: " + what);
+  throw std::runtime_error("inconsistent environment state: " + what);
 }
 
 void require_finite(const std::vector<double>& v, const char* what) {
@@ -310,26 +310,15 @@ template <class A, class Self>
 void DtecEnv::visit_state(A& a, Self& self) {
   const long long k = self.params_.users();
   const SystemConfig& s = self.params_.config;
-  const int per_round = s.slots_per_round;
-  a.expect("environment", kEnvMagic, [](std::uint32_t) {
-    return std::string("no environment state where one was expected");
-  });
-  a.expect("environment", static_cast<std::int32_t>(k), [](std::int32_t) {
-    return std::string("environment of another number of users");
+  a.expect("users", static_cast<std::int32_t>(k), [k](std::int32_t got) {
+    return "an environment of " + std::to_string(got) + " users, this one has " +
+           std::to_string(k);
   });
   std::int32_t slot = self.slot_;
-  a.field("environment", slot);
-  bin::component(a, self.world_);
-  bin::component(a, self.twin_);
+  a.field("slot", slot);
   if constexpr (A::kReading) {
-    // advance() draws slot t's world and round unless the run is over (slot
-    // = slots_available), when they stay at the last slot's.
-    const int available = self.world_.slots_available();
-    if (slot < 0 || slot > available) corrupt("slot outside the attention data");
-    const int drawn = std::min(slot, available - 1);
-    if (self.world_.slot() != drawn) corrupt("the world's slot does not match the environment's");
-    if (self.twin_.round_first_slot() != drawn / per_round * per_round) {
-      corrupt("the twin's round does not match the slot");
+    if (slot < 0 || slot > self.world_.slots_available()) {
+      corrupt("slot outside the attention data");
     }
   }
   visit_fairness(a, self.physical_fairness_, s);
@@ -360,14 +349,35 @@ void DtecEnv::visit_state(A& a, Self& self) {
 template void DtecEnv::visit_state(bin::ArchiveWriter&, const DtecEnv&);
 template void DtecEnv::visit_state(bin::ArchiveReader&, DtecEnv&);
 
-void DtecEnv::save(std::ostream& out) const {
-  bin::ArchiveWriter archive(out, "checkpoint");
-  visit_state(archive, *this);
+void DtecEnv::save(bin::SectionWriter& out) const {
+  out.add(kSection, kStateVersion, [&](bin::ArchiveWriter& a) { visit_state(a, *this); });
+  out.add(kWorldSection, world::PhysicalWorld::kStateVersion,
+          [&](bin::ArchiveWriter& a) { world_.save_state(a); });
+  out.add(kTwinSection, twin::DigitalTwin::kStateVersion,
+          [&](bin::ArchiveWriter& a) { twin_.save_state(a); });
 }
 
-void DtecEnv::load(std::istream& in) {
-  bin::ArchiveReader archive(in, "checkpoint");
-  visit_state(archive, *this);
+void DtecEnv::load(bin::SectionReader& in) {
+  in.read(kSection, kStateVersion, [&](bin::ArchiveReader& a) { visit_state(a, *this); });
+  in.read(kWorldSection, world::PhysicalWorld::kStateVersion,
+          [&](bin::ArchiveReader& a) { world_.load_state(a); });
+  in.read(kTwinSection, twin::DigitalTwin::kStateVersion,
+          [&](bin::ArchiveReader& a) { twin_.load_state(a); });
+  // Each section is consistent in itself; these tie them together.
+  // advance() draws slot t's world and round unless the run is over (slot =
+  // slots_available), when they stay at the last slot's.
+  const int drawn = std::min(slot_, world_.slots_available() - 1);
+  if (world_.slot() != drawn) {
+    in.fail(kWorldSection, "the world is at slot " + std::to_string(world_.slot()) +
+                               ", the environment's section says slot " + std::to_string(slot_));
+  }
+  const int per_round = params_.config.slots_per_round;
+  if (twin_.round_first_slot() != drawn / per_round * per_round) {
+    in.fail(kTwinSection, "the twin's round starts at slot " +
+                              std::to_string(twin_.round_first_slot()) +
+                              ", which does not hold the environment's slot " +
+                              std::to_string(slot_));
+  }
 }
 
 }  // namespace dtec::env

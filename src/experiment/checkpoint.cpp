@@ -44,8 +44,13 @@ std::string decode_checkpoint(std::string_view data, std::string_view file) {
   }
   const auto version = take<std::uint32_t>(data, 8);
   if (version != kCheckpointVersion) {
-    throw InputError(fmt::format("{}: checkpoint format version {}, this dtec reads version {}",
-                                 name, version, kCheckpointVersion));
+    // Older formats are not read: a checkpoint lives as long as its run,
+    // which is finished with the dtec that started it.
+    throw InputError(fmt::format("{}: checkpoint format version {}, this dtec reads version {}{}",
+                                 name, version, kCheckpointVersion,
+                                 version < kCheckpointVersion
+                                     ? " (an older dtec's, which still reads it)"
+                                     : ""));
   }
   const auto size = take<std::uint64_t>(data, 12);
   if (size != data.size() - kHeader - 8) {

@@ -6,21 +6,21 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
 #include "dtec/env/dtec_env.hpp"
 #include "dtec/experiment/checkpoint.hpp"
 #include "dtec/experiment/episode.hpp"
 #include "dtec/experiment/output_dir.hpp"
 #include "dtec/experiment/policies.hpp"
+#include "dtec/experiment/policy_file.hpp"
 #include "dtec/experiment/summary.hpp"
 #include "dtec/nn/kernels.hpp"
 #include "dtec/util/atomic_file.hpp"
-#include "dtec/util/binary_io.hpp"
 #include "dtec/util/build_info.hpp"
 #include "dtec/util/dir_lock.hpp"
 #include "dtec/util/error.hpp"
 #include "dtec/util/memory.hpp"
+#include "dtec/util/sections.hpp"
 #include "dtec/util/strict_json.hpp"
 #include "dtec/util/version.hpp"
 
@@ -202,57 +202,81 @@ private:
   std::string file_;
 };
 
+/// The policy section's identity in a run's checkpoint: the run's profile
+/// and its environment's shape.
+PolicyIdentity run_policy_identity(const RunSpec& spec, const env::DtecEnv& env,
+                                   const policy::Policy& policy) {
+  return {std::string(policy.name()), spec.profile, env.params().users(), env.state_dim(),
+          env.action_dim()};
+}
+
 }  // namespace
+
+// The rows are stored as their memory image: a changed RoundMetrics is
+// another metrics section, which this size makes hard to forget.
+static_assert(sizeof(RoundMetrics) == 184,
+              "RoundMetrics changed: raise kMetricsSectionVersion, then this size");
 
 std::string checkpoint_payload(const RunSpec& spec, const RunResult& result,
                                const env::DtecEnv& env, const policy::Policy& policy) {
-  std::ostringstream out;
-  bin::write_string(out, spec.algorithm);
-  bin::write_string(out, spec.profile);
-  bin::write(out, spec.seed);
-  bin::write<std::int32_t>(out, spec.rounds);
-  bin::write_vector(out, result.rounds);
+  bin::SectionWriter out;
+  out.add(kRunSection, kRunSectionVersion, [&](bin::ArchiveWriter& a) {
+    a.field("algorithm", spec.algorithm);
+    a.field("profile", spec.profile);
+    a.field("seed", spec.seed);
+    a.field("rounds", static_cast<std::int32_t>(spec.rounds));
+  });
+  out.add(kMetricsSection, kMetricsSectionVersion,
+          [&](bin::ArchiveWriter& a) { a.field("metrics", result.rounds); });
   env.save(out);
-  policy.save(out);
-  return out.str();
+  write_policy_section(out, run_policy_identity(spec, env, policy), policy);
+  return out.payload();
 }
 
 void restore_checkpoint(std::string_view payload, std::string_view name, const RunSpec& spec,
                         const Config& config, RunResult& result, env::DtecEnv& env,
                         policy::Policy& policy) {
-  std::istringstream in{std::string(payload)};
   try {
-    const std::string algorithm = bin::read_string(in, "algorithm");
-    const std::string profile = bin::read_string(in, "profile");
-    const auto seed = bin::read<std::uint64_t>(in, "seed");
-    const auto rounds = bin::read<std::int32_t>(in, "rounds");
-    if (algorithm != spec.algorithm || profile != spec.profile || seed != spec.seed ||
-        rounds != spec.rounds) {
-      throw std::runtime_error(fmt::format(
-          "written by another run ({} / {} / seed {} / {} rounds; run.json says {} / {} / seed {} "
-          "/ {} rounds)",
-          algorithm, profile, seed, rounds, spec.algorithm, spec.profile, spec.seed, spec.rounds));
-    }
-    result.rounds = bin::read_vector<RoundMetrics>(in, "metrics", -1, spec.rounds);
-    for (std::size_t i = 0; i < result.rounds.size(); ++i) {
-      if (result.rounds[i].round != static_cast<int>(i)) {
-        throw std::runtime_error(fmt::format("metrics row {} is labelled round {}", i,
-                                             result.rounds[i].round));
+    bin::SectionReader in(payload);
+    // The run's identity first: another run's checkpoint is refused as such,
+    // whatever else differs.
+    in.read(kRunSection, kRunSectionVersion, [&](bin::ArchiveReader& a) {
+      std::string algorithm, profile;
+      std::uint64_t seed = 0;
+      std::int32_t rounds = 0;
+      a.field("algorithm", algorithm);
+      a.field("profile", profile);
+      a.field("seed", seed);
+      a.field("rounds", rounds);
+      if (algorithm != spec.algorithm || profile != spec.profile || seed != spec.seed ||
+          rounds != spec.rounds) {
+        a.fail(fmt::format(
+            "written by another run ({} / {} / seed {} / {} rounds; run.json says {} / {} / seed "
+            "{} / {} rounds)",
+            algorithm, profile, seed, rounds, spec.algorithm, spec.profile, spec.seed,
+            spec.rounds));
       }
-    }
+    });
+    in.read(kMetricsSection, kMetricsSectionVersion, [&](bin::ArchiveReader& a) {
+      a.field("metrics", result.rounds, bin::at_most(static_cast<std::uint64_t>(spec.rounds)));
+      for (std::size_t i = 0; i < result.rounds.size(); ++i) {
+        if (result.rounds[i].round != static_cast<int>(i)) {
+          a.fail(fmt::format("metrics row {} is labelled round {}", i, result.rounds[i].round));
+        }
+      }
+    });
     env.load(in);
     // Checkpoints are written at the end of a round, so the environment
     // stands at the first slot of the next one.
-    if (static_cast<long long>(env.slot()) !=
-        static_cast<long long>(result.rounds.size()) * config.system.slots_per_round) {
-      throw std::runtime_error(fmt::format("holds {} rounds of metrics but its environment is at "
-                                           "slot {}",
-                                           result.rounds.size(), env.slot()));
+    const long long next =
+        static_cast<long long>(result.rounds.size()) * config.system.slots_per_round;
+    if (static_cast<long long>(env.slot()) != next) {
+      in.fail(env::DtecEnv::kSection,
+              fmt::format("at slot {}, but the metrics hold {} rounds (the next is slot {})",
+                          env.slot(), result.rounds.size(), next));
     }
-    policy.load(in);
-    if (in.peek() != std::char_traits<char>::eof()) {
-      throw std::runtime_error("has trailing data");
-    }
+    read_policy_section(in, run_policy_identity(spec, env, policy), policy);
+    in.expect_all_read("a run's checkpoint");
   } catch (const std::runtime_error& e) {
     throw InputError(std::string(name) + ": " + e.what());
   }

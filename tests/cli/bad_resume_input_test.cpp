@@ -13,6 +13,7 @@
 
 #include "bad_inputs_fixture.hpp"
 #include "dtec/experiment/checkpoint.hpp"
+#include "dtec/util/sections.hpp"
 
 namespace dtec {
 namespace {
@@ -22,6 +23,46 @@ using test::BadInput;
 using test::BadInputs;
 using test::Place;
 using test::put32;
+
+template <class T>
+std::string image(const T& v) {
+  return std::string(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+
+/// A checkpoint section as util/sections.hpp lays it out.
+std::string section(const std::string& tag, std::uint32_t version, const std::string& body) {
+  return image(std::uint64_t{tag.size()}) + tag + image(version) +
+         image(std::uint64_t{body.size()}) + body;
+}
+
+/// A section of a payload as a test edits it.
+struct Body {
+  std::string bytes;
+  std::uint32_t version = 0;
+  bool keep = true;
+};
+
+/// `payload` with section `tag` edited by `edit` (its size follows).
+std::string edited(const std::string& payload, const std::string& tag,
+                   const std::function<void(Body&)>& edit) {
+  std::string out;
+  for (const bin::Section& s : bin::list_sections(payload)) {
+    Body b{payload.substr(s.offset, s.size), s.version};
+    if (s.tag == tag) edit(b);
+    if (b.keep) out += section(s.tag, b.version, b.bytes);
+  }
+  return out;
+}
+
+/// Section `tag` of `payload`, header and body.
+std::string section_of(const std::string& payload, const std::string& tag) {
+  for (const bin::Section& s : bin::list_sections(payload)) {
+    if (s.tag == tag) return section(s.tag, s.version, payload.substr(s.offset, s.size));
+  }
+  return {};
+}
+
+std::string sealed(const std::string& payload) { return experiment::encode_checkpoint(payload); }
 
 TEST_F(BadInputs, Checkpoint) {
   const fs::path run = resumable_run("run", "fper-cddpg", 5);
@@ -49,14 +90,36 @@ TEST_F(BadInputs, Checkpoint) {
        {f + ": checkpoint format version " + std::to_string(v - 1) +
         ", this dtec reads version " + std::to_string(v)}},
       {"bad checksum", flipped, {f + ": checkpoint checksum mismatch"}},
-      {"another run's", test::slurp(other / "checkpoint.bin"), {f + ": written by another run", "seed 6"}},
+      {"another run's", test::slurp(other / "checkpoint.bin"),
+       {f + ": section run: written by another run", "seed 6"}},
       // Sealed with a valid checksum: what only a bug or a hand-made file gives.
       {"payload cut short", experiment::encode_checkpoint(payload.substr(0, payload.size() - 9)),
-       {f + ": ", "truncated"}},
+       {f + ": section policy: truncated"}},
       {"payload with trailing data", experiment::encode_checkpoint(payload + "extra"),
-       {f + ": has trailing data"}},
+       {f + ": not a section at byte", "(after section policy)"}},
       {"payload of garbage", experiment::encode_checkpoint(std::string(64, '\xff')),
-       {f + ": checkpoint: algorithm has"}},
+       {f + ": not a section at byte 0 (the first)"}},
+      {"a section of another version", sealed(edited(payload, "twin", [](Body& b) { b.version = 9; })),
+       {f + ": section twin: format version 9, this dtec reads version 1"}},
+      {"a section missing", sealed(edited(payload, "twin", [](Body& b) { b.keep = false; })),
+       {f + ": no section twin (the sections are: run, metrics, environment, world, policy)"}},
+      {"a section twice", sealed(payload + section_of(payload, "metrics")),
+       {f + ": section metrics: appears twice"}},
+      {"an unknown section", sealed(payload + section("notes", 1, "hello")),
+       {f + ": section notes: not part of a run's checkpoint"}},
+      {"a section cut short inside",
+       sealed(edited(payload, "world", [](Body& b) { b.bytes.resize(b.bytes.size() - 3); })),
+       {f + ": section world: truncated inside"}},
+      {"a section with bytes after its fields",
+       sealed(edited(payload, "environment", [](Body& b) { b.bytes += "xy"; })),
+       {f + ": section environment: 2 bytes after its last field"}},
+      // The first field of the world's and the twin's sections is their slot.
+      {"the world at another slot than the environment",
+       sealed(edited(payload, "world", [](Body& b) { put32(b.bytes, 0, 19); })),
+       {f + ": section world: the world is at slot 19, the environment's section says slot 20"}},
+      {"the twin in another round",
+       sealed(edited(payload, "twin", [](Body& b) { put32(b.bytes, 0, 10); })),
+       {f + ": section twin: the twin's round starts at slot 10"}},
   };
   test::expect_all_rejected(cases, file, [&](const std::string& prefix) {
     return dtec(prefix, "run --resume " + run.string());

@@ -6,9 +6,9 @@
 /// (for learning) and in the physical world (the measured outcome).
 /// Rounds end by truncation (bootstrap through them), never termination.
 #include <cstdint>
-#include <iosfwd>
 #include <memory>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "dtec/config/config.hpp"
@@ -18,6 +18,11 @@
 #include "dtec/policy/decision_context.hpp"
 #include "dtec/twin/digital_twin.hpp"
 #include "dtec/world/physical_world.hpp"
+
+namespace dtec::bin {
+class SectionReader;
+class SectionWriter;
+}  // namespace dtec::bin
 
 namespace dtec::env {
 
@@ -74,13 +79,23 @@ public:
   const model::HorizonFairness& twin_fairness() const override { return twin_fairness_; }
   const world::Feedback& last_feedback() const override { return world_.feedback(); }
 
-  /// Full state (world, twins, fairness trackers, the last slot's outcomes
-  /// that the next state is built from), for checkpoints. load() expects an
-  /// environment built with the same configuration and attention data.
-  void save(std::ostream& out) const;
-  void load(std::istream& in);
+  /// Full state for checkpoints, as three sections (util/sections.hpp):
+  /// kSection (the environment's own fields: slot, fairness trackers, the
+  /// last allocation and outcomes that the next state is built from, the
+  /// previous tiles, the RL state), kWorldSection and kTwinSection. load()
+  /// expects an environment built with the same configuration and
+  /// attention data; it checks the three agree (the world's slot, the
+  /// twin's round) once all are read, naming the section at fault.
+  void save(bin::SectionWriter& out) const;
+  void load(bin::SectionReader& in);
+  static constexpr std::string_view kSection = "environment";
+  static constexpr std::string_view kWorldSection = "world";
+  static constexpr std::string_view kTwinSection = "twin";
+  /// The format version of the environment section: raise it when
+  /// visit_state's fields change.
+  static constexpr std::uint32_t kStateVersion = 1;
 
-  /// That state as checkpoint fields (util/archive.hpp), for save() and
+  /// The environment's own fields (util/archive.hpp), for save() and
   /// load(): each field once, with its checks on reading. `Self` is DtecEnv
   /// or const DtecEnv.
   template <class A, class Self>

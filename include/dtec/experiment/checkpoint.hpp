@@ -1,7 +1,10 @@
 #pragma once
 /// Checkpoint files: versioned, checksummed, written atomically. The payload
-/// is opaque here (the run writes it); this layer guarantees that a payload
-/// read back is exactly the one written, or an InputError says why not.
+/// is a list of tagged, versioned sections (util/sections.hpp) that this
+/// layer does not look into: a run's checkpoint (experiment/run.hpp) or a
+/// policy on its own (experiment/policy_file.hpp). It guarantees that a
+/// payload read back is exactly the one written, or an InputError says why
+/// not.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -9,11 +12,14 @@
 
 namespace dtec::experiment {
 
-/// Checkpoint format version this build writes and reads.
+/// Checkpoint format version this build writes and reads: the envelope's
+/// and the section list's. What is inside a section has the section's own
+/// version (raise that one when its fields change).
 // 2: two random streams; 3: the TD3 flag; 4: RoundMetrics's delivered_latency_ms
 // and p95_latency_ms (the rows are stored as bytes); 5: RoundMetrics's actor_q, the
-// world's channel process and twin as components of their own.
-inline constexpr std::uint32_t kCheckpointVersion = 5;
+// world's channel process and twin as components of their own; 6: tagged,
+// versioned sections instead of one payload written field after field.
+inline constexpr std::uint32_t kCheckpointVersion = 6;
 
 /// The file's bytes: magic, version, payload size, payload and its FNV-1a
 /// checksum.

@@ -52,14 +52,23 @@ RunResult resume_run(const std::filesystem::path& dir, bool progress, bool* fini
 /// unknown key or a value out of range.
 RunSpec read_run_spec(const std::filesystem::path& dir);
 
-/// A checkpoint's payload: the run's identity, its metric rows so far, the
-/// environment's and the policy's full state.
+/// A run's checkpoint payload, as sections (util/sections.hpp), in this
+/// order: kRunSection (algorithm, profile, seed, rounds), kMetricsSection
+/// (the metric rows so far), the environment's three (env::DtecEnv::save:
+/// environment, world, twin) and the policy's (experiment/policy_file.hpp).
 std::string checkpoint_payload(const RunSpec& spec, const RunResult& result,
                                const env::DtecEnv& env, const policy::Policy& policy);
+inline constexpr std::string_view kRunSection = "run";
+inline constexpr std::uint32_t kRunSectionVersion = 1;
+inline constexpr std::string_view kMetricsSection = "metrics";
+/// The rows are RoundMetrics's memory image: a new member is a new version.
+inline constexpr std::uint32_t kMetricsSectionVersion = 1;
 
 /// Restores a payload written by checkpoint_payload into an environment and
 /// policy built from `spec` and `config`, as a resume does. InputError
-/// naming `name` unless the payload is exactly such a state, of this run.
+/// naming `name` (and the section at fault) unless the payload is exactly
+/// such a state, of this run, with each section of the version this build
+/// reads and no other section.
 void restore_checkpoint(std::string_view payload, std::string_view name, const RunSpec& spec,
                         const Config& config, RunResult& result, env::DtecEnv& env,
                         policy::Policy& policy);

@@ -11,6 +11,7 @@
 /// The twin learns the world only through what a real DTEC receives: the
 /// users' attention reports (gaze::AttentionTrace, begin_round) and the
 /// physical feedback of each executed slot (record_feedback).
+#include <cstdint>
 #include <vector>
 
 #include "dtec/config/config.hpp"
@@ -67,6 +68,9 @@ public:
   /// Full state (the round's tiles, the estimates and the round's feedback
   /// so far) as checkpoint fields (util/archive.hpp), each checked on
   /// reading; expects a twin of the same configuration.
+  /// kStateVersion is their format version (a checkpoint section's): raise
+  /// it when a field is added, removed or changes meaning.
+  static constexpr std::uint32_t kStateVersion = 1;
   void save_state(bin::ArchiveWriter& archive) const;
   void load_state(bin::ArchiveReader& archive);
 

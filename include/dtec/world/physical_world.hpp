@@ -76,6 +76,9 @@ public:
   /// Full state (slot, gains, drift, the last feedback, every stream and
   /// the channel process's state) as checkpoint fields (util/archive.hpp),
   /// each checked on reading; expects a world of the same configuration.
+  /// kStateVersion is their format version (a checkpoint section's, the
+  /// channel process's fields included): raise it when they change.
+  static constexpr std::uint32_t kStateVersion = 1;
   void save_state(bin::ArchiveWriter& archive) const;
   void load_state(bin::ArchiveReader& archive);
 
