@@ -4,6 +4,9 @@
 
 #include <stdexcept>
 
+#include "dtec/experiment/checkpoint.hpp"
+#include "dtec/util/error.hpp"
+
 namespace dtec::experiment {
 
 std::string PolicyIdentity::text() const {
@@ -45,6 +48,24 @@ void read_policy_section(bin::SectionReader& in, const PolicyIdentity& identity,
     }
     policy.load(a.stream());
   });
+}
+
+void write_policy_file(const std::filesystem::path& path, const policy::Policy& policy,
+                       const Config& config, const policy::PolicyOptions& options) {
+  bin::SectionWriter out;
+  write_policy_section(out, policy_identity(policy, config, options), policy);
+  write_checkpoint(path, out.payload());
+}
+
+void read_policy_file(const std::filesystem::path& path, policy::Policy& policy,
+                      const Config& config, const policy::PolicyOptions& options) {
+  const std::string payload = read_checkpoint(path);
+  try {
+    bin::SectionReader in(payload);
+    read_policy_section(in, policy_identity(policy, config, options), policy);
+  } catch (const std::runtime_error& e) {
+    throw InputError(path.string() + ": " + e.what());
+  }
 }
 
 }  // namespace dtec::experiment

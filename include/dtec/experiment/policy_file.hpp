@@ -1,6 +1,11 @@
 #pragma once
-/// A policy's checkpoint section, `policy`: its identity, then its bytes.
+/// A policy saved and loaded on its own: a checkpoint file (the envelope of
+/// experiment/checkpoint.hpp) holding one section, `policy`, the same
+/// section a run's checkpoint holds. A service saves a trained policy and
+/// loads it into one it built with the same configuration; a policy also
+/// loads from a run's checkpoint.bin, whose other sections are skipped.
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -44,5 +49,19 @@ void write_policy_section(bin::SectionWriter& out, const PolicyIdentity& identit
 /// that do not fit it.
 void read_policy_section(bin::SectionReader& in, const PolicyIdentity& identity,
                          policy::Policy& policy);
+
+/// Writes `policy` (built with `config` and `options`) alone to `path`,
+/// atomically.
+void write_policy_file(const std::filesystem::path& path, const policy::Policy& policy,
+                       const Config& config, const policy::PolicyOptions& options);
+
+/// Loads the policy of a policy file, or of a run's checkpoint, into
+/// `policy`, freshly built with `config` and `options`. InputError naming
+/// the file for what read_checkpoint refuses, a file without a policy
+/// section, a policy of another algorithm, profile or shape, or bytes that
+/// do not fit (a replay of another capacity, other hidden layers). After
+/// an error `policy` may be partly loaded: build another.
+void read_policy_file(const std::filesystem::path& path, policy::Policy& policy,
+                      const Config& config, const policy::PolicyOptions& options);
 
 }  // namespace dtec::experiment
