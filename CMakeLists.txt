@@ -201,7 +201,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
 endif()
 dtec_module(replay   DEPS util)
 # The interface of every controller and its registry row (the table itself
-# is experiment's): below the baselines, the oracle and the learners.
+# is registry's): below the baselines, the oracle and the learners.
 dtec_module(policy   DEPS util config model gaze world twin replay)
 dtec_module(baseline DEPS util config model env policy)
 # baseline: the oracle's header still names the interface baseline::Policy.
@@ -210,7 +210,11 @@ dtec_module(agent    DEPS util config nn replay)
 # The learners: a DDPG agent on the DTEC environment (action mapping, reward
 # labels); the only module that knows both the agent and the paper.
 dtec_module(learner  DEPS util config model env policy oracle agent)
-dtec_module(experiment DEPS util config env policy baseline oracle agent learner EXTERNAL nlohmann_json::nlohmann_json)
+# The policy registry: a table of rows, a value the run, the reproduction and
+# the front ends are handed; its built-in rows name every controller.
+dtec_module(registry DEPS util config policy baseline oracle learner)
+dtec_module(experiment DEPS util config env policy baseline oracle agent learner registry
+                       EXTERNAL nlohmann_json::nlohmann_json)
 dtec_module(reproduce DEPS util config policy experiment
                      EXTERNAL nlohmann_json::nlohmann_json PkgConfig::TOMLPP spdlog::spdlog)
 target_compile_definitions(dtec_reproduce PRIVATE DTEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
