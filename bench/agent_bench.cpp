@@ -12,9 +12,9 @@
 #include "dtec/config/config.hpp"
 #include "dtec/env/dtec_env.hpp"
 #include "dtec/learner/learner_policy.hpp"
-#include "dtec/experiment/policy_registry.hpp"
 #include "dtec/policy/names.hpp"
 #include "dtec/experiment/update_timing.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/util/rng.hpp"
 
 namespace {
@@ -69,8 +69,8 @@ void BM_Algorithm1_Round(benchmark::State& state) {
   const auto trace = dtec::bench::trace_for(users, rounds * per_round + 1);
   dtec::env::DtecEnv env(c, trace);
   env.reset(1);
-  dtec::learner::LearnerPolicy policy(dtec::experiment::policy_info(dtec::policy::kFperCddpg),
-                                         c, c.agent.paper, env.state_dim(), 1);
+  dtec::learner::LearnerPolicy policy(dtec::registry::builtin().at(dtec::policy::kFperCddpg), c,
+                                      c.agent.paper, env.state_dim(), 1);
   auto run_round = [&] {
     for (int i = 0; i < per_round; ++i) benchmark::DoNotOptimize(policy.step(env));
   };

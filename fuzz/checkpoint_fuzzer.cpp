@@ -17,6 +17,7 @@
 #include "dtec/experiment/checkpoint.hpp"
 #include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/run.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/util/binary_io.hpp"
 #include "fuzz_support.hpp"
 
@@ -34,7 +35,7 @@ std::string algorithm_of(const std::string& payload) {
   std::istringstream in(payload);
   try {
     const std::string name = bin::read_string(in, "algorithm");
-    experiment::check_policy_name(name);
+    (void)registry::builtin().at(name);
     return name;
   } catch (const std::exception&) {
     return "fper-cddpg";
@@ -47,10 +48,9 @@ std::shared_ptr<const gaze::AttentionTrace> trace_for(const experiment::RunSpec&
   auto& t = traces[spec.algorithm];
   if (!t) {
     const Config& c = fuzz_config();
-    t = experiment::make_attention_trace(
-        c, experiment::rounds_of_data(spec.algorithm, c, spec.profile, spec.rounds) *
-               c.system.slots_per_round,
-        spec.seed);
+    const int rounds = experiment::rounds_of_data(registry::builtin(), spec.algorithm, c,
+                                                  spec.profile, spec.rounds);
+    t = experiment::make_attention_trace(c, rounds * c.system.slots_per_round, spec.seed);
   }
   return t;
 }
@@ -71,8 +71,9 @@ extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, std::size_t siz
     spec.seed = 1;
     spec.checkpoint_every = 1;
     env::DtecEnv env(config, trace_for(spec));
-    auto policy = experiment::make_policy(spec.algorithm, config,
-                                          {spec.profile, spec.seed, env.state_dim(), env.action_dim()});
+    auto policy = experiment::make_policy(
+        registry::builtin(), spec.algorithm, config,
+        {spec.profile, spec.seed, env.state_dim(), env.action_dim()}, env);
     experiment::RunResult result;
     experiment::restore_checkpoint(payload, "fuzz/checkpoint.bin", spec, config, result, env,
                                    *policy);

@@ -8,6 +8,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "dtec/registry/registry.hpp"
+
 namespace dtec::python {
 namespace {
 
@@ -112,7 +114,9 @@ void EnvCore::check_not_at_end() const {
 void EnvCore::build(std::uint64_t seed) {
   experiment::EpisodeSpec spec = episode_;
   spec.seed = seed;
-  experiment::Episode e = experiment::build_episode(config_, spec, experiment::kPythonArguments);
+  // No algorithm: the environment alone, so no row of the table is read.
+  experiment::Episode e =
+      experiment::build_episode(registry::builtin(), config_, spec, experiment::kPythonArguments);
   trace_ = std::move(e.trace);
   env_ = std::move(e.env);
   episode_ = spec;

@@ -1,17 +1,16 @@
-// dtec.policy and dtec.run (docs/python.md): the registry's policies on a
+// dtec.policy and dtec.run (docs/python.md): the built-in policies on a
 // Python Env, Python callables as policies, and runs through start_run.
 #include <pybind11/stl.h>
 
-#include <map>
 #include <memory>
-#include <mutex>
+#include <optional>
 #include <regex>
-#include <shared_mutex>
+#include <set>
 #include <string>
 
 #include "dtec/experiment/episode.hpp"
-#include "dtec/experiment/policy_registry.hpp"
 #include "dtec/experiment/run.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/util/error.hpp"
 #include "env.hpp"
 
@@ -21,15 +20,19 @@ namespace {
 using experiment::kPythonArguments;
 using experiment::kPythonPolicyArguments;
 
-std::unique_ptr<policy::Policy> make_callable(const policy::PolicyInfo& self, const Config&,
-                                              const policy::PolicyOptions& o);
+/// The names this process's callable runs gave their policies. Each is a
+/// row of its own run's table only, so as a string it would be unknown;
+/// it is refused with a message that says why. Used with the GIL held
+/// (every caller is a call from Python), which serialises it.
+std::set<std::string>& callable_names() {
+  static std::set<std::string> names;
+  return names;
+}
 
-/// Refuses a row that a Python callable's run registered: such a row calls
-/// the last callable run under its name. `argument` is the caller's name
-/// for the policy; an unknown name is the episode builder's to report.
-void refuse_callable_row(const std::string& name, std::string_view argument) {
-  const policy::PolicyInfo* row = experiment::find_policy(name);
-  if (row != nullptr && row->make == &make_callable) {
+/// Refuses the name of a callable's policy. `argument` is the caller's
+/// name for the policy; an unknown name is the episode builder's to report.
+void refuse_callable_name(const std::string& name, std::string_view argument) {
+  if (callable_names().contains(name)) {
     throw InputError(std::string(argument) + ": '" + name +
                      "' is a Python policy (a callable's run): pass the callable "
                      "itself with name=\"" +
@@ -37,16 +40,17 @@ void refuse_callable_row(const std::string& name, std::string_view argument) {
   }
 }
 
-/// A registry policy driving a Python Env.
+/// A built-in policy driving a Python Env.
 class PyPolicy {
 public:
   PyPolicy(const std::string& name, PyEnv& env, const std::string& profile) : env_(env) {
-    refuse_callable_row(name, kPythonPolicyArguments.algorithm);
+    refuse_callable_name(name, kPythonPolicyArguments.algorithm);
     EnvCore& c = env.core();
     // Built for the data the env holds now: its rounds and current seed.
     const experiment::EpisodeSpec spec{
         name, profile.empty() ? c.config().agent.default_profile : profile, c.rounds(), c.seed()};
-    policy_ = experiment::build_episode_policy(c.config(), spec, kPythonPolicyArguments, c.env());
+    policy_ = experiment::build_episode_policy(registry::builtin(), c.config(), spec,
+                                               kPythonPolicyArguments, c.env());
     policy_->prepare(c.config(), c.trace(), c.seed());
     allocation_.resize(c.env().params().users());
   }
@@ -70,21 +74,6 @@ private:
   std::unique_ptr<policy::Policy> policy_;
   model::Allocation allocation_;
 };
-
-/// The registry is not thread-safe (register_policy: "register before runs
-/// start"): runs of registry policies, which run without the GIL, hold this
-/// shared; registering a Python policy's row holds it exclusively.
-std::shared_mutex& registry_mutex() {
-  static auto* m = new std::shared_mutex();
-  return *m;
-}
-
-/// The Python callables behind registry rows registered from Python, by
-/// name. Never destroyed: the interpreter may be gone at static destruction.
-std::map<std::string, py::object>& callables() {
-  static auto* m = new std::map<std::string, py::object>();
-  return *m;
-}
 
 /// A Python callable as a Policy: callable(obs) -> action, mapped like an
 /// actor's output. The run loop and the metrics are the C++ ones.
@@ -113,32 +102,34 @@ private:
   int action_dim_;
 };
 
+/// The factory of a callable's row: the callable is the row's context.
 std::unique_ptr<policy::Policy> make_callable(const policy::PolicyInfo& self, const Config&,
                                               const policy::PolicyOptions& o) {
-  return std::make_unique<CallablePolicy>(self.name, callables().at(self.name), o.action_dim);
+  const auto& fn = *static_cast<const py::object*>(self.context.get());
+  return std::make_unique<CallablePolicy>(self.name, fn, o.action_dim);
 }
 double callable_cost(double users) { return users / 4; }
 
-/// The registry row of a Python policy called `name` (added on first use).
-void register_callable(const std::string& name, py::object fn) {
-  const policy::PolicyInfo* row = experiment::find_policy(name);
-  if (row && row->make != &make_callable) {
+/// The row of a Python policy called `name`, holding the callable.
+policy::PolicyInfo callable_row(const std::string& name, py::object fn) {
+  if (registry::builtin().find(name)) {
     throw InputError("name: '" + name +
                      "' is a built-in algorithm; give the Python policy another name");
   }
   if (!std::regex_match(name, std::regex("[a-z0-9-]+"))) {
     throw InputError("name: '" + name + "': expected lower-case letters, digits and '-'");
   }
-  callables()[name] = std::move(fn);
-  if (!row) {
-    const std::unique_lock lock(registry_mutex());
-    policy::PolicyInfo r;
-    r.name = name;
-    r.display_name = name;
-    r.make = &make_callable;
-    r.round_cost = &callable_cost;
-    experiment::register_policy(std::move(r));
-  }
+  policy::PolicyInfo r;
+  r.name = name;
+  r.display_name = name;
+  r.make = &make_callable;
+  r.round_cost = &callable_cost;
+  // Whichever copy of the row goes last releases the callable, under the GIL.
+  r.context = std::shared_ptr<const void>(new py::object(std::move(fn)), [](const void* p) {
+    const py::gil_scoped_acquire gil;
+    delete static_cast<const py::object*>(p);
+  });
+  return r;
 }
 
 std::string run(const std::string& config_path, py::object policy, int rounds, std::uint64_t seed,
@@ -148,15 +139,25 @@ std::string run(const std::string& config_path, py::object policy, int rounds, s
   const bool is_name = py::isinstance<py::str>(policy);
   experiment::RunSpec spec;
   spec.algorithm = is_name ? policy.cast<std::string>() : std::string();
-  // Before the configuration is read, as `dtec run` checks its flags.
-  experiment::check_episode_arguments({spec.algorithm, "", rounds, seed}, kPythonArguments);
-  if (is_name) refuse_callable_row(spec.algorithm, kPythonArguments.algorithm);
+  // Before the configuration is read, as `dtec run` checks its flags: the
+  // rounds, then the name (a callable's name is refused saying why, before
+  // the built-in table calls it unknown).
+  experiment::check_episode_arguments(registry::builtin(), {"", "", rounds, seed},
+                                      kPythonArguments);
+  if (is_name) {
+    refuse_callable_name(spec.algorithm, kPythonArguments.algorithm);
+    experiment::check_episode_arguments(registry::builtin(), {spec.algorithm, "", rounds, seed},
+                                        kPythonArguments);
+  }
   const Config config = make_config(config_path, overrides);
+  // A callable's run has a table of its own: the built-in one and its row.
+  std::optional<registry::Registry> with_callable;
   if (!is_name) {
     if (name.empty())
       throw InputError(
           "name: a run of a Python callable needs name=\"...\" (its algorithm in run.json)");
-    register_callable(name, policy);
+    with_callable = registry::builtin().with(callable_row(name, policy));
+    callable_names().insert(name);
     spec.algorithm = name;
   }
   spec.profile = profile.empty() ? config.agent.default_profile : profile;
@@ -166,17 +167,15 @@ std::string run(const std::string& config_path, py::object policy, int rounds, s
   const std::string dir =
       out.empty() ? "out/" + spec.algorithm + "-seed" + std::to_string(seed) : out;
   if (is_name) {
+    // The built-in table is never changed: nothing to lock.
     py::gil_scoped_release release;
-    const std::shared_lock lock(registry_mutex());  // released before the GIL is taken back
-    experiment::start_run(config, spec, dir, force, false, {}, kPythonArguments);
+    experiment::start_run(registry::builtin(), config, spec, dir, force, false, {},
+                          kPythonArguments);
   } else {
-    // The callable needs the GIL at every slot: keep it. Afterwards the row
-    // keeps its name but not the callable (nor what it holds, a network).
-    struct Forget {
-      const std::string& name;
-      ~Forget() { callables().erase(name); }
-    } forget{name};
-    experiment::start_run(config, spec, dir, force, false, {}, kPythonArguments);
+    // The callable needs the GIL at every slot: keep it. The run's table,
+    // and with it the callable (and what it holds, a network), goes at the
+    // end of this call.
+    experiment::start_run(*with_callable, config, spec, dir, force, false, {}, kPythonArguments);
   }
   return dir;
 }
@@ -196,7 +195,7 @@ void bind_policies(py::module_& m) {
   m.def("_run", &run, py::arg("config"), py::arg("policy"), py::arg("rounds"), py::arg("seed"),
         py::arg("out"), py::arg("overrides"), py::arg("profile"), py::arg("force"), py::arg("name"),
         py::arg("checkpoint_every"));
-  m.def("policy_names", [] { return experiment::policy_names(); });
+  m.def("policy_names", [] { return registry::builtin().names(); });
 }
 
 }  // namespace dtec::python

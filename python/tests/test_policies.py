@@ -56,6 +56,32 @@ def test_callable_policy_exception_propagates(config, tmp_path):
         dtec.run(config, policy=broken, rounds=1, out=tmp_path / "b", name="broken-agent")
 
 
+def test_a_callable_is_released_after_its_run(config, tmp_path):
+    """The run's table holds the callable for that run only, also when it fails."""
+    import gc
+    import weakref
+
+    class Agent:
+        def __init__(self, fail):
+            self.fail = fail
+
+        def __call__(self, obs):
+            if self.fail:
+                raise KeyError("agent failure")
+            return np.zeros(16, np.float32)
+
+    for fail in (False, True):
+        agent = Agent(fail)
+        ref = weakref.ref(agent)
+        try:
+            dtec.run(config, policy=agent, rounds=1, out=tmp_path / str(fail), name="held-agent")
+        except KeyError:
+            assert fail
+        del agent
+        gc.collect()
+        assert ref() is None, "the package still holds the callable"
+
+
 def test_callable_policy_runs_with_overrides(config, tmp_path):
     seen = []
 

@@ -15,11 +15,11 @@
 
 #include "dtec/cli/cli.hpp"
 #include "dtec/config/config.hpp"
-#include "dtec/experiment/policy_registry.hpp"
 #include "dtec/experiment/table_iv.hpp"
 #include "dtec/experiment/update_timing.hpp"
 #include "dtec/nn/kernels.hpp"
 #include "dtec/policy/names.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/util/error.hpp"
 
 namespace dtec::cli {
@@ -129,12 +129,12 @@ void run_bench(const BenchArgs& a) {
   std::string line = fmt::format("one update (ms, median), K = {}:", experiment::kTableIvUsers);
   for (const experiment::TableIvRow& row : experiment::kTableIv) {
     if (row.users != experiment::kTableIvUsers) continue;
-    line += fmt::format("  {} {:.3f} ", experiment::policy_info(row.algorithm).display_name,
+    line += fmt::format("  {} {:.3f} ", registry::builtin().at(row.algorithm).display_name,
                         experiment::measured_ms(t, row));
   }
   std::printf("%s\n", line.substr(0, line.size() - 1).c_str());
   line = fmt::format("{} by users (ms, median):",
-                     experiment::policy_info(policy::kFperCddpg).display_name);
+                     registry::builtin().at(policy::kFperCddpg).display_name);
   for (int k : users) {
     line += fmt::format(" K={} {:.3f}  ", k,
                         experiment::measured_ms(t, experiment::table_iv_row(policy::kFperCddpg, k)));

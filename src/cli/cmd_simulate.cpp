@@ -19,6 +19,7 @@
 #include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/run.hpp"
 #include "dtec/experiment/summary.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/util/error.hpp"
 #include "dtec/util/progress_ticker.hpp"
 
@@ -95,6 +96,7 @@ void print_summary(const experiment::RunSpec& spec, const Config& config,
 }
 
 void run_command(const RunArgs& a, const char* algorithm_flag) {
+  const registry::Registry& table = registry::builtin();
   // A live line on a terminal; log lines from a ticker elsewhere (a Slurm log).
   const bool progress = ::isatty(STDERR_FILENO) != 0 && spdlog::should_log(spdlog::level::info);
   const double log_every_s = ::isatty(STDERR_FILENO) != 0 ? 0 : a.progress_every_s;
@@ -107,10 +109,11 @@ void run_command(const RunArgs& a, const char* algorithm_flag) {
                        "--profile, --checkpoint-every, --out or --force");
     }
     bool finished = false;
-    const experiment::RunSpec spec = experiment::read_run_spec(a.resume);
+    const experiment::RunSpec spec = experiment::read_run_spec(table, a.resume);
     spdlog::info("{}: resuming the run in {}", spec.algorithm, a.resume);
     LogProgress log(spec.algorithm, spec.rounds, log_every_s);
-    const auto result = experiment::resume_run(a.resume, progress, &finished, log.observer());
+    const auto result =
+        experiment::resume_run(table, a.resume, progress, &finished, log.observer());
     if (finished) {
       std::printf("%s: the run is already finished (summary.json)\n", a.resume.c_str());
       return;
@@ -123,7 +126,8 @@ void run_command(const RunArgs& a, const char* algorithm_flag) {
     throw InputError(fmt::format("{} is required (or --resume DIR)", algorithm_flag));
   }
   // Before any file is read (the episode builder checks these again).
-  experiment::check_episode_arguments({a.algorithm, "", a.rounds, 0}, experiment::kCliArguments);
+  experiment::check_episode_arguments(table, {a.algorithm, "", a.rounds, 0},
+                                      experiment::kCliArguments);
   const Config config = apply_overrides(load_config(a.config), a.sets);
   experiment::RunSpec spec;
   spec.algorithm = a.algorithm;
@@ -133,7 +137,7 @@ void run_command(const RunArgs& a, const char* algorithm_flag) {
   spec.checkpoint_every = a.checkpoint_every;
   const std::string dir =
       a.out.empty() ? fmt::format("out/{}-seed{}", a.algorithm, spec.seed) : a.out;
-  const policy::PolicyInfo& row = experiment::policy_info(a.algorithm);
+  const policy::PolicyInfo& row = table.at(a.algorithm);
   if (!row.deployable()) {
     spdlog::info("{}: not deployable (it reads what the DTEC cannot know): a reference bound",
                  a.algorithm);
@@ -145,7 +149,8 @@ void run_command(const RunArgs& a, const char* algorithm_flag) {
   spdlog::info("{}: {} rounds of {} slots, {} users, seed {}", a.algorithm, a.rounds,
                config.system.slots_per_round, config.system.users, spec.seed);
   LogProgress log(a.algorithm, a.rounds, log_every_s);
-  const auto result = experiment::start_run(config, spec, dir, a.force, progress, log.observer());
+  const auto result =
+      experiment::start_run(table, config, spec, dir, a.force, progress, log.observer());
   spdlog::info("{}: {} rounds done in {:.2f} s", a.algorithm, a.rounds, result.wall_s);
   print_summary(spec, config, result, dir);
 }
@@ -173,7 +178,7 @@ void add_common(CLI::App* cmd, const std::shared_ptr<RunArgs>& a) {
 }  // namespace
 
 void add_simulate_commands(CLI::App& app) {
-  const std::string names(experiment::policy_names());
+  const std::string names(registry::builtin().names());
   auto run_args = std::make_shared<RunArgs>();
   auto* run = app.add_subcommand("run", "Run the continual loop of Algorithm 1 with an algorithm");
   add_common(run, run_args);

@@ -4,18 +4,17 @@
 
 #include "dtec/experiment/attention_trace.hpp"
 #include "dtec/experiment/policies.hpp"
-#include "dtec/experiment/policy_registry.hpp"
 #include "dtec/util/error.hpp"
 
 namespace dtec::experiment {
 namespace {
 
-void check_algorithm(const std::string& algorithm, const ArgumentNames& names) {
-  // The registry's check_policy_name names the CLI's flag; the same words
-  // with the caller's.
-  if (find_policy(algorithm) == nullptr) {
+void check_algorithm(const registry::Registry& table, const std::string& algorithm,
+                     const ArgumentNames& names) {
+  // The table's `at` names the CLI's flag; the same words with the caller's.
+  if (table.find(algorithm) == nullptr) {
     throw InputError(fmt::format("{}: unknown algorithm '{}' (expected one of: {})",
-                                 names.algorithm, algorithm, policy_names()));
+                                 names.algorithm, algorithm, table.names()));
   }
 }
 
@@ -33,7 +32,8 @@ std::string ArgumentNames::given(std::string_view name, std::string_view value) 
   return fmt::format("{}{}{}", name, assign, value);
 }
 
-void check_episode_arguments(const EpisodeSpec& spec, const ArgumentNames& names) {
+void check_episode_arguments(const registry::Registry& table, const EpisodeSpec& spec,
+                             const ArgumentNames& names) {
   if (spec.rounds == 0) {
     throw InputError(fmt::format("{} is required: a positive number of rounds", names.rounds));
   }
@@ -41,16 +41,17 @@ void check_episode_arguments(const EpisodeSpec& spec, const ArgumentNames& names
     throw InputError(fmt::format("{}: expected a positive number of rounds",
                                  names.given(names.rounds, std::to_string(spec.rounds))));
   }
-  if (!spec.algorithm.empty()) check_algorithm(spec.algorithm, names);
+  if (!spec.algorithm.empty()) check_algorithm(table, spec.algorithm, names);
 }
 
-long long check_episode(const Config& config, const EpisodeSpec& spec, const ArgumentNames& names) {
-  check_episode_arguments(spec, names);
+long long check_episode(const registry::Registry& table, const Config& config,
+                        const EpisodeSpec& spec, const ArgumentNames& names) {
+  check_episode_arguments(table, spec, names);
   const int spr = config.system.slots_per_round;
   long long slots = static_cast<long long>(spec.rounds) * spr;
   if (!spec.algorithm.empty()) {
     check_profile(config, spec.profile, names);
-    slots = static_cast<long long>(rounds_of_data(spec.algorithm, config, spec.profile,
+    slots = static_cast<long long>(rounds_of_data(table, spec.algorithm, config, spec.profile,
                                                   spec.rounds)) *
             spr;
   }
@@ -63,30 +64,35 @@ long long check_episode(const Config& config, const EpisodeSpec& spec, const Arg
   return slots;
 }
 
-policy::PolicyOptions episode_policy_options(const Config& config, const EpisodeSpec& spec) {
+policy::PolicyOptions episode_policy_options(const registry::Registry& table, const Config& config,
+                                             const EpisodeSpec& spec) {
   const int users = config.system.users;
   return {spec.profile, spec.seed, env::DtecEnv::state_dim_for(users),
           env::DtecEnv::action_dim_for(users),
-          transitions_stored(spec.algorithm, config, spec.profile, spec.rounds)};
+          transitions_stored(table, spec.algorithm, config, spec.profile, spec.rounds)};
 }
 
-Episode build_episode(const Config& config, const EpisodeSpec& spec, const ArgumentNames& names) {
-  const long long slots = check_episode(config, spec, names);
+Episode build_episode(const registry::Registry& table, const Config& config,
+                      const EpisodeSpec& spec, const ArgumentNames& names) {
+  const long long slots = check_episode(table, config, spec, names);
   Episode e;
   e.trace = make_attention_trace(config, static_cast<int>(slots), spec.seed);
   e.env = std::make_unique<env::DtecEnv>(config, e.trace);
   if (!spec.algorithm.empty()) {
-    e.policy = make_policy(spec.algorithm, config, episode_policy_options(config, spec), *e.env);
+    e.policy = make_policy(table, spec.algorithm, config,
+                           episode_policy_options(table, config, spec), *e.env);
   }
   return e;
 }
 
-std::unique_ptr<policy::Policy> build_episode_policy(const Config& config, const EpisodeSpec& spec,
+std::unique_ptr<policy::Policy> build_episode_policy(const registry::Registry& table,
+                                                     const Config& config, const EpisodeSpec& spec,
                                                      const ArgumentNames& names,
                                                      const env::DtecEnv& env) {
-  check_algorithm(spec.algorithm, names);
+  check_algorithm(table, spec.algorithm, names);
   check_profile(config, spec.profile, names);
-  return make_policy(spec.algorithm, config, episode_policy_options(config, spec), env);
+  return make_policy(table, spec.algorithm, config, episode_policy_options(table, config, spec),
+                     env);
 }
 
 }  // namespace dtec::experiment

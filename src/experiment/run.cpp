@@ -45,12 +45,12 @@ void write_run_spec(const fs::path& dir, const RunSpec& spec) {
 /// run whose estimated memory exceeds what the machine or its cgroup has
 /// available, naming the keys that drive it. Without the check such a run
 /// dies of std::bad_alloc, or is killed by the kernel mid-run.
-void check_memory(const Config& config, const RunSpec& spec, long long slots,
-                  const PolicyOptions& po, const ArgumentNames& names) {
+void check_memory(const registry::Registry& table, const Config& config, const RunSpec& spec,
+                  long long slots, const PolicyOptions& po, const ArgumentNames& names) {
   const auto available = available_memory();
   if (!available) return;  // no figure to check against (not Linux)
   const double trace = static_cast<double>(slots) * config.system.users * sizeof(gaze::TileCounts);
-  const double policy = static_cast<double>(policy_bytes(spec.algorithm, config, po));
+  const double policy = static_cast<double>(policy_bytes(table, spec.algorithm, config, po));
   // Per round: its metrics row, and twice its metrics.csv line as text.
   const double metrics = static_cast<double>(spec.rounds) * (sizeof(RoundMetrics) + 2 * 200);
   const double fixed = 64e6;  // program, libraries, per-user scratch
@@ -96,8 +96,8 @@ EpisodeSpec episode_of(const RunSpec& spec) {
 
 /// The run's episode, with the memory pre-flight between the builder's
 /// checks and its allocations.
-Prepared prepare(const Config& config, const RunSpec& spec, const fs::path& dir, bool progress,
-                 const ArgumentNames& names) {
+Prepared prepare(const registry::Registry& table, const Config& config, const RunSpec& spec,
+                 const fs::path& dir, bool progress, const ArgumentNames& names) {
   Prepared p;
   p.options.algorithm = spec.algorithm;
   p.options.profile = spec.profile;
@@ -106,9 +106,9 @@ Prepared prepare(const Config& config, const RunSpec& spec, const fs::path& dir,
   p.options.out_dir = dir;
   p.options.progress = progress;
   const EpisodeSpec episode = episode_of(spec);
-  const long long slots = check_episode(config, episode, names);
-  check_memory(config, spec, slots, episode_policy_options(config, episode), names);
-  Episode e = build_episode(config, episode, names);
+  const long long slots = check_episode(table, config, episode, names);
+  check_memory(table, config, spec, slots, episode_policy_options(table, config, episode), names);
+  Episode e = build_episode(table, config, episode, names);
   p.trace = std::move(e.trace);
   p.env = std::move(e.env);
   p.policy = std::move(e.policy);
@@ -258,7 +258,7 @@ void restore_checkpoint(std::string_view payload, std::string_view name, const R
   }
 }
 
-RunSpec read_run_spec(const fs::path& dir) {
+RunSpec read_run_spec(const registry::Registry& table, const fs::path& dir) {
   const fs::path file = dir / kRunFile;
   const nlohmann::json j = parse_json_strict(read_file(file), file.string());
   SpecReader in(j, file.string());
@@ -270,11 +270,9 @@ RunSpec read_run_spec(const fs::path& dir) {
   }
   RunSpec spec;
   spec.algorithm = in.text("algorithm", {}, "an algorithm name");
-  try {
-    check_policy_name(spec.algorithm);
-  } catch (const InputError&) {
+  if (table.find(spec.algorithm) == nullptr) {
     in.fail("algorithm", fmt::format("unknown algorithm '{}' (expected one of: {})",
-                                     spec.algorithm, policy_names()));
+                                     spec.algorithm, table.names()));
   }
   spec.profile = in.text("profile", {"paper", "tuned"}, "\"paper\" or \"tuned\"");
   spec.rounds = static_cast<int>(in.integer("rounds", 1, kMaxRounds));
@@ -292,11 +290,12 @@ RunSpec read_run_spec(const fs::path& dir) {
   return spec;
 }
 
-RunResult start_run(const Config& config, const RunSpec& spec, const fs::path& dir, bool force,
-                    bool progress, const RoundObserver& on_round, const ArgumentNames& names) {
-  check_episode(config, episode_of(spec), names);
+RunResult start_run(const registry::Registry& table, const Config& config, const RunSpec& spec,
+                    const fs::path& dir, bool force, bool progress, const RoundObserver& on_round,
+                    const ArgumentNames& names) {
+  check_episode(table, config, episode_of(spec), names);
   check_output_dir(dir, force);
-  Prepared p = prepare(config, spec, dir, progress, names);
+  Prepared p = prepare(table, config, spec, dir, progress, names);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create output directory (" + ec.message() + ")");
@@ -314,9 +313,9 @@ RunResult start_run(const Config& config, const RunSpec& spec, const fs::path& d
   return execute(config, spec, dir, p, RunResult{}, 0, on_round);
 }
 
-RunResult resume_run(const fs::path& dir, bool progress, bool* finished,
-                     const RoundObserver& on_round) {
-  const RunSpec spec = read_run_spec(dir);
+RunResult resume_run(const registry::Registry& table, const fs::path& dir, bool progress,
+                     bool* finished, const RoundObserver& on_round) {
+  const RunSpec spec = read_run_spec(table, dir);
   const Config config = load_config((dir / "config.toml").string());
   if (fs::exists(dir / "summary.json")) {
     if (finished) *finished = true;
@@ -329,7 +328,7 @@ RunResult resume_run(const fs::path& dir, bool progress, bool* finished,
     if (finished) *finished = true;
     return {};
   }
-  Prepared p = prepare(config, spec, dir, progress, kCliArguments);
+  Prepared p = prepare(table, config, spec, dir, progress, kCliArguments);
   RunResult result;
   const fs::path checkpoint = dir / kCheckpointFile;
   int checkpointed = 0;

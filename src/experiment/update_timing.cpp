@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "dtec/experiment/policy_registry.hpp"
 #include "dtec/experiment/table_iv.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/util/error.hpp"
 #include "dtec/util/rng.hpp"
 
@@ -111,7 +111,8 @@ nlohmann::json table_iv_timings(const Config& config, const UpdateTimingOptions&
   };
   std::vector<Entry> entries;
   for (const TableIvRow& row : kTableIv) {
-    const ReplayKind kind = policy_info(row.algorithm).replay.value();
+    // Table IV is the built-in learners' (its rows name them).
+    const ReplayKind kind = registry::builtin().at(row.algorithm).replay.value();
     entries.push_back({kind, row.users,
                        make_update_ready_agent(agent, kind, row.users, options.seed), {}});
     entries.back().ms.reserve(static_cast<std::size_t>(options.repetitions));

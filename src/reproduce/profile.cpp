@@ -7,7 +7,7 @@
 #include <set>
 #include <toml++/toml.h>
 
-#include "dtec/experiment/policies.hpp"
+#include "dtec/experiment/policy_registry.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
 

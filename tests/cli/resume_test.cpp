@@ -21,6 +21,7 @@
 #include "dtec/config/config.hpp"
 #include "dtec/experiment/checkpoint.hpp"
 #include "dtec/experiment/run.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/util/dir_lock.hpp"
 #include "dtec/util/rng.hpp"
 
@@ -153,7 +154,7 @@ void expect_only_valid_files(const fs::path& dir, const fs::path& whole) {
       EXPECT_NO_THROW(load_config(entry.path().string()));
       EXPECT_EQ(test::slurp(entry.path()), test::slurp(whole / name));
     } else if (name == "run.json") {
-      EXPECT_NO_THROW(experiment::read_run_spec(dir));
+      EXPECT_NO_THROW(experiment::read_run_spec(registry::builtin(), dir));
     } else if (name == "checkpoint.bin") {
       EXPECT_NO_THROW(experiment::read_checkpoint(entry.path()));
     } else if (name == "metrics.csv") {

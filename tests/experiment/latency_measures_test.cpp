@@ -141,7 +141,7 @@ TEST(RoundAccumulator, SimulationRoundsAllocateNothingAfterTheFirst) {
   const Config c = small_config();
   env::DtecEnv env(c, make_attention_trace(c, 5 * c.system.slots_per_round, 2));
   env.reset(2);
-  auto policy = make_policy("avg2k", c, {}, env);
+  auto policy = make_policy(registry::builtin(), "avg2k", c, {}, env);
   RunOptions o;
   o.algorithm = "avg2k";
   o.rounds = 5;

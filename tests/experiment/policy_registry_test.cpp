@@ -1,8 +1,6 @@
-// The policy registry: the built-in rows, what a row decides (factory,
-// replay, training, memory, data), the run loop's round hook, and a policy
-// added by one row (docs/extending.md's example) run as `dtec run` runs it.
-#include "dtec/experiment/policy_registry.hpp"
-
+// What a run asks of a table's rows (factory, memory, transitions, data),
+// the run loop's round hook, and a policy added by one row with `with`
+// (docs/extending.md's example) run as `dtec run` runs it, with that table.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,6 +18,7 @@
 #include "dtec/experiment/run.hpp"
 #include "dtec/experiment/simulation.hpp"
 #include "dtec/policy/names.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
 
@@ -46,16 +45,15 @@ public:
   }
 };
 
-// ... and one row.
-const PolicyInfo& uniform_lowest() {
-  static const PolicyInfo& row = register_policy({
+// ... and one row, in a table of the test's own.
+PolicyInfo uniform_lowest_row() {
+  return {
       .name = "uniform-lowest",
       .display_name = "Uniform, lowest resolutions",
       .style = {"#F0E442", 4, 5},
       .make = policy::from_config<UniformLowest>,
       .round_cost = [](double) { return 0.005; },
-  });
-  return row;
+  };
 }
 
 policy::PolicyOptions options_for(const Config& c) {
@@ -71,82 +69,51 @@ env::DtecEnv& default_env() {
 }
 
 TEST(PolicyRegistry, EveryBuiltInRowBuildsThePolicyOfItsName) {
+  const registry::Registry& table = registry::builtin();
   const Config c = default_config();
-  ASSERT_GE(policies().size(), 7u);
-  for (const PolicyInfo& row : policies()) {
-    const auto p = make_policy(row.name, c, options_for(c), default_env());
+  ASSERT_GE(table.rows().size(), 7u);
+  for (const PolicyInfo& row : table.rows()) {
+    const auto p = make_policy(table, row.name, c, options_for(c), default_env());
     EXPECT_EQ(p->name(), row.name);
-    EXPECT_FALSE(row.display_name.empty()) << row.name;
-    EXPECT_EQ(row.training != Training::kNone, row.replay.has_value()) << row.name;
-    EXPECT_EQ(policy_bytes(row.name, c, options_for(c)) > 0, row.training != Training::kNone)
+    EXPECT_EQ(policy_bytes(table, row.name, c, options_for(c)) > 0,
+              row.training != Training::kNone)
         << row.name;
   }
-  EXPECT_EQ(make_policy("avg2k", c, {}, default_env())->name(), "avg2k");
-  EXPECT_EQ(make_policy("avg", c, {}, default_env())->name(), "avg");
-  EXPECT_EQ(policy_info("avg").training, Training::kNone);  // a baseline, not a learner
-  EXPECT_NE(policy_info("fper-cddpg").training, Training::kNone);
-}
-
-TEST(PolicyRegistry, TheRowsSayWhatEachAlgorithmIs) {
-  using replay::ReplayKind;
-  EXPECT_EQ(policy_info(policy::kFperCddpg).replay, ReplayKind::kFreshness);
-  EXPECT_EQ(policy_info(policy::kPerCddpg).replay, ReplayKind::kPrioritized);
-  EXPECT_EQ(policy_info(policy::kCddpg).replay, ReplayKind::kUniform);
-  EXPECT_EQ(policy_info(policy::kOfflineDdpg).replay, ReplayKind::kUniform);
-  EXPECT_EQ(policy_info(policy::kOfflineDdpg).training, Training::kOffline);
-  EXPECT_EQ(policy_info(policy::kCddpg).training, Training::kContinual);
-  EXPECT_FALSE(policy_info(policy::kAvg2k).replay.has_value());
-  // Only the oracle reads what the DTEC cannot know; it is ours, not the paper's.
-  for (const char* name : {policy::kFperCddpg, policy::kPerCddpg, policy::kCddpg,
-                           policy::kOfflineDdpg, policy::kAvg, policy::kAvg2k}) {
-    EXPECT_TRUE(policy_info(name).deployable()) << name;
-    EXPECT_TRUE(policy_info(name).in_paper) << name;
-  }
-  EXPECT_FALSE(policy_info(policy::kOracle).deployable());
-  EXPECT_FALSE(policy_info(policy::kCausal).deployable());
-  EXPECT_TRUE(policy_info(policy::kDtOpt).deployable());
-  EXPECT_FALSE(policy_info(policy::kOracle).in_paper);
+  EXPECT_EQ(make_policy(table, "avg2k", c, {}, default_env())->name(), "avg2k");
+  EXPECT_EQ(make_policy(table, "avg", c, {}, default_env())->name(), "avg");
 }
 
 TEST(PolicyRegistry, WhatARunNeedsFollowsTheRow) {
+  const registry::Registry& table = registry::builtin();
   Config c = default_config();
   c.agent.paper.learner.offline_rounds = 30;
   const int slots = c.system.slots_per_round;
-  EXPECT_EQ(transitions_stored("fper-cddpg", c, "paper", 10), 10LL * slots);
-  EXPECT_EQ(transitions_stored("ddpg", c, "paper", 10), 30LL * slots);
-  EXPECT_EQ(transitions_stored("oracle", c, "paper", 10), 0);
-  EXPECT_EQ(rounds_of_data("ddpg", c, "paper", 10), 30);
-  EXPECT_EQ(rounds_of_data("ddpg", c, "paper", 40), 40);
-  EXPECT_EQ(rounds_of_data("cddpg", c, "paper", 10), 10);
+  EXPECT_EQ(transitions_stored(table, "fper-cddpg", c, "paper", 10), 10LL * slots);
+  EXPECT_EQ(transitions_stored(table, "ddpg", c, "paper", 10), 30LL * slots);
+  EXPECT_EQ(transitions_stored(table, "oracle", c, "paper", 10), 0);
+  EXPECT_EQ(rounds_of_data(table, "ddpg", c, "paper", 10), 30);
+  EXPECT_EQ(rounds_of_data(table, "ddpg", c, "paper", 40), 40);
+  EXPECT_EQ(rounds_of_data(table, "cddpg", c, "paper", 10), 10);
 }
 
 TEST(PolicyRegistry, UnknownNamesAreInputErrorsNamingTheAccepted) {
-  EXPECT_EQ(policy_names().rfind("fper-cddpg, per-cddpg, cddpg, ddpg, avg, avg2k, oracle", 0), 0u);
-  EXPECT_EQ(find_policy("nope"), nullptr);
+  const registry::Registry& table = registry::builtin();
+  const Config c = default_config();
   try {
-    check_policy_name("nope");
+    make_policy(table, "nope", c, {}, default_env());
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("'nope' (expected one of: fper-cddpg,"),
               std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(make_policy("nope", default_config(), {}, default_env()), InputError);
-}
-
-TEST(PolicyRegistry, RejectsRowsThatWouldBreakIt) {
-  PolicyInfo row{.name = "avg", .display_name = "x", .make = policy::from_config<UniformLowest>,
-                 .round_cost = [](double) { return 1.0; }};
-  EXPECT_THROW(register_policy(row), std::logic_error);  // taken
-  row.name = "Bad Name";
-  EXPECT_THROW(register_policy(row), std::logic_error);
-  row.name = "no-factory";
-  row.make = nullptr;
-  EXPECT_THROW(register_policy(row), std::logic_error);
-  row.make = policy::from_config<UniformLowest>;
-  row.training = Training::kContinual;  // a learner without a replay
-  EXPECT_THROW(register_policy(row), std::logic_error);
-  EXPECT_EQ(find_policy("no-factory"), nullptr);
+  EXPECT_THROW(policy_bytes(table, "nope", c, {}), InputError);
+  EXPECT_THROW(transitions_stored(table, "nope", c, "paper", 1), InputError);
+  EXPECT_THROW(rounds_of_data(table, "nope", c, "paper", 1), InputError);
+  // A row of another table is not one of this.
+  const registry::Registry more = table.with(uniform_lowest_row());
+  EXPECT_EQ(make_policy(more, "uniform-lowest", c, {}, default_env())->name(), "uniform-lowest");
+  EXPECT_THROW(make_policy(table, "uniform-lowest", c, {}, default_env()), InputError);
 }
 
 /// A policy that reports learner statistics, or diverges, at a round's end.
@@ -192,10 +159,11 @@ TEST(RunLoop, TheRoundHookFillsTheLearnerColumnsAndStopsADivergedRun) {
   }
 }
 
-TEST(PolicyRegistry, ARegisteredPolicyRunsAsDtecRunRunsIt) {
-  const PolicyInfo& row = uniform_lowest();
-  EXPECT_EQ(&policy_info("uniform-lowest"), &row);
-  EXPECT_NE(policy_names().find(", uniform-lowest"), std::string::npos);
+TEST(PolicyRegistry, ARowAddedWithWithRunsAsDtecRunRunsIt) {
+  const registry::Registry table = registry::builtin().with(uniform_lowest_row());
+  EXPECT_EQ(table.at("uniform-lowest").display_name, "Uniform, lowest resolutions");
+  EXPECT_EQ(table.names(), registry::builtin().names() + ", uniform-lowest");
+  EXPECT_EQ(registry::builtin().find("uniform-lowest"), nullptr);  // unchanged
   const Config c = default_config();
   const test::TempDir dir("dtec-registry");
   RunSpec spec;
@@ -203,9 +171,9 @@ TEST(PolicyRegistry, ARegisteredPolicyRunsAsDtecRunRunsIt) {
   spec.profile = "paper";
   spec.rounds = 3;
   spec.seed = 2;
-  const RunResult toy = start_run(c, spec, dir / "toy", false, false);
+  const RunResult toy = start_run(table, c, spec, dir / "toy", false, false);
   spec.algorithm = "avg";
-  const RunResult avg = start_run(c, spec, dir / "avg", false, false);
+  const RunResult avg = start_run(table, c, spec, dir / "avg", false, false);
 
   const std::vector<RoundMetrics> rows =
       parse_metrics_csv(read_file(dir / "toy" / "metrics.csv"), "metrics.csv");
@@ -214,7 +182,7 @@ TEST(PolicyRegistry, ARegisteredPolicyRunsAsDtecRunRunsIt) {
   const nlohmann::json summary = nlohmann::json::parse(read_file(dir / "toy" / "summary.json"));
   EXPECT_EQ(summary["algorithm"], "uniform-lowest");
   EXPECT_EQ(summary["all_rounds"]["rounds"], 3);
-  EXPECT_EQ(read_run_spec(dir / "toy").algorithm, "uniform-lowest");
+  EXPECT_EQ(read_run_spec(table, dir / "toy").algorithm, "uniform-lowest");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     EXPECT_TRUE(std::isfinite(rows[i].reward));
     EXPECT_EQ(rows[i].updates, 0u);  // it does not train
@@ -225,6 +193,41 @@ TEST(PolicyRegistry, ARegisteredPolicyRunsAsDtecRunRunsIt) {
     EXPECT_GE(rows[i].delivery_rate, avg.rounds[i].delivery_rate);
   }
   EXPECT_NE(metrics_csv(toy.rounds), metrics_csv(avg.rounds));
+}
+
+TEST(PolicyRegistry, ARunResumesThroughTheTableItWasStartedWith) {
+  const registry::Registry table = registry::builtin().with(uniform_lowest_row());
+  const Config c = default_config();
+  const test::TempDir dir("dtec-registry-resume");
+  RunSpec spec;
+  spec.algorithm = "uniform-lowest";
+  spec.profile = "paper";
+  spec.rounds = 3;
+  spec.seed = 2;
+  spec.checkpoint_every = 1;
+  const RunResult whole = start_run(table, c, spec, dir / "whole", false, false);
+  // Stopped after round 2, as a reproduction's cancellation stops a run.
+  struct Stop {};
+  EXPECT_THROW(start_run(table, c, spec, dir / "cut", false, false,
+                         [](int round) {
+                           if (round == 1) throw Stop{};
+                         }),
+               Stop);
+  // The built-in table does not know the run's algorithm: run.json names the key.
+  try {
+    resume_run(registry::builtin(), dir / "cut", false, nullptr);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run.json: /algorithm: unknown algorithm "
+                                         "'uniform-lowest' (expected one of: fper-cddpg,"),
+              std::string::npos)
+        << e.what();
+  }
+  bool finished = true;
+  const RunResult resumed = resume_run(table, dir / "cut", false, &finished);
+  EXPECT_FALSE(finished);
+  EXPECT_EQ(metrics_csv(resumed.rounds), metrics_csv(whole.rounds));
+  EXPECT_EQ(read_file(dir / "cut" / "metrics.csv"), read_file(dir / "whole" / "metrics.csv"));
 }
 
 }  // namespace

@@ -30,7 +30,7 @@ fs::path temp_dir(const std::string& name) {
 RunResult run_policy(const Config& c, const std::string& name, int rounds, std::uint64_t seed) {
   auto trace = make_attention_trace(c, rounds * c.system.slots_per_round, seed);
   env::DtecEnv env(c, trace);
-  auto policy = make_policy(name, c, {}, env);
+  auto policy = make_policy(registry::builtin(), name, c, {}, env);
   RunOptions o;
   o.algorithm = name;
   o.rounds = rounds;

@@ -18,7 +18,7 @@ inline std::unique_ptr<policy::Policy> make_tuned_fper(const Config& c, const en
   po.seed = seed;
   po.state_dim = env.state_dim();
   po.action_dim = env.action_dim();
-  return experiment::make_policy("fper-cddpg", c, po, env);
+  return experiment::make_policy(registry::builtin(), "fper-cddpg", c, po, env);
 }
 
 /// The RunOptions of that learner for `rounds` rounds.

@@ -13,6 +13,7 @@
 #include "dtec/experiment/episode.hpp"
 #include "dtec/experiment/simulation.hpp"
 #include "dtec/policy/policy.hpp"
+#include "dtec/registry/registry.hpp"
 
 namespace dtec::experiment {
 
@@ -37,20 +38,24 @@ using RoundObserver = std::function<void(int round)>;
 /// A run whose training diverges throws RunFailure naming the round and
 /// leaves the last checkpoint as it was. Bad arguments are InputErrors
 /// naming them as `names` spells them (the CLI's flags, or Python's).
-RunResult start_run(const Config& config, const RunSpec& spec, const std::filesystem::path& dir,
-                    bool force, bool progress, const RoundObserver& on_round = {},
+/// spec.algorithm is a row of `table`.
+RunResult start_run(const registry::Registry& table, const Config& config, const RunSpec& spec,
+                    const std::filesystem::path& dir, bool force, bool progress,
+                    const RoundObserver& on_round = {},
                     const ArgumentNames& names = kCliArguments);
 
 /// Continues the run stored in `dir` from its last checkpoint, or from its
 /// beginning if it has none yet; the result equals an uninterrupted run's.
 /// Sets *finished (and does nothing) when the run had already finished.
-RunResult resume_run(const std::filesystem::path& dir, bool progress, bool* finished,
-                     const RoundObserver& on_round = {});
+/// The policy is built again from its row in `table`.
+RunResult resume_run(const registry::Registry& table, const std::filesystem::path& dir,
+                     bool progress, bool* finished, const RoundObserver& on_round = {});
 
 /// Reads run.json of a run directory strictly: InputError naming the file
 /// and key if missing, malformed, of another dtec version or holding an
-/// unknown key or a value out of range.
-RunSpec read_run_spec(const std::filesystem::path& dir);
+/// unknown key, an algorithm that is not a name of `table` or a value out
+/// of range.
+RunSpec read_run_spec(const registry::Registry& table, const std::filesystem::path& dir);
 
 /// A checkpoint's payload: the run's identity, its metric rows so far, the
 /// environment's and the policy's full state.

@@ -1,7 +1,7 @@
 #pragma once
 /// One row of the policy registry: everything the rest of the program knows
 /// about an algorithm, so that a new one is a class plus a row
-/// (experiment::policies(), docs/extending.md).
+/// (registry::Registry, docs/extending.md).
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -74,6 +74,11 @@ struct PolicyInfo {
   RoundCost round_cost = nullptr;
   /// Memory beyond per-user scratch; nullptr: negligible.
   PolicyBytes bytes = nullptr;
+  /// What the factory of a row made at run time needs besides the
+  /// configuration and the options (a Python callable): the row carries it,
+  /// since the factories are plain functions. Null for the built-in rows;
+  /// shared by the copies a table made from this one holds.
+  std::shared_ptr<const void> context = nullptr;
 
   /// Whether the policy is built without the world's truth.
   bool deployable() const { return make_with_truth == nullptr; }
