@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dtec/cli/cli.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/reproduce/reproduce.hpp"
 #include "dtec/util/error.hpp"
 
@@ -73,7 +74,7 @@ void add_reproduce_commands(CLI::App& app) {
     o.force = ra->force;
     o.terminal = ::isatty(STDERR_FILENO) != 0 && spdlog::should_log(spdlog::level::info);
     o.progress_every_s = ::isatty(STDERR_FILENO) != 0 ? 0 : ra->progress_every_s;
-    const auto report = reproduce::reproduce(o);
+    const auto report = reproduce::reproduce(registry::builtin(), o);
     if (report.empty()) {
       std::printf("shard %d/%d done in %s; combine the shards with `dtec merge --out DIR "
                   "SHARD_DIR...`\n",
@@ -92,7 +93,7 @@ void add_reproduce_commands(CLI::App& app) {
                   "reuse an output directory that holds another reproduction");
   merge->callback([ma] {
     std::vector<std::filesystem::path> dirs(ma->shards.begin(), ma->shards.end());
-    const auto report = reproduce::merge(ma->out, dirs, ma->force);
+    const auto report = reproduce::merge(registry::builtin(), ma->out, dirs, ma->force);
     std::printf("report: %s\n", report.c_str());
   });
 }

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <string_view>
 
-#include "dtec/experiment/policy_registry.hpp"
 #include "dtec/policy/names.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
@@ -209,7 +208,7 @@ Aggregates aggregate(const Plan& plan, const RunData& data) {
       GapRow g{p.curve_algorithms[i], a.fig5[i].reward, paired_gap(o, i), 0};
       g.gap_percent = 100.0 * g.gap.mean / a.fig5[static_cast<std::size_t>(o)].reward.mean;
       if (c >= 0) g.causal_gap = paired_gap(c, i);
-      g.deployable = experiment::policy_info(g.algorithm).deployable();
+      g.deployable = plan.policies.at(g.algorithm).deployable();
       a.gaps.push_back(g);
     }
   }

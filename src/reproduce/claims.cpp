@@ -34,14 +34,15 @@ std::vector<const TableIvRow*> rows_by_users(const char* algorithm) {
 /// The paper's two statements on Table IV: the algorithms at K = 4 against
 /// the first (uniform replay), and FPER-CDDPG over the users. Medians of
 /// many timed updates on one machine, one measurement per row: no interval.
-void table_iv_claims(std::vector<Claim>& out, const nlohmann::json& timing) {
+void table_iv_claims(std::vector<Claim>& out, const registry::Registry& table,
+                     const nlohmann::json& timing) {
   std::vector<const TableIvRow*> at_k;
   for (const TableIvRow& r : kTableIv) {
     if (r.users == experiment::kTableIvUsers) at_k.push_back(&r);
   }
   std::string paper, ours;
   for (std::size_t i = 0; i < at_k.size(); ++i) {
-    const std::string name = display_name(at_k[i]->algorithm);
+    const std::string name = display_name(table, at_k[i]->algorithm);
     const double p = at_k[i]->paper_ms, o = experiment::measured_ms(timing, *at_k[i]);
     const double p0 = at_k[0]->paper_ms, o0 = experiment::measured_ms(timing, *at_k[0]);
     paper += fmt::format("{}{} {:.2f} ms{}", i ? ", " : "", name, p,
@@ -76,7 +77,7 @@ void table_iv_claims(std::vector<Claim>& out, const nlohmann::json& timing) {
   out.push_back({"Table IV",
                  fmt::format("{}'s update time grows only slightly with the users: {} ms at K = "
                              "{} ({:+.0f}% from {} to {}).",
-                             display_name(kFperCddpg), paper_ms, users,
+                             display_name(table, kFperCddpg), paper_ms, users,
                              100.0 * (hi.paper_ms - lo.paper_ms) / lo.paper_ms, lo.users,
                              hi.users),
                  ours_ms + " ms",
@@ -123,7 +124,7 @@ void headline_claims(std::vector<Claim>& out, const CurveView& v) {
       if (!v.has(alg)) continue;
       const MeanCi d = paired_difference(v.of(alg).reward, v.of(kOfflineDdpg).reward);
       parts.push_back(exceeds(d));
-      by += fmt::format("{}{} − offline DDPG = {}", by.empty() ? "" : ", ", display_name(alg),
+      by += fmt::format("{}{} − offline DDPG = {}", by.empty() ? "" : ", ", v.name(alg),
                         signed_pm(d, 2));
     }
     if (!parts.empty()) {
@@ -218,7 +219,7 @@ void fig5_claims(std::vector<Claim>& out, const CurveView& v, double hfqoe_th) {
         const double reach = std::max(std::abs(d.lo()), std::abs(d.hi()));
         if (reach > widest_gap || std::isnan(reach)) {
           widest_gap = reach;
-          widest = fmt::format("{} − {} = {}", display_name(others[i]), display_name(others[j]),
+          widest = fmt::format("{} − {} = {}", v.name(others[i]), v.name(others[j]),
                                signed_pm(d, 4));
         }
       }
@@ -247,7 +248,7 @@ void fig5_claims(std::vector<Claim>& out, const CurveView& v, double hfqoe_th) {
     for (const std::string& alg : paper) {
       parts.push_back(at_least(v.of(alg).hfqoe, hfqoe_th));
       if (parts.back() != Verdict::kAgrees) {
-        below += fmt::format("{}{} {} ({})", below.empty() ? "" : ", ", display_name(alg),
+        below += fmt::format("{}{} {} ({})", below.empty() ? "" : ", ", v.name(alg),
                              pm(v.of(alg).hfqoe, 4), verdict_word(parts.back()));
       }
     }
@@ -265,12 +266,12 @@ void fig5_claims(std::vector<Claim>& out, const CurveView& v, double hfqoe_th) {
 std::vector<Claim> check_claims(const Aggregates& a, const Plan& plan) {
   std::vector<Claim> out;
   const SystemConfig& sys = plan.profile.config.system;
-  const CurveView v(a);
+  const CurveView v(a, plan.policies);
   headline_claims(out, v);
   fig4_claims(out, v);
   fig5_claims(out, v, sys.hfqoe_th);
   sweep_claims(out, a, sys.hfqoe_th);
-  if (a.timing) table_iv_claims(out, *a.timing);
+  if (a.timing) table_iv_claims(out, plan.policies, *a.timing);
   return out;
 }
 

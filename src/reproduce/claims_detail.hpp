@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "dtec/experiment/policy_registry.hpp"
 #include "dtec/policy/names.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/reproduce/claims.hpp"
 #include "dtec/reproduce/plots.hpp"
 #include "number_text.hpp"
@@ -46,10 +46,6 @@ inline constexpr double kMuRewardTolerance = 0.01;     ///< "not significant" be
 inline constexpr double kQoeLevelTolerance = 0.05;     ///< "keeps its QoE level": ±5% of the QoE
 
 
-/// The algorithms the paper compares (the oracle, the causal bound and
-/// dt-opt are ours, and no statement of the paper is about them).
-inline bool in_paper(const std::string& algorithm) { return experiment::policy_info(algorithm).in_paper; }
-
 inline MeanCi negated(MeanCi m) {
   m.mean = -m.mean;
   for (double& x : m.samples) x = -x;
@@ -62,28 +58,34 @@ inline std::string signed_pm(const MeanCi& d, int digits) {
   return fmt::format("{:+.{}f} ± {:.{}f}", d.mean, digits, d.ci95, digits);
 }
 
-/// Statements about the per-run means of Figs. 4 and 5 (the curves' last rounds).
+/// Statements about the per-run means of Figs. 4 and 5 (the curves' last
+/// rounds), their algorithms known by their rows in `table`.
 class CurveView {
 public:
-  explicit CurveView(const Aggregates& a) : a_(a) {}
+  CurveView(const Aggregates& a, const registry::Registry& table) : a_(a), table_(table) {}
   bool has(const std::string& alg) const { return a_.curve_index(alg) >= 0; }
   const Tail& of(const std::string& alg) const {
     return a_.fig5[static_cast<std::size_t>(a_.curve_index(alg))];
   }
-  /// The paper's algorithms that ran, `except` left out.
+  /// The paper's algorithms that ran, `except` left out (the oracle, the
+  /// causal bound and dt-opt are ours, and no statement of the paper is
+  /// about them).
   std::vector<std::string> paper_algorithms(const std::string& except = "") const {
     std::vector<std::string> out;
     for (const auto& alg : a_.curve_algorithms) {
-      if (in_paper(alg) && alg != except) out.push_back(alg);
+      if (table_.at(alg).in_paper && alg != except) out.push_back(alg);
     }
     return out;
   }
+  /// How the report names an algorithm.
+  std::string name(const std::string& alg) const { return display_name(table_, alg); }
   /// The first round of the window the per-run means cover, counted from 0.
   int window_start() const { return a_.curve_rounds - a_.curve_tail_rounds; }
   int rounds() const { return a_.curve_rounds; }
 
 private:
   const Aggregates& a_;
+  const registry::Registry& table_;
 };
 
 /// "`subject` is better than every other of `others` in `metric`" (higher
@@ -110,8 +112,8 @@ inline Dominance dominates(const CurveView& v, const std::string& subject,
   return {all_of(parts),
           // closest_d is the difference in the claim's favour (closest −
           // subject where lower is better); shown as subject − closest.
-          fmt::format("closest: {} − {} = {}{} ({}; paired by seed)", display_name(subject),
-                      display_name(closest),
+          fmt::format("closest: {} − {} = {}{} ({}; paired by seed)", v.name(subject),
+                      v.name(closest),
                       signed_pm(higher ? closest_d : negated(closest_d), digits), unit,
                       higher ? "must exceed 0" : "must be below 0")};
 }
@@ -121,7 +123,7 @@ inline std::string values_of(const CurveView& v, const std::vector<std::string>&
                       MeanCi Tail::*metric, int digits, const std::string& unit = "") {
   std::string s;
   for (const std::string& alg : algs) {
-    s += fmt::format("{}{} {}{}", s.empty() ? "" : ", ", display_name(alg),
+    s += fmt::format("{}{} {}{}", s.empty() ? "" : ", ", v.name(alg),
                      pm(v.of(alg).*metric, digits), unit);
   }
   return s;

@@ -6,7 +6,6 @@
 #include <charconv>
 #include <cmath>
 
-#include "dtec/experiment/policy_registry.hpp"
 #include "dtec/util/error.hpp"
 
 namespace dtec::reproduce {
@@ -64,11 +63,10 @@ std::string sweep_toml(const Profile& p, SweepParameter param, double value) {
 }
 
 /// Expected run time in units of one base-setting uniform-replay learner
-/// round (the registry's round cost); only the order of the run list
-/// depends on it.
-double run_cost(const std::string& algorithm, const Config& c, const std::string& agent_profile,
+/// round (the row's round cost); only the order of the run list depends
+/// on it.
+double run_cost(const policy::PolicyInfo& row, const Config& c, const std::string& agent_profile,
                 int rounds) {
-  const policy::PolicyInfo& row = experiment::policy_info(algorithm);
   double r = rounds;
   if (row.training == policy::Training::kOffline) r += c.agent.profile(agent_profile).learner.offline_rounds;
   return r * row.round_cost(c.system.users);
@@ -86,9 +84,10 @@ const RunItem& Plan::find(const std::string& algorithm, const std::string& setti
   return runs[it->second];
 }
 
-Plan build_plan(const Profile& profile) {
+Plan build_plan(const registry::Registry& table, const Profile& profile) {
   Plan plan;
   plan.profile = profile;
+  plan.policies = table;
   plan.timing = profile.timing_repetitions > 0;
   std::map<std::string, std::size_t> by_content;  // algorithm|rounds|seed|config -> run
   auto add = [&](const std::string& algorithm, const std::string& setting, int rounds,
@@ -108,7 +107,7 @@ Plan build_plan(const Profile& profile) {
     item.rounds = rounds;
     item.seed = seed;
     item.config = config;
-    item.cost = run_cost(algorithm, config, profile.agent_profile, rounds);
+    item.cost = run_cost(table.at(algorithm), config, profile.agent_profile, rounds);
     by_content[content] = plan.runs.size();
     plan.index[key] = plan.runs.size();
     plan.runs.push_back(std::move(item));

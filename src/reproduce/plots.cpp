@@ -1,13 +1,12 @@
 #include "dtec/reproduce/plots.hpp"
 
-#include "dtec/experiment/policy_registry.hpp"
 #include "plots_figures.hpp"
 
 namespace dtec::reproduce {
 namespace fs = std::filesystem;
 
-std::string display_name(const std::string& algorithm) {
-  return experiment::policy_info(algorithm).display_name;
+std::string display_name(const registry::Registry& table, const std::string& algorithm) {
+  return table.at(algorithm).display_name;
 }
 
 namespace {
@@ -40,18 +39,20 @@ std::vector<SweepPanel> resource_panels(SweepParameter p, const SystemConfig& sy
 
 void draw_figures(const Aggregates& a, const Plan& plan, const fs::path& out) {
   const SystemConfig& sys = plan.profile.config.system;
-  draw_fig4(a, out / "fig4");
-  draw_fig5(a, resource_measures(sys), out / "fig5");
+  const registry::Registry& table = plan.policies;
+  draw_fig4(table, a, out / "fig4");
+  draw_fig5(table, a, resource_measures(sys), out / "fig5");
   draw_fig6(a, out / "fig6");
   const Measure reward{&Tail::reward, "reward", "reward (eq. 13)", Axis::kSigned};
-  draw_sweep_figure(a,
+  draw_sweep_figure(table, a,
                     {{SweepParameter::kDeadline, reward, "deadline T_th"},
                      {SweepParameter::kHfqoeThreshold, reward, "fairness hfQoE_th"},
                      {SweepParameter::kCompressionRatio, reward, "compression ratio ω"}},
                     out / "fig7", "fig7");
-  draw_sweep_figure(a, resource_panels(SweepParameter::kUsers, sys), out / "fig8", "fig8");
-  draw_sweep_figure(a, resource_panels(SweepParameter::kCpuMax, sys), out / "fig9", "fig9");
-  draw_sweep_figure(a, resource_panels(SweepParameter::kBandwidthMax, sys), out / "fig10", "fig10");
+  draw_sweep_figure(table, a, resource_panels(SweepParameter::kUsers, sys), out / "fig8", "fig8");
+  draw_sweep_figure(table, a, resource_panels(SweepParameter::kCpuMax, sys), out / "fig9", "fig9");
+  draw_sweep_figure(table, a, resource_panels(SweepParameter::kBandwidthMax, sys), out / "fig10",
+                    "fig10");
 }
 
 }  // namespace dtec::reproduce

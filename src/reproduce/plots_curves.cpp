@@ -125,20 +125,20 @@ std::string fig4_title(const Aggregates& a, int window, Format f) {
 }
 
 /// Fig. 4's one key: a line and a band in no panel's colour, the references.
-std::string fig4_key(const Aggregates& a, const Fig4Panels& p) {
+std::string fig4_key(const registry::Registry& table, const Aggregates& a, const Fig4Panels& p) {
   std::string entries = fmt::format(
       ", keyentry with lines lw {} lc rgb '#404040' title 'algorithm of the panel'"
       ", keyentry with filledcurves fs transparent solid 0.2 lc rgb '#404040' title '95% CI'",
       gp::kCurveLw);
   for (std::size_t r : p.references) {
-    const policy::PlotStyle& rs = gp::style_of(a.curve_algorithms[r]);
+    const policy::PlotStyle& rs = gp::style_of(table, a.curve_algorithms[r]);
     entries += fmt::format(", keyentry with lines lw {} dt {} lc rgb '{}' title '{}'", gp::kThinLw,
-                           rs.dash, rs.color, display_name(a.curve_algorithms[r]));
+                           rs.dash, rs.color, display_name(table, a.curve_algorithms[r]));
   }
   return entries;
 }
 
-gp::Drawing fig4_drawing(const Aggregates& a, const Fig4Panels& p,
+gp::Drawing fig4_drawing(const registry::Registry& table, const Aggregates& a, const Fig4Panels& p,
                          const std::vector<std::vector<MeanCi>>& curves, int window, Format f) {
   gp::Grid g;
   g.format = f;
@@ -151,7 +151,7 @@ gp::Drawing fig4_drawing(const Aggregates& a, const Fig4Panels& p,
   const int n_entries = static_cast<int>(p.references.size()) + 2;
   std::size_t chars = 22;  // "algorithm of the panel"
   for (std::size_t r : p.references)
-    chars = std::max(chars, display_name(a.curve_algorithms[r]).size());
+    chars = std::max(chars, display_name(table, a.curve_algorithms[r]).size());
   const int key_cols = key_in_cell ? 1 : gp::key_columns(chars, g.width() - 0.2);
   g.top_band = title_band + (key_in_cell ? 0 : gp::key_height(n_entries, key_cols));
   const auto y = curve_range(curves, window);
@@ -159,31 +159,31 @@ gp::Drawing fig4_drawing(const Aggregates& a, const Fig4Panels& p,
                                  fig4_title(a, window, f), gp::kTitlePt);
   for (int i = 0; i < n; ++i) {
     const std::size_t alg = p.panels[i];
-    const policy::PlotStyle& s = gp::style_of(a.curve_algorithms[alg]);
+    const policy::PlotStyle& s = gp::style_of(table, a.curve_algorithms[alg]);
     body += round_axes(g, i, n, a.curve_rounds, y);
-    body += fmt::format("set title '{}'\n", display_name(a.curve_algorithms[alg]));
+    body += fmt::format("set title '{}'\n", display_name(table, a.curve_algorithms[alg]));
     std::string plot = "plot " + band("fig4.dat", alg, s.color);
     for (std::size_t r : p.references)
-      plot += ", " + line("fig4.dat", r, gp::style_of(a.curve_algorithms[r]), gp::kThinLw);
+      plot += ", " + line("fig4.dat", r, gp::style_of(table, a.curve_algorithms[r]), gp::kThinLw);
     plot += ", " + line("fig4.dat", alg, s, gp::kCurveLw);
     body += plot + "\n";
   }
   const double h = g.height();
   body += gp::key_panel(
       key_in_cell ? g.cell_box(n) : gp::Grid::Box{0, 1, 1 - g.top_band / h, 1 - title_band / h},
-      key_cols, chars, fig4_key(a, p));
+      key_cols, chars, fig4_key(table, a, p));
   return {body, g.height()};
 }
 
 }  // namespace
 
-void draw_fig4(const Aggregates& a, const fs::path& dir) {
+void draw_fig4(const registry::Registry& table, const Aggregates& a, const fs::path& dir) {
   const int window = smoothing_window(a.curve_rounds);
   std::vector<std::vector<MeanCi>> curves;
   for (const auto& c : a.fig4) curves.push_back(smoothed(c, window));
   write_curves(dir / "fig4.dat", curves);
   const Fig4Panels p = fig4_panels(a);
-  gp::draw(dir, "fig4", [&](Format f) { return fig4_drawing(a, p, curves, window, f); });
+  gp::draw(dir, "fig4", [&](Format f) { return fig4_drawing(table, a, p, curves, window, f); });
 }
 
 namespace {

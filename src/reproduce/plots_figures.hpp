@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dtec/registry/registry.hpp"
 #include "dtec/reproduce/aggregate.hpp"
 
 namespace dtec::reproduce {
@@ -41,11 +42,14 @@ struct SweepPanel {
 /// Trailing moving-average window of Figs. 4 and 6 for curves of `rounds`.
 int smoothing_window(int rounds);
 
-void draw_fig4(const Aggregates& a, const std::filesystem::path& dir);
-void draw_fig5(const Aggregates& a, const std::vector<Measure>& measures,
+/// `table` names and styles the algorithms (Fig. 6 is FPER-CDDPG's alone).
+void draw_fig4(const registry::Registry& table, const Aggregates& a,
                const std::filesystem::path& dir);
+void draw_fig5(const registry::Registry& table, const Aggregates& a,
+               const std::vector<Measure>& measures, const std::filesystem::path& dir);
 void draw_fig6(const Aggregates& a, const std::filesystem::path& dir);
-void draw_sweep_figure(const Aggregates& a, const std::vector<SweepPanel>& panels,
-                       const std::filesystem::path& dir, const std::string& name);
+void draw_sweep_figure(const registry::Registry& table, const Aggregates& a,
+                       const std::vector<SweepPanel>& panels, const std::filesystem::path& dir,
+                       const std::string& name);
 
 }  // namespace dtec::reproduce

@@ -10,7 +10,6 @@
 #include <cerrno>
 #include <cmath>
 
-#include "dtec/experiment/policy_registry.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
 
@@ -19,8 +18,8 @@ namespace fs = std::filesystem;
 
 double width_of(Format f) { return f == Format::kColumn ? kColumnWidthIn : kPageWidthIn; }
 
-const policy::PlotStyle& style_of(const std::string& algorithm) {
-  return experiment::policy_info(algorithm).style;
+const policy::PlotStyle& style_of(const registry::Registry& table, const std::string& algorithm) {
+  return table.at(algorithm).style;
 }
 
 std::string label(std::string s) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dtec/policy/policy_info.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/reproduce/aggregate.hpp"
 
 namespace dtec::reproduce::gp {
@@ -25,8 +26,8 @@ inline constexpr double kPointSize = 0.35;  ///< markers on the PDFs
 
 double width_of(Format f);
 
-/// An algorithm's look, from its registry row.
-const policy::PlotStyle& style_of(const std::string& algorithm);
+/// An algorithm's look, from its row in `table`.
+const policy::PlotStyle& style_of(const registry::Registry& table, const std::string& algorithm);
 /// A label in gnuplot's enhanced text: subscripts braced (f_max, not f_m ax).
 std::string label(std::string s);
 std::string num(double v);

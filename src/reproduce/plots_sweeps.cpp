@@ -61,11 +61,12 @@ double plot_length(const gp::Grid& g, int cell, bool horizontal) {
 
 /// Fig. 5: a dot with its 95% error bar per algorithm (the rows, named on
 /// the left) and measure (the panels).
-gp::Drawing fig5_drawing(const Aggregates& a, const std::vector<Measure>& measures, Format f) {
+gp::Drawing fig5_drawing(const registry::Registry& table, const Aggregates& a,
+                         const std::vector<Measure>& measures, Format f) {
   const int n_alg = static_cast<int>(a.curve_algorithms.size());
   std::size_t chars = 0;
   for (const std::string& alg : a.curve_algorithms)
-    chars = std::max(chars, display_name(alg).size());
+    chars = std::max(chars, display_name(table, alg).size());
   gp::Grid g;
   g.format = f;
   g.cols = std::min<int>(static_cast<int>(measures.size()), f == Format::kPage ? 4 : 2);
@@ -78,8 +79,8 @@ gp::Drawing fig5_drawing(const Aggregates& a, const std::vector<Measure>& measur
   g.top_band = f == Format::kPage ? 0.24 : 0.38;
   std::string names;
   for (int i = 0; i < n_alg; ++i) {
-    names +=
-        fmt::format("{}'{}' {}", i ? ", " : "", display_name(a.curve_algorithms[i]), n_alg - 1 - i);
+    names += fmt::format("{}'{}' {}", i ? ", " : "", display_name(table, a.curve_algorithms[i]),
+                         n_alg - 1 - i);
   }
   const int seeds = a.fig5.empty() ? 0 : a.fig5[0].reward.n;
   std::string body = fmt::format(
@@ -109,7 +110,7 @@ gp::Drawing fig5_drawing(const Aggregates& a, const std::vector<Measure>& measur
     }
     std::string plot = "plot ";
     for (int i = 0; i < n_alg; ++i) {
-      const policy::PlotStyle& s = gp::style_of(a.curve_algorithms[i]);
+      const policy::PlotStyle& s = gp::style_of(table, a.curve_algorithms[i]);
       plot += fmt::format(
           "{}'{}' index {} using 2:1:3:4 with xerrorbars lw {} pt {} lc rgb '{}' notitle",
           i ? ", " : "", data, i, gp::kCurveLw, s.point, s.color);
@@ -121,7 +122,8 @@ gp::Drawing fig5_drawing(const Aggregates& a, const std::vector<Measure>& measur
 
 }  // namespace
 
-void draw_fig5(const Aggregates& a, const std::vector<Measure>& measures, const fs::path& dir) {
+void draw_fig5(const registry::Registry& table, const Aggregates& a,
+               const std::vector<Measure>& measures, const fs::path& dir) {
   if (a.curve_algorithms.empty()) return;
   // One file per measure, a block per algorithm: "row mean lo hi", the
   // first algorithm on the top row.
@@ -132,7 +134,7 @@ void draw_fig5(const Aggregates& a, const std::vector<Measure>& measures, const 
       dat += gp::band_row(n_alg - 1 - i, a.fig5[i].*measures[m].member) + "\n\n";
     write_file_atomic(dir / fmt::format("fig5-{}.dat", m + 1), dat);
   }
-  gp::draw(dir, "fig5", [&](Format f) { return fig5_drawing(a, measures, f); });
+  gp::draw(dir, "fig5", [&](Format f) { return fig5_drawing(table, a, measures, f); });
 }
 
 namespace {
@@ -155,13 +157,14 @@ std::string sweep_x_axis(SweepParameter p, const std::vector<double>& raw_values
 
 /// The key of a sweep figure: the threshold (where a panel has one) and the
 /// algorithms, as key-only entries of the first panel.
-std::string sweep_key_entries(const SweepResult& r, bool threshold) {
+std::string sweep_key_entries(const registry::Registry& table, const SweepResult& r,
+                              bool threshold) {
   std::string s =
       threshold ? fmt::format(", keyentry with lines {} title 'threshold'", kThresholdStyle) : "";
   for (const std::string& alg : r.algorithms) {
-    const policy::PlotStyle& st = gp::style_of(alg);
+    const policy::PlotStyle& st = gp::style_of(table, alg);
     s += fmt::format(", keyentry with linespoints lw {} dt {} pt {} lc rgb '{}' title '{}'",
-                     gp::kCurveLw, st.dash, st.point, st.color, display_name(alg));
+                     gp::kCurveLw, st.dash, st.point, st.color, display_name(table, alg));
   }
   return s;
 }
@@ -184,13 +187,16 @@ SweepLayout sweep_layout(std::size_t panels, std::size_t entries, std::size_t ch
   return l;
 }
 
-gp::Drawing sweep_drawing(const Aggregates& a, const std::vector<const SweepPanel*>& panels,
-                          const std::string& name, Format f) {
+gp::Drawing sweep_drawing(const registry::Registry& table, const Aggregates& a,
+                          const std::vector<const SweepPanel*>& panels, const std::string& name,
+                          Format f) {
   const SweepResult& first = *a.sweep(panels[0]->parameter);
   bool threshold = false;
   for (const SweepPanel* p : panels) threshold = threshold || !std::isnan(p->measure.threshold);
   std::size_t chars = 9;  // "threshold"
-  for (const std::string& alg : first.algorithms) chars = std::max(chars, display_name(alg).size());
+  for (const std::string& alg : first.algorithms) {
+    chars = std::max(chars, display_name(table, alg).size());
+  }
   const SweepLayout l =
       sweep_layout(panels.size(), first.algorithms.size() + (threshold ? 1 : 0), chars, f);
   const gp::Grid& g = l.grid;
@@ -217,7 +223,7 @@ gp::Drawing sweep_drawing(const Aggregates& a, const std::vector<const SweepPane
     }
     const std::string data = fmt::format("{}-{}.dat", name, i + 1);
     for (std::size_t al = 0; al < r.algorithms.size(); ++al) {
-      const policy::PlotStyle& s = gp::style_of(r.algorithms[al]);
+      const policy::PlotStyle& s = gp::style_of(table, r.algorithms[al]);
       plot += fmt::format(
           "{}'{}' index {} using 1:2:3:4 with yerrorlines lw {} dt {} pt {} lc rgb '{}' notitle",
           al ? ", " : "", data, al, gp::kCurveLw, s.dash, s.point, s.color);
@@ -226,14 +232,15 @@ gp::Drawing sweep_drawing(const Aggregates& a, const std::vector<const SweepPane
   }
   const gp::Grid::Box k =
       l.key_in_cell ? g.cell_box(g.cells - 1) : gp::Grid::Box{0, 1, 1 - g.top_band / g.height(), 1};
-  body += gp::key_panel(k, l.key_cols, chars, sweep_key_entries(first, threshold));
+  body += gp::key_panel(k, l.key_cols, chars, sweep_key_entries(table, first, threshold));
   return {body, g.height()};
 }
 
 }  // namespace
 
-void draw_sweep_figure(const Aggregates& a, const std::vector<SweepPanel>& panels,
-                       const fs::path& dir, const std::string& name) {
+void draw_sweep_figure(const registry::Registry& table, const Aggregates& a,
+                       const std::vector<SweepPanel>& panels, const fs::path& dir,
+                       const std::string& name) {
   std::vector<const SweepPanel*> present;
   for (const SweepPanel& p : panels) {
     if (a.sweep(p.parameter)) present.push_back(&p);
@@ -255,7 +262,7 @@ void draw_sweep_figure(const Aggregates& a, const std::vector<SweepPanel>& panel
     }
     write_file_atomic(dir / fmt::format("{}-{}.dat", name, i + 1), dat);
   }
-  gp::draw(dir, name, [&](Format f) { return sweep_drawing(a, present, name, f); });
+  gp::draw(dir, name, [&](Format f) { return sweep_drawing(table, a, present, name, f); });
 }
 
 }  // namespace dtec::reproduce

@@ -7,7 +7,6 @@
 #include <set>
 #include <toml++/toml.h>
 
-#include "dtec/experiment/policy_registry.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
 
@@ -138,10 +137,11 @@ private:
   std::set<std::string> used_;
 };
 
-void check_algorithms(const std::vector<std::string>& names, Table& t, std::string_view key) {
+void check_algorithms(const registry::Registry& table, const std::vector<std::string>& names,
+                      Table& t, std::string_view key) {
   for (const std::string& n : names) {
     try {
-      experiment::check_policy_name(n);
+      (void)table.at(n);
     } catch (const InputError& e) {
       t.fail(nullptr, key, fmt::format("algorithm names ({})", e.what()));
     }
@@ -167,7 +167,8 @@ fs::path find_profile(const std::string& name_or_path) {
       name_or_path, relative.string(), DTEC_SOURCE_DIR));
 }
 
-Profile load_profile(const std::string& name_or_path, const std::vector<std::string>& overrides) {
+Profile load_profile(const registry::Registry& table, const std::string& name_or_path,
+                     const std::vector<std::string>& overrides) {
   const fs::path path = find_profile(name_or_path);
   const std::string text = read_file(path);
   // base_config is relative to the profile file; read it before parsing fully.
@@ -185,11 +186,12 @@ Profile load_profile(const std::string& name_or_path, const std::vector<std::str
                                  path.string()));
   }
   const fs::path base_path = path.parent_path() / *base;
-  return parse_profile(name_or_path, path.string(), text, base_path.lexically_normal().string(),
-                       read_file(base_path), overrides);
+  return parse_profile(table, name_or_path, path.string(), text,
+                       base_path.lexically_normal().string(), read_file(base_path), overrides);
 }
 
-Profile parse_profile(const std::string& name, const std::string& path, const std::string& text,
+Profile parse_profile(const registry::Registry& table, const std::string& name,
+                      const std::string& path, const std::string& text,
                       const std::string& base_config_path, const std::string& base_config_text,
                       const std::vector<std::string>& overrides) {
   Profile p;
@@ -229,7 +231,7 @@ Profile parse_profile(const std::string& name, const std::string& path, const st
   p.curve_tail_rounds = curves.integer("tail_rounds", 1, p.curve_rounds);
   p.curve_seeds = curves.has("seeds") ? curves.seeds("seeds") : seeds;
   p.curve_algorithms = curves.strings("algorithms");
-  check_algorithms(p.curve_algorithms, curves, "algorithms");
+  check_algorithms(table, p.curve_algorithms, curves, "algorithms");
   curves.finish();
 
   Table sweeps(r.subtable("sweeps"), "reproduce.sweeps", path);
@@ -242,7 +244,7 @@ Profile parse_profile(const std::string& name, const std::string& path, const st
   // A profile without Figs. 7-10 (e.g. `long`) names no sweep algorithms.
   if (sweeps.has("algorithms")) {
     p.sweep_algorithms = sweeps.strings("algorithms");
-    check_algorithms(p.sweep_algorithms, sweeps, "algorithms");
+    check_algorithms(table, p.sweep_algorithms, sweeps, "algorithms");
   }
   for (int i = 0; i < kSweepParameters; ++i) {
     const auto param = static_cast<SweepParameter>(i);

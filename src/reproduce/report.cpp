@@ -5,7 +5,6 @@
 #include <cmath>
 #include <map>
 
-#include "dtec/experiment/policy_registry.hpp"
 #include "dtec/experiment/table_iv.hpp"
 #include "dtec/policy/names.hpp"
 #include "dtec/reproduce/claims.hpp"
@@ -16,9 +15,10 @@
 namespace dtec::reproduce {
 namespace {
 
-std::string sweep_table(const SweepResult& r, MeanCi Tail::*metric, int digits) {
+std::string sweep_table(const registry::Registry& table, const SweepResult& r, MeanCi Tail::*metric,
+                        int digits) {
   std::string t = fmt::format("| {} |", sweep_label(r.parameter));
-  for (const auto& alg : r.algorithms) t += fmt::format(" {} |", display_name(alg));
+  for (const auto& alg : r.algorithms) t += fmt::format(" {} |", display_name(table, alg));
   t += "\n|---|";
   for (std::size_t i = 0; i < r.algorithms.size(); ++i) t += "---|";
   t += "\n";
@@ -103,6 +103,7 @@ std::string verdict_counts_text(std::map<Verdict, int>& counts) {
 
 std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportContext& ctx) {
   const Profile& p = plan.profile;
+  const registry::Registry& table = plan.policies;
   const std::vector<Claim> claims = check_claims(a, plan);
   std::map<Verdict, int> counts;
   for (const Claim& c : claims) ++counts[c.verdict];
@@ -155,7 +156,7 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
         "hfQoE horizon); for every other policy the two are equal.\n\n";
   md += "| algorithm | reward (executed), last rounds | greedy reward, last rounds |\n|---|---|---|\n";
   for (std::size_t i = 0; i < a.curve_algorithms.size(); ++i) {
-    md += fmt::format("| {} | {} | {} |\n", display_name(a.curve_algorithms[i]),
+    md += fmt::format("| {} | {} | {} |\n", display_name(table, a.curve_algorithms[i]),
                       pm(a.fig5[i].reward), pm(a.fig5[i].greedy_reward));
   }
   md += fmt::format("\n{}\n", claims_table(claims, "Fig. 4"));
@@ -173,8 +174,9 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
         "rate | QoE per user | hfQoE |\n|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < a.curve_algorithms.size(); ++i) {
     const Tail& t = a.fig5[i];
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", display_name(a.curve_algorithms[i]),
-                      pm(t.latency_ms, 1), pm(t.delivered_latency_ms, 1), pm(t.p95_latency_ms, 1),
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n",
+                      display_name(table, a.curve_algorithms[i]), pm(t.latency_ms, 1),
+                      pm(t.delivered_latency_ms, 1), pm(t.p95_latency_ms, 1),
                       pm(t.delivery_rate, 4), pm(t.qoe, 3), pm(t.hfqoe, 4));
   }
   md += fmt::format("\n{}\n", claims_table(claims, "Fig. 5"));
@@ -193,12 +195,12 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
     }
     md += "| algorithm | deployable | reward | gap to the oracle | gap (% of the oracle's reward) |";
     md += causal ? " gap to causal |\n|---|---|---|---|---|---|\n" : "\n|---|---|---|---|---|\n";
-    md += fmt::format("| {} | {} | {} | 0 | 0 |{}\n", display_name(policy::kOracle),
-                      experiment::policy_info(policy::kOracle).deployable() ? "yes" : "no",
+    md += fmt::format("| {} | {} | {} | 0 | 0 |{}\n", display_name(table, policy::kOracle),
+                      table.at(policy::kOracle).deployable() ? "yes" : "no",
                       pm(a.fig5[static_cast<std::size_t>(a.curve_index(policy::kOracle))].reward),
                       causal ? " |" : "");
     for (const GapRow& g : a.gaps) {
-      md += fmt::format("| {} | {} | {} | {} | {:.2f}% |{}\n", display_name(g.algorithm),
+      md += fmt::format("| {} | {} | {} | {} | {:.2f}% |{}\n", display_name(table, g.algorithm),
                         g.deployable ? "yes" : "no", pm(g.reward), pm(g.gap), g.gap_percent,
                         g.causal_gap ? fmt::format(" {} |", pm(*g.causal_gap)) : std::string());
     }
@@ -264,7 +266,7 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
                                      metric == &Tail::p95_latency_ms                       ? 1
                                                                                    : 2;
         md += fmt::format("{}, last {} rounds:\n\n{}\n", label, a.sweep_tail_rounds,
-                          sweep_table(*r, metric, digits));
+                          sweep_table(table, *r, metric, digits));
       }
     }
     md += fmt::format("{}\n", claims_table(claims, number));
@@ -281,7 +283,7 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
         st.value("hidden_layers", 0), st.value("hidden_units", 0));
     md += "| update | paper (ms) | ours (ms) |\n|---|---|---|\n";
     for (const experiment::TableIvRow& row : experiment::kTableIv) {
-      md += fmt::format("| {}, K = {} | {:.2f} | {:.3f} |\n", display_name(row.algorithm),
+      md += fmt::format("| {}, K = {} | {:.2f} | {:.3f} |\n", display_name(table, row.algorithm),
                         row.users, row.paper_ms, experiment::measured_ms(*a.timing, row));
     }
     md += "\n";

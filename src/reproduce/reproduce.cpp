@@ -55,7 +55,7 @@ struct Manifest {
   int invocations = 1;
 };
 
-Manifest read_manifest(const fs::path& dir) {
+Manifest read_manifest(const registry::Registry& table, const fs::path& dir) {
   const fs::path file = dir / kManifest;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
@@ -103,7 +103,7 @@ Manifest read_manifest(const fs::path& dir) {
       throw InputError(fmt::format("{}: shard {}/{} is not I/N with 1 <= I <= N", file.string(),
                                    m.shard.index, m.shard.count));
     }
-    m.profile = parse_profile(name, path, text, base_path, base_text, overrides);
+    m.profile = parse_profile(table, name, path, text, base_path, base_text, overrides);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("{}: {}{}", file.string(), key.empty() ? "" : "key '" + key + "': ",
                                  e.what()));
@@ -126,13 +126,14 @@ void check_output_dir(const fs::path& out) {
 /// Refuses a directory that holds another profile's reproduction. Returns
 /// the manifest of the same reproduction found there (its time so far), if
 /// any.
-std::optional<Manifest> check_same_reproduction(const fs::path& out, const Profile& p,
+std::optional<Manifest> check_same_reproduction(const registry::Registry& table,
+                                                const fs::path& out, const Profile& p,
                                                 bool force) {
   std::error_code ec;
   if (!fs::exists(out / kManifest, ec)) return std::nullopt;
   std::optional<Manifest> old;
   try {
-    old = read_manifest(out);
+    old = read_manifest(table, out);
   } catch (const InputError&) {
     if (!force) throw;
     return std::nullopt;  // --force: whatever it was is replaced
@@ -200,13 +201,13 @@ fs::path finish(const Plan& plan, const fs::path& out, ReportContext context) {
 
 }  // namespace
 
-fs::path reproduce(const ReproduceOptions& o) {
-  const Profile profile = load_profile(o.profile, o.overrides);
-  const Plan plan = build_plan(profile);
+fs::path reproduce(const registry::Registry& table, const ReproduceOptions& o) {
+  const Profile profile = load_profile(table, o.profile, o.overrides);
+  const Plan plan = build_plan(table, profile);
   const std::vector<const RunItem*> runs = shard_runs(plan, o.shard);
   check_output_dir(o.out);
   const DirLock lock(o.out, "output directory");
-  const std::optional<Manifest> before = check_same_reproduction(o.out, profile, o.force);
+  const std::optional<Manifest> before = check_same_reproduction(table, o.out, profile, o.force);
   const double wall_before = before ? before->wall_s : 0;
   const int invocations = before ? before->invocations + 1 : 1;
   const auto start = std::chrono::steady_clock::now();
@@ -257,10 +258,11 @@ fs::path reproduce(const ReproduceOptions& o) {
   return finish(plan, o.out, context);
 }
 
-fs::path merge(const fs::path& out, const std::vector<fs::path>& shards, bool force) {
+fs::path merge(const registry::Registry& table, const fs::path& out,
+               const std::vector<fs::path>& shards, bool force) {
   if (shards.empty()) throw InputError("dtec merge: give the shard directories to merge");
   std::vector<Manifest> manifests;
-  for (const fs::path& dir : shards) manifests.push_back(read_manifest(dir));
+  for (const fs::path& dir : shards) manifests.push_back(read_manifest(table, dir));
   const Manifest& first = manifests.front();
   for (std::size_t i = 1; i < manifests.size(); ++i) {
     const Manifest& m = manifests[i];
@@ -272,7 +274,7 @@ fs::path merge(const fs::path& out, const std::vector<fs::path>& shards, bool fo
                                    (shards[0] / kManifest).string()));
     }
   }
-  const Plan plan = build_plan(first.profile);
+  const Plan plan = build_plan(table, first.profile);
   // Which shard holds each run; every run of the plan must be somewhere, finished.
   std::map<std::string, std::size_t> holder;
   std::optional<std::size_t> timing;
@@ -302,7 +304,7 @@ fs::path merge(const fs::path& out, const std::vector<fs::path>& shards, bool fo
   }
   check_output_dir(out);
   const DirLock lock(out, "output directory");
-  (void)check_same_reproduction(out, first.profile, force);
+  (void)check_same_reproduction(table, out, first.profile, force);
   for (const RunItem& run : plan.runs) {
     const fs::path from = shards[holder.at(run.id)] / "runs" / run.id;
     const fs::path to = out / "runs" / run.id;

@@ -13,7 +13,6 @@
 #include <thread>
 
 #include "dtec/experiment/run.hpp"
-#include "dtec/registry/registry.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
 #include "dtec/util/progress_ticker.hpp"
@@ -45,7 +44,7 @@ Stored stored_run(const RunItem& run, const fs::path& dir, const Plan& plan) {
   if (!fs::exists(dir / "run.json", ec)) return Stored::kNone;
   const experiment::RunSpec want = spec_of(run, plan);
   try {
-    const experiment::RunSpec have = experiment::read_run_spec(registry::builtin(), dir);
+    const experiment::RunSpec have = experiment::read_run_spec(plan.policies, dir);
     if (have.algorithm != want.algorithm || have.profile != want.profile ||
         have.rounds != want.rounds || have.seed != want.seed ||
         have.checkpoint_every != want.checkpoint_every) {
@@ -207,12 +206,12 @@ RunnerSummary run_all(const std::vector<const RunItem*>& runs, const fs::path& r
         const bool resume = stored == Stored::kSame;
         if (resume) {
           bool finished = false;
-          result = experiment::resume_run(registry::builtin(), dir, false, &finished, observer);
+          result = experiment::resume_run(plan.policies, dir, false, &finished, observer);
           ++resumed;
         } else {
           // Nothing of this run is there (or --force): start it afresh.
-          result = experiment::start_run(registry::builtin(), run.config, spec_of(run, plan), dir,
-                                         true, false, observer);
+          result = experiment::start_run(plan.policies, run.config, spec_of(run, plan), dir, true,
+                                         false, observer);
           ++started;
         }
         // The run's whole time, offline training included (result.wall_s is its rounds').

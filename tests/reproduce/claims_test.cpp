@@ -9,6 +9,7 @@
 #include "../../src/reproduce/claims_detail.hpp"
 #include "dtec/config/config.hpp"
 #include "dtec/policy/names.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/reproduce/claims.hpp"
 #include "dtec/reproduce/departures.hpp"
 #include "dtec/reproduce/plots.hpp"
@@ -18,6 +19,13 @@ namespace dtec::reproduce {
 namespace {
 
 MeanCi of(std::vector<double> x) { return mean_ci95(x); }
+
+/// A plan of nothing, its algorithms the built-in rows.
+Plan builtin_plan() {
+  Plan plan;
+  plan.policies = registry::builtin();
+  return plan;
+}
 
 TEST(Verdict, FollowsTheIntervalNotTheMean) {
   // Mean +0.5 but the interval straddles zero: the order of the means says nothing.
@@ -70,7 +78,7 @@ const Claim& find(const std::vector<Claim>& claims, const std::string& start) {
 constexpr const char* kOrdering = "After long runs, CDDPG < PER-CDDPG < FPER-CDDPG";
 
 TEST(Claims, OrderedMeansWithOverlappingIntervalsAreInconclusive) {
-  const Plan plan;
+  const Plan plan = builtin_plan();
   // Means 55.0 < 55.1 < 55.2, but the seeds disagree on the order.
   const Aggregates a =
       three_learners(kLongRunRounds, {{55.0, 54.6, 55.4}, {55.5, 54.5, 55.3}, {55.1, 55.4, 55.1}});
@@ -89,7 +97,7 @@ TEST(Claims, OrderedMeansWithOverlappingIntervalsAreInconclusive) {
 
 TEST(Claims, LongRunStatementsAreNotTestableOnShortRuns) {
   const Aggregates a = three_learners(200, {{55.0, 54.6, 55.4}, {55.5, 55.1, 55.9}, {56.0, 55.6, 56.4}});
-  EXPECT_EQ(find(check_claims(a, Plan{}), kOrdering).verdict, Verdict::kNotTestable);
+  EXPECT_EQ(find(check_claims(a, builtin_plan()), kOrdering).verdict, Verdict::kNotTestable);
 }
 
 TEST(Claims, AFlatSweepAgreesWithNeitherDirection) {
@@ -105,7 +113,7 @@ TEST(Claims, AFlatSweepAgreesWithNeitherDirection) {
     for (std::size_t v = 0; v < 3; ++v) r.tail[0][v].reward = mean_ci95(seeds[v]);
     a.sweeps.push_back(r);
   }
-  const std::vector<Claim> claims = check_claims(a, Plan{});
+  const std::vector<Claim> claims = check_claims(a, builtin_plan());
   EXPECT_EQ(find(claims, "A lower T_th").verdict, Verdict::kInconclusive);       // "rises"
   EXPECT_EQ(find(claims, "A higher hfQoE_th").verdict, Verdict::kInconclusive);  // "falls"
 }
@@ -125,7 +133,7 @@ TEST(Claims, HfqoeThresholdCountsThePapersAlgorithmsOnly) {
   meets.hfqoe = mean_ci95(std::vector<double>{0.99, 0.995, 0.99});
   misses.hfqoe = mean_ci95(std::vector<double>{0.90, 0.91, 0.90});  // the oracle: not counted
   const Aggregates a = fig5_of({policy::kAvg2k, policy::kOracle}, {meets, misses});
-  EXPECT_EQ(find(check_claims(a, Plan{}), "Every algorithm of the paper meets").verdict,
+  EXPECT_EQ(find(check_claims(a, builtin_plan()), "Every algorithm of the paper meets").verdict,
             Verdict::kAgrees);
 }
 
@@ -136,11 +144,11 @@ TEST(Claims, ALowerIsBetterDifferenceIsShownWithItsOwnSign) {
   two_k.latency_ms = mean_ci95(std::vector<double>{136.0, 137.0, 138.0});
   average.latency_ms = mean_ci95(std::vector<double>{134.0, 135.0, 136.0});
   const Aggregates a = fig5_of({policy::kAvg2k, policy::kAvg}, {two_k, average});
-  const std::vector<Claim> claims = check_claims(a, Plan{});
+  const std::vector<Claim> claims = check_claims(a, builtin_plan());
   const Claim& c = find(claims, "The 2K baseline has the lowest latency");
   EXPECT_EQ(c.verdict, Verdict::kDiffers);
-  EXPECT_NE(c.by.find(display_name(std::string(policy::kAvg2k)) + " − " +
-                      display_name(std::string(policy::kAvg)) + " = +2"),
+  EXPECT_NE(c.by.find(display_name(registry::builtin(), policy::kAvg2k) + " − " +
+                      display_name(registry::builtin(), policy::kAvg) + " = +2"),
             std::string::npos)
       << c.by;
 }
@@ -182,7 +190,7 @@ TEST(Claims, StatementsShowTheNumbersTheirTestsUse) {
   Tail t;
   t.reward = mean_ci95(std::vector<double>{53.0, 53.1, 52.9});
   const Aggregates a = fig5_of({policy::kAvg2k, policy::kAvg, policy::kOfflineDdpg}, {t, t, t});
-  const std::vector<Claim> claims = check_claims(a, Plan{});
+  const std::vector<Claim> claims = check_claims(a, builtin_plan());
   const std::string level = fmt::format("{:g}", claims_detail::kFig4Level);
   EXPECT_NE(find(claims, "The 2K baseline's reward stays steady").statement.find(level),
             std::string::npos);

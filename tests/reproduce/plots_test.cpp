@@ -77,7 +77,9 @@ class ReproducePlots : public ::testing::Test {
     }
   }
   Plan plan_ =
-      build_plan(load_profile(std::string(DTEC_SOURCE_DIR) + "/tests/data/reproduce/tiny.toml"));
+      build_plan(registry::builtin(),
+                 load_profile(registry::builtin(),
+                              std::string(DTEC_SOURCE_DIR) + "/tests/data/reproduce/tiny.toml"));
   test::TempDir dir_{"dtec-plots"};
 };
 

@@ -11,6 +11,7 @@
 
 #include "dtec/config/config.hpp"
 #include "dtec/experiment/round_metrics.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/reproduce/plan.hpp"
 #include "dtec/reproduce/profile.hpp"
 #include "dtec/reproduce/stats.hpp"
@@ -22,6 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kTiny = std::string(DTEC_SOURCE_DIR) + "/tests/data/reproduce/tiny.toml";
+const registry::Registry& kTable = registry::builtin();
 
 TEST(Stats, StudentQuantilesAndInterval) {
   EXPECT_NEAR(student_t975(1), 12.706, 1e-3);
@@ -40,7 +42,7 @@ TEST(Stats, StudentQuantilesAndInterval) {
 TEST(Profile, ShippedProfilesLoad) {
   for (const char* name : {"smoke", "quick", "long", "full"}) {
     const fs::path path = fs::path(DTEC_SOURCE_DIR) / "configs/reproduce" / (std::string(name) + ".toml");
-    const Profile p = load_profile(path.string());
+    const Profile p = load_profile(kTable, path.string());
     EXPECT_FALSE(p.curve_algorithms.empty()) << name;
     // `long` is Figs. 4-5 only; every other profile sweeps every parameter.
     EXPECT_EQ(p.grids.size(), std::string(name) == "long" ? 0u : static_cast<std::size_t>(kSweepParameters))
@@ -48,17 +50,17 @@ TEST(Profile, ShippedProfilesLoad) {
     EXPECT_GE(p.curve_seeds.size(), 2u) << name;
   }
   const Profile quick =
-      load_profile((fs::path(DTEC_SOURCE_DIR) / "configs/reproduce/quick.toml").string());
+      load_profile(kTable, (fs::path(DTEC_SOURCE_DIR) / "configs/reproduce/quick.toml").string());
   EXPECT_GE(quick.sweep_seeds.size(), 3u);  // 2 seeds give t = 12.7: intervals that say nothing
   EXPECT_GE(quick.curve_seeds.size(), 3u);
   const Profile full =
-      load_profile((fs::path(DTEC_SOURCE_DIR) / "configs/reproduce/full.toml").string());
+      load_profile(kTable, (fs::path(DTEC_SOURCE_DIR) / "configs/reproduce/full.toml").string());
   EXPECT_EQ(full.curve_rounds, 5000);
   EXPECT_GE(full.curve_seeds.size(), 5u);
 }
 
 TEST(Profile, OverridesApplyToTheBaseConfiguration) {
-  const Profile p = load_profile(kTiny);
+  const Profile p = load_profile(kTable, kTiny);
   EXPECT_EQ(p.config.system.slots_per_round, 50);
   EXPECT_EQ(p.config.agent.tuned.ddpg.hidden_units, 16);
   EXPECT_EQ(p.config.system.users, 4);  // from the base configuration
@@ -116,7 +118,7 @@ TEST(Profile, BadProfilesAreRejectedWithFileLineAndKey) {
   for (const Case& c : cases) {
     const std::string file = write_profile(c.name, c.text);
     try {
-      (void)build_plan(load_profile(file));
+      (void)build_plan(kTable, load_profile(kTable, file));
       ADD_FAILURE() << c.name << ": accepted";
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos)
@@ -125,12 +127,12 @@ TEST(Profile, BadProfilesAreRejectedWithFileLineAndKey) {
   }
   // A sweep value out of the configuration's range is caught when the plan is built.
   const std::string file = write_profile("bad_value", head + curves + sweeps + "mu = [1.5]\n");
-  EXPECT_THROW((void)build_plan(load_profile(file)), InputError);
-  EXPECT_THROW((void)load_profile("no-such-profile"), InputError);
+  EXPECT_THROW((void)build_plan(kTable, load_profile(kTable, file)), InputError);
+  EXPECT_THROW((void)load_profile(kTable, "no-such-profile"), InputError);
 }
 
 TEST(Plan, SharedRunsAreRunOnceAndShardsPartitionThePlan) {
-  const Plan plan = build_plan(load_profile(kTiny));
+  const Plan plan = build_plan(kTable, load_profile(kTable, kTiny));
   // Curves: 6 algorithms x 2 seeds. Sweeps (mu only fper; others fper + avg2k), 2 values
   // each, one of which equals the base setting (shared with the curves).
   // mu: 1 new value x 1 alg x 2 seeds = 2; deadline, users, bandwidth: 1 new value x 2 algs
@@ -155,7 +157,7 @@ TEST(Plan, SharedRunsAreRunOnceAndShardsPartitionThePlan) {
     for (const RunItem& r : plan.runs) EXPECT_EQ(seen.count(r.id), 1u) << n << " " << r.id;
   }
   // Deterministic: the same profile gives the same list.
-  const Plan again = build_plan(load_profile(kTiny));
+  const Plan again = build_plan(kTable, load_profile(kTable, kTiny));
   ASSERT_EQ(again.runs.size(), plan.runs.size());
   for (std::size_t i = 0; i < plan.runs.size(); ++i) EXPECT_EQ(again.runs[i].id, plan.runs[i].id);
 }
@@ -168,7 +170,7 @@ TEST(Plan, UsersSweepPlacesUsersByTheConfigurationsRule) {
                      "checkpoint_every = 0\ntiming_repetitions = 0\n[reproduce.curves]\nrounds = 2\n"
                      "tail_rounds = 1\nalgorithms = [\"avg2k\"]\n[reproduce.sweeps]\nrounds = 2\n"
                      "tail_rounds = 1\nalgorithms = [\"avg2k\"]\nusers = [2, 4, 8, 16]\n");
-  const Plan plan = build_plan(load_profile(file));
+  const Plan plan = build_plan(kTable, load_profile(kTable, file));
   const Config paper = load_config(base);
   // K = 8: the four listed users, then four drawn by extend_uniform.
   const Config& c8 = plan.find("avg2k", "users=8", 2, 1).config;

@@ -10,6 +10,7 @@
 
 #include "dtec/config/config.hpp"
 #include "dtec/policy/names.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/reproduce/profile.hpp"
 
 namespace dtec::reproduce {
@@ -34,6 +35,9 @@ struct SweepPoint {
 
 struct Plan {
   Profile profile;
+  /// The table its algorithms are rows of: what builds, costs, names and
+  /// draws them, from the runs to the report.
+  registry::Registry policies;
   std::vector<RunItem> runs;           ///< distinct runs, most expensive first
   std::vector<SweepPoint> sweep_points;
   bool timing = false;                 ///< Table IV is measured (profile.timing_repetitions > 0)
@@ -43,9 +47,10 @@ struct Plan {
   std::map<std::string, std::size_t> index;  ///< lookup key -> runs[i]
 };
 
-/// The plan of a profile. Runs whose configurations coincide (a sweep value
-/// that equals the base setting) are run once.
-Plan build_plan(const Profile& profile);
+/// The plan of a profile whose algorithms are rows of `table`. Runs whose
+/// configurations coincide (a sweep value that equals the base setting)
+/// are run once.
+Plan build_plan(const registry::Registry& table, const Profile& profile);
 
 /// Slice I of N (1-based): the runs at positions I-1, I-1+N, ... of the plan's
 /// order, so each shard gets a similar mix of long and short runs. Table IV's

@@ -7,14 +7,17 @@
 #include <filesystem>
 #include <string>
 
+#include "dtec/registry/registry.hpp"
 #include "dtec/reproduce/aggregate.hpp"
 
 namespace dtec::reproduce {
 
-/// How the report and the plots name an algorithm ("FPER-CDDPG", ...).
-std::string display_name(const std::string& algorithm);
+/// How the report and the plots name an algorithm ("FPER-CDDPG", ...): its
+/// row's display name in `table`.
+std::string display_name(const registry::Registry& table, const std::string& algorithm);
 
-/// Writes figN/figN.gp with its data files and runs gnuplot on each, giving
+/// Writes figN/figN.gp with its data files and runs gnuplot on each (the
+/// algorithms named and drawn by their rows in plan.policies), giving
 /// figN/figN.png, figN.svg, figN-page.pdf (double column) and
 /// figN-column.pdf (single column). InputError if gnuplot is missing or fails
 /// (naming the script and gnuplot's message).

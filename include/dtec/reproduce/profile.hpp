@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dtec/config/config.hpp"
+#include "dtec/registry/registry.hpp"
 
 namespace dtec::reproduce {
 
@@ -68,12 +69,14 @@ std::filesystem::path find_profile(const std::string& name_or_path);
 
 /// Reads a profile file and its base configuration, then applies
 /// `overrides` (`--set section.key=value`, configuration keys only; a sweep
-/// still sets its own parameter). InputError naming the file, line and key.
-Profile load_profile(const std::string& name_or_path,
+/// still sets its own parameter). InputError naming the file, line and key,
+/// also for an algorithm that is not a name of `table`.
+Profile load_profile(const registry::Registry& table, const std::string& name_or_path,
                      const std::vector<std::string>& overrides = {});
 
 /// The same from stored texts (what `dtec merge` reads from shard outputs).
-Profile parse_profile(const std::string& name, const std::string& path, const std::string& text,
+Profile parse_profile(const registry::Registry& table, const std::string& name,
+                      const std::string& path, const std::string& text,
                       const std::string& base_config_path, const std::string& base_config_text,
                       const std::vector<std::string>& overrides = {});
 

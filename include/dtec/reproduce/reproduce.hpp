@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dtec/registry/registry.hpp"
 #include "dtec/reproduce/plan.hpp"
 
 namespace dtec::reproduce {
@@ -33,13 +34,14 @@ struct ReproduceOptions {
 
 /// Runs the plan's runs of this shard (skipping finished ones, resuming
 /// half-finished ones), then, for an unsharded run, the figures and
-/// REPORT.md. Returns the report's path, or empty for a shard.
-std::filesystem::path reproduce(const ReproduceOptions& options);
+/// REPORT.md. The profile's algorithms are rows of `table`. Returns the
+/// report's path, or empty for a shard.
+std::filesystem::path reproduce(const registry::Registry& table, const ReproduceOptions& options);
 
 /// Combines shard directories (all of one profile, together covering its
 /// plan) into `out`: copies their runs into out/runs and writes the same
-/// figures and REPORT.md as an unsharded run.
-std::filesystem::path merge(const std::filesystem::path& out,
+/// figures and REPORT.md as an unsharded run, with `table`'s rows.
+std::filesystem::path merge(const registry::Registry& table, const std::filesystem::path& out,
                             const std::vector<std::filesystem::path>& shards, bool force);
 
 /// Table IV as `dtec bench --json` measures it, with the profile's network
