@@ -38,8 +38,9 @@ def test_bad_config_path_has_the_cli_message(dtec_binary, tmp_path):
 
 def test_unknown_algorithm_has_the_cli_message_with_the_python_name(config, dtec_binary,
                                                                    tmp_path):
-    # In a fresh interpreter: the message lists the accepted names, and the
-    # Python policies that other tests ran by name are accepted here too.
+    # The message lists the built-in names: a callable's run adds its row to
+    # its own table only (a fresh interpreter all the same, so that nothing
+    # run before can matter).
     code = ("import dtec, sys\n"
             "try:\n"
             f"    dtec.run({config!r}, policy='nope', rounds=1, out={str(tmp_path / 'r')!r})\n"
