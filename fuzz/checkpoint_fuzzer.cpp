@@ -18,6 +18,7 @@
 #include "dtec/experiment/checkpoint.hpp"
 #include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/run.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/util/binary_io.hpp"
 #include "dtec/util/sections.hpp"
 #include "fuzz_support.hpp"
@@ -38,7 +39,7 @@ std::string algorithm_of(const std::string& payload) {
       if (s.tag != experiment::kRunSection) continue;
       std::istringstream in(payload.substr(s.offset, s.size));
       const std::string name = bin::read_string(in, "algorithm");
-      experiment::check_policy_name(name);
+      (void)registry::builtin().at(name);
       return name;
     }
   } catch (const std::exception&) {
@@ -52,10 +53,9 @@ std::shared_ptr<const gaze::AttentionTrace> trace_for(const experiment::RunSpec&
   auto& t = traces[spec.algorithm];
   if (!t) {
     const Config& c = fuzz_config();
-    t = experiment::make_attention_trace(
-        c, experiment::rounds_of_data(spec.algorithm, c, spec.profile, spec.rounds) *
-               c.system.slots_per_round,
-        spec.seed);
+    const int rounds = experiment::rounds_of_data(registry::builtin(), spec.algorithm, c,
+                                                  spec.profile, spec.rounds);
+    t = experiment::make_attention_trace(c, rounds * c.system.slots_per_round, spec.seed);
   }
   return t;
 }

@@ -14,6 +14,7 @@
 #include "dtec/experiment/policies.hpp"
 #include "dtec/experiment/summary.hpp"
 #include "dtec/policy/names.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/util/error.hpp"
 
 namespace dtec::experiment {
@@ -31,7 +32,7 @@ fs::path temp_dir(const std::string& name) {
 RunResult run_policy(const Config& c, const std::string& name, int rounds, std::uint64_t seed) {
   auto trace = make_attention_trace(c, rounds * c.system.slots_per_round, seed);
   env::DtecEnv env(c, trace);
-  auto policy = make_policy(name, c, {}, env);
+  auto policy = make_policy(registry::builtin(), name, c, {}, env);
   RunOptions o;
   o.algorithm = name;
   o.rounds = rounds;
@@ -168,7 +169,7 @@ std::vector<float> stored_rewards(Config c, RewardBaseline baseline, double nois
   auto trace = make_attention_trace(c, rounds * c.system.slots_per_round, 1);
   env::DtecEnv env(c, trace);
   // μ(s) = 0, and exploration around it from the first slot.
-  learner::LearnerPolicy policy(policy_info(policy::kFperCddpg), c, a, env.state_dim(), 1,
+  learner::LearnerPolicy policy(registry::builtin().at(policy::kFperCddpg), c, a, env.state_dim(), 1,
                                 agent::ActorStart{0.0, false});
   const RunOptions o = test::tuned_fper_run(rounds, 1);
   simulate(c, o, policy, env);

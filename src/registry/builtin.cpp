@@ -1,7 +1,6 @@
-#include "dtec/experiment/policy_registry.hpp"
-
+// The built-in table: one row per algorithm, in the order of messages and
+// help (docs/extending.md adds one).
 #include <cmath>
-#include <stdexcept>
 
 #include "dtec/baseline/adaptive_average.hpp"
 #include "dtec/baseline/two_k_average.hpp"
@@ -9,9 +8,9 @@
 #include "dtec/oracle/oracle.hpp"
 #include "dtec/oracle/risk_planner.hpp"
 #include "dtec/policy/names.hpp"
-#include "dtec/util/error.hpp"
+#include "dtec/registry/registry.hpp"
 
-namespace dtec::experiment {
+namespace dtec::registry {
 namespace {
 
 using policy::PolicyInfo;
@@ -39,7 +38,7 @@ std::unique_ptr<policy::Policy> make_oracle(const PolicyInfo&, const Config& con
 /// The built-in policies, in the order of messages and help. Colours are
 /// Okabe-Ito (distinguishable in colour-blind vision and in grey); learners
 /// are solid, rules dashed, the bound dotted.
-std::deque<PolicyInfo> builtin_policies() {
+std::vector<PolicyInfo> builtin_policies() {
   using L = learner::LearnerPolicy;
   return {
       {.name = policy::kFperCddpg, .display_name = "FPER-CDDPG", .style = {"#D55E00", 1},
@@ -68,60 +67,11 @@ std::deque<PolicyInfo> builtin_policies() {
   };
 }
 
-std::deque<PolicyInfo>& registry() {
-  static std::deque<PolicyInfo> rows = builtin_policies();
-  return rows;
-}
-
-void check_row(const PolicyInfo& row) {
-  auto bad = [&](const std::string& why) {
-    throw std::logic_error("register_policy '" + row.name + "': " + why);
-  };
-  if (row.name.empty()) bad("empty name");
-  for (char c : row.name) {
-    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-')) {
-      bad("a name is of [a-z0-9-] (it names run directories)");
-    }
-  }
-  if (find_policy(row.name)) bad("the name is taken");
-  if (row.display_name.empty()) bad("no display name");
-  if (!row.make == !row.make_with_truth) bad("not exactly one factory (make or make_with_truth)");
-  if (!row.round_cost) bad("no round cost");
-  if (row.training != Training::kNone && !row.replay) bad("a learner without a replay");
-}
-
 }  // namespace
 
-const std::deque<PolicyInfo>& policies() { return registry(); }
-
-const PolicyInfo* find_policy(std::string_view name) {
-  for (const PolicyInfo& row : registry()) {
-    if (row.name == name) return &row;
-  }
-  return nullptr;
+const Registry& builtin() {
+  static const Registry table(builtin_policies());
+  return table;
 }
 
-const PolicyInfo& policy_info(std::string_view name) {
-  check_policy_name(name);
-  return *find_policy(name);
-}
-
-const PolicyInfo& register_policy(PolicyInfo row) {
-  check_row(row);
-  registry().push_back(std::move(row));
-  return registry().back();
-}
-
-std::string policy_names() {
-  std::string out;
-  for (const PolicyInfo& row : registry()) out += (out.empty() ? "" : ", ") + row.name;
-  return out;
-}
-
-void check_policy_name(std::string_view name) {
-  if (find_policy(name)) return;
-  throw InputError("--algorithm: unknown algorithm '" + std::string(name) +
-                   "' (expected one of: " + policy_names() + ")");
-}
-
-}  // namespace dtec::experiment
+}  // namespace dtec::registry
