@@ -77,7 +77,8 @@ extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, std::size_t siz
     spec.checkpoint_every = 1;
     env::DtecEnv env(config, trace_for(spec));
     auto policy = experiment::make_policy(
-        spec.algorithm, config, {spec.profile, spec.seed, env.state_dim(), env.action_dim()}, env);
+        registry::builtin(), spec.algorithm, config,
+        {spec.profile, spec.seed, env.state_dim(), env.action_dim()}, env);
     experiment::RunResult result;
     experiment::restore_checkpoint(payload, "fuzz/checkpoint.bin", spec, config, result, env,
                                    *policy);

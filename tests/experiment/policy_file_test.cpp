@@ -17,6 +17,7 @@
 #include "dtec/experiment/episode.hpp"
 #include "dtec/experiment/run.hpp"
 #include "dtec/twin/digital_twin.hpp"
+#include "dtec/registry/registry.hpp"
 #include "dtec/util/error.hpp"
 #include "dtec/world/physical_world.hpp"
 
@@ -53,7 +54,7 @@ bool same(const model::Allocation& a, const model::Allocation& b) {
 
 /// An episode whose policy has run `rounds` rounds from slot 0.
 Episode trained(const Config& c, const EpisodeSpec& spec, int rounds) {
-  Episode e = build_episode(c, spec, kCliArguments);
+  Episode e = build_episode(registry::builtin(), c, spec, kCliArguments);
   e.env->reset(spec.seed);
   e.policy->prepare(c, e.trace, spec.seed);
   RunOptions options;
@@ -72,7 +73,7 @@ TEST(PolicyFile, ATrainedLearnerLoadedAloneDecidesAsTheOriginal) {
   Episode e = trained(c, spec, 4);  // 20 slots: 10 updates
   const test::TempDir dir("dtec-policy-file");
   const auto file = dir / "policy.bin";
-  const policy::PolicyOptions options = episode_policy_options(c, spec);
+  const policy::PolicyOptions options = episode_policy_options(registry::builtin(), c, spec);
   write_policy_file(file, *e.policy, c, options);
 
   // Only the policy section behind the envelope.
@@ -81,8 +82,8 @@ TEST(PolicyFile, ATrainedLearnerLoadedAloneDecidesAsTheOriginal) {
   EXPECT_EQ(sections[0].tag, kPolicySection);
   EXPECT_EQ(sections[0].version, kPolicySectionVersion);
 
-  auto fresh = build_episode_policy(c, spec, kCliArguments, *e.env);
-  auto loaded = build_episode_policy(c, spec, kCliArguments, *e.env);
+  auto fresh = build_episode_policy(registry::builtin(), c, spec, kCliArguments, *e.env);
+  auto loaded = build_episode_policy(registry::builtin(), c, spec, kCliArguments, *e.env);
   read_policy_file(file, *loaded, c, options);
   model::Allocation want(c.system.users), got(c.system.users), untrained(c.system.users);
   int differs_from_fresh = 0;
@@ -103,21 +104,21 @@ TEST(PolicyFile, APolicyOfAnotherAlgorithmOrShapeIsRefusedNamingTheFile) {
   const Config c = small_config();
   const test::TempDir dir("dtec-policy-file");
   const EpisodeSpec cddpg{"cddpg", "paper", 2, 3};
-  const Episode e = build_episode(c, cddpg, kCliArguments);
+  const Episode e = build_episode(registry::builtin(), c, cddpg, kCliArguments);
   const auto file = dir / "cddpg.bin";
-  write_policy_file(file, *e.policy, c, episode_policy_options(c, cddpg));
+  write_policy_file(file, *e.policy, c, episode_policy_options(registry::builtin(), c, cddpg));
   const std::string f = file.string();
 
   const EpisodeSpec fper{"fper-cddpg", "paper", 2, 3};
-  auto other = build_episode_policy(c, fper, kCliArguments, *e.env);
-  EXPECT_EQ(message_of([&] { read_policy_file(file, *other, c, episode_policy_options(c, fper)); }),
+  auto other = build_episode_policy(registry::builtin(), c, fper, kCliArguments, *e.env);
+  EXPECT_EQ(message_of([&] { read_policy_file(file, *other, c, episode_policy_options(registry::builtin(), c, fper)); }),
             f + ": section policy: a policy of cddpg (profile paper, 4 users: state 57, action 16), "
                 "expected one of fper-cddpg (profile paper, 4 users: state 57, action 16)");
 
   const Config two = small_config(2);
-  const Episode small = build_episode(two, cddpg, kCliArguments);
+  const Episode small = build_episode(registry::builtin(), two, cddpg, kCliArguments);
   EXPECT_EQ(message_of([&] {
-              read_policy_file(file, *small.policy, two, episode_policy_options(two, cddpg));
+              read_policy_file(file, *small.policy, two, episode_policy_options(registry::builtin(), two, cddpg));
             }),
             f + ": section policy: a policy of cddpg (profile paper, 4 users: state 57, action 16), "
                 "expected one of cddpg (profile paper, 2 users: state 29, action 8)");
@@ -125,11 +126,11 @@ TEST(PolicyFile, APolicyOfAnotherAlgorithmOrShapeIsRefusedNamingTheFile) {
   // A file that is no checkpoint, and one without a policy section.
   write_checkpoint(dir / "empty.bin", "");
   EXPECT_EQ(message_of([&] {
-              read_policy_file(dir / "empty.bin", *other, c, episode_policy_options(c, fper));
+              read_policy_file(dir / "empty.bin", *other, c, episode_policy_options(registry::builtin(), c, fper));
             }),
             (dir / "empty.bin").string() + ": no section policy (the sections are: none)");
   EXPECT_EQ(message_of([&] {
-              read_policy_file(dir / "missing.bin", *other, c, episode_policy_options(c, fper));
+              read_policy_file(dir / "missing.bin", *other, c, episode_policy_options(registry::builtin(), c, fper));
             }).find((dir / "missing.bin").string() + ": "),
             0u);
 }
@@ -143,7 +144,7 @@ TEST(PolicyFile, ARunsCheckpointHoldsItsSectionsInOrderAndItsPolicyLoads) {
   run.rounds = 5;
   run.seed = 3;
   run.checkpoint_every = 2;  // the one after round 4 stays
-  start_run(c, run, dir / "run", false, false);
+  start_run(registry::builtin(), c, run, dir / "run", false, false);
   const auto checkpoint = dir / "run" / "checkpoint.bin";
 
   const std::string payload = read_checkpoint(checkpoint);
@@ -161,8 +162,8 @@ TEST(PolicyFile, ARunsCheckpointHoldsItsSectionsInOrderAndItsPolicyLoads) {
   // The policy alone, the other sections skipped; the same run's policy
   // options, since the replay's capacity follows the run's length.
   const EpisodeSpec spec{run.algorithm, run.profile, run.rounds, run.seed};
-  const Episode e = build_episode(c, spec, kCliArguments);
-  EXPECT_NO_THROW(read_policy_file(checkpoint, *e.policy, c, episode_policy_options(c, spec)));
+  const Episode e = build_episode(registry::builtin(), c, spec, kCliArguments);
+  EXPECT_NO_THROW(read_policy_file(checkpoint, *e.policy, c, episode_policy_options(registry::builtin(), c, spec)));
 }
 
 }  // namespace
