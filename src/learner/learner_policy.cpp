@@ -174,7 +174,7 @@ void LearnerPolicy::load(std::istream& in) {
   // round on (checkpoints are written only after prepare()).
   const auto training = bin::read<std::uint8_t>(in, "learner");
   if (training != (offline_ ? 0 : 1)) {
-    throw std::runtime_error("checkpoint: learner training flag " + std::to_string(training) +
+    throw std::runtime_error("learner training flag " + std::to_string(training) +
                              " does not fit " + std::string(name()));
   }
   training_ = training != 0;

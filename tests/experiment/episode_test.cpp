@@ -1,5 +1,6 @@
 // The episode builder: what it builds (the data a run needs, the policy of
 // the table's row) and that its complaints name the caller's arguments.
+#include "../support/message_of.hpp"
 #include "dtec/experiment/episode.hpp"
 
 #include <gtest/gtest.h>
@@ -22,14 +23,7 @@ Config small_config() {
   return c;
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
+using test::message_of;
 
 TEST(Episode, BuildsTheDataTheAlgorithmNeeds) {
   const Config c = small_config();

@@ -3,6 +3,7 @@
 // a policy of another algorithm or shape is refused, naming the file; and
 // a run's checkpoint holds its sections in the documented order, with a
 // policy that loads the same way.
+#include "../support/message_of.hpp"
 #include "dtec/experiment/policy_file.hpp"
 
 #include <gtest/gtest.h>
@@ -39,14 +40,7 @@ Config small_config(int users = 4) {
   return c;
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
+using test::message_of;
 
 bool same(const model::Allocation& a, const model::Allocation& b) {
   return a.resolution == b.resolution && a.bandwidth_hz == b.bandwidth_hz && a.cpu_hz == b.cpu_hz;

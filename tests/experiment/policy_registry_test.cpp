@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/temp_dir.hpp"
+#include "../support/uniform_lowest.hpp"
 #include "dtec/agent/ddpg.hpp"
 #include "dtec/baseline/average_shares.hpp"
 #include "dtec/experiment/attention_trace.hpp"
@@ -29,21 +30,9 @@ namespace fs = std::filesystem;
 using policy::PolicyInfo;
 using policy::Training;
 
-// --- The toy policy of docs/extending.md: one class ...
+// --- The toy policy of docs/extending.md: one class (tests/support) ...
 
-/// Always the uniform allocation at the lowest resolutions of every level.
-class UniformLowest final : public policy::Policy {
-public:
-  explicit UniformLowest(const Config&) {}
-  std::string_view name() const override { return "uniform-lowest"; }
-  void decide(const policy::DecisionContext& context, model::Allocation& out) override {
-    const model::SystemParams& p = context.params();
-    baseline::average_shares(p, out);
-    for (auto& r : out.resolution) {
-      for (int a = 0; a < model::kLevels; ++a) r[a] = p.resolution_lo(a);
-    }
-  }
-};
+using test::UniformLowest;
 
 // ... and one row, in a table of the test's own.
 PolicyInfo uniform_lowest_row() {

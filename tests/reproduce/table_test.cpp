@@ -8,6 +8,7 @@
 #include <string>
 
 #include "../support/temp_dir.hpp"
+#include "../support/uniform_lowest.hpp"
 #include "dtec/baseline/average_shares.hpp"
 #include "dtec/registry/registry.hpp"
 #include "dtec/reproduce/aggregate.hpp"
@@ -21,19 +22,7 @@
 namespace dtec::reproduce {
 namespace {
 
-/// The even split at the lowest resolutions (docs/extending.md).
-class UniformLowest final : public policy::Policy {
-public:
-  explicit UniformLowest(const Config&) {}
-  std::string_view name() const override { return "uniform-lowest"; }
-  void decide(const policy::DecisionContext& context, model::Allocation& out) override {
-    const model::SystemParams& p = context.params();
-    baseline::average_shares(p, out);
-    for (auto& r : out.resolution) {
-      for (int a = 0; a < model::kLevels; ++a) r[a] = p.resolution_lo(a);
-    }
-  }
-};
+using test::UniformLowest;
 
 registry::Registry with_uniform_lowest() {
   return registry::builtin().with({
