@@ -11,10 +11,9 @@ namespace {
 
 void check_algorithm(const registry::Registry& table, const std::string& algorithm,
                      const ArgumentNames& names) {
-  // The table's `at` names the CLI's flag; the same words with the caller's.
+  // Registry::at names the CLI's flag; the same words after the caller's.
   if (table.find(algorithm) == nullptr) {
-    throw InputError(fmt::format("{}: unknown algorithm '{}' (expected one of: {})",
-                                 names.algorithm, algorithm, table.names()));
+    throw InputError(fmt::format("{}: {}", names.algorithm, table.unknown(algorithm)));
   }
 }
 

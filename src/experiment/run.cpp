@@ -295,8 +295,7 @@ RunSpec read_run_spec(const registry::Registry& table, const fs::path& dir) {
   RunSpec spec;
   spec.algorithm = in.text("algorithm", {}, "an algorithm name");
   if (table.find(spec.algorithm) == nullptr) {
-    in.fail("algorithm", fmt::format("unknown algorithm '{}' (expected one of: {})",
-                                     spec.algorithm, table.names()));
+    in.fail("algorithm", table.unknown(spec.algorithm));
   }
   spec.profile = in.text("profile", {"paper", "tuned"}, "\"paper\" or \"tuned\"");
   spec.rounds = static_cast<int>(in.integer("rounds", 1, kMaxRounds));

@@ -48,8 +48,11 @@ const PolicyInfo* Registry::find(std::string_view name) const {
 const PolicyInfo& Registry::at(std::string_view name) const {
   if (const PolicyInfo* row = find(name)) return *row;
   // The CLI's flag: the episode builder says the same with the caller's names.
-  throw InputError("--algorithm: unknown algorithm '" + std::string(name) +
-                   "' (expected one of: " + names_ + ")");
+  throw InputError("--algorithm: " + unknown(name));
+}
+
+std::string Registry::unknown(std::string_view name) const {
+  return "unknown algorithm '" + std::string(name) + "' (expected one of: " + names_ + ")";
 }
 
 Registry Registry::with(PolicyInfo row) const {

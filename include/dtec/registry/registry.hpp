@@ -27,8 +27,12 @@ public:
 
   /// The row called `name`, or nullptr.
   const policy::PolicyInfo* find(std::string_view name) const;
-  /// The row called `name`; InputError naming the accepted names unless there is one.
+  /// The row called `name`; InputError "--algorithm: " + unknown(name)
+  /// unless there is one.
   const policy::PolicyInfo& at(std::string_view name) const;
+  /// "unknown algorithm 'NAME' (expected one of: ...)": every front end's
+  /// complaint, after its own argument's name.
+  std::string unknown(std::string_view name) const;
   /// The accepted names, comma-separated, for messages and help.
   const std::string& names() const { return names_; }
   /// Every row, in the table's order.
