@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <set>
+#include <string>
 #include <toml++/toml.h>
 
 #include "dtec/util/atomic_file.hpp"
@@ -156,15 +157,23 @@ fs::path find_profile(const std::string& name_or_path) {
   if (name_or_path.ends_with(".toml") || name_or_path.find('/') != std::string::npos) {
     return name_or_path;
   }
-  const fs::path relative = fs::path("configs") / "reproduce" / (name_or_path + ".toml");
+  const fs::path folder = fs::path("configs") / "reproduce";
+  const fs::path relative = folder / (name_or_path + ".toml");
+  // The profiles there are what the message offers: one list, the folder's.
+  std::set<std::string> offered;
   for (const fs::path& root : {fs::path("."), fs::path(DTEC_SOURCE_DIR)}) {
     std::error_code ec;
     if (fs::is_regular_file(root / relative, ec)) return root / relative;
+    for (const auto& entry : fs::directory_iterator(root / folder, ec)) {
+      if (entry.path().extension() == ".toml") offered.insert(entry.path().stem().string());
+    }
   }
+  std::string names;
+  for (const std::string& n : offered) names += (names.empty() ? "" : ", ") + n;
   throw InputError(fmt::format(
       "--profile {}: no such profile (looked for {} in the working directory and in {}); give "
-      "smoke, quick, full or the path of a profile file",
-      name_or_path, relative.string(), DTEC_SOURCE_DIR));
+      "one of {} or the path of a profile file",
+      name_or_path, relative.string(), DTEC_SOURCE_DIR, names.empty() ? "(none found)" : names));
 }
 
 Profile load_profile(const registry::Registry& table, const std::string& name_or_path,

@@ -268,6 +268,9 @@ TEST_F(Reproduce, BadInputsExitTwoNamingTheProblem) {
   const std::vector<Case> cases = {
       {"no_profile", "reproduce --out " + (dir_ / "x").string(), "--profile is required"},
       {"unknown_profile", "reproduce --profile huge --out " + (dir_ / "x").string(), "huge: no such profile"},
+      // Every profile of configs/reproduce/, read from the folder.
+      {"unknown_profile_lists_all", "reproduce --profile huge --out " + (dir_ / "x").string(),
+       "give one of full, long, quick, smoke or the path"},
       {"profile_is_dir", "reproduce --profile " + dir_.string() + "/ --out " + (dir_ / "x").string(), dir_.string() + "/: is a directory"},
       {"bad_shard", "reproduce --profile " + kTiny + " --shard 3/2 --out " + (dir_ / "x").string(), "--shard 3/2: expected I/N"},
       {"bad_jobs", "reproduce --profile " + kTiny + " --jobs 0 --out " + (dir_ / "x").string(), "--jobs"},
