@@ -5,8 +5,8 @@ namespace dtec::baseline {
 void average_shares(const model::SystemParams& p, model::Allocation& out) {
   const int users = p.users();
   for (int k = 0; k < users; ++k) {
-    out.bandwidth_hz[k] = p.config.bandwidth_max_hz / users;
-    out.cpu_hz[k] = p.config.cpu_max_hz / users;
+    out.bandwidth_hz[k] = p.config.bandwidth_budget_hz() / users;
+    out.cpu_hz[k] = p.config.cpu_budget_hz() / users;
   }
 }
 

@@ -116,13 +116,13 @@ SlotInput parse_slot(std::string_view text, std::string_view name, const SystemC
     f_sum += alloc.cpu_hz[k];
   }
   // Relative slack for decimal round-off in hand-written inputs.
-  if (b_sum > s.bandwidth_max_hz * (1 + 1e-9)) {
-    in.fail("/bandwidth_hz", fmt::format("sum {} exceeds B_max = {} (system.bandwidth_max_hz)",
-                                         b_sum, s.bandwidth_max_hz));
+  if (b_sum > s.bandwidth_budget_hz() * (1 + 1e-9)) {
+    in.fail("/bandwidth_hz", fmt::format("sum {} exceeds B_max = {} (system.bandwidth_max_hz, scaled by system.resource_scaling)",
+                                         b_sum, s.bandwidth_budget_hz()));
   }
-  if (f_sum > s.cpu_max_hz * (1 + 1e-9)) {
+  if (f_sum > s.cpu_budget_hz() * (1 + 1e-9)) {
     in.fail("/cpu_hz",
-            fmt::format("sum {} exceeds f_max = {} (system.cpu_max_hz)", f_sum, s.cpu_max_hz));
+            fmt::format("sum {} exceeds f_max = {} (system.cpu_max_hz, scaled by system.resource_scaling)", f_sum, s.cpu_budget_hz()));
   }
   return slot;
 }

@@ -28,6 +28,12 @@ void check(bool ok, const Config& c, const std::string& what) {
 }  // namespace
 
 std::string_view to_string(FairnessHorizon h) { return kHorizonChoices.at(static_cast<int>(h)); }
+std::string_view to_string(FairnessMode m) {
+  return kFairnessModeChoices.at(static_cast<int>(m));
+}
+std::string_view to_string(ResourceScaling s) {
+  return kResourceScalingChoices.at(static_cast<int>(s));
+}
 std::string_view to_string(NoiseMode m) { return kNoiseChoices.at(static_cast<int>(m)); }
 std::string_view to_string(GazeSource s) { return kGazeSourceChoices.at(static_cast<int>(s)); }
 std::string_view to_string(Neighbourhood n) {

@@ -25,6 +25,8 @@ inline const Choices kFadingCorrelationChoices{"none", "jakes"};
 inline const Choices kBlockageChoices{"none", "markov"};
 inline const Choices kRenderContentionChoices{"none", "knee"};
 inline const Choices kChannelEstimatorChoices{"mean", "last", "ewma", "fitted"};
+inline const Choices kResourceScalingChoices{"fixed", "per_user"};
+inline const Choices kFairnessModeChoices{"none", "guarantee"};
 
 // One description per section: the single place that names a key, its help
 // text (symbol and unit) and its range. Reading and writing both use it.
@@ -75,6 +77,12 @@ void describe_system(V& v, S& c) {
           kPositive);
   v.field("hfqoe_window_slots", c.hfqoe_window_slots, "slots of the window horizon",
           Range{1, 1e9});
+  v.field("resource_scaling", c.resource_scaling,
+          "fixed (B_max, f_max for the cell) | per_user (for resource_reference_users users, "
+          "scaled to K)",
+          kResourceScalingChoices);
+  v.field("resource_reference_users", c.resource_reference_users,
+          "per_user: the users B_max and f_max are given for", Range{1, 1024});
 }
 
 template <class V, class S>
@@ -197,6 +205,19 @@ void describe_baseline(V& v, S& c) {
           "dt-opt: planned miss probability per user and slot", Range{0, 1, true, true});
 }
 
+template <class V, class S>
+void describe_fairness(V& v, S& c) {
+  v.field("mode", c.mode,
+          "none (reward only) | guarantee (starvation bound and delivery floor, by admission)",
+          kFairnessModeChoices);
+  v.field("starvation_slots", c.starvation_slots,
+          "metrics: consecutive slots without a delivery that make a user starved", Range{1, 1e6});
+  v.field("max_starvation_slots", c.max_starvation_slots,
+          "guarantee: consecutive undelivered slots after which a user is required", Range{1, 1e6});
+  v.field("delivery_floor", c.delivery_floor,
+          "guarantee: each user's delivered fraction >= this times the cell's mean", kUnit);
+}
+
 // A profile's keys, mapped to the parts that own them (agent_config.hpp):
 // PER's and SB3's names on the left, the code's on the right.
 template <class V, class S>
@@ -264,6 +285,7 @@ void for_each_section(Fn&& fn) {
   fn("world", [](auto& v, auto& c) { describe_world(v, c.world); });
   fn("twin", [](auto& v, auto& c) { describe_twin(v, c.twin); });
   fn("baseline", [](auto& v, auto& c) { describe_baseline(v, c.baseline); });
+  fn("fairness", [](auto& v, auto& c) { describe_fairness(v, c.fairness); });
   fn("agent", [](auto& v, auto& c) { describe_agent(v, c.agent); });
   fn("agent.paper", [](auto& v, auto& c) { describe_agent_profile(v, c.agent.paper); });
   fn("agent.tuned", [](auto& v, auto& c) { describe_agent_profile(v, c.agent.tuned); });

@@ -37,6 +37,7 @@ DtecEnv::DtecEnv(const Config& config, std::shared_ptr<const gaze::AttentionTrac
                          config.system.hfqoe_window_slots),
       twin_fairness_(config.system.users, config.system.hfqoe_horizon,
                      config.system.hfqoe_window_slots),
+      deliveries_(config.system.users, config.fairness.delivery_floor),
       allocation_(config.system.users),
       physical_(config.system.users),
       twin_outcome_(config.system.users) {
@@ -50,7 +51,7 @@ DtecEnv::DtecEnv(const Config& config, std::shared_ptr<const gaze::AttentionTrac
   qoe_scale_ = model::psnr_db(true, s.psnr_epsilon) * model::kLevels *
                std::log(model::tile_bits(s.resolution_uhd, s.tile_bits_max) / s.tile_bits_th);
   for (int k = 0; k < users; ++k) {
-    rate_scale_.push_back(model::user_rate_bps(params_, k, s.bandwidth_max_hz, 1.0));
+    rate_scale_.push_back(model::user_rate_bps(params_, k, s.bandwidth_budget_hz(), 1.0));
   }
 }
 
@@ -59,6 +60,7 @@ std::span<const float> DtecEnv::reset(std::uint64_t seed) {
   twin_.reset();
   physical_fairness_.reset();
   twin_fairness_.reset();
+  deliveries_.reset();
   slot_ = 0;
   for (auto& u : twin_outcome_.users) u = model::UserOutcome{};
   for (auto& u : physical_.users) u = model::UserOutcome{};
@@ -100,8 +102,8 @@ void DtecEnv::map_action(std::span<const float> action, model::Allocation& out) 
     bw_total += out.bandwidth_hz[k];
     cpu_total += out.cpu_hz[k];
   }
-  const double bw_unit = kBudgetSafety * params_.config.bandwidth_max_hz / bw_total;
-  const double cpu_unit = kBudgetSafety * params_.config.cpu_max_hz / cpu_total;
+  const double bw_unit = kBudgetSafety * params_.config.bandwidth_budget_hz() / bw_total;
+  const double cpu_unit = kBudgetSafety * params_.config.cpu_budget_hz() / cpu_total;
   for (int k = 0; k < users; ++k) {
     out.bandwidth_hz[k] *= bw_unit;
     out.cpu_hz[k] *= cpu_unit;
@@ -160,6 +162,7 @@ StepResult DtecEnv::step_allocation(const model::Allocation& a) {
   const double twin_hf = twin_fairness_.update(qoe_scratch_);
   for (int k = 0; k < users; ++k) qoe_scratch_[k] = physical_.users[k].qoe;
   const double phys_hf = physical_fairness_.update(qoe_scratch_);
+  deliveries_.update(physical_);
 
   info_.slot = slot_;
   info_.round = round();
@@ -227,7 +230,7 @@ void DtecEnv::write_state() {
     const double effective_rate =
         (1.0 - twin_.rate_bias_estimate(k)) * last.rate_bps;  // R_k − ΔR_k of the last slot
     *x++ = static_cast<float>(effective_rate / rate_scale_[k]);
-    *x++ = static_cast<float>(allocation_.cpu_hz[k] / s.cpu_max_hz);
+    *x++ = static_cast<float>(allocation_.cpu_hz[k] / s.cpu_budget_hz());
     *x++ = static_cast<float>(twin_.rate_bias_estimate(k));
     *x++ = static_cast<float>(twin_.cpu_bias_estimate(k));
     *x++ = clip_latency(last.t_download_s / s.deadline_s);
@@ -323,6 +326,19 @@ void DtecEnv::visit_state(A& a, Self& self) {
   }
   visit_fairness(a, self.physical_fairness_, s);
   visit_fairness(a, self.twin_fairness_, s);
+  {
+    model::DeliveryLedger::State st;
+    if constexpr (!A::kReading) st = self.deliveries_.state();
+    a.field("delivery ages", st.age_slots, bin::exactly(k));
+    a.field("delivery deficits", st.deficit, bin::exactly(k));
+    if constexpr (A::kReading) {
+      try {
+        self.deliveries_.set_state(st);
+      } catch (const std::invalid_argument& e) {
+        corrupt(e.what());
+      }
+    }
+  }
   a.field("allocation", self.allocation_.resolution, bin::exactly(k));
   a.field("allocation", self.allocation_.bandwidth_hz, bin::exactly(k));
   a.field("allocation", self.allocation_.cpu_hz, bin::exactly(k));

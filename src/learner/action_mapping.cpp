@@ -6,6 +6,7 @@
 #include <string>
 
 #include "dtec/env/dtec_env.hpp"
+#include "dtec/util/error.hpp"
 
 namespace dtec::learner {
 
@@ -16,11 +17,18 @@ ActionMapping::ActionMapping(const Config& config, const LearnerConfig& learner,
       log_risk_lo_(std::log(learner.guided_miss_risk_range[0])),
       log_risk_hi_(std::log(learner.guided_miss_risk_range[1])),
       planner_(oracle::make_twin_planner(config)),
+      fair_(config),
       planned_(planned),
       twin_view_(config.system.users),
       base_action_(static_cast<std::size_t>(env::DtecEnv::action_dim_for(config.system.users))),
       total_(base_action_.size()),
-      risks_(static_cast<std::size_t>(config.system.users)) {}
+      risks_(static_cast<std::size_t>(config.system.users)) {
+  if (fair_.active() && space_ == ActionSpace::kDirect) {
+    throw InputError(
+        "fairness.mode = \"guarantee\" needs a learner whose action_space is \"guided\" or "
+        "\"residual\" (the direct space's shares have no admission; docs/fairness.md)");
+  }
+}
 
 int ActionMapping::dim_for(ActionSpace space, int users) {
   return space == ActionSpace::kGuided ? users : env::DtecEnv::action_dim_for(users);
@@ -42,7 +50,8 @@ double ActionMapping::miss_risk(float a) const {
 
 void ActionMapping::begin_slot(const policy::DecisionContext& env) {
   slot_ = env.slot();
-  planned_.new_slot();
+  admission_ = fair_.for_slot(env.deliveries(), env.slot());
+  planned_.new_slot(admission_);
   switch (space_) {
     case ActionSpace::kDirect: break;
     case ActionSpace::kGuided: env.twin().conditions(env.slot(), twin_view_); break;
@@ -75,7 +84,7 @@ void ActionMapping::map(const policy::DecisionContext& env, std::span<const floa
         }
         risks_[k] = miss_risk(action[k]);
       }
-      planner_.solve_at(twin_view_, risks_, out);
+      planner_.solve_at(twin_view_, risks_, out, admission_);
       return;
     case ActionSpace::kResidual:
       for (std::size_t i = 0; i < total_.size(); ++i) {

@@ -9,7 +9,7 @@ PlannedRiskSolve::PlannedRiskSolve(const Config& config)
 
 const model::Allocation& PlannedRiskSolve::at(const model::SlotConditions& view) {
   if (!solved_) {
-    planner_.solve_at(view, risks_, allocation_);
+    planner_.solve_at(view, risks_, allocation_, admission_);
     solved_ = true;
   }
   return allocation_;

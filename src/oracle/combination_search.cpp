@@ -116,8 +116,11 @@ void greedy_start(const OracleSetup& setup, const SlotProblem& s, Combination& c
     }
     ss.order[i] = k;
   }
-  std::fill(c.mode.begin(), c.mode.end(), kOut);
+  // The admitted users first (they fit together: Admission), then the
+  // others by ratio while they fit.
+  for (int k = 0; k < setup.users; ++k) c.mode[k] = s.required[k] ? kFree : kOut;
   for (int i = 0; i < n; ++i) {
+    if (s.required[ss.order[i]]) continue;
     c.mode[ss.order[i]] = kFree;
     if (!fits(setup, s, c)) c.mode[ss.order[i]] = kOut;
   }
@@ -153,7 +156,7 @@ void swap_search(const OracleSetup& setup, SlotProblem& s, Combination& c, Incum
       for (int in = 0; in < users; ++in) {
         if (c.mode[in] != kOut || ss.ratio[in] == -kInf) continue;
         for (int out = -1; out < users; ++out) {
-          if (out >= 0 && c.mode[out] == kOut) continue;
+          if (out >= 0 && (c.mode[out] == kOut || s.required[out])) continue;
           const double gain =
               ss.ratio[in] + pen_qoe - (out >= 0 ? ss.ratio[out] + pen_qoe : 0.0);
           // Strictly after the previous move in (gain, in, out) order.
@@ -190,7 +193,8 @@ void branch_and_bound(const OracleSetup& setup, SlotProblem& s, Combination& c, 
   const double pen_qoe = setup.pen_qoe, qoe_th = setup.qoe_th;
   for (int k = 0; k < users; ++k) {
     auto& v = ss.option_value[k];
-    v = {-pen_qoe, -kInf, -kInf, -kInf};
+    // An admitted user is never left out.
+    v = {s.required[k] ? -kInf : -pen_qoe, -kInf, -kInf, -kInf};
     if (s.servable2k[k]) {
       const UserProblem& w = s.up2k[k];
       UserPoint& q = c.tmp2[k];

@@ -35,8 +35,31 @@ struct SlotOracle::Impl {
         search(params.users(), options),
         hfqoe(params.users()) {}
 
+  /// The admission's required users, in priority order, each kept if it
+  /// fits at the bottoms with those admitted before it (the same fit test
+  /// as the search's); the rest are refused: not servable this slot.
+  void admit(const Admission& admission, int& admitted, int& refused) {
+    using namespace detail;
+    std::fill(combo.mode.begin(), combo.mode.end(), kOut);
+    for (int i = 0; i < admission.count; ++i) {
+      const int k = admission.required[static_cast<std::size_t>(i)];
+      if (slot.required[k]) continue;  // listed twice: once is enough
+      if (slot.servable[k]) {
+        combo.mode[k] = kFree;
+        if (fits(setup, slot, combo)) {
+          slot.required[k] = 1;
+          ++admitted;
+          continue;
+        }
+        combo.mode[k] = kOut;
+      }
+      slot.servable[k] = slot.liftable[k] = slot.servable2k[k] = 0;
+      ++refused;
+    }
+  }
+
   void solve(const model::SlotConditions& truth, const model::HorizonFairness* fairness,
-             model::Allocation& out) {
+             model::Allocation& out, const Admission* admission) {
     using namespace detail;
     const int users = setup.users;
     const OracleOptions& opt = setup.opt;
@@ -46,6 +69,9 @@ struct SlotOracle::Impl {
     combo.convex_solves = 0;
     combo.lambda = 0;
     prepare_slot(setup, truth, fairness, slot);
+    std::fill(slot.required.begin(), slot.required.end(), 0);
+    int admitted = 0, refused = 0;
+    if (admission) admit(*admission, admitted, refused);
 
     for (int k = 0; k < users; ++k) combo.mode[k] = slot.servable[k] ? kFree : kOut;
     const bool greedy = !fits(setup, slot, combo);
@@ -84,6 +110,8 @@ struct SlotOracle::Impl {
     stats.reward = inc.best_reward;
     stats.upper_bound = search.upper_bound;
     stats.hfqoe = inc.best_hfqoe;
+    stats.admitted = admitted;
+    stats.refused = refused;
     for (int k = 0; k < users; ++k) {
       stats.served += inc.best_mode[k] != kOut;
       stats.lifted += inc.best_mode[k] == kFloor;
@@ -98,7 +126,7 @@ SlotOracle::SlotOracle(const model::SystemParams& params, const OracleOptions& o
 SlotOracle::~SlotOracle() = default;
 
 void SlotOracle::solve(const model::SlotConditions& truth, const model::HorizonFairness* fairness,
-                       model::Allocation& out) {
+                       model::Allocation& out, const Admission* admission) {
   const int users = impl_->setup.users;
   if (truth.users() != users || out.users() != users) {
     throw std::invalid_argument("SlotOracle::solve: wrong number of users");
@@ -106,7 +134,16 @@ void SlotOracle::solve(const model::SlotConditions& truth, const model::HorizonF
   if (truth.bias_unit != model::BiasUnit::kFraction) {
     throw std::invalid_argument("SlotOracle::solve: the truth's biases must be fractions");
   }
-  impl_->solve(truth, fairness, out);
+  if (admission) {
+    if (admission->count < 0 || admission->count > static_cast<int>(admission->required.size())) {
+      throw std::invalid_argument("SlotOracle::solve: admission count outside its list");
+    }
+    for (int i = 0; i < admission->count; ++i) {
+      const int k = admission->required[static_cast<std::size_t>(i)];
+      if (k < 0 || k >= users) throw std::invalid_argument("SlotOracle::solve: admitted user out of range");
+    }
+  }
+  impl_->solve(truth, fairness, out, admission);
 }
 
 const OracleStats& SlotOracle::stats() const { return impl_->stats; }

@@ -25,12 +25,13 @@ RiskPlanner::RiskPlanner(const model::SystemParams& params, const OracleOptions&
 }
 
 void RiskPlanner::try_risks(const model::SlotConditions& known,
-                            const model::HorizonFairness* fairness, model::Allocation& out) {
+                            const model::HorizonFairness* fairness, model::Allocation& out,
+                            const Admission* admission) {
   const int users = params_.users();
   for (int k = 0; k < users; ++k) {
     at_risk_.channel_gain[k] = known.fading->quantile(k, options_.miss_risks[risk_index_[k]]);
   }
-  solver_.solve(at_risk_, options_.hfqoe_in_solver ? fairness : nullptr, candidate_);
+  solver_.solve(at_risk_, options_.hfqoe_in_solver ? fairness : nullptr, candidate_, admission);
   ++stats_.solves;
   keep_if_better(known, fairness, candidate_, options_.miss_risks[risk_index_[0]], out);
 }
@@ -63,7 +64,7 @@ void RiskPlanner::take_conditions(const model::SlotConditions& known) {
 }
 
 void RiskPlanner::solve_at(const model::SlotConditions& known, std::span<const double> miss_risks,
-                           model::Allocation& out) {
+                           model::Allocation& out, const Admission* admission) {
   const int users = params_.users();
   if (static_cast<int>(miss_risks.size()) != users) {
     throw std::invalid_argument("RiskPlanner::solve_at: one miss risk per user expected");
@@ -72,7 +73,7 @@ void RiskPlanner::solve_at(const model::SlotConditions& known, std::span<const d
   for (int k = 0; k < users; ++k) {
     at_risk_.channel_gain[k] = known.fading->quantile(k, miss_risks[k]);
   }
-  solver_.solve(at_risk_, nullptr, out);
+  solver_.solve(at_risk_, nullptr, out, admission);
   stats_ = RiskPlanStats{};
   stats_.miss_risk = miss_risks[0];
   stats_.solves = 1;
@@ -80,7 +81,7 @@ void RiskPlanner::solve_at(const model::SlotConditions& known, std::span<const d
 
 void RiskPlanner::plan(const model::SlotConditions& known, const model::HorizonFairness* fairness,
                        std::span<const model::Allocation* const> fallbacks,
-                       model::Allocation& out) {
+                       model::Allocation& out, const Admission* admission) {
   const int users = params_.users();
   take_conditions(known);
   stats_ = RiskPlanStats{};
@@ -91,7 +92,7 @@ void RiskPlanner::plan(const model::SlotConditions& known, const model::HorizonF
   for (int j = 0; j < grid; ++j) {
     std::fill(risk_index_.begin(), risk_index_.end(), j);
     const double before = best_;
-    try_risks(known, fairness, out);
+    try_risks(known, fairness, out, admission);
     if (best_ > before) best_common = j;
   }
   if (!options_.per_user_risks) return;
@@ -103,7 +104,7 @@ void RiskPlanner::plan(const model::SlotConditions& known, const model::HorizonF
       if (j == best_common) continue;
       risk_index_[k] = j;
       const double before = best_;
-      try_risks(known, fairness, out);
+      try_risks(known, fairness, out, admission);
       if (best_ > before) keep = j;
     }
     risk_index_[k] = keep;
@@ -140,6 +141,12 @@ RiskPlannerOptions dt_opt_options(const Config& config) {
   return o;
 }
 
+/// The bounds bound the reward: they plan without the fairness guarantee.
+Config reward_only(Config config) {
+  config.fairness.mode = FairnessMode::kNone;
+  return config;
+}
+
 RiskPlanner make_causal_planner(const Config& config) {
   return RiskPlanner(model::SystemParams(config.system),
                      solver_options(config, OracleOptions{}.max_search_solves), causal_options());
@@ -155,6 +162,7 @@ RiskPlanner make_twin_planner(const Config& config) {
 ExpectedRewardPolicy::ExpectedRewardPolicy(const Config& config)
     : world_(nullptr),
       planner_(make_twin_planner(config)),
+      admission_(config),
       twok_(config),
       known_(config.system.users),
       fallback_(config.system.users) {}
@@ -162,6 +170,7 @@ ExpectedRewardPolicy::ExpectedRewardPolicy(const Config& config)
 ExpectedRewardPolicy::ExpectedRewardPolicy(const Config& config, const policy::WorldTruth& truth)
     : world_(&truth),
       planner_(make_causal_planner(config)),
+      admission_(reward_only(config)),
       twok_(config),
       known_(config.system.users),
       fallback_(config.system.users) {}
@@ -179,12 +188,13 @@ void ExpectedRewardPolicy::decide(const policy::DecisionContext& context,
   }
   twok_.decide(context, fallback_);
   const model::Allocation* fallbacks[] = {&fallback_};
-  planner_.plan(known_, &context.fairness(), fallbacks, out);
+  const Admission* admission = admission_.for_slot(context.deliveries(), context.slot());
+  planner_.plan(known_, &context.fairness(), fallbacks, out, admission);
   if (world_ && world_->world().has_render_contention()) {
     // The causal bound knows the load-dependence too: as the oracle does,
     // it plans again on the CPU its first plan's load would leave.
     world_->world().apply_render_contention(out, known_);
-    planner_.plan(known_, &context.fairness(), fallbacks, out);
+    planner_.plan(known_, &context.fairness(), fallbacks, out, admission);
   }
 }
 

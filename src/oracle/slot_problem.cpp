@@ -42,6 +42,7 @@ SlotProblem::SlotProblem(int users) {
   servable.assign(k, 0);
   liftable.assign(k, 0);
   servable2k.assign(k, 0);
+  required.assign(k, 0);
 }
 
 void set_alpha(const OracleSetup& setup, SlotProblem& s, int k) {

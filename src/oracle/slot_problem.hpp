@@ -22,6 +22,8 @@ struct SlotProblem {
   std::vector<std::array<double, 3>> link_bits;  ///< bits over the link per unit r (÷ ω)
   std::vector<double> efficiency;                ///< (1 − ρ_R)·R_k/B_k (bit/s/Hz)
   std::vector<char> servable, liftable, servable2k;
+  /// Admitted by the slot's Admission: must be served (never kOut).
+  std::vector<char> required;
 
   /// Sized for `users`.
   explicit SlotProblem(int users);

@@ -20,7 +20,7 @@ double render_utilisation(const model::SystemParams& p, const model::SlotConditi
     }
     cycles += model::render_workload_cycles(level_bits, c.cycles_per_bit, c.render_workload_scale);
   }
-  return cycles / (c.cpu_max_hz * c.deadline_s);
+  return cycles / (c.cpu_budget_hz() * c.deadline_s);
 }
 
 double render_slowdown(double utilisation, double knee, double slope) {

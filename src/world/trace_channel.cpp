@@ -28,7 +28,7 @@ double equal_bits_gain(double snr, std::span<const double> gains) {
 
 double nominal_snr(const model::SystemParams& params, int user) {
   const SystemConfig& c = params.config;
-  const double share_hz = c.bandwidth_max_hz / c.users;
+  const double share_hz = c.bandwidth_budget_hz() / c.users;
   // Eq. (5) at h = 1 over 1 Hz: log2(1 + SNR) bit/s.
   const double bits_per_hz =
       model::rate_bps(1.0, c.tx_power_w, 1.0, params.distance_m[static_cast<std::size_t>(user)],

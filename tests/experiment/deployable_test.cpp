@@ -54,6 +54,7 @@ public:
   const model::HorizonFairness& fairness() const override { return env_.fairness(); }
   const model::HorizonFairness& twin_fairness() const override { return env_.twin_fairness(); }
   const world::Feedback& last_feedback() const override { return env_.last_feedback(); }
+  const model::DeliveryLedger& deliveries() const override { return env_.deliveries(); }
   void map_action(std::span<const float> a, model::Allocation& out) const override {
     env_.map_action(a, out);
   }

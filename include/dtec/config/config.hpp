@@ -45,6 +45,13 @@ enum class ChannelEstimator { kMean, kLast, kEwma, kFitted };
 /// user_positions_m per user; extend_uniform = the listed ones, then users
 /// beyond them drawn by placed_user_positions_m.
 enum class UserPlacement { kListed, kExtendUniform };
+/// Whether B_max and f_max are the cell's (fixed, the paper) or those of
+/// resource_reference_users users, scaled to K (docs/fairness.md, "Scale").
+enum class ResourceScaling { kFixed, kPerUser };
+/// The controller's per-user delivery guarantee (docs/fairness.md): none
+/// (reward only, the paper) or guarantee (starvation bound and delivery
+/// floor, enforced by explicit admission).
+enum class FairnessMode { kNone, kGuarantee };
 
 /// The physical system: Table II and Section IV-A.
 struct SystemConfig {
@@ -91,8 +98,23 @@ struct SystemConfig {
   /// is 30 Hz. Time-correlated worlds (fading, shadowing, blockage, traces)
   /// need it.
   double frame_rate_hz = 30;
+  /// fixed: bandwidth_max_hz and cpu_max_hz are the cell's budgets for any
+  /// K; per_user: they are the budgets of resource_reference_users users,
+  /// and the cell gets K / resource_reference_users times them.
+  ResourceScaling resource_scaling = ResourceScaling::kFixed;
+  int resource_reference_users = 4;
 
   double slot_duration_s() const { return frames_per_gop / frame_rate_hz; }
+  /// The share of resource_scaling: 1, or K / resource_reference_users.
+  double resource_scale() const {
+    return resource_scaling == ResourceScaling::kFixed
+               ? 1.0
+               : static_cast<double>(users) / resource_reference_users;
+  }
+  /// B_max of the cell (Hz): what every budget check and share uses.
+  double bandwidth_budget_hz() const { return bandwidth_max_hz * resource_scale(); }
+  /// f_max of the cell (Hz).
+  double cpu_budget_hz() const { return cpu_max_hz * resource_scale(); }
 
   int tiles() const { return tile_rows * tile_cols; }  ///< N
 };
@@ -173,6 +195,23 @@ struct TwinConfig {
   int channel_window_slots = 1000;       ///< last/ewma/fitted: residuals kept per user
 };
 
+/// Per-user fairness: how it is measured and the controller's guarantee
+/// (docs/fairness.md).
+struct FairnessConfig {
+  FairnessMode mode = FairnessMode::kNone;  ///< none | guarantee
+  /// Metrics: a user is starved when it goes this many consecutive slots
+  /// without a delivery (2 slots = 1.07 s of video at 30 Hz, F = 16).
+  int starvation_slots = 2;
+  /// guarantee: a user that has gone this many consecutive slots without a
+  /// delivery is required in the next one (so no gap exceeds it where the
+  /// cell can serve the required users).
+  int max_starvation_slots = 2;
+  /// guarantee: each user's long-run delivered fraction is held at least at
+  /// this fraction of the cell's mean per-user delivered fraction (a
+  /// virtual queue per user; one FoV of deficit makes the user required).
+  double delivery_floor = 0.9;
+};
+
 /// Baseline policies (docs/model.md).
 struct BaselineConfig {
   double twok_resolution = 4.0 / 9.0;    ///< 2560·1440 / (3840·2160)
@@ -189,6 +228,7 @@ struct Config {
   WorldConfig world;
   TwinConfig twin;
   BaselineConfig baseline;
+  FairnessConfig fairness;
   AgentProfiles agent;
   std::string source_name = "<defaults>";  ///< file it came from (for messages)
 };
@@ -234,6 +274,8 @@ std::string to_toml(const Config& config);
 
 /// Each choice as the configuration spells it.
 std::string_view to_string(FairnessHorizon h);
+std::string_view to_string(FairnessMode m);
+std::string_view to_string(ResourceScaling s);
 std::string_view to_string(NoiseMode m);
 std::string_view to_string(GazeSource s);
 std::string_view to_string(Neighbourhood n);

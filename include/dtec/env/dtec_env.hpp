@@ -78,9 +78,11 @@ public:
   const model::HorizonFairness& fairness() const override { return physical_fairness_; }
   const model::HorizonFairness& twin_fairness() const override { return twin_fairness_; }
   const world::Feedback& last_feedback() const override { return world_.feedback(); }
+  const model::DeliveryLedger& deliveries() const override { return deliveries_; }
 
   /// Full state for checkpoints, as three sections (util/sections.hpp):
   /// kSection (the environment's own fields: slot, fairness trackers, the
+  /// delivery ledger, the
   /// last allocation and outcomes that the next state is built from, the
   /// previous tiles, the RL state), kWorldSection and kTwinSection. load()
   /// expects an environment built with the same configuration and
@@ -93,7 +95,7 @@ public:
   static constexpr std::string_view kTwinSection = "twin";
   /// The format version of the environment section: raise it when
   /// visit_state's fields change.
-  static constexpr std::uint32_t kStateVersion = 1;
+  static constexpr std::uint32_t kStateVersion = 2;  // 2: the delivery ledger
 
   /// The environment's own fields (util/archive.hpp), for save() and
   /// load(): each field once, with its checks on reading. `Self` is DtecEnv
@@ -113,6 +115,7 @@ private:
   world::PhysicalWorld world_;
   twin::DigitalTwin twin_;
   model::HorizonFairness physical_fairness_, twin_fairness_;
+  model::DeliveryLedger deliveries_;  ///< from the physical outcomes (the users' acknowledgements)
   int slot_ = 0;
   int state_dim_ = 0;
   // Preallocated: step() allocates nothing.

@@ -12,6 +12,10 @@
 ///   values (DtecEnv::action_of), then mapped as direct. The actor starts at
 ///   zero (actor_start), so the learner starts as dt-opt and learns a
 ///   correction.
+/// With `[fairness] mode = "guarantee"` the guided and residual spaces solve
+/// with dt-opt's admission (oracle::FairAdmission): the users it requires
+/// are served. The direct space has no solve to admit in; a learner refuses
+/// that combination (docs/fairness.md).
 #include <span>
 #include <vector>
 
@@ -65,6 +69,8 @@ private:
   int dim_;
   double log_risk_lo_, log_risk_hi_;
   oracle::RiskPlanner planner_;          ///< guided: dt-opt's solver at the actor's risks
+  oracle::FairAdmission fair_;           ///< the fairness guarantee's admission (guided, residual)
+  const oracle::Admission* admission_ = nullptr;  ///< of the slot begin_slot() read
   PlannedRiskSolve& planned_;            ///< residual: the base it corrects
   model::SlotConditions twin_view_;
   std::vector<float> base_action_, total_;

@@ -19,8 +19,12 @@ class PlannedRiskSolve {
 public:
   explicit PlannedRiskSolve(const Config& config);
 
-  /// A new slot: the next at() solves again.
-  void new_slot() { solved_ = false; }
+  /// A new slot: the next at() solves again, serving the users `admission`
+  /// requires (oracle::FairAdmission; nullptr: none). It must outlive the slot.
+  void new_slot(const oracle::Admission* admission = nullptr) {
+    solved_ = false;
+    admission_ = admission;
+  }
   /// The allocation at the planned risk on `view`, the twin's view of the
   /// current slot: solved at the slot's first call, then the same.
   /// Allocates nothing.
@@ -30,6 +34,7 @@ private:
   oracle::RiskPlanner planner_;
   std::vector<double> risks_;  ///< the planned risk, per user
   model::Allocation allocation_;
+  const oracle::Admission* admission_ = nullptr;
   bool solved_ = false;
 };
 

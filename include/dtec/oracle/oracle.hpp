@@ -80,6 +80,19 @@ struct OracleOptions {
   double twok_resolution = 4.0 / 9.0;
 };
 
+/// Whom a solve must serve: the fairness guarantee's explicit admission
+/// (docs/fairness.md). The first `count` entries of `required` are users in
+/// priority order. The solve admits each in turn if it fits, together with
+/// the users admitted before it, at the lowest resolutions (the solver's own
+/// fit test), and serves every admitted user; a required user that does not
+/// fit is refused (kept out of this slot). Users not listed are served or
+/// not as the reward decides. Sized once: building one allocates nothing.
+struct Admission {
+  std::vector<int> required;  ///< capacity K; the first `count` are in use
+  int count = 0;
+  explicit Admission(int users = 0) : required(static_cast<std::size_t>(users), 0) {}
+};
+
 /// What the last solve did.
 struct OracleStats {
   int convex_solves = 0;    ///< convex problems solved (each a full decomposition)
@@ -91,6 +104,8 @@ struct OracleStats {
   int served = 0;           ///< users given resources
   int lifted = 0;           ///< users held at QoE_th by a floor
   int twok = 0;             ///< users given the 2K stream (OracleOptions::twok_stream)
+  int admitted = 0;         ///< required users admitted (Admission)
+  int refused = 0;          ///< required users refused: they did not fit
 };
 
 /// Solves one slot's problem. Sized for params.users(); solve() does not
@@ -106,9 +121,10 @@ public:
   /// The allocation that maximises eq. 13 for `truth` (biases as
   /// fractions, model::BiasUnit::kFraction, as the physical world gives
   /// them), written to `out`; hfQoE from `fairness` plus this slot
-  /// (nullptr: no hfQoE term).
+  /// (nullptr: no hfQoE term). With `admission`, the admitted users are
+  /// served and the refused ones kept out (Admission); nullptr: none.
   void solve(const model::SlotConditions& truth, const model::HorizonFairness* fairness,
-             model::Allocation& out);
+             model::Allocation& out, const Admission* admission = nullptr);
   /// What the last solve() did.
   const OracleStats& stats() const;
 

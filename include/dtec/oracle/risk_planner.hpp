@@ -21,6 +21,7 @@
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
 #include "dtec/oracle/expected_reward.hpp"
+#include "dtec/oracle/fair_admission.hpp"
 #include "dtec/oracle/oracle.hpp"
 #include "dtec/policy/policy.hpp"
 #include "dtec/policy/policy_info.hpp"
@@ -56,9 +57,11 @@ public:
   /// The allocation of highest expected reward for the slot `known`
   /// describes (tiles and bias fractions; its gains are not read), hfQoE
   /// from `fairness` plus this slot; `fallbacks` are also candidates.
+  /// `admission`: the users every solve must serve (SlotOracle::solve).
   /// Allocates nothing.
   void plan(const model::SlotConditions& known, const model::HorizonFairness* fairness,
-            std::span<const model::Allocation* const> fallbacks, model::Allocation& out);
+            std::span<const model::Allocation* const> fallbacks, model::Allocation& out,
+            const Admission* admission = nullptr);
   const RiskPlanStats& stats() const { return stats_; }
 
   /// One solve at a miss risk per user (`miss_risks`, each in (0, 1)): the
@@ -66,14 +69,14 @@ public:
   /// `known`'s tiles and biases (the guided learners' action space,
   /// learner/action_mapping.hpp). Allocates nothing.
   void solve_at(const model::SlotConditions& known, std::span<const double> miss_risks,
-                model::Allocation& out);
+                model::Allocation& out, const Admission* admission = nullptr);
 
 private:
   /// Copies the tiles and bias fractions of `known` into at_risk_.
   void take_conditions(const model::SlotConditions& known);
   /// Solves at the risks in risk_index_ and keeps the result if better.
   void try_risks(const model::SlotConditions& known, const model::HorizonFairness* fairness,
-                 model::Allocation& out);
+                 model::Allocation& out, const Admission* admission);
   /// Copies `candidate` to `out` (and its value to stats_) if its expected
   /// reward beats the best so far.
   void keep_if_better(const model::SlotConditions& known, const model::HorizonFairness* fairness,
@@ -116,6 +119,7 @@ public:
 private:
   const policy::WorldTruth* world_;  ///< the causal bound's; nullptr for dt-opt
   RiskPlanner planner_;
+  FairAdmission admission_;          ///< dt-opt's guarantee (the causal bound's is off)
   baseline::TwoKAverage twok_;
   model::SlotConditions known_;
   model::Allocation fallback_;

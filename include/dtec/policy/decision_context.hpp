@@ -13,6 +13,7 @@
 /// env::DtecEnv implements all three; a policy never sees the DtecEnv.
 #include <span>
 
+#include "dtec/model/delivery_ledger.hpp"
 #include "dtec/model/fairness.hpp"
 #include "dtec/model/system.hpp"
 #include "dtec/twin/digital_twin.hpp"
@@ -67,6 +68,10 @@ public:
   virtual const model::HorizonFairness& twin_fairness() const = 0;
   /// What the physical system reported after the last slot.
   virtual const world::Feedback& last_feedback() const = 0;
+  /// Each user's delivery history up to the last slot (slots without a
+  /// delivery, delivery-floor deficit), from the users' acknowledgements:
+  /// what the fairness guarantee admits by (docs/fairness.md).
+  virtual const model::DeliveryLedger& deliveries() const = 0;
   /// Actor output in [−1, 1]^(4K) → allocation (env::DtecEnv::map_action).
   virtual void map_action(std::span<const float> action, model::Allocation& out) const = 0;
   /// Its inverse (env::DtecEnv::action_of).
