@@ -216,6 +216,8 @@ void describe_fairness(V& v, S& c) {
           "guarantee: consecutive undelivered slots after which a user is required", Range{1, 1e6});
   v.field("delivery_floor", c.delivery_floor,
           "guarantee: each user's delivered fraction >= this times the cell's mean", kUnit);
+  v.field("overdue_miss_risk", c.overdue_miss_risk,
+          "guarantee: largest planned miss probability of an overdue user", Range{0, 1, true, true});
 }
 
 // A profile's keys, mapped to the parts that own them (agent_config.hpp):

@@ -26,6 +26,8 @@ struct SlotOracle::Impl {
   detail::SearchState search;
   detail::HfqoeSearch hfqoe;
   OracleStats stats;
+  std::vector<int> order;            ///< admission scratch: required entries in admission order
+  std::vector<double> bottom_cost;   ///< admission scratch: each entry's cost at the bottoms
 
   Impl(const model::SystemParams& params, const OracleOptions& options)
       : setup(params, options),
@@ -33,16 +35,41 @@ struct SlotOracle::Impl {
         combo(params.users()),
         incumbent(params),
         search(params.users(), options),
-        hfqoe(params.users()) {}
+        hfqoe(params.users()),
+        order(static_cast<std::size_t>(params.users()), 0),
+        bottom_cost(static_cast<std::size_t>(params.users()), 0.0) {}
 
   /// The admission's required users, in priority order, each kept if it
   /// fits at the bottoms with those admitted before it (the same fit test
-  /// as the search's); the rest are refused: not servable this slot.
-  void admit(const Admission& admission, int& admitted, int& refused) {
+  /// as the search's); the rest are refused: not servable this slot. Then
+  /// the deferred users are kept out too if the admitted users and all the
+  /// others (neither required nor deferred) do not fit together.
+  void admit(const Admission& admission, int& admitted, int& refused, int& deferred) {
     using namespace detail;
+    const int users = setup.users;
     std::fill(combo.mode.begin(), combo.mode.end(), kOut);
+    // Within a tier, the cheapest at the bottoms first (shares of both
+    // budgets at equal prices): the most required users fit.
     for (int i = 0; i < admission.count; ++i) {
       const int k = admission.required[static_cast<std::size_t>(i)];
+      order[static_cast<std::size_t>(i)] = i;
+      if (slot.servable[k]) {
+        bottom_point(slot.up[k], 1.0, combo.tmp[k]);
+        bottom_cost[static_cast<std::size_t>(i)] = combo.tmp[k].e;
+      } else {
+        bottom_cost[static_cast<std::size_t>(i)] = kInf;
+      }
+    }
+    // std::sort with the list position as the last key: a total order, and
+    // no buffer (std::stable_sort may allocate one).
+    std::sort(order.begin(), order.begin() + admission.count, [&](int a, int b) {
+      const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+      if (admission.tier[ua] != admission.tier[ub]) return admission.tier[ua] < admission.tier[ub];
+      if (bottom_cost[ua] != bottom_cost[ub]) return bottom_cost[ua] < bottom_cost[ub];
+      return a < b;
+    });
+    for (int j = 0; j < admission.count; ++j) {
+      const int k = admission.required[static_cast<std::size_t>(order[static_cast<std::size_t>(j)])];
       if (slot.required[k]) continue;  // listed twice: once is enough
       if (slot.servable[k]) {
         combo.mode[k] = kFree;
@@ -53,10 +80,29 @@ struct SlotOracle::Impl {
         }
         combo.mode[k] = kOut;
       }
-      slot.servable[k] = slot.liftable[k] = slot.servable2k[k] = 0;
+      keep_out(k);
       ++refused;
     }
+    if (admission.deferred_count == 0) return;
+    std::fill(slot.deferred.begin(), slot.deferred.end(), 0);
+    for (int i = 0; i < admission.deferred_count; ++i) {
+      slot.deferred[admission.deferred[static_cast<std::size_t>(i)]] = 1;
+    }
+    for (int k = 0; k < users; ++k) {
+      const bool others = slot.servable[k] && !slot.deferred[k];
+      combo.mode[k] = slot.required[k] || others ? kFree : kOut;
+    }
+    if (fits(setup, slot, combo)) return;  // room for all: the reward decides
+    for (int k = 0; k < users; ++k) {
+      if (slot.deferred[k] && !slot.required[k] && slot.servable[k]) {
+        keep_out(k);
+        ++deferred;
+      }
+    }
   }
+
+  /// User k is not servable this slot.
+  void keep_out(int k) { slot.servable[k] = slot.liftable[k] = slot.servable2k[k] = 0; }
 
   void solve(const model::SlotConditions& truth, const model::HorizonFairness* fairness,
              model::Allocation& out, const Admission* admission) {
@@ -70,8 +116,8 @@ struct SlotOracle::Impl {
     combo.lambda = 0;
     prepare_slot(setup, truth, fairness, slot);
     std::fill(slot.required.begin(), slot.required.end(), 0);
-    int admitted = 0, refused = 0;
-    if (admission) admit(*admission, admitted, refused);
+    int admitted = 0, refused = 0, deferred = 0;
+    if (admission) admit(*admission, admitted, refused, deferred);
 
     for (int k = 0; k < users; ++k) combo.mode[k] = slot.servable[k] ? kFree : kOut;
     const bool greedy = !fits(setup, slot, combo);
@@ -112,6 +158,7 @@ struct SlotOracle::Impl {
     stats.hfqoe = inc.best_hfqoe;
     stats.admitted = admitted;
     stats.refused = refused;
+    stats.deferred = deferred;
     for (int k = 0; k < users; ++k) {
       stats.served += inc.best_mode[k] != kOut;
       stats.lifted += inc.best_mode[k] == kFloor;
@@ -138,9 +185,17 @@ void SlotOracle::solve(const model::SlotConditions& truth, const model::HorizonF
     if (admission->count < 0 || admission->count > static_cast<int>(admission->required.size())) {
       throw std::invalid_argument("SlotOracle::solve: admission count outside its list");
     }
+    if (admission->deferred_count < 0 ||
+        admission->deferred_count > static_cast<int>(admission->deferred.size())) {
+      throw std::invalid_argument("SlotOracle::solve: deferred count outside its list");
+    }
     for (int i = 0; i < admission->count; ++i) {
       const int k = admission->required[static_cast<std::size_t>(i)];
       if (k < 0 || k >= users) throw std::invalid_argument("SlotOracle::solve: admitted user out of range");
+    }
+    for (int i = 0; i < admission->deferred_count; ++i) {
+      const int k = admission->deferred[static_cast<std::size_t>(i)];
+      if (k < 0 || k >= users) throw std::invalid_argument("SlotOracle::solve: deferred user out of range");
     }
   }
   impl_->solve(truth, fairness, out, admission);

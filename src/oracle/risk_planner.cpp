@@ -17,21 +17,47 @@ RiskPlanner::RiskPlanner(const model::SystemParams& params, const OracleOptions&
       expected_(params_, options_.prune_probability),
       at_risk_(params.users()),
       candidate_(params.users()),
-      risk_index_(static_cast<std::size_t>(params.users()), 0) {
+      risk_index_(static_cast<std::size_t>(params.users()), 0),
+      risk_cap_(static_cast<std::size_t>(params.users()), 1.0),
+      overloaded_cap_(static_cast<std::size_t>(params.users()), 1.0),
+      planned_risk_(static_cast<std::size_t>(params.users()), 0.0) {
   if (options_.miss_risks.empty()) throw std::invalid_argument("RiskPlanner: no miss risks");
   for (const double q : options_.miss_risks) {
     if (!(q >= 0 && q < 1)) throw std::invalid_argument("RiskPlanner: a miss risk outside [0, 1)");
   }
 }
 
+void RiskPlanner::solve_capped(const model::SlotConditions& known,
+                               const model::HorizonFairness* fairness, model::Allocation& out,
+                               const Admission* admission) {
+  const int users = params_.users();
+  auto solve_below = [&](const std::vector<double>& cap) {
+    bool capped = false;
+    for (int k = 0; k < users; ++k) {
+      const double q = std::min(planned_risk_[k], cap[k]);
+      capped = capped || q < planned_risk_[k];
+      at_risk_.channel_gain[k] = known.fading->quantile(k, q);
+    }
+    solver_.solve(at_risk_, fairness, out, admission);
+    return capped;
+  };
+  if (!solve_below(risk_cap_)) return;
+  const OracleStats& s = solver_.stats();
+  if (s.refused == 0 && s.deferred == 0) return;
+  // The caps are spent only where the cell has room for every user who is
+  // due: when they leave a required user refused or a deferred one out, a
+  // certain gap costs more than a likelier miss; plan the overdue users at
+  // the overloaded cap instead.
+  solve_below(overloaded_cap_);
+  ++stats_.solves;
+}
+
 void RiskPlanner::try_risks(const model::SlotConditions& known,
                             const model::HorizonFairness* fairness, model::Allocation& out,
                             const Admission* admission) {
   const int users = params_.users();
-  for (int k = 0; k < users; ++k) {
-    at_risk_.channel_gain[k] = known.fading->quantile(k, options_.miss_risks[risk_index_[k]]);
-  }
-  solver_.solve(at_risk_, options_.hfqoe_in_solver ? fairness : nullptr, candidate_, admission);
+  for (int k = 0; k < users; ++k) planned_risk_[k] = options_.miss_risks[risk_index_[k]];
+  solve_capped(known, options_.hfqoe_in_solver ? fairness : nullptr, candidate_, admission);
   ++stats_.solves;
   keep_if_better(known, fairness, candidate_, options_.miss_risks[risk_index_[0]], out);
 }
@@ -46,6 +72,18 @@ void RiskPlanner::keep_if_better(const model::SlotConditions& known,
     out = candidate;  // same shape: copies into out's storage
     stats_.expected_reward = value;
     stats_.miss_risk = miss_risk;
+  }
+}
+
+void RiskPlanner::take_admission(const Admission* admission) {
+  std::fill(risk_cap_.begin(), risk_cap_.end(), 1.0);
+  std::fill(overloaded_cap_.begin(), overloaded_cap_.end(), 1.0);
+  if (!admission) return;
+  for (int i = 0; i < admission->count; ++i) {
+    const auto at = static_cast<std::size_t>(i);
+    if (admission->tier[at] >= 0) continue;
+    risk_cap_[admission->required[at]] = admission->overdue_miss_risk;
+    overloaded_cap_[admission->required[at]] = admission->overloaded_miss_risk;
   }
 }
 
@@ -70,13 +108,12 @@ void RiskPlanner::solve_at(const model::SlotConditions& known, std::span<const d
     throw std::invalid_argument("RiskPlanner::solve_at: one miss risk per user expected");
   }
   take_conditions(known);
-  for (int k = 0; k < users; ++k) {
-    at_risk_.channel_gain[k] = known.fading->quantile(k, miss_risks[k]);
-  }
-  solver_.solve(at_risk_, nullptr, out, admission);
+  take_admission(admission);
+  for (int k = 0; k < users; ++k) planned_risk_[k] = miss_risks[k];
   stats_ = RiskPlanStats{};
+  solve_capped(known, nullptr, out, admission);
   stats_.miss_risk = miss_risks[0];
-  stats_.solves = 1;
+  ++stats_.solves;
 }
 
 void RiskPlanner::plan(const model::SlotConditions& known, const model::HorizonFairness* fairness,
@@ -84,6 +121,7 @@ void RiskPlanner::plan(const model::SlotConditions& known, const model::HorizonF
                        model::Allocation& out, const Admission* admission) {
   const int users = params_.users();
   take_conditions(known);
+  take_admission(admission);
   stats_ = RiskPlanStats{};
   best_ = -std::numeric_limits<double>::infinity();
   for (const model::Allocation* f : fallbacks) keep_if_better(known, fairness, *f, -1, out);

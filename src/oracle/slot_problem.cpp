@@ -43,6 +43,7 @@ SlotProblem::SlotProblem(int users) {
   liftable.assign(k, 0);
   servable2k.assign(k, 0);
   required.assign(k, 0);
+  deferred.assign(k, 0);
 }
 
 void set_alpha(const OracleSetup& setup, SlotProblem& s, int k) {

@@ -24,6 +24,8 @@ struct SlotProblem {
   std::vector<char> servable, liftable, servable2k;
   /// Admitted by the slot's Admission: must be served (never kOut).
   std::vector<char> required;
+  /// Listed as deferred by the slot's Admission (scratch of the admission).
+  std::vector<char> deferred;
 
   /// Sized for `users`.
   explicit SlotProblem(int users);

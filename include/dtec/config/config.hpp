@@ -210,6 +210,9 @@ struct FairnessConfig {
   /// this fraction of the cell's mean per-user delivered fraction (a
   /// virtual queue per user; one FoV of deficit makes the user required).
   double delivery_floor = 0.9;
+  /// guarantee: the largest miss risk dt-opt (and a learner's solve) plans
+  /// an overdue user for: its last chance within max_starvation_slots.
+  double overdue_miss_risk = 1e-4;
 };
 
 /// Baseline policies (docs/model.md).

@@ -80,17 +80,37 @@ struct OracleOptions {
   double twok_resolution = 4.0 / 9.0;
 };
 
-/// Whom a solve must serve: the fairness guarantee's explicit admission
-/// (docs/fairness.md). The first `count` entries of `required` are users in
-/// priority order. The solve admits each in turn if it fits, together with
-/// the users admitted before it, at the lowest resolutions (the solver's own
-/// fit test), and serves every admitted user; a required user that does not
-/// fit is refused (kept out of this slot). Users not listed are served or
-/// not as the reward decides. Sized once: building one allocates nothing.
+/// Whom a solve must serve, and whom it may not: the fairness guarantee's
+/// explicit admission (docs/fairness.md). Three tiers of users:
+/// - `required` (the first `count` entries, in priority order: by `tier`,
+///   lower first, and within a tier the cheapest at its lowest resolutions
+///   first, so that as many fit as can): the solve admits each in turn if
+///   it fits, together with the users admitted before it, at the lowest
+///   resolutions (the solver's own fit test), and serves every admitted
+///   user; a required user that does not fit is refused (kept out of this
+///   slot);
+/// - `deferred` (the first `deferred_count` entries): kept out of this slot
+///   when the admitted users and every user in neither list do not all fit
+///   at the lowest resolutions, so that the cell's room goes to the users
+///   in neither list first; otherwise served or not as the reward decides;
+/// - everyone else: served or not as the reward decides.
+/// Sized once: building one allocates nothing.
 struct Admission {
   std::vector<int> required;  ///< capacity K; the first `count` are in use
+  std::vector<int> tier;      ///< of required[i]: lower is admitted first; < 0: overdue
   int count = 0;
-  explicit Admission(int users = 0) : required(static_cast<std::size_t>(users), 0) {}
+  std::vector<int> deferred;  ///< capacity K; the first `deferred_count` are in use
+  int deferred_count = 0;
+  /// The miss risk a planner plans an overdue user (tier < 0) for at most
+  /// (oracle::RiskPlanner): its last chance within the starvation bound;
+  /// in an overloaded cell, where that would cost other users their turn,
+  /// the larger `overloaded_miss_risk`.
+  double overdue_miss_risk = 1;
+  double overloaded_miss_risk = 1;
+  explicit Admission(int users = 0)
+      : required(static_cast<std::size_t>(users), 0),
+        tier(static_cast<std::size_t>(users), 0),
+        deferred(static_cast<std::size_t>(users), 0) {}
 };
 
 /// What the last solve did.
@@ -106,6 +126,7 @@ struct OracleStats {
   int twok = 0;             ///< users given the 2K stream (OracleOptions::twok_stream)
   int admitted = 0;         ///< required users admitted (Admission)
   int refused = 0;          ///< required users refused: they did not fit
+  int deferred = 0;         ///< deferred users kept out (Admission)
 };
 
 /// Solves one slot's problem. Sized for params.users(); solve() does not

@@ -72,8 +72,16 @@ public:
                 model::Allocation& out, const Admission* admission = nullptr);
 
 private:
+  /// Per user, the largest miss risk `admission` allows (1, or its
+  /// overdue_miss_risk for an overdue user).
+  void take_admission(const Admission* admission);
   /// Copies the tiles and bias fractions of `known` into at_risk_.
   void take_conditions(const model::SlotConditions& known);
+  /// Solves at planned_risk_ capped by risk_cap_ into `out`; again
+  /// at the overloaded caps if the caps leave a required user refused or a
+  /// deferred one out (the cell is overloaded).
+  void solve_capped(const model::SlotConditions& known, const model::HorizonFairness* fairness,
+                    model::Allocation& out, const Admission* admission);
   /// Solves at the risks in risk_index_ and keeps the result if better.
   void try_risks(const model::SlotConditions& known, const model::HorizonFairness* fairness,
                  model::Allocation& out, const Admission* admission);
@@ -90,6 +98,9 @@ private:
   model::SlotConditions at_risk_;
   model::Allocation candidate_;
   std::vector<int> risk_index_;    ///< per user, into miss_risks
+  std::vector<double> risk_cap_;   ///< per user, the admission's largest miss risk
+  std::vector<double> overloaded_cap_;  ///< the same in an overloaded cell
+  std::vector<double> planned_risk_;  ///< per user, the risk of the solve at hand
   RiskPlanStats stats_;
   double best_ = 0;
 };
