@@ -92,7 +92,8 @@ void print_summary(const experiment::RunSpec& spec, const Config& config,
       all["reward"].get<double>(), all["latency_ms"].get<double>(),
       all["delivery_rate"].get<double>(), all["qoe"].get<double>(), all["hfqoe"].get<double>(),
       all["desync_ms"].get<double>(), result.wall_s);
-  std::printf("outputs: %s/{metrics.csv,summary.json,config.toml,run.json}\n", dir.c_str());
+  std::printf("outputs: %s/{metrics.csv,users.csv,summary.json,config.toml,run.json}\n",
+              dir.c_str());
 }
 
 void run_command(const RunArgs& a, const char* algorithm_flag) {

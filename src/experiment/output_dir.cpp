@@ -9,7 +9,7 @@ void check_output_dir(const std::filesystem::path& dir, bool force) {
   require_creatable_dir(dir, "output directory");
   std::error_code ec;
   if (force || !std::filesystem::exists(dir, ec)) return;
-  for (const char* name : {"run.json", "checkpoint.bin", "metrics.csv", "summary.json"}) {
+  for (const char* name : {"run.json", "checkpoint.bin", "metrics.csv", "users.csv", "summary.json"}) {
     if (std::filesystem::exists(dir / name, ec)) {
       throw InputError((dir / name).string() +
                        ": the output directory already holds a run; choose another --out, "

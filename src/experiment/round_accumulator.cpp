@@ -6,10 +6,11 @@
 
 namespace dtec::experiment {
 
-RoundAccumulator::RoundAccumulator(const SystemConfig& system)
+RoundAccumulator::RoundAccumulator(const SystemConfig& system, int starvation_slots)
     : deadline_s_(system.deadline_s),
       latencies_s_(static_cast<std::size_t>(system.users) *
-                   static_cast<std::size_t>(system.slots_per_round)) {}
+                   static_cast<std::size_t>(system.slots_per_round)),
+      users_(system.users, starvation_slots) {}
 
 void RoundAccumulator::add(const env::DtecEnv& env, const env::StepInfo& info,
                            std::optional<double> greedy_reward) {
@@ -27,6 +28,7 @@ void RoundAccumulator::add(const env::DtecEnv& env, const env::StepInfo& info,
   s.hfqoe = info.physical_hfqoe;
   s.hf_penalties += info.physical_hfqoe < th ? 1 : 0;
   s.infinite += info.infinite_latencies;
+  users_.add(*info.physical, env.deliveries());
   for (int k = 0; k < users; ++k) {
     const model::UserOutcome& p = info.physical->users[k];
     const model::UserOutcome& t = info.twin->users[k];
@@ -78,6 +80,7 @@ RoundMetrics RoundAccumulator::finish(int round) {
   m.cpu_bias_true = mean(s.cpu_true, s.user_slots);
   m.cpu_bias_est = mean(s.cpu_est, s.user_slots);
   m.infinite_latencies = s.infinite;
+  users_.finish(m);
   sums_ = Sums{};  // the buffer stays: no allocation in the next round
   return m;
 }

@@ -18,7 +18,7 @@ namespace {
 using M = RoundMetrics;
 using F = MetricColumn::Format;
 
-constexpr std::array<MetricColumn, 23> kColumns = {{
+constexpr std::array<MetricColumn, 27> kColumns = {{
     {"round", &M::round, F::kRound, false},
     {"reward", &M::reward, F::kFixed, true},
     {"greedy_reward", &M::greedy_reward, F::kFixed, true},
@@ -42,6 +42,12 @@ constexpr std::array<MetricColumn, 23> kColumns = {{
     {"mean_abs_td", &M::mean_abs_td, F::kGeneral, false},
     {"updates", &M::updates, F::kCount, false},
     {"actor_q", &M::actor_q, F::kGeneral, false},
+    // Not means over rounds in summary.json: its fairness keys are computed
+    // from users.csv's rows (summary.cpp).
+    {"jain_delivered", &M::jain_delivered, F::kFixed, false},
+    {"jain_qoe", &M::jain_qoe, F::kFixed, false},
+    {"starved_users", &M::starved_users, F::kCount, false},
+    {"longest_starvation_slots", &M::longest_starvation_slots, F::kCount, false},
 }};
 
 void append_cell(std::string& out, const MetricColumn& c, const RoundMetrics& m) {

@@ -51,8 +51,12 @@ void check_memory(const registry::Registry& table, const Config& config, const R
   if (!available) return;  // no figure to check against (not Linux)
   const double trace = static_cast<double>(slots) * config.system.users * sizeof(gaze::TileCounts);
   const double policy = static_cast<double>(policy_bytes(table, spec.algorithm, config, po));
-  // Per round: its metrics row, and twice its metrics.csv line as text.
-  const double metrics = static_cast<double>(spec.rounds) * (sizeof(RoundMetrics) + 2 * 200);
+  // Per round: its metrics row, and twice its metrics.csv line as text;
+  // per (round, user): its users.csv row, and twice its line as text.
+  const double metrics =
+      static_cast<double>(spec.rounds) *
+      (sizeof(RoundMetrics) + 2 * 240 +
+       static_cast<double>(config.system.users) * (sizeof(UserRoundMetrics) + 2 * 48));
   const double fixed = 64e6;  // program, libraries, per-user scratch
   const double total = trace + policy + metrics + fixed;
   if (total <= static_cast<double>(available->bytes)) return;
@@ -72,7 +76,8 @@ void check_memory(const registry::Registry& table, const Config& config, const R
   part(trace, fmt::format("the attention data (system.users = {} x {} slots: {} x "
                           "system.slots_per_round = {})",
                           config.system.users, slots, rounds, config.system.slots_per_round));
-  part(metrics, fmt::format("the per-round metrics ({})", rounds));
+  part(metrics, fmt::format("the per-round metrics and per-user rows ({} x system.users = {})",
+                            rounds, config.system.users));
   throw InputError(fmt::format("{}: the run needs about {} of memory but {} are available ({}): "
                                "{}; lower these",
                                spec.algorithm, bytes_text(total),
@@ -136,6 +141,12 @@ void start_from_scratch(const Config& config, const RunSpec& spec, const fs::pat
   }
 }
 
+/// metrics.csv and users.csv of the rounds so far.
+void write_tables(const Config& config, const fs::path& dir, const RunResult& result) {
+  write_file_atomic(dir / "metrics.csv", metrics_csv(result.rounds));
+  write_file_atomic(dir / "users.csv", users_csv(result.users, config.system.users));
+}
+
 /// Runs the remaining rounds with checkpoints, then writes the results.
 /// `checkpointed` is the round count of the checkpoint restored (0: none).
 RunResult execute(const Config& config, const RunSpec& spec, const fs::path& dir, Prepared& p,
@@ -145,9 +156,9 @@ RunResult execute(const Config& config, const RunSpec& spec, const fs::path& dir
     run_rounds(config, p.options, *p.policy, *p.env, result, [&](int round) {
       const int done = round + 1;
       if (spec.checkpoint_every > 0 && done % spec.checkpoint_every == 0 && done < spec.rounds) {
-        // metrics.csv first: a kill between the two leaves rows the
-        // checkpoint does not know yet, which a resume rewrites.
-        write_file_atomic(dir / "metrics.csv", metrics_csv(result.rounds));
+        // The tables first: a kill between them and the checkpoint leaves
+        // rows the checkpoint does not know yet, which a resume rewrites.
+        write_tables(config, dir, result);
         write_checkpoint(checkpoint, checkpoint_payload(spec, result, *p.env, *p.policy));
         checkpointed = done;
       }
@@ -161,7 +172,7 @@ RunResult execute(const Config& config, const RunSpec& spec, const fs::path& dir
                           checkpoint.string(), checkpointed)
             : std::string("no checkpoint was written before it (see --checkpoint-every)")));
   }
-  write_file_atomic(dir / "metrics.csv", metrics_csv(result.rounds));
+  write_tables(config, dir, result);
   write_file_atomic(dir / "summary.json", summary_json(config, p.options, result).dump(2) + "\n");
   return result;
 }
@@ -214,8 +225,10 @@ PolicyIdentity run_policy_identity(const RunSpec& spec, const env::DtecEnv& env,
 
 // The rows are stored as their memory image: a changed RoundMetrics is
 // another metrics section, which this size makes hard to forget.
-static_assert(sizeof(RoundMetrics) == 184,
+static_assert(sizeof(RoundMetrics) == 208,
               "RoundMetrics changed: raise kMetricsSectionVersion, then this size");
+static_assert(sizeof(UserRoundMetrics) == 24,
+              "UserRoundMetrics changed: raise kMetricsSectionVersion, then this size");
 
 std::string checkpoint_payload(const RunSpec& spec, const RunResult& result,
                                const env::DtecEnv& env, const policy::Policy& policy) {
@@ -227,7 +240,10 @@ std::string checkpoint_payload(const RunSpec& spec, const RunResult& result,
     a.field("rounds", static_cast<std::int32_t>(spec.rounds));
   });
   out.add(kMetricsSection, kMetricsSectionVersion,
-          [&](bin::ArchiveWriter& a) { a.field("metrics", result.rounds); });
+          [&](bin::ArchiveWriter& a) {
+            a.field("metrics", result.rounds);
+            a.field("users", result.users);
+          });
   env.save(out);
   write_policy_section(out, run_policy_identity(spec, env, policy), policy);
   return out.payload();
@@ -263,6 +279,13 @@ void restore_checkpoint(std::string_view payload, std::string_view name, const R
         if (result.rounds[i].round != static_cast<int>(i)) {
           a.fail(fmt::format("metrics row {} is labelled round {}", i, result.rounds[i].round));
         }
+      }
+      const auto users = static_cast<std::uint64_t>(config.system.users);
+      a.field("users", result.users,
+              bin::at_most(static_cast<std::uint64_t>(spec.rounds) * users));
+      if (result.users.size() != result.rounds.size() * users) {
+        a.fail(fmt::format("{} users' rows for {} rounds of {} users", result.users.size(),
+                           result.rounds.size(), users));
       }
     });
     env.load(in);
@@ -327,7 +350,8 @@ RunResult start_run(const registry::Registry& table, const Config& config, const
   sweep_temporaries(dir);
   // A forced restart must not resume or report the old run: its run.json
   // goes first, so a kill in between leaves no run.json beside old results.
-  for (const char* old : {kRunFile, kCheckpointFile, "summary.json", "metrics.csv"}) {
+  for (const char* old :
+       {kRunFile, kCheckpointFile, "summary.json", "metrics.csv", "users.csv"}) {
     fs::remove(dir / old, ec);
   }
   write_file_atomic(dir / "config.toml", to_toml(config));

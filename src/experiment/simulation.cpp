@@ -54,7 +54,10 @@ void run_rounds(const Config& config, const RunOptions& options, policy::Policy&
   const auto start = std::chrono::steady_clock::now();
   const int first = static_cast<int>(result.rounds.size());
   result.rounds.reserve(static_cast<std::size_t>(options.rounds));
-  RoundAccumulator acc(env.params().config);  // sized here: no allocation per round
+  result.users.reserve(static_cast<std::size_t>(options.rounds) *
+                       static_cast<std::size_t>(config.system.users));
+  // sized here: no allocation per round
+  RoundAccumulator acc(env.params().config, config.fairness.starvation_slots);
   GreedyPricing greedy(config);
   const int per_round = config.system.slots_per_round;
   for (int round = first; round < options.rounds; ++round) {
@@ -78,6 +81,8 @@ void run_rounds(const Config& config, const RunOptions& options, policy::Policy&
     m.actor_q = stats.actor_q;
     m.updates = stats.updates;
     result.rounds.push_back(m);
+    const auto users = acc.user_rows();
+    result.users.insert(result.users.end(), users.begin(), users.end());
     if (after_round) after_round(round);
     if (options.progress && ((round + 1) % 10 == 0 || round + 1 == options.rounds)) {
       const double s =

@@ -32,9 +32,28 @@ constexpr std::array<TailMetric, 8> kTailMetrics = {{
     {&RoundMetrics::p95_latency_ms, &Tail::p95_latency_ms},
 }};
 
-/// One run's means of kTailMetrics over its last rounds.
+/// The per-round fairness columns (Fig. 8's fairness panels), averaged
+/// like kTailMetrics but written to fairness.csv only, so that the
+/// aggregate.csv files keep their columns.
+struct FairnessMetric {
+  std::string_view name;  ///< the metrics.csv column
+  double (*value)(const RoundMetrics&);
+  MeanCi Tail::*tail;
+};
+constexpr std::array<FairnessMetric, 3> kFairnessMetrics = {{
+    {"jain_delivered", [](const RoundMetrics& m) { return m.jain_delivered; },
+     &Tail::jain_delivered},
+    {"starved_users", [](const RoundMetrics& m) { return double(m.starved_users); },
+     &Tail::starved_users},
+    {"longest_starvation_slots",
+     [](const RoundMetrics& m) { return double(m.longest_starvation_slots); },
+     &Tail::longest_starvation_slots},
+}};
+
+/// One run's means of kTailMetrics and kFairnessMetrics over its last rounds.
 struct RunTail {
   std::array<double, kTailMetrics.size()> mean{};
+  std::array<double, kFairnessMetrics.size()> fairness{};
   double reward() const { return mean[0]; }
 };
 
@@ -44,9 +63,13 @@ RunTail run_tail(const std::vector<RoundMetrics>& rounds, int tail_rounds, int r
   for (int i = from; i < rounds_used; ++i) {
     const RoundMetrics& m = rounds[static_cast<std::size_t>(i)];
     for (std::size_t f = 0; f < kTailMetrics.size(); ++f) t.mean[f] += m.*kTailMetrics[f].column;
+    for (std::size_t f = 0; f < kFairnessMetrics.size(); ++f) {
+      t.fairness[f] += kFairnessMetrics[f].value(m);
+    }
   }
   const double n = tail_rounds;
   for (double& x : t.mean) x /= n;
+  for (double& x : t.fairness) x /= n;
   return t;
 }
 
@@ -56,6 +79,10 @@ Tail over_seeds(const std::vector<RunTail>& runs) {
   for (std::size_t f = 0; f < kTailMetrics.size(); ++f) {
     for (std::size_t s = 0; s < runs.size(); ++s) x[s] = runs[s].mean[f];
     out.*kTailMetrics[f].tail = mean_ci95(x);
+  }
+  for (std::size_t f = 0; f < kFairnessMetrics.size(); ++f) {
+    for (std::size_t s = 0; s < runs.size(); ++s) x[s] = runs[s].fairness[f];
+    out.*kFairnessMetrics[f].tail = mean_ci95(x);
   }
   return out;
 }
@@ -350,6 +377,25 @@ void write_aggregate_csvs(const Aggregates& a, const Plan& plan, const RunData& 
     if (!any) continue;
     write(out / fig / "aggregate.csv", agg);
     write(out / fig / "raw.csv", raw);
+  }
+  if (const SweepResult* r = a.sweep(SweepParameter::kUsers)) {  // Fig. 8's fairness panels
+    std::string csv = "parameter,value,algorithm,n";
+    for (const FairnessMetric& f : kFairnessMetrics) {
+      csv += fmt::format(",{}_mean,{}_ci95", f.name, f.name);
+    }
+    csv += "\n";
+    for (std::size_t v = 0; v < r->values.size(); ++v) {
+      for (std::size_t al = 0; al < r->algorithms.size(); ++al) {
+        const Tail& t = r->tail[al][v];
+        csv += fmt::format("{},{},{},{}", sweep_key(r->parameter), num(r->values[v]),
+                           r->algorithms[al], t.reward.n);
+        for (const FairnessMetric& f : kFairnessMetrics) {
+          csv += fmt::format(",{},{}", num((t.*f.tail).mean), num((t.*f.tail).ci95));
+        }
+        csv += "\n";
+      }
+    }
+    write(out / "fig8" / "fairness.csv", csv);
   }
 }
 

@@ -29,9 +29,31 @@ std::vector<Measure> resource_measures(const SystemConfig& sys) {
           {&Tail::hfqoe, "hfQoE", "hfQoE", Axis::kRate, sys.hfqoe_th}};
 }
 
+/// A sweep panel's title for measure `m`: the latency measures say which
+/// (user, slot) pairs they cover, as Fig. 5's column titles cannot.
+std::string sweep_title(const Measure& m) {
+  if (m.member == &Tail::latency_ms) return "mean latency, FoVs with finite T_k";
+  if (m.member == &Tail::delivered_latency_ms) return "mean latency, delivered FoVs only";
+  if (m.member == &Tail::p95_latency_ms) return "p95 latency, every user and slot";
+  return m.title;
+}
+
 std::vector<SweepPanel> resource_panels(SweepParameter p, const SystemConfig& sys) {
   std::vector<SweepPanel> panels;
-  for (const Measure& m : resource_measures(sys)) panels.push_back({p, m, m.title});
+  for (Measure m : resource_measures(sys)) {
+    // Undelivered FoVs rank at the cap: a p95 there means ≥ 5% never arrived.
+    if (m.member == &Tail::p95_latency_ms) m.axis_label = "p95 (ms; undelivered at 10^6)";
+    panels.push_back({p, m, sweep_title(m)});
+  }
+  if (p == SweepParameter::kUsers) {  // more users share the cell: who is left behind?
+    panels.push_back({p,
+                      {&Tail::jain_delivered, "Jain's index", "Jain's index (1 = equal)",
+                       Axis::kRate},
+                      "Jain's index of users' delivered fraction"});
+    panels.push_back({p,
+                      {&Tail::starved_users, "starved users", "users per round", Axis::kNonNeg},
+                      "starved users (no FoV for ≥ S slots)"});
+  }
   return panels;
 }
 

@@ -77,6 +77,24 @@ std::string verdict_counts_text(std::map<Verdict, int>& counts) {
          ", " + n(Verdict::kNoClaim, "gives nothing to check", "give nothing to check");
 }
 
+/// What Fig. 8's latency and fairness panels cover (docs/model.md).
+std::string fig8_text(const Profile& p) {
+  return fmt::format(
+      "Which users each panel covers: (a) the mean latency over every (user, slot) pair with "
+      "a finite T_k; (b) the mean over the delivered FoVs only (T_k ≤ T_th), so it says "
+      "nothing about the users left out; (c) the 95th percentile over every (user, slot) "
+      "pair, an undelivered FoV counted at the cap (10^6 ms). (g) Jain's index, (Σx)²/(K·Σx²), "
+      "of the users' delivered fractions in each round (1: all alike; 1/K: one user gets "
+      "everything; a round where nobody receives anything counts as 1), averaged over the "
+      "last rounds; summary.json's jain_delivered is the index of the users' means over the "
+      "run instead. (h) The users per round that go S = {} slots or more in a row without a "
+      "FoV (fairness.starvation_slots, {:.2f} s of video), a run that began in an earlier "
+      "round counted whole.\n\n",
+      p.config.fairness.starvation_slots,
+      p.config.fairness.starvation_slots * p.config.system.frames_per_gop /
+          p.config.system.frame_rate_hz);
+}
+
 }  // namespace
 
 // Which builds made the runs, and on which CPU: learner results depend on
@@ -227,7 +245,10 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
        {{"latency (ms)", &Tail::latency_ms},
         {"latency of delivered FoVs (ms)", &Tail::delivered_latency_ms},
         {"p95 latency (ms)", &Tail::p95_latency_ms}, {"delivery rate", &Tail::delivery_rate},
-        {"QoE per user", &Tail::qoe}, {"hfQoE", &Tail::hfqoe}, {"reward", &Tail::reward}}},
+        {"QoE per user", &Tail::qoe}, {"hfQoE", &Tail::hfqoe}, {"reward", &Tail::reward},
+        {"Jain's index of the users' delivered fractions, per round", &Tail::jain_delivered},
+        {"starved users per round", &Tail::starved_users},
+        {"longest starvation (slots)", &Tail::longest_starvation_slots}}},
       {"fig9", "Fig. 9: CPU capacity f_max",
        {SweepParameter::kCpuMax},
        {{"latency (ms)", &Tail::latency_ms},
@@ -256,11 +277,14 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
                                     p.sweep_seeds.size())
                       : fmt::format("means over the last {} of {} rounds, {} seeds, 95% CIs",
                                     a.sweep_tail_rounds, p.sweep_rounds, p.sweep_seeds.size()));
+    if (std::string(f.id) == "fig8") md += fig8_text(p);
     for (SweepParameter sp : f.params) {
       const SweepResult* r = a.sweep(sp);
       if (!r) continue;
       for (const auto& [label, metric] : f.metrics) {
-        const int digits = metric == &Tail::delivery_rate || metric == &Tail::hfqoe ? 4
+        const int digits = metric == &Tail::delivery_rate || metric == &Tail::hfqoe ||
+                                   metric == &Tail::jain_delivered
+                               ? 4
                            : metric == &Tail::qoe                                  ? 3
                            : metric == &Tail::latency_ms ||
                                      metric == &Tail::delivered_latency_ms ||

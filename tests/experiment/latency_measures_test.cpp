@@ -92,7 +92,7 @@ TEST(RoundAccumulator, MatchesTheMeasuresAndAllocatesNothingAfterConstruction) {
     actions.push_back(std::move(a));
   }
   std::vector<double> seen_s(static_cast<std::size_t>(users * slots));
-  RoundAccumulator acc(env.params().config);
+  RoundAccumulator acc(env.params().config, c.fairness.starvation_slots);
   RoundMetrics rows[3];
   double expected_delivered_ms[3] = {}, expected_p95_ms[3] = {};
   for (int round = 0; round < 3; ++round) {

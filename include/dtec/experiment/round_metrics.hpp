@@ -46,6 +46,21 @@ struct RoundMetrics {
   double mean_abs_td = 0;       ///< learners: mean |δ|
   std::uint64_t updates = 0;    ///< learners: gradient updates in the round
   double actor_q = 0;           ///< learners: mean Q(s, μ(s)) of the round's updates
+  // Per-user fairness (docs/model.md, "Outputs of a run"); users.csv has
+  // each user's own numbers.
+  /// Jain's index (jain_index) over users of each one's delivered fraction
+  /// in the round
+  double jain_delivered = 0;
+  /// Jain's index over users of each one's mean QoE_k (negative means as 0,
+  /// jain_qoe_share)
+  double jain_qoe = 0;
+  /// users that went fairness.starvation_slots slots or more in a row
+  /// without a delivery at some slot of the round
+  int starved_users = 0;
+  /// the longest run of slots without a delivery of any user at any slot of
+  /// the round (model::DeliveryLedger::age_slots), counted from its start
+  /// even if that was in an earlier round
+  int longest_starvation_slots = 0;
 };
 
 /// Where p95_latency_ms caps T_k (1000 s): +∞ (never delivered) must rank

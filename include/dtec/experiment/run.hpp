@@ -34,7 +34,8 @@ using RoundObserver = std::function<void(int round)>;
 /// writable or holds another run unless `force`). Builds the run in memory
 /// (so a bad gaze input leaves nothing behind), then writes config.toml and
 /// run.json, checkpoint.bin every checkpoint_every rounds (with metrics.csv
-/// so far), and at the end metrics.csv and summary.json, each atomically.
+/// and users.csv so far), and at the end metrics.csv, users.csv and
+/// summary.json, each atomically.
 /// A run whose training diverges throws RunFailure naming the round and
 /// leaves the last checkpoint as it was. Bad arguments are InputErrors
 /// naming them as `names` spells them (the CLI's flags, or Python's).
@@ -59,15 +60,16 @@ RunSpec read_run_spec(const registry::Registry& table, const std::filesystem::pa
 
 /// A run's checkpoint payload, as sections (util/sections.hpp), in this
 /// order: kRunSection (algorithm, profile, seed, rounds), kMetricsSection
-/// (the metric rows so far), the environment's three (env::DtecEnv::save:
+/// (the metric rows so far and their users' rows), the environment's three (env::DtecEnv::save:
 /// environment, world, twin) and the policy's (experiment/policy_file.hpp).
 std::string checkpoint_payload(const RunSpec& spec, const RunResult& result,
                                const env::DtecEnv& env, const policy::Policy& policy);
 inline constexpr std::string_view kRunSection = "run";
 inline constexpr std::uint32_t kRunSectionVersion = 1;
 inline constexpr std::string_view kMetricsSection = "metrics";
-/// The rows are RoundMetrics's memory image: a new member is a new version.
-inline constexpr std::uint32_t kMetricsSectionVersion = 1;
+/// The rows are RoundMetrics's and UserRoundMetrics's memory images: a new
+/// member is a new version. 2: the fairness columns and the users' rows.
+inline constexpr std::uint32_t kMetricsSectionVersion = 2;
 
 /// Restores a payload written by checkpoint_payload into an environment and
 /// policy built from `spec` and `config`, as a resume does. InputError

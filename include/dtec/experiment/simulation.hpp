@@ -13,6 +13,7 @@
 #include "dtec/config/config.hpp"
 #include "dtec/env/dtec_env.hpp"
 #include "dtec/experiment/round_metrics.hpp"
+#include "dtec/experiment/user_metrics.hpp"
 #include "dtec/policy/policy.hpp"
 
 namespace dtec::experiment {
@@ -30,7 +31,9 @@ struct RunOptions {
 
 /// The rows of the rounds run so far and their wall time.
 struct RunResult {
-  std::vector<RoundMetrics> rounds;
+  std::vector<RoundMetrics> rounds;  ///< metrics.csv
+  /// users.csv: system.users rows per round, [round·users + k]
+  std::vector<UserRoundMetrics> users;
   double wall_s = 0;
 };
 

@@ -22,6 +22,11 @@ struct Tail {
   MeanCi reward, latency_ms, delivery_rate, qoe, hfqoe;
   MeanCi greedy_reward;  ///< the greedy actions' reward on the same slots
   MeanCi delivered_latency_ms, p95_latency_ms;
+  /// Per-user fairness, per round (metrics.csv): Jain's index of the users'
+  /// delivered fractions, users starved, the longest starvation (slots).
+  /// Not in the aggregate.csv files (their columns stay as they were):
+  /// fig8/fairness.csv has them.
+  MeanCi jain_delivered, starved_users, longest_starvation_slots;
 };
 
 /// One swept parameter: every algorithm at every value.
