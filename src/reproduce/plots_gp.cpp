@@ -28,6 +28,10 @@ std::string label(std::string s) {
       s.replace(at, std::string(sub).size(), std::string("_{") + (sub + 1) + "}");
     }
   }
+  // Labels go between single quotes, where gnuplot writes one as two.
+  for (std::size_t at = s.find('\''); at != std::string::npos; at = s.find('\'', at + 2)) {
+    s.insert(at, 1, '\'');
+  }
   return s;
 }
 

@@ -28,7 +28,8 @@ double width_of(Format f);
 
 /// An algorithm's look, from its row in `table`.
 const policy::PlotStyle& style_of(const registry::Registry& table, const std::string& algorithm);
-/// A label in gnuplot's enhanced text: subscripts braced (f_max, not f_m ax).
+/// A label in gnuplot's enhanced text, for single quotes: subscripts braced
+/// (f_max, not f_m ax), each quote doubled.
 std::string label(std::string s);
 std::string num(double v);
 /// "x mean lo hi" row of a band or an error bar (lo floored at `floor`).

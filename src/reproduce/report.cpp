@@ -317,9 +317,9 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
     md += "Not measured in this profile (timing_repetitions = 0).\n\n";
   }
   md += "## Files\n\nPer figure `figN/`: `aggregate*.csv` (means and 95% CI half-widths over "
-        "seeds), `raw.csv` (per run), the plot as PNG and SVG, and its gnuplot script. `runs/ID/` "
-        "holds each run as `dtec run` writes it (metrics.csv, summary.json, config.toml, "
-        "run.json).\n";
+        "seeds), `raw.csv` (per run), the plot as PNG and SVG, and its gnuplot script; "
+        "`fig8/fairness.csv` the fairness panels' means and CIs. `runs/ID/` holds each run as "
+        "`dtec run` writes it (metrics.csv, users.csv, summary.json, config.toml, run.json).\n";
   return md;
 }
 

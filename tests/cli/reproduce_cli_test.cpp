@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -71,13 +72,25 @@ TEST_F(Reproduce, WritesEveryFigureAndTheReport) {
     EXPECT_TRUE(ref.contains(f)) << f;
   }
   EXPECT_FALSE(ref.contains("fig9/aggregate.csv"));  // tiny.toml has no f_max sweep
+  // Fig. 8's fairness panels: one row per (K, algorithm), Jain's index in [1/K, 1].
+  const std::string fairness = test::slurp(dir_ / "ref" / "fig8" / "fairness.csv");
+  EXPECT_TRUE(fairness.starts_with("parameter,value,algorithm,n,jain_delivered_mean,"
+                                   "jain_delivered_ci95,starved_users_mean,starved_users_ci95,"
+                                   "longest_starvation_slots_mean,"
+                                   "longest_starvation_slots_ci95\n"))
+      << fairness;
+  EXPECT_EQ(std::count(fairness.begin(), fairness.end(), '\n'),
+            std::count(ref.at("fig8/aggregate.csv").begin(), ref.at("fig8/aggregate.csv").end(),
+                       '\n'));
   for (const char* png : {"fig4/fig4.png", "fig5/fig5.png", "fig6/fig6.png", "fig7/fig7.png",
                           "fig8/fig8.png", "fig10/fig10.png", "fig4/fig4.svg"}) {
     EXPECT_GT(fs::file_size(dir_ / "ref" / png), 1000u) << png;
   }
   const std::string report = test::slurp(dir_ / "ref" / "REPORT.md");
   for (const char* s : {"![Fig. 4](fig4/fig4.png)", "## Gap to the oracle", "## Table IV",
-                        "Fig. 9: CPU capacity f_max\n\nNot in this profile", "**agrees**"}) {
+                        "Fig. 9: CPU capacity f_max\n\nNot in this profile", "**agrees**",
+                        "Jain's index of the users' delivered fractions, per round",
+                        "starved users per round"}) {
     EXPECT_NE(report.find(s), std::string::npos) << s;
   }
   // The aggregate is the mean of the raw runs: check one cell by hand.

@@ -157,10 +157,10 @@ void expect_only_valid_files(const fs::path& dir, const fs::path& whole) {
       EXPECT_NO_THROW(experiment::read_run_spec(registry::builtin(), dir));
     } else if (name == "checkpoint.bin") {
       EXPECT_NO_THROW(experiment::read_checkpoint(entry.path()));
-    } else if (name == "metrics.csv") {
+    } else if (name == "metrics.csv" || name == "users.csv") {
       const std::string partial = test::slurp(entry.path());
       const std::string expected = test::slurp(whole / name);
-      EXPECT_EQ(expected.compare(0, partial.size(), partial), 0) << "a torn metrics.csv";
+      EXPECT_EQ(expected.compare(0, partial.size(), partial), 0) << "a torn " << name;
       EXPECT_TRUE(!partial.empty() && partial.back() == '\n') << "a row cut short";
     } else if (name == "summary.json") {
       EXPECT_EQ(summary_without_wall_time(entry.path()), summary_without_wall_time(whole / name));
@@ -224,6 +224,7 @@ TEST_F(Resume, KilledAtRandomMomentsRunsResumeToTheUninterruptedResult) {
             << entry.path();
       }
       EXPECT_EQ(test::slurp(killed / "metrics.csv"), expected);
+      EXPECT_EQ(test::slurp(killed / "users.csv"), test::slurp(whole / "users.csv"));
       EXPECT_EQ(summary_without_wall_time(killed / "summary.json"),
                 summary_without_wall_time(whole / "summary.json"));
     }
@@ -260,6 +261,7 @@ TEST_F(Resume, KilledRunsInTheWorldsWhereTheTwinIsWrongResumeToTheUninterruptedR
     }
     EXPECT_GE(kills, 1);
     EXPECT_EQ(test::slurp(killed / "metrics.csv"), expected);
+    EXPECT_EQ(test::slurp(killed / "users.csv"), test::slurp(whole / "users.csv"));
   }
 }
 
@@ -269,9 +271,11 @@ TEST_F(Resume, ResumeWithoutCheckpointStartsFromTheBeginning) {
   ASSERT_EQ(test::run_command(run_args("cddpg", b, 0)).exit_code, 0);
   fs::remove(b / "summary.json");
   fs::remove(b / "metrics.csv");
+  fs::remove(b / "users.csv");
   const auto r = test::run_command(test::dtec_binary() + " -q run --resume " + b.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(test::slurp(a / "metrics.csv"), test::slurp(b / "metrics.csv"));
+  EXPECT_EQ(test::slurp(a / "users.csv"), test::slurp(b / "users.csv"));
   const auto again = test::run_command(test::dtec_binary() + " -q run --resume " + b.string());
   EXPECT_EQ(again.exit_code, 0);
   EXPECT_NE(again.output.find("already finished"), std::string::npos) << again.output;
