@@ -19,7 +19,7 @@ from . import _dtec
 
 __all__ = [
     "Allocation", "Box", "Env", "InputError", "RunFailure", "VectorEnv", "policy",
-    "policy_names", "run",
+    "policy_names", "read_users", "run",
 ]
 
 DEFAULT_CONFIG = "configs/paper.toml"
@@ -186,7 +186,11 @@ def run(config: str = DEFAULT_CONFIG, policy: Union[str, Callable] = "avg2k", ro
         checkpoint_every: int = 0) -> dict:
     """A run as `dtec run` makes it: writes metrics.csv, summary.json,
     config.toml and run.json in `out` (default out/ALGORITHM-seedS) and
-    returns summary.json's content plus "dir".
+    returns summary.json's content plus "dir". Each of its blocks
+    ("all_rounds", "last_100_rounds") holds the per-user fairness keys
+    (per_user_delivered_fraction, per_user_qoe, jain_delivered, jain_qoe,
+    starved_users, longest_starvation_slots); read_users(s["dir"]) gives the
+    per-round, per-user rows of users.csv.
 
     `policy` is a registry name or a callable obs -> action (4K,) run through
     the same loop and metrics code; its run.json algorithm is `name`."""
@@ -197,3 +201,25 @@ def run(config: str = DEFAULT_CONFIG, policy: Union[str, Callable] = "avg2k", ro
         summary = json.load(f)
     summary["dir"] = d
     return summary
+
+
+def read_users(run_dir: str) -> dict:
+    """users.csv of a run directory as arrays of shape (rounds, K):
+    "delivered_fraction", "qoe" (float64) and "longest_starvation_slots"
+    (int64), row t and column k for round t + 1 and user k + 1
+    (docs/model.md, "Outputs of a run")."""
+    path = os.path.join(os.fspath(run_dir), "users.csv")
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+        rows = [line.strip().split(",") for line in f if line.strip()]
+    expected = ["round", "user", "delivered_fraction", "qoe", "longest_starvation_slots"]
+    if header != expected:
+        raise InputError(f"{path}: not a dtec users.csv (header {header})")
+    users = max((int(r[1]) for r in rows), default=0)
+    shape = (len(rows) // users if users else 0, users)
+    return {
+        "delivered_fraction": np.array([float(r[2]) for r in rows]).reshape(shape),
+        "qoe": np.array([float(r[3]) for r in rows]).reshape(shape),
+        "longest_starvation_slots": np.array([int(r[4]) for r in rows],
+                                             dtype=np.int64).reshape(shape),
+    }

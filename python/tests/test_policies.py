@@ -48,6 +48,25 @@ def test_run_returns_the_summary(config, tmp_path):
     dtec.run(config, policy="avg", rounds=1, seed=3, out=tmp_path / "avg", force=True)
 
 
+def test_run_summary_has_the_per_user_fairness(config, tmp_path):
+    s = dtec.run(config, policy="dt-opt", rounds=2, seed=1, out=tmp_path / "f", overrides=SIX)
+    users = dtec.read_users(s["dir"])
+    assert users["delivered_fraction"].shape == (2, 6)
+    assert users["longest_starvation_slots"].dtype == np.int64
+    for block in ("all_rounds", "last_100_rounds"):
+        b = s[block]
+        assert len(b["per_user_delivered_fraction"]) == 6 and len(b["per_user_qoe"]) == 6
+        # Each user's mean over the rounds, then Jain's index of those means.
+        assert np.allclose(b["per_user_delivered_fraction"], users["delivered_fraction"].mean(0))
+        x = np.array(b["per_user_delivered_fraction"])
+        jain = 1.0 if not x.any() else x.sum() ** 2 / (len(x) * (x ** 2).sum())
+        assert abs(b["jain_delivered"] - jain) < 1e-12
+        assert 0 <= b["starved_users"] <= 6
+        assert b["longest_starvation_slots"] == users["longest_starvation_slots"].max()
+    # The users' mean delivered fraction is the cell's delivery rate.
+    assert abs(users["delivered_fraction"].mean() - s["all_rounds"]["delivery_rate"]) < 1e-6
+
+
 def test_callable_policy_exception_propagates(config, tmp_path):
     def broken(obs):
         raise KeyError("agent failure")

@@ -29,12 +29,13 @@ std::vector<Measure> resource_measures(const SystemConfig& sys) {
           {&Tail::hfqoe, "hfQoE", "hfQoE", Axis::kRate, sys.hfqoe_th}};
 }
 
-/// A sweep panel's title for measure `m`: the latency measures say which
-/// (user, slot) pairs they cover, as Fig. 5's column titles cannot.
+/// A sweep panel's title for measure `m` (at most 22 characters, the page
+/// format's four columns): the latency measures say which (user, slot)
+/// pairs they cover, which Fig. 5's column titles cannot.
 std::string sweep_title(const Measure& m) {
-  if (m.member == &Tail::latency_ms) return "mean latency, FoVs with finite T_k";
-  if (m.member == &Tail::delivered_latency_ms) return "mean latency, delivered FoVs only";
-  if (m.member == &Tail::p95_latency_ms) return "p95 latency, every user and slot";
+  if (m.member == &Tail::latency_ms) return "latency: finite T_k";
+  if (m.member == &Tail::delivered_latency_ms) return "delivered FoVs only";
+  if (m.member == &Tail::p95_latency_ms) return "p95: all (user, slot)";
   return m.title;
 }
 
@@ -42,17 +43,16 @@ std::vector<SweepPanel> resource_panels(SweepParameter p, const SystemConfig& sy
   std::vector<SweepPanel> panels;
   for (Measure m : resource_measures(sys)) {
     // Undelivered FoVs rank at the cap: a p95 there means ≥ 5% never arrived.
-    if (m.member == &Tail::p95_latency_ms) m.axis_label = "p95 (ms; undelivered at 10^6)";
+    if (m.member == &Tail::p95_latency_ms) m.axis_label = "p95 (ms), lost at cap";
     panels.push_back({p, m, sweep_title(m)});
   }
   if (p == SweepParameter::kUsers) {  // more users share the cell: who is left behind?
-    panels.push_back({p,
-                      {&Tail::jain_delivered, "Jain's index", "Jain's index (1 = equal)",
-                       Axis::kRate},
-                      "Jain's index of users' delivered fraction"});
-    panels.push_back({p,
-                      {&Tail::starved_users, "starved users", "users per round", Axis::kNonNeg},
-                      "starved users (no FoV for ≥ S slots)"});
+    panels.push_back(
+        {p, {&Tail::jain_delivered, "fairness", "Jain's index", Axis::kRate},
+         "fairness of deliveries"});
+    panels.push_back(
+        {p, {&Tail::starved_users, "starved users", "users per round", Axis::kCount},
+         "starved users"});
   }
   return panels;
 }

@@ -16,6 +16,7 @@ enum class Axis {
   kSigned,   ///< linear, fitted to the means (rewards may be negative)
   kNonNeg,   ///< linear, from 0 up
   kRate,     ///< linear, at most 1
+  kCount,    ///< linear, from 0 to at least 1 (a mean count: all 0 must not fill the axis)
   kLatency,  ///< in the sweeps (Figs. 8-10) a log axis with 1-2-5 ticks, in Fig. 5 linear
 };
 

@@ -30,6 +30,7 @@ std::pair<double, double> linear_range(const std::vector<double>& values, Axis a
   hi += pad;
   if (axis != Axis::kSigned) lo = std::max(lo, 0.0);
   if (axis == Axis::kRate) hi = std::min(hi, 1.005);
+  if (axis == Axis::kCount) hi = std::max(hi, 1.0);
   return {lo, hi};
 }
 

@@ -106,13 +106,22 @@ TEST_F(ReproducePlots, EveryFigureHasColumnAndPagePdfsAtIeeeSizes) {
   const std::string fig7 = test::slurp(dir_ / "fig7" / "fig7.gp");
   EXPECT_NE(fig7.find("set title '(a) deadline T_{th}'"), std::string::npos);
   EXPECT_NE(fig7.find("set title '(b) fairness hfQoE_{th}'"), std::string::npos);
-  // Every latency panel of the sweeps is on a log axis, nothing else is.
+  // Every latency panel of the sweeps is on a log axis, nothing else is;
+  // each says which (user, slot) pairs it covers.
   const std::string fig8 = test::slurp(dir_ / "fig8" / "fig8.gp");
-  for (const char* title : {"(a) average latency", "(b) latency of delivered FoVs", "(c) p95 latency"}) {
+  for (const char* title : {"(a) latency: finite T_k", "(b) delivered FoVs only",
+                            "(c) p95: all (user, slot)"}) {
     const std::size_t at = fig8.find(std::string("set title '") + title + "'");
     ASSERT_NE(at, std::string::npos) << title;
     EXPECT_NE(fig8.substr(at, 400).find("\nset logscale y"), std::string::npos) << title;
   }
+  // Fig. 8's fairness panels, after the six resource panels, on linear axes.
+  for (const char* title : {"(g) fairness of deliveries", "(h) starved users"}) {
+    const std::size_t at = fig8.find(std::string("set title '") + title + "'");
+    ASSERT_NE(at, std::string::npos) << title;
+    EXPECT_NE(fig8.substr(at, 400).find("\nunset logscale y"), std::string::npos) << title;
+  }
+  EXPECT_NE(fig8.find("set ylabel 'Jain''s index'"), std::string::npos);  // the quote doubled
   // Fig. 5's three latency panels say which latency each shows.
   const std::string fig5 = test::slurp(dir_ / "fig5" / "fig5.gp");
   for (const char* title : {"(a) latency (ms)", "(b) delivered (ms)", "(c) p95 (ms)"}) {

@@ -240,22 +240,27 @@ TEST(MetricsCsv, ReadsBackWhatItWritesAndRejectsDamage) {
     std::string text;
     const char* message;
   };
-  // updates, the next-to-last column (actor_q is the last).
-  const std::size_t last_comma = row1.rfind(','), updates_at = row1.rfind(',', last_comma - 1) + 1;
+  // The row with its `updates` cell (a count, found by the header) replaced.
+  auto with_updates = [&](const std::string& value) {
+    std::size_t column = 0;
+    for (std::size_t at = 0; at < header.find("updates,"); ++at) column += header[at] == ',';
+    std::size_t from = 0;
+    for (std::size_t c = 0; c < column; ++c) from = row1.find(',', from) + 1;
+    return row1.substr(0, from) + value + row1.substr(row1.find(',', from));
+  };
   std::string nan_row = row1;
   nan_row.replace(nan_row.find(',') + 1, nan_row.find(',', nan_row.find(',') + 1) - nan_row.find(',') - 1, "nan");
   const std::vector<Case> cases = {
       {"empty", "", "empty file"},
       {"no_newline", header + row1.substr(0, row1.size() - 1), "truncated"},
-      {"cut_row", header + row1.substr(0, 20) + "\n", "expected 23 columns"},
-      {"other_header", "a,b\n", "expected 23 columns"},
+      {"cut_row", header + row1.substr(0, 20) + "\n", "expected 27 columns"},
+      {"other_header", "a,b\n", "expected 27 columns"},
       {"renamed_column", "round,score" + header.substr(12), "not a dtec metrics.csv"},
       {"nan", header + nan_row, "column reward: expected a finite number, got 'nan'"},
       {"word", header + "1,x" + row1.substr(row1.find(',', 2)), "column reward"},
       {"wrong_round", header + "2" + row1.substr(1), "expected round 1"},
-      {"extra_column", header + row1.substr(0, row1.size() - 1) + ",7\n", "expected 23 columns"},
-      {"negative_updates", header + row1.substr(0, updates_at) + "-3" + row1.substr(last_comma),
-       "column updates"},
+      {"extra_column", header + row1.substr(0, row1.size() - 1) + ",7\n", "expected 27 columns"},
+      {"negative_updates", header + with_updates("-3"), "column updates"},
   };
   for (const Case& c : cases) {
     try {
