@@ -36,7 +36,7 @@ struct Args {
   std::string config;
   std::vector<std::string> sets;
   double frequency_hz = 0;  // 0: world.carrier_frequency_hz
-  double bandwidth_hz = 0;  // 0: system.bandwidth_max_hz
+  double bandwidth_hz = 0;  // 0: the cell's band, SystemConfig::bandwidth_budget_hz()
   double speed_mps = -1;    // < 0: world.user_speed_mps
   double motion_half_width_m = 0.5;
   double direction_change_s = 1.0;
@@ -206,7 +206,10 @@ int run(const Args& a) {
     LinkSpec s;
     s.scenario = a.scenario;
     s.frequency_hz = a.frequency_hz > 0 ? a.frequency_hz : config.world.carrier_frequency_hz;
-    s.bandwidth_hz = a.bandwidth_hz > 0 ? a.bandwidth_hz : config.system.bandwidth_max_hz;
+    // The band the cell splits among its users (B_max, times K / reference
+    // under resource_scaling = per_user): the sub-bands then span what the
+    // replayed users share, as the trace world's nominal SNR assumes.
+    s.bandwidth_hz = a.bandwidth_hz > 0 ? a.bandwidth_hz : config.system.bandwidth_budget_hz();
     s.slots = a.slots;
     s.slot_s = config.system.slot_duration_s();
     s.window_s = config.system.deadline_s;
@@ -268,7 +271,7 @@ int main(int argc, char** argv) {
   app.add_option("--set", a.sets, "override a configuration key, e.g. system.user_placement=extend_uniform");
   app.add_option("--frequency-hz", a.frequency_hz, "carrier (default world.carrier_frequency_hz)")
       ->check(CLI::Range(0.5e9, 100e9));
-  app.add_option("--bandwidth-hz", a.bandwidth_hz, "band the sub-bands split (default system.bandwidth_max_hz)")
+  app.add_option("--bandwidth-hz", a.bandwidth_hz, "band the sub-bands split (default the cell's: system.bandwidth_max_hz, scaled by system.resource_scaling)")
       ->check(CLI::Range(1e3, 1e9));
   app.add_option("--speed-mps", a.speed_mps, "the users' speed (default world.user_speed_mps)")
       ->check(CLI::Range(0.0, 10.0));

@@ -67,6 +67,10 @@ TEST_F(BadInputs, ConfigFile) {
       {"unknown key", "[system]\nuserz = 4\n", {f + ":2: unknown key 'system.userz'"}},
       {"unknown section", "[sytem]\nusers = 4\n", {f + ":1: unknown section or key 'sytem'"}},
       {"key given twice", "[system]\nusers = 4\nusers = 3\n", {f + ":3: invalid TOML"}},
+      {"resource scaling that is not one", "[system]\nresource_scaling = \"x\"\n",
+       {f + ":2: system.resource_scaling: expected one of \"fixed\", \"per_user\", got \"x\""}},
+      {"no reference users", "[system]\nresource_reference_users = 0\n",
+       {f + ":2: system.resource_reference_users", "[1, 1024]"}},
       {"too few user positions", "[system]\nusers = 5\n",
        {f + ": system.user_positions_m has 4 entries but system.users = 5"}},
       {"nested too deep", "a = " + std::string(300, '[') + std::string(300, ']') + "\n",
@@ -337,6 +341,11 @@ TEST_F(BadInputs, SetOverrides) {
       {"a placement that is not one", run + "system.user_placement=sideways",
        {"--set system.user_placement=sideways: system.user_placement: expected one of "
         "\"listed\", \"extend_uniform\""}},
+      {"a resource scaling that is not one", run + "system.resource_scaling=x",
+       {"--set system.resource_scaling=x: system.resource_scaling: expected one of \"fixed\", "
+        "\"per_user\""}},
+      {"no reference users", run + "system.resource_reference_users=0",
+       {"--set system.resource_reference_users=0: system.resource_reference_users", "[1, 1024]"}},
       {"an agent profile key", run + "agent.tuned.gamma=1.5", {"agent.tuned.gamma", "[0, 1)"}},
       {"a per-user list of the wrong length", run + "'world.rician_k_factor_db=[4.0, 7.0, 10.0]'",
        {"world.rician_k_factor_db has 3 values but system.users = 4"}},

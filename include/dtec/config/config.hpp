@@ -46,7 +46,7 @@ enum class ChannelEstimator { kMean, kLast, kEwma, kFitted };
 /// beyond them drawn by placed_user_positions_m.
 enum class UserPlacement { kListed, kExtendUniform };
 /// Whether B_max and f_max are the cell's (fixed, the paper) or those of
-/// resource_reference_users users, scaled to K (docs/fairness.md, "Scale").
+/// resource_reference_users users, scaled to K (docs/model.md, "Resource budgets").
 enum class ResourceScaling { kFixed, kPerUser };
 /// The controller's per-user delivery guarantee (docs/fairness.md): none
 /// (reward only, the paper) or guarantee (starvation bound and delivery
