@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "dtec/baseline/policy.hpp"
 #include "dtec/env/dtec_env.hpp"
@@ -94,6 +95,68 @@ TEST(ExpectedReward, MatchesMonteCarloOverTheFading) {
       EXPECT_NEAR(e, mean, 4.5 * se + 1e-9) << "K = " << users << " trial " << trial;
     }
   }
+}
+
+/// P(hfQoE penalty) the slow way: every delivery outcome depth first, as
+/// ExpectedReward walks them, each with a copy of the tracker updated.
+void penalty_by_copies(const model::SystemParams& p, const std::vector<double>& delivery,
+                       const std::vector<double>& delivered_qoe,
+                       const model::HorizonFairness& fairness, double prune, int k,
+                       double probability, std::vector<double>& qoe, double& paying) {
+  const int users = p.users();
+  if (k == users) {
+    model::HorizonFairness copy = fairness;
+    if (model::hfqoe_penalty(copy.update(qoe), p.config.hfqoe_th) != 0) paying += probability;
+    return;
+  }
+  const auto branch = [&](double q, double value) {
+    if (q <= 0) return;
+    if (probability * q < prune) {
+      paying += probability * q;
+      return;
+    }
+    qoe[k] = value;
+    penalty_by_copies(p, delivery, delivered_qoe, fairness, prune, k + 1, probability * q, qoe,
+                      paying);
+  };
+  branch(delivery[k], delivered_qoe[k]);
+  branch(1.0 - delivery[k], 0.0);
+}
+
+// The run and round horizons' leaves are computed from per-user sums, not
+// by updating a copy of the tracker: bit for bit the same result.
+TEST(ExpectedReward, HfqoeTermIsBitIdenticalToUpdatingACopyPerOutcome) {
+  const int users = 10;
+  bool some_split = false;
+  for (const FairnessHorizon horizon :
+       {FairnessHorizon::kRun, FairnessHorizon::kRound, FairnessHorizon::kWindow}) {
+    Config c = test::oracle_config(users);
+    c.system.hfqoe_horizon = horizon;
+    c.system.hfqoe_window_slots = 20;
+    const model::SystemParams p(c.system);
+    SlotOracle solver(p);
+    ExpectedReward expected(p);
+    model::HorizonFairness fairness(users, horizon, c.system.hfqoe_window_slots);
+    Rng rng(5);
+    model::SlotConditions truth(users);
+    model::Allocation a(users);
+    for (int trial = 0; trial < 12; ++trial) {
+      test::random_truth(rng, truth);
+      test::warm_fairness(rng, users, trial == 0 ? 0 : 1 + trial * 3, fairness);
+      candidate(truth, rng.uniform(0.02, 0.6), solver, a);
+      expected.evaluate(truth, a, &fairness);
+      std::vector<double> delivered_qoe(users), qoe(users, 0.0);
+      for (int k = 0; k < users; ++k) {
+        delivered_qoe[k] = model::delivered_qoe(p, truth.tiles[k], a.resolution[k]);
+      }
+      double paying = 0;
+      penalty_by_copies(p, expected.delivery_probabilities(), delivered_qoe, fairness, 1e-9, 0,
+                        1.0, qoe, paying);
+      EXPECT_EQ(expected.hfqoe_penalty_probability(), paying) << "trial " << trial;
+      some_split |= paying > 1e-6 && paying < 1 - 1e-6;
+    }
+  }
+  EXPECT_TRUE(some_split);  // the penalty is decided leaf by leaf, not all or nothing
 }
 
 double total(const std::vector<double>& v) {

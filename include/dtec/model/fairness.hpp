@@ -25,6 +25,12 @@ public:
   double value() const { return value_; }
   double highest() const { return highest_; }  ///< H(t)
   double lowest() const { return lowest_; }    ///< L(t)
+  FairnessHorizon horizon() const { return horizon_; }
+  /// Σ QoE_k over the horizon's slots, per user; and those slots. With
+  /// lowest() and highest() they let a caller compute update()'s result for
+  /// a hypothetical slot without copying the tracker (oracle::ExpectedReward).
+  std::span<const double> sum_per_user() const { return sum_per_user_; }
+  std::int64_t count() const { return count_; }
 
   /// Full state, for checkpoints.
   struct State {

@@ -40,13 +40,21 @@ public:
   double pruned_probability() const { return pruned_; }
 
 private:
-  void enumerate(int k, double probability);
+  /// Depth first over users k.. of the delivery outcomes; qoe_max and
+  /// qoe_min are of users 0..k-1's QoE on this branch.
+  void enumerate(int k, double probability, double qoe_max, double qoe_min);
+  /// hfQoE after this slot at a leaf, from mean_ (run and round horizons).
+  double hfqoe_at_leaf(double qoe_max, double qoe_min) const;
 
   model::SystemParams params_;
   double prune_;
   SlotEvaluator evaluator_;
   const model::HorizonFairness* fairness_ = nullptr;
   std::vector<double> p_, delivered_qoe_, qoe_;
+  /// avgQoE_k after this slot if user k is delivered or missed, and on the
+  /// branch being walked (run and round horizons: incremental_).
+  std::vector<double> mean_if_delivered_, mean_if_missed_, mean_;
+  bool incremental_ = false;
   double hfqoe_penalty_probability_ = 0, pruned_ = 0;
 };
 
