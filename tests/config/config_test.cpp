@@ -264,6 +264,19 @@ TEST(Placement, ExtendUniformKeepsTheListedAndDrawsWithinTheirRanges) {
   EXPECT_GT(hi, d_max - 3.0);
 }
 
+TEST(Placement, SixtyFourUsersStandAtDistinctPositionsOffTheBs) {
+  for (const std::uint64_t seed : {1u, 2u, 7u}) {
+    const auto p = placed_user_positions_m(extended(64, seed).system);
+    ASSERT_EQ(p.size(), 64u);
+    auto sorted = p;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "seed " << seed;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      EXPECT_GT(distance_m(p[k]), 1.0) << "user " << k << ", seed " << seed;  // BS at (0, 0)
+    }
+  }
+}
+
 TEST(Placement, DeterministicForItsSeedAndNested) {
   const auto a = placed_user_positions_m(extended(16).system);
   EXPECT_EQ(placed_user_positions_m(extended(16).system), a);
