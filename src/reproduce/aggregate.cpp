@@ -9,6 +9,7 @@
 #include "dtec/policy/names.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
+#include "aggregate_detail.hpp"
 
 namespace dtec::reproduce {
 namespace fs = std::filesystem;
@@ -108,6 +109,14 @@ std::vector<MeanCi> reward_curve(const std::vector<const std::vector<RoundMetric
   return out;
 }
 
+bool is_fig6(SweepParameter p) {
+  return p == SweepParameter::kAlpha || p == SweepParameter::kBeta || p == SweepParameter::kMu;
+}
+
+}  // namespace
+
+namespace aggregate_detail {
+
 std::string num(double v) {
   if (std::isnan(v)) return "nan";
   return fmt::format("{:.6g}", v);
@@ -131,11 +140,43 @@ std::string tail_cells(const Tail& t) {
   return s;
 }
 
-bool is_fig6(SweepParameter p) {
-  return p == SweepParameter::kAlpha || p == SweepParameter::kBeta || p == SweepParameter::kMu;
+std::string fairness_header() {
+  std::string h;
+  for (const FairnessMetric& f : kFairnessMetrics) h += fmt::format(",{}_mean,{}_ci95", f.name, f.name);
+  return h;
 }
 
-}  // namespace
+std::string fairness_cells(const Tail& t) {
+  std::string s;
+  for (const FairnessMetric& f : kFairnessMetrics) {
+    s += fmt::format(",{},{}", num((t.*f.tail).mean), num((t.*f.tail).ci95));
+  }
+  return s;
+}
+
+}  // namespace aggregate_detail
+
+using aggregate_detail::num;
+using aggregate_detail::tail_cells;
+using aggregate_detail::tail_header;
+
+std::string sweep_figure(SweepParameter p) {
+  switch (p) {
+    case SweepParameter::kAlpha:
+    case SweepParameter::kBeta:
+    case SweepParameter::kMu: return "fig6";
+    case SweepParameter::kUsers: return "fig8";
+    case SweepParameter::kUsersScaled: return "fig8s";
+    case SweepParameter::kCpuMax: return "fig9";
+    case SweepParameter::kBandwidthMax: return "fig10";
+    default: return "fig7";
+  }
+}
+
+std::string fair_series_name(const std::string& display_name, FairnessMode mode) {
+  return mode == FairnessMode::kGuarantee ? display_name + " (fair)"
+                                          : fmt::format("{} (fairness {})", display_name, to_string(mode));
+}
 
 const SweepResult* Aggregates::sweep(SweepParameter p) const {
   for (const SweepResult& s : sweeps) {
@@ -159,7 +200,8 @@ std::string sweep_label(SweepParameter p) {
     case SweepParameter::kDeadline: return "T_th (ms)";
     case SweepParameter::kHfqoeThreshold: return "hfQoE_th";
     case SweepParameter::kCompressionRatio: return "ω (compression ratio)";
-    case SweepParameter::kUsers: return "users K";
+    case SweepParameter::kUsers:
+    case SweepParameter::kUsersScaled: return "users K";
     case SweepParameter::kCpuMax: return "f_max (GHz)";
     case SweepParameter::kBandwidthMax: return "B_max (MHz)";
   }
@@ -266,6 +308,24 @@ Aggregates aggregate(const Plan& plan, const RunData& data) {
       r.tail.push_back(std::move(per_value));
       r.raw.push_back(std::move(raw));
     }
+    for (FairnessMode mode : is_fig6(g.parameter) ? std::vector<FairnessMode>{} : p.sweep_fairness) {
+      for (const std::string& alg : p.fairness_algorithms) {
+        FairSeries f{alg, mode, {}, {}, 0};
+        while (r.algorithms[f.plain] != alg) ++f.plain;  // the profile checked it is there
+        for (std::size_t v = 0; v < g.values.size(); ++v) {
+          const std::string setting =
+              fairness_setting(fmt::format("{}={:g}", sweep_key(g.parameter), g.values[v]), mode);
+          std::vector<RunTail> tails;
+          for (std::uint64_t s : p.sweep_seeds) {
+            tails.push_back(run_tail(rows(alg, setting, p.sweep_rounds, s), p.sweep_tail_rounds,
+                                     p.sweep_rounds));
+          }
+          f.tail.push_back(over_seeds(tails));
+          f.price.push_back(paired_difference(f.tail.back().reward, r.tail[f.plain][v].reward));
+        }
+        r.fair.push_back(std::move(f));
+      }
+    }
     a.sweeps.push_back(std::move(r));
   }
   return a;
@@ -278,7 +338,7 @@ void write_aggregate_csvs(const Aggregates& a, const Plan& plan, const RunData& 
     fs::create_directories(file.parent_path());
     write_file_atomic(file, text);
   };
-  {  // Fig. 4: reward per round
+  if (!a.curve_algorithms.empty()) {  // Fig. 4: reward per round
     std::string agg = "round";
     for (const std::string& alg : a.curve_algorithms) agg += fmt::format(",{}_mean,{}_ci95", alg, alg);
     agg += "\n";
@@ -304,7 +364,7 @@ void write_aggregate_csvs(const Aggregates& a, const Plan& plan, const RunData& 
     }
     write(out / "fig4" / "raw.csv", raw);
   }
-  {  // Fig. 5: the last rounds' means per algorithm
+  if (!a.curve_algorithms.empty()) {  // Fig. 5: the last rounds' means per algorithm
     std::string agg = "algorithm,n" + tail_header() + "\n";
     for (std::size_t i = 0; i < a.curve_algorithms.size(); ++i) {
       agg += a.curve_algorithms[i] + "," + std::to_string(a.fig5[i].reward.n) +
@@ -337,17 +397,12 @@ void write_aggregate_csvs(const Aggregates& a, const Plan& plan, const RunData& 
     write(out / "gap" / "aggregate.csv", agg);
   }
   // Figs. 6-10: one file per figure, one row per (parameter, value, algorithm).
-  for (const char* fig : {"fig6", "fig7", "fig8", "fig9", "fig10"}) {
+  for (const char* fig : {"fig6", "fig7", "fig8", "fig8s", "fig9", "fig10"}) {
     std::string agg = "parameter,value,algorithm,n" + tail_header() + "\n";
     std::string raw = "parameter,value,algorithm,seed,tail_reward\n";
     bool any = false;
     for (const SweepResult& r : a.sweeps) {
-      const char* owner = is_fig6(r.parameter) ? "fig6"
-                          : r.parameter == SweepParameter::kUsers  ? "fig8"
-                          : r.parameter == SweepParameter::kCpuMax ? "fig9"
-                          : r.parameter == SweepParameter::kBandwidthMax ? "fig10"
-                                                                         : "fig7";
-      if (std::string_view(owner) != fig) continue;
+      if (sweep_figure(r.parameter) != fig) continue;
       any = true;
       for (std::size_t v = 0; v < r.values.size(); ++v) {
         for (std::size_t al = 0; al < r.algorithms.size(); ++al) {
@@ -378,25 +433,22 @@ void write_aggregate_csvs(const Aggregates& a, const Plan& plan, const RunData& 
     write(out / fig / "aggregate.csv", agg);
     write(out / fig / "raw.csv", raw);
   }
-  if (const SweepResult* r = a.sweep(SweepParameter::kUsers)) {  // Fig. 8's fairness panels
-    std::string csv = "parameter,value,algorithm,n";
-    for (const FairnessMetric& f : kFairnessMetrics) {
-      csv += fmt::format(",{}_mean,{}_ci95", f.name, f.name);
-    }
-    csv += "\n";
+  // Figs. 8 and 8s's fairness panels.
+  for (SweepParameter users : {SweepParameter::kUsers, SweepParameter::kUsersScaled}) {
+    const SweepResult* r = a.sweep(users);
+    if (!r) continue;
+    std::string csv = "parameter,value,algorithm,n" + aggregate_detail::fairness_header() + "\n";
     for (std::size_t v = 0; v < r->values.size(); ++v) {
       for (std::size_t al = 0; al < r->algorithms.size(); ++al) {
         const Tail& t = r->tail[al][v];
         csv += fmt::format("{},{},{},{}", sweep_key(r->parameter), num(r->values[v]),
-                           r->algorithms[al], t.reward.n);
-        for (const FairnessMetric& f : kFairnessMetrics) {
-          csv += fmt::format(",{},{}", num((t.*f.tail).mean), num((t.*f.tail).ci95));
-        }
-        csv += "\n";
+                           r->algorithms[al], t.reward.n) +
+               aggregate_detail::fairness_cells(t) + "\n";
       }
     }
-    write(out / "fig8" / "fairness.csv", csv);
+    write(out / sweep_figure(users) / "fairness.csv", csv);
   }
+  aggregate_detail::write_fairness_variant_csvs(a, out);
 }
 
 }  // namespace dtec::reproduce

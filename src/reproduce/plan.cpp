@@ -49,15 +49,20 @@ std::string sweep_toml(const Profile& p, SweepParameter param, double value) {
       return fmt::format("[system]\ncpu_max_hz = {}\n", real);
     case SweepParameter::kBandwidthMax:
       return fmt::format("[system]\nbandwidth_max_hz = {}\n", real);
-    case SweepParameter::kUsers: {
+    case SweepParameter::kUsers:
+    case SweepParameter::kUsersScaled: {
       // K users by the configuration's placement rule (docs/model.md,
       // "Scenario"): at most the listed positions, the first K; beyond them,
       // extend_uniform draws the rest (fixed placement_seed, so every seed
       // and algorithm of one K sees one geometry).
       const int users = static_cast<int>(value);
       const bool beyond = users > static_cast<int>(p.config.system.user_positions_m.size());
-      return beyond ? fmt::format("[system]\nusers = {}\nuser_placement = \"extend_uniform\"\n", users)
-                    : fmt::format("[system]\nusers = {}\n", users);
+      std::string toml = fmt::format("[system]\nusers = {}\n", users);
+      if (beyond) toml += "user_placement = \"extend_uniform\"\n";
+      // Fig. 8s: the budgets are resource_reference_users users' and grow
+      // with K, so that more users do not mean a fuller cell.
+      if (param == SweepParameter::kUsersScaled) toml += "resource_scaling = \"per_user\"\n";
+      return toml;
     }
   }
   throw std::logic_error("sweep_toml: unknown parameter");
@@ -89,6 +94,10 @@ std::string scenario_setting(const std::string& scenario,
                              std::optional<ChannelEstimator> estimator) {
   return estimator ? fmt::format("scenario={};estimator={}", scenario, to_string(*estimator))
                    : fmt::format("scenario={}", scenario);
+}
+
+std::string fairness_setting(const std::string& setting, FairnessMode mode) {
+  return fmt::format("{};fairness={}", setting, to_string(mode));
 }
 
 Plan build_plan(const registry::Registry& table, const Profile& profile) {
@@ -135,6 +144,20 @@ Plan build_plan(const registry::Registry& table, const Profile& profile) {
           parse_config_over(profile.config, sweep_toml(profile, g.parameter, v), name, {});
       for (const std::string& a : algorithms) {
         for (std::uint64_t s : profile.sweep_seeds) add(a, point.setting, profile.sweep_rounds, s, config);
+      }
+      // The fairness variants: the same runs with [fairness] mode set, in
+      // settings of their own so that their ids never meet the plain ones'.
+      for (FairnessMode mode : fig6 ? std::vector<FairnessMode>{} : profile.sweep_fairness) {
+        const Config fair = parse_config_over(
+            config, fmt::format("[fairness]\nmode = \"{}\"\n", to_string(mode)),
+            fmt::format("{}: reproduce.sweeps.fairness = {} ({})", profile.path, to_string(mode),
+                        point.setting),
+            {});
+        for (const std::string& a : profile.fairness_algorithms) {
+          for (std::uint64_t s : profile.sweep_seeds) {
+            add(a, fairness_setting(point.setting, mode), profile.sweep_rounds, s, fair);
+          }
+        }
       }
       plan.sweep_points.push_back(std::move(point));
     }

@@ -46,7 +46,8 @@ std::vector<SweepPanel> resource_panels(SweepParameter p, const SystemConfig& sy
     if (m.member == &Tail::p95_latency_ms) m.axis_label = "p95 (ms), lost at cap";
     panels.push_back({p, m, sweep_title(m)});
   }
-  if (p == SweepParameter::kUsers) {  // more users share the cell: who is left behind?
+  if (p == SweepParameter::kUsers || p == SweepParameter::kUsersScaled) {
+    // More users share the cell: who is left behind?
     panels.push_back(
         {p, {&Tail::jain_delivered, "fairness", "Jain's index", Axis::kRate},
          "fairness of deliveries"});
@@ -72,6 +73,8 @@ void draw_figures(const Aggregates& a, const Plan& plan, const fs::path& out) {
                      {SweepParameter::kCompressionRatio, reward, "compression ratio ω"}},
                     out / "fig7", "fig7");
   draw_sweep_figure(table, a, resource_panels(SweepParameter::kUsers, sys), out / "fig8", "fig8");
+  draw_sweep_figure(table, a, resource_panels(SweepParameter::kUsersScaled, sys), out / "fig8s",
+                    "fig8s");
   draw_sweep_figure(table, a, resource_panels(SweepParameter::kCpuMax, sys), out / "fig9", "fig9");
   draw_sweep_figure(table, a, resource_panels(SweepParameter::kBandwidthMax, sys), out / "fig10",
                     "fig10");

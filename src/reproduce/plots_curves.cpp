@@ -178,6 +178,7 @@ gp::Drawing fig4_drawing(const registry::Registry& table, const Aggregates& a, c
 }  // namespace
 
 void draw_fig4(const registry::Registry& table, const Aggregates& a, const fs::path& dir) {
+  if (a.curve_algorithms.empty()) return;  // a profile of sweeps only
   const int window = smoothing_window(a.curve_rounds);
   std::vector<std::vector<MeanCi>> curves;
   for (const auto& c : a.fig4) curves.push_back(smoothed(c, window));

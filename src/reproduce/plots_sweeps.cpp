@@ -149,23 +149,53 @@ std::string sweep_x_axis(SweepParameter p, const std::vector<double>& raw_values
   std::string tics;
   for (double x : v) tics += (tics.empty() ? "" : ", ") + num(x);
   std::string s = fmt::format("set xtics ({})\nset format x '%g'\nunset mxtics\n", tics);
-  if (p == SweepParameter::kUsers) {
+  if (p == SweepParameter::kUsers || p == SweepParameter::kUsersScaled) {
     return s + fmt::format("set logscale x 2\nset xrange [{}:{}]\n", num(lo / 1.3), num(hi * 1.3));
   }
   const double pad = lo < hi ? 0.1 * (hi - lo) : std::max(0.1 * std::abs(lo), 1.0);
   return s + fmt::format("unset logscale x\nset xrange [{}:{}]\n", num(lo - pad), num(hi + pad));
 }
 
+/// One line of a sweep figure: an algorithm, or its fairness variant (same
+/// colour, dotted, open markers), with its means at every value.
+struct SweepSeries {
+  std::string name;
+  std::string color;
+  int dash = 1;
+  int point = 7;
+  std::vector<const Tail*> tail;  ///< [value]
+};
+
+std::vector<SweepSeries> sweep_series(const registry::Registry& table, const SweepResult& r) {
+  std::vector<SweepSeries> out;
+  auto per_value = [](const std::vector<Tail>& tails) {
+    std::vector<const Tail*> t;
+    for (const Tail& x : tails) t.push_back(&x);
+    return t;
+  };
+  for (std::size_t al = 0; al < r.algorithms.size(); ++al) {
+    const policy::PlotStyle& st = gp::style_of(table, r.algorithms[al]);
+    out.push_back({display_name(table, r.algorithms[al]), st.color, st.dash, st.point,
+                   per_value(r.tail[al])});
+  }
+  for (const FairSeries& f : r.fair) {
+    const policy::PlotStyle& st = gp::style_of(table, f.algorithm);
+    // gnuplot's filled markers (5, 7, 9, ...) follow their open ones (4, 6, 8, ...).
+    const int open = st.point >= 5 && st.point % 2 == 1 ? st.point - 1 : st.point;
+    out.push_back({fair_series_name(display_name(table, f.algorithm), f.mode), st.color, 3, open,
+                   per_value(f.tail)});
+  }
+  return out;
+}
+
 /// The key of a sweep figure: the threshold (where a panel has one) and the
-/// algorithms, as key-only entries of the first panel.
-std::string sweep_key_entries(const registry::Registry& table, const SweepResult& r,
-                              bool threshold) {
+/// series, as key-only entries of the first panel.
+std::string sweep_key_entries(const std::vector<SweepSeries>& series, bool threshold) {
   std::string s =
       threshold ? fmt::format(", keyentry with lines {} title 'threshold'", kThresholdStyle) : "";
-  for (const std::string& alg : r.algorithms) {
-    const policy::PlotStyle& st = gp::style_of(table, alg);
+  for (const SweepSeries& l : series) {
     s += fmt::format(", keyentry with linespoints lw {} dt {} pt {} lc rgb '{}' title '{}'",
-                     gp::kCurveLw, st.dash, st.point, st.color, display_name(table, alg));
+                     gp::kCurveLw, l.dash, l.point, l.color, l.name);
   }
   return s;
 }
@@ -191,25 +221,23 @@ SweepLayout sweep_layout(std::size_t panels, std::size_t entries, std::size_t ch
 gp::Drawing sweep_drawing(const registry::Registry& table, const Aggregates& a,
                           const std::vector<const SweepPanel*>& panels, const std::string& name,
                           Format f) {
-  const SweepResult& first = *a.sweep(panels[0]->parameter);
+  const std::vector<SweepSeries> first = sweep_series(table, *a.sweep(panels[0]->parameter));
   bool threshold = false;
   for (const SweepPanel* p : panels) threshold = threshold || !std::isnan(p->measure.threshold);
   std::size_t chars = 9;  // "threshold"
-  for (const std::string& alg : first.algorithms) {
-    chars = std::max(chars, display_name(table, alg).size());
-  }
-  const SweepLayout l =
-      sweep_layout(panels.size(), first.algorithms.size() + (threshold ? 1 : 0), chars, f);
+  for (const SweepSeries& l : first) chars = std::max(chars, l.name.size());
+  const SweepLayout l = sweep_layout(panels.size(), first.size() + (threshold ? 1 : 0), chars, f);
   const gp::Grid& g = l.grid;
   std::string body = "set multiplot\n";
   const char* letters = "abcdefgh";
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const SweepPanel& p = *panels[i];
     const SweepResult& r = *a.sweep(p.parameter);
+    const std::vector<SweepSeries> series = sweep_series(table, r);
     const int cell = static_cast<int>(i);
     std::vector<double> means;
-    for (const auto& per_alg : r.tail) {
-      for (const Tail& t : per_alg) means.push_back((t.*p.measure.member).mean);
+    for (const SweepSeries& line : series) {
+      for (const Tail* t : line.tail) means.push_back((t->*p.measure.member).mean);
     }
     body += g.place(cell);
     body += fmt::format("set title '({}) {}'\nset xlabel '{}'\nset ylabel '{}'\n", letters[i],
@@ -223,8 +251,8 @@ gp::Drawing sweep_drawing(const registry::Registry& table, const Aggregates& a,
       plot += fmt::format("{} with lines {} notitle, ", num(p.measure.threshold), kThresholdStyle);
     }
     const std::string data = fmt::format("{}-{}.dat", name, i + 1);
-    for (std::size_t al = 0; al < r.algorithms.size(); ++al) {
-      const policy::PlotStyle& s = gp::style_of(table, r.algorithms[al]);
+    for (std::size_t al = 0; al < series.size(); ++al) {
+      const SweepSeries& s = series[al];
       plot += fmt::format(
           "{}'{}' index {} using 1:2:3:4 with yerrorlines lw {} dt {} pt {} lc rgb '{}' notitle",
           al ? ", " : "", data, al, gp::kCurveLw, s.dash, s.point, s.color);
@@ -233,7 +261,7 @@ gp::Drawing sweep_drawing(const registry::Registry& table, const Aggregates& a,
   }
   const gp::Grid::Box k =
       l.key_in_cell ? g.cell_box(g.cells - 1) : gp::Grid::Box{0, 1, 1 - g.top_band / g.height(), 1};
-  body += gp::key_panel(k, l.key_cols, chars, sweep_key_entries(table, first, threshold));
+  body += gp::key_panel(k, l.key_cols, chars, sweep_key_entries(first, threshold));
   return {body, g.height()};
 }
 
@@ -254,10 +282,10 @@ void draw_sweep_figure(const registry::Registry& table, const Aggregates& a,
     // drawn to the bottom of the axis instead.
     const double floor = p.measure.axis == Axis::kLatency ? 1e-9 : -1e300;
     std::string dat;
-    for (std::size_t al = 0; al < r.algorithms.size(); ++al) {
+    for (const SweepSeries& line : sweep_series(table, r)) {
       for (std::size_t v = 0; v < r.values.size(); ++v) {
         dat += gp::band_row(sweep_display_value(p.parameter, r.values[v]),
-                            r.tail[al][v].*p.measure.member, floor);
+                            (*line.tail[v]).*p.measure.member, floor);
       }
       dat += "\n\n";
     }

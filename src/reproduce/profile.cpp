@@ -23,7 +23,7 @@ namespace {
 
 constexpr std::array<std::string_view, kSweepParameters> kSweepKeys = {
     "alpha",    "beta",  "mu",         "deadline_s",      "hfqoe_th",
-    "compression_ratio", "users", "cpu_max_hz", "bandwidth_max_hz"};
+    "compression_ratio", "users", "users_scaled", "cpu_max_hz", "bandwidth_max_hz"};
 
 /// Strict reading of one table of [reproduce]: every key it holds must be
 /// read, and every message names file:line and the dotted key.
@@ -230,6 +230,83 @@ void parse_scenarios(const registry::Registry& table, Profile& p, Table& t,
   }
 }
 
+/// The fairness variants of [reproduce.sweeps]: the modes and the sweep
+/// algorithms that run again under each.
+void parse_fairness(Profile& p, Table& t) {
+  if (!t.has("fairness") && !t.has("fairness_algorithms")) return;
+  if (!t.has("fairness")) t.fail(t.item("fairness_algorithms", 0), "fairness", "a mode: fairness_algorithms needs it");
+  const std::vector<std::string> modes = t.strings("fairness");
+  for (std::size_t i = 0; i < modes.size(); ++i) {
+    const toml::node* at = t.item("fairness", i);
+    // "none" is the plain runs themselves, which every sweep has.
+    if (modes[i] != to_string(FairnessMode::kGuarantee)) {
+      t.fail(at, "fairness", fmt::format("fairness modes other than none (guarantee), not '{}'",
+                                         modes[i]));
+    }
+    if (std::find(p.sweep_fairness.begin(), p.sweep_fairness.end(), FairnessMode::kGuarantee) !=
+        p.sweep_fairness.end()) {
+      t.fail(at, "fairness", fmt::format("distinct fairness modes ({} twice)", modes[i]));
+    }
+    p.sweep_fairness.push_back(FairnessMode::kGuarantee);
+  }
+  if (p.config.fairness.mode != FairnessMode::kNone) {
+    t.fail(t.item("fairness", 0), "fairness",
+           fmt::format("no variants where the profile's own [fairness] mode is {}: the variants "
+                       "are paired with the reward-maximising runs (mode none)",
+                       to_string(p.config.fairness.mode)));
+  }
+  p.fairness_algorithms = t.strings("fairness_algorithms");
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < p.fairness_algorithms.size(); ++i) {
+    const std::string& a = p.fairness_algorithms[i];
+    const toml::node* at = t.item("fairness_algorithms", i);
+    if (std::find(p.sweep_algorithms.begin(), p.sweep_algorithms.end(), a) ==
+        p.sweep_algorithms.end()) {
+      t.fail(at, "fairness_algorithms",
+             fmt::format("names among reproduce.sweeps.algorithms (each variant is paired with "
+                         "its plain runs), not '{}'", a));
+    }
+    if (!seen.insert(a).second) {
+      t.fail(at, "fairness_algorithms", fmt::format("distinct algorithm names ({} twice)", a));
+    }
+  }
+}
+
+/// [reproduce.sweeps]: rounds, seeds, the algorithms of Figs. 7-10, the
+/// grids and the fairness variants.
+void parse_sweeps(const registry::Registry& table, Profile& p, Table& sweeps,
+                  const std::vector<std::uint64_t>& seeds) {
+  p.sweep_rounds = sweeps.integer("rounds", 1, 10'000'000);
+  p.sweep_tail_rounds = sweeps.integer("tail_rounds", 1, p.sweep_rounds);
+  p.sweep_seeds = sweeps.has("seeds") ? sweeps.seeds("seeds") : seeds;
+  // A profile without Figs. 7-10 (e.g. `long`) names no sweep algorithms.
+  if (sweeps.has("algorithms")) {
+    p.sweep_algorithms = sweeps.strings("algorithms");
+    check_algorithms(table, p.sweep_algorithms, sweeps, "algorithms");
+  }
+  for (int i = 0; i < kSweepParameters; ++i) {
+    const auto param = static_cast<SweepParameter>(i);
+    const std::string key(sweep_key(param));
+    if (!sweeps.has(key)) continue;
+    SweepGrid g{param, sweeps.numbers(key)};
+    if (param == SweepParameter::kUsers || param == SweepParameter::kUsersScaled) {
+      for (std::size_t v = 0; v < g.values.size(); ++v) {
+        const double k = g.values[v];
+        if (k != std::floor(k) || k < 1 || k > 1024) {
+          sweeps.fail(sweeps.item(key, v), key, "whole numbers of users in [1, 1024]");
+        }
+      }
+    }
+    if (param >= SweepParameter::kDeadline && p.sweep_algorithms.empty()) {
+      sweeps.fail(nullptr, "algorithms",
+                  fmt::format("a non-empty array of strings: the {} grid (Figs. 7-10) needs it",
+                              key));
+    }
+    p.grids.push_back(std::move(g));
+  }
+  parse_fairness(p, sweeps);
+}
+
 }  // namespace
 
 std::string_view sweep_key(SweepParameter p) { return kSweepKeys.at(static_cast<std::size_t>(p)); }
@@ -314,49 +391,25 @@ Profile parse_profile(const registry::Registry& table, const std::string& name,
   p.checkpoint_every = r.integer("checkpoint_every", 0, 1'000'000);
   p.timing_repetitions = r.integer("timing_repetitions", 0, 1'000'000);
 
-  // A scenarios profile may leave Figs. 4-10 out; any other needs both tables.
-  if (r.has("curves") || r.has("sweeps") || !r.has("scenarios")) {
+  // Any of the three parts may be left out, not all of them.
+  if (!r.has("curves") && !r.has("sweeps") && !r.has("scenarios")) {
+    throw InputError(fmt::format("{}: an empty profile: it needs at least one of "
+                                 "[reproduce.curves] (Figs. 4 and 5), [reproduce.sweeps] "
+                                 "(Figs. 6-10) and [reproduce.scenarios]",
+                                 path));
+  }
+  if (r.has("curves")) {
     Table curves(r.subtable("curves"), "reproduce.curves", path);
-    if (!r.has("curves")) {
-      throw InputError(fmt::format("{}: needs a [reproduce.curves] table (Figs. 4 and 5)", path));
-    }
     p.curve_rounds = curves.integer("rounds", 1, 10'000'000);
     p.curve_tail_rounds = curves.integer("tail_rounds", 1, p.curve_rounds);
     p.curve_seeds = curves.has("seeds") ? curves.seeds("seeds") : seeds;
     p.curve_algorithms = curves.strings("algorithms");
     check_algorithms(table, p.curve_algorithms, curves, "algorithms");
     curves.finish();
-
+  }
+  if (r.has("sweeps")) {
     Table sweeps(r.subtable("sweeps"), "reproduce.sweeps", path);
-    if (!r.has("sweeps")) {
-      throw InputError(fmt::format("{}: needs a [reproduce.sweeps] table (Figs. 6-10)", path));
-    }
-    p.sweep_rounds = sweeps.integer("rounds", 1, 10'000'000);
-    p.sweep_tail_rounds = sweeps.integer("tail_rounds", 1, p.sweep_rounds);
-    p.sweep_seeds = sweeps.has("seeds") ? sweeps.seeds("seeds") : seeds;
-    // A profile without Figs. 7-10 (e.g. `long`) names no sweep algorithms.
-    if (sweeps.has("algorithms")) {
-      p.sweep_algorithms = sweeps.strings("algorithms");
-      check_algorithms(table, p.sweep_algorithms, sweeps, "algorithms");
-    }
-    for (int i = 0; i < kSweepParameters; ++i) {
-      const auto param = static_cast<SweepParameter>(i);
-      if (!sweeps.has(sweep_key(param))) continue;
-      SweepGrid g{param, sweeps.numbers(sweep_key(param))};
-      if (param == SweepParameter::kUsers) {
-        for (double v : g.values) {
-          if (v != std::floor(v) || v < 1 || v > 1024) {
-            sweeps.fail(nullptr, "users", "whole numbers of users in [1, 1024]");
-          }
-        }
-      }
-      if (param >= SweepParameter::kDeadline && p.sweep_algorithms.empty()) {
-        sweeps.fail(nullptr, "algorithms",
-                    fmt::format("a non-empty array of strings: the {} grid (Figs. 7-10) needs it",
-                                sweep_key(param)));
-      }
-      p.grids.push_back(std::move(g));
-    }
+    parse_sweeps(table, p, sweeps, seeds);
     sweeps.finish();
   }
   if (r.has("scenarios")) {
@@ -365,6 +418,11 @@ Profile parse_profile(const registry::Registry& table, const std::string& name,
     sc.finish();
   }
   r.finish();
+  if (p.curve_algorithms.empty() && p.grids.empty() && p.scenarios.empty()) {
+    throw InputError(fmt::format("{}: an empty profile: it runs nothing (no curves, no sweep grid, "
+                                 "no scenarios)",
+                                 path));
+  }
   return p;
 }
 

@@ -15,18 +15,23 @@
 namespace dtec::reproduce {
 namespace {
 
+/// A measure at every value: a column per algorithm, then per fairness variant.
 std::string sweep_table(const registry::Registry& table, const SweepResult& r, MeanCi Tail::*metric,
                         int digits) {
   std::string t = fmt::format("| {} |", sweep_label(r.parameter));
   for (const auto& alg : r.algorithms) t += fmt::format(" {} |", display_name(table, alg));
+  for (const FairSeries& f : r.fair) {
+    t += fmt::format(" {} |", fair_series_name(display_name(table, f.algorithm), f.mode));
+  }
   t += "\n|---|";
-  for (std::size_t i = 0; i < r.algorithms.size(); ++i) t += "---|";
+  for (std::size_t i = 0; i < r.algorithms.size() + r.fair.size(); ++i) t += "---|";
   t += "\n";
   for (std::size_t v = 0; v < r.values.size(); ++v) {
     t += fmt::format("| {:g} |", sweep_display_value(r.parameter, r.values[v]));
     for (std::size_t al = 0; al < r.algorithms.size(); ++al) {
       t += fmt::format(" {} |", pm(r.tail[al][v].*metric, digits));
     }
+    for (const FairSeries& f : r.fair) t += fmt::format(" {} |", pm(f.tail[v].*metric, digits));
     t += "\n";
   }
   return t;
@@ -77,6 +82,20 @@ std::string verdict_counts_text(std::map<Verdict, int>& counts) {
          ", " + n(Verdict::kNoClaim, "gives nothing to check", "give nothing to check");
 }
 
+/// What Fig. 8s changes against Fig. 8 (docs/model.md, "Resource budgets").
+std::string fig8s_text(const Profile& p) {
+  const SystemConfig& sys = p.config.system;
+  const double ref = sys.resource_reference_users;
+  return fmt::format(
+      "Fig. 8 with resource_scaling = \"per_user\": B_max = {:g} MHz and f_max = {:g} GHz are "
+      "the budgets of {} users, and the cell at K users gets K/{} times them, so every user "
+      "keeps {:g} MHz and {:g} GHz at any K. Fig. 8 keeps the cell's budgets fixed (the "
+      "paper's reading): there a larger K is a fuller cell, here only more users.\n\n",
+      sys.bandwidth_max_hz * 1e-6, sys.cpu_max_hz * 1e-9, sys.resource_reference_users,
+      sys.resource_reference_users, sys.bandwidth_max_hz * 1e-6 / ref,
+      sys.cpu_max_hz * 1e-9 / ref);
+}
+
 /// What Fig. 8's latency and fairness panels cover (docs/model.md).
 std::string fig8_text(const Profile& p) {
   return fmt::format(
@@ -93,6 +112,48 @@ std::string fig8_text(const Profile& p) {
       p.config.fairness.starvation_slots,
       p.config.fairness.starvation_slots * p.config.system.frames_per_gop /
           p.config.system.frame_rate_hz);
+}
+
+/// Figs. 4 and 5: the curves' sections.
+std::string curves_markdown(const Aggregates& a, const Plan& plan, const std::vector<Claim>& claims) {
+  const Profile& p = plan.profile;
+  const registry::Registry& table = plan.policies;
+  std::string md;
+  md += "## Fig. 4: reward per DT-update round\n\n![Fig. 4](fig4/fig4.png)\n\n";
+  md += caption(p, "Fig. 4",
+                fmt::format("reward per DT-update round, mean of {} seeds", p.curve_seeds.size()));
+  md += "Every reward in this report, Fig. 4 included, is the executed one: a learner's "
+        "with its exploration noise, as it ran. The greedy reward is what the same learner's "
+        "noise-free action would have scored on the same slots (same fading, biases and "
+        "hfQoE horizon); for every other policy the two are equal.\n\n";
+  md += "| algorithm | reward (executed), last rounds | greedy reward, last rounds |\n|---|---|---|\n";
+  for (std::size_t i = 0; i < a.curve_algorithms.size(); ++i) {
+    md += fmt::format("| {} | {} | {} |\n", display_name(table, a.curve_algorithms[i]),
+                      pm(a.fig5[i].reward), pm(a.fig5[i].greedy_reward));
+  }
+  md += fmt::format("\n{}\n", claims_table(claims, "Fig. 4"));
+
+  md += fmt::format("## Fig. 5: the last {} rounds\n\n![Fig. 5](fig5/fig5.png)\n\n",
+                    a.curve_tail_rounds);
+  md += caption(p, "Fig. 5",
+                fmt::format("means over the last {} of {} rounds, {} seeds, 95% CIs",
+                            a.curve_tail_rounds, a.curve_rounds, p.curve_seeds.size()));
+  md += "Latency three ways, panels (a)-(c): (a) the mean over every FoV with a finite "
+        "latency (the paper's average latency; starved users dominate it), (b) the mean over "
+        "the delivered FoVs (T_k ≤ T_th), and (c) the 95th percentile over every FoV, "
+        "undelivered ones included (docs/model.md).\n\n";
+  md += "| algorithm | latency (ms) | delivered FoVs' latency (ms) | p95 latency (ms) | delivery "
+        "rate | QoE per user | hfQoE |\n|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < a.curve_algorithms.size(); ++i) {
+    const Tail& t = a.fig5[i];
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n",
+                      display_name(table, a.curve_algorithms[i]), pm(t.latency_ms, 1),
+                      pm(t.delivered_latency_ms, 1), pm(t.p95_latency_ms, 1),
+                      pm(t.delivery_rate, 4), pm(t.qoe, 3), pm(t.hfqoe, 4));
+  }
+  md += fmt::format("\n{}\n", claims_table(claims, "Fig. 5"));
+
+  return md;
 }
 
 }  // namespace
@@ -146,16 +207,18 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
   md += provenance_markdown(ctx.provenance);
   md += departures_markdown(p);
   md += fmt::format(
-      "- Figs. 4 and 5 and the oracle gap: {} rounds of {} slots, seeds {}; per-run means over the "
-      "last {} rounds.\n- Figs. 6-10: {}.\n- Every ± is the half-width of a 95% confidence interval over seeds (Student's "
+      "- Figs. 4 and 5 and the oracle gap: {}.\n- Figs. 6-10: {}.\n- Every ± is the half-width of a 95% confidence interval over seeds (Student's "
       "t); the paper shows single runs.\n- The paper's figure images are not available: each "
       "verdict compares our numbers with a statement of its text, by the seeds' paired "
       "differences: **agrees** only where the 95% interval excludes the contrary, **differs** "
       "where it excludes the statement, **inconclusive** where it straddles, **not testable at "
       "this length** where the statement is about later rounds than this profile runs "
       "(docs/reproduce.md gives every rule and tolerance).\n\n",
-      p.curve_rounds, p.config.system.slots_per_round, seeds_text(p.curve_seeds),
-      p.curve_tail_rounds,
+      p.curve_algorithms.empty()
+          ? std::string("not in this profile")
+          : fmt::format("{} rounds of {} slots, seeds {}; per-run means over the last {} rounds",
+                        p.curve_rounds, p.config.system.slots_per_round,
+                        seeds_text(p.curve_seeds), p.curve_tail_rounds),
       p.grids.empty() ? std::string("not in this profile")
                       : fmt::format("{} rounds, seeds {}; per-run means over the last {} rounds",
                                     p.sweep_rounds, seeds_text(p.sweep_seeds),
@@ -166,40 +229,12 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
       verdict_counts_text(counts), claims_table(claims, "Headline"),
       claims_table(claims, ""));
 
-  md += "## Fig. 4: reward per DT-update round\n\n![Fig. 4](fig4/fig4.png)\n\n";
-  md += caption(p, "Fig. 4",
-                fmt::format("reward per DT-update round, mean of {} seeds", p.curve_seeds.size()));
-  md += "Every reward in this report, Fig. 4 included, is the executed one: a learner's "
-        "with its exploration noise, as it ran. The greedy reward is what the same learner's "
-        "noise-free action would have scored on the same slots (same fading, biases and "
-        "hfQoE horizon); for every other policy the two are equal.\n\n";
-  md += "| algorithm | reward (executed), last rounds | greedy reward, last rounds |\n|---|---|---|\n";
-  for (std::size_t i = 0; i < a.curve_algorithms.size(); ++i) {
-    md += fmt::format("| {} | {} | {} |\n", display_name(table, a.curve_algorithms[i]),
-                      pm(a.fig5[i].reward), pm(a.fig5[i].greedy_reward));
+  if (a.curve_algorithms.empty()) {
+    md += "## Fig. 4: reward per DT-update round\n\nNot in this profile.\n\n"
+          "## Fig. 5: the last rounds\n\nNot in this profile.\n\n";
+  } else {
+    md += curves_markdown(a, plan, claims);
   }
-  md += fmt::format("\n{}\n", claims_table(claims, "Fig. 4"));
-
-  md += fmt::format("## Fig. 5: the last {} rounds\n\n![Fig. 5](fig5/fig5.png)\n\n",
-                    a.curve_tail_rounds);
-  md += caption(p, "Fig. 5",
-                fmt::format("means over the last {} of {} rounds, {} seeds, 95% CIs",
-                            a.curve_tail_rounds, a.curve_rounds, p.curve_seeds.size()));
-  md += "Latency three ways, panels (a)-(c): (a) the mean over every FoV with a finite "
-        "latency (the paper's average latency; starved users dominate it), (b) the mean over "
-        "the delivered FoVs (T_k ≤ T_th), and (c) the 95th percentile over every FoV, "
-        "undelivered ones included (docs/model.md).\n\n";
-  md += "| algorithm | latency (ms) | delivered FoVs' latency (ms) | p95 latency (ms) | delivery "
-        "rate | QoE per user | hfQoE |\n|---|---|---|---|---|---|---|\n";
-  for (std::size_t i = 0; i < a.curve_algorithms.size(); ++i) {
-    const Tail& t = a.fig5[i];
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n",
-                      display_name(table, a.curve_algorithms[i]), pm(t.latency_ms, 1),
-                      pm(t.delivered_latency_ms, 1), pm(t.p95_latency_ms, 1),
-                      pm(t.delivery_rate, 4), pm(t.qoe, 3), pm(t.hfqoe, 4));
-  }
-  md += fmt::format("\n{}\n", claims_table(claims, "Fig. 5"));
-
   if (!a.gaps.empty()) {
     md += "## Gap to the oracle\n\nThe oracle sees each slot's truth (attention, channel gains, "
           "biases) and maximises that slot's reward (docs/oracle.md): an upper bound for any "
@@ -249,6 +284,15 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
         {"Jain's index of the users' delivered fractions, per round", &Tail::jain_delivered},
         {"starved users per round", &Tail::starved_users},
         {"longest starvation (slots)", &Tail::longest_starvation_slots}}},
+      {"fig8s", "Fig. 8s: the number of users, resources scaled per user",
+       {SweepParameter::kUsersScaled},
+       {{"latency (ms)", &Tail::latency_ms},
+        {"latency of delivered FoVs (ms)", &Tail::delivered_latency_ms},
+        {"p95 latency (ms)", &Tail::p95_latency_ms}, {"delivery rate", &Tail::delivery_rate},
+        {"QoE per user", &Tail::qoe}, {"hfQoE", &Tail::hfqoe}, {"reward", &Tail::reward},
+        {"Jain's index of the users' delivered fractions, per round", &Tail::jain_delivered},
+        {"starved users per round", &Tail::starved_users},
+        {"longest starvation (slots)", &Tail::longest_starvation_slots}}},
       {"fig9", "Fig. 9: CPU capacity f_max",
        {SweepParameter::kCpuMax},
        {{"latency (ms)", &Tail::latency_ms},
@@ -277,7 +321,8 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
                                     p.sweep_seeds.size())
                       : fmt::format("means over the last {} of {} rounds, {} seeds, 95% CIs",
                                     a.sweep_tail_rounds, p.sweep_rounds, p.sweep_seeds.size()));
-    if (std::string(f.id) == "fig8") md += fig8_text(p);
+    if (std::string(f.id) == "fig8s") md += fig8s_text(p);
+    if (std::string(f.id).starts_with("fig8")) md += fig8_text(p);
     for (SweepParameter sp : f.params) {
       const SweepResult* r = a.sweep(sp);
       if (!r) continue;
@@ -296,6 +341,7 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
     }
     md += fmt::format("{}\n", claims_table(claims, number));
   }
+  md += price_of_fairness_markdown(a, plan);
 
   md += "## Table IV: time of one behavioural-model update\n\n";
   if (a.timing) {
@@ -318,7 +364,9 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
   }
   md += "## Files\n\nPer figure `figN/`: `aggregate*.csv` (means and 95% CI half-widths over "
         "seeds), `raw.csv` (per run), the plot as PNG and SVG, and its gnuplot script; "
-        "`fig8/fairness.csv` the fairness panels' means and CIs. `runs/ID/` holds each run as "
+        "`fig8/fairness.csv` (and `fig8s/fairness.csv`) the fairness panels' means and CIs; where "
+        "the profile has fairness variants, `figN/fairness_variants.csv` their means and "
+        "`figN/price_of_fairness.csv` the price of fairness. `runs/ID/` holds each run as "
         "`dtec run` writes it (metrics.csv, users.csv, summary.json, config.toml, run.json).\n";
   return md;
 }

@@ -29,6 +29,18 @@ struct Tail {
   MeanCi jain_delivered, starved_users, longest_starvation_slots;
 };
 
+/// A sweep algorithm run again with [fairness] mode = `mode` (profile key
+/// reproduce.sweeps.fairness): a series of its own beside the plain one.
+struct FairSeries {
+  std::string algorithm;
+  FairnessMode mode = FairnessMode::kGuarantee;
+  std::vector<Tail> tail;     ///< [value]
+  /// The price of fairness: this series' tail reward minus the plain
+  /// (reward-maximising) one's, paired by seed, [value].
+  std::vector<MeanCi> price;
+  std::size_t plain = 0;      ///< the plain series: index into SweepResult::algorithms
+};
+
 /// One swept parameter: every algorithm at every value.
 struct SweepResult {
   SweepParameter parameter;
@@ -37,6 +49,7 @@ struct SweepResult {
   std::vector<std::vector<Tail>> tail;                ///< [algorithm][value]
   std::vector<std::vector<std::vector<double>>> raw;  ///< [algorithm][value][seed] tail reward
   std::vector<std::vector<MeanCi>> curves;            ///< Fig. 6: [value][round], reward
+  std::vector<FairSeries> fair = {};                  ///< Figs. 7-10's fairness variants
 };
 
 struct GapRow {
@@ -79,6 +92,14 @@ Aggregates aggregate(const Plan& plan, const RunData& data);
 /// table4/table4.csv under out.
 void write_aggregate_csvs(const Aggregates& a, const Plan& plan, const RunData& data,
                           const std::filesystem::path& out);
+
+/// The folder and file stem of a swept parameter's figure: "fig6", "fig7",
+/// "fig8", "fig8s" (users, resources scaled per user), "fig9", "fig10".
+std::string sweep_figure(SweepParameter p);
+
+/// How the plots and the report name a fairness variant's series:
+/// "DT-Opt (fair)".
+std::string fair_series_name(const std::string& display_name, FairnessMode mode);
 
 /// The paper's symbol and unit of a swept parameter, for axes and tables.
 std::string sweep_label(SweepParameter p);

@@ -19,8 +19,9 @@ namespace dtec::reproduce {
 struct RunItem {
   std::string id;          ///< directory name under runs/
   std::string algorithm;
-  std::string setting;     ///< "base", "PARAMETER=VALUE", "scenario=NAME" or
-                           ///< "scenario=NAME;estimator=E" (scenario_setting)
+  std::string setting;     ///< "base", "PARAMETER=VALUE",
+                           ///< "PARAMETER=VALUE;fairness=MODE" (fairness_setting),
+                           ///< "scenario=NAME" or "scenario=NAME;estimator=E" (scenario_setting)
   int rounds = 0;
   std::uint64_t seed = 0;
   Config config;
@@ -52,6 +53,10 @@ struct Plan {
 /// another twin estimator "scenario=NAME;estimator=fitted".
 std::string scenario_setting(const std::string& scenario,
                              std::optional<ChannelEstimator> estimator = std::nullopt);
+
+/// The setting of a sweep run with [fairness] mode = MODE (a fairness
+/// variant): "users=8;fairness=guarantee".
+std::string fairness_setting(const std::string& setting, FairnessMode mode);
 
 /// The plan of a profile whose algorithms are rows of `table`. Runs whose
 /// configurations coincide (a sweep value that equals the base setting)

@@ -22,11 +22,14 @@ enum class SweepParameter {
   kDeadline,         ///< T_th (Fig. 7a)
   kHfqoeThreshold,   ///< hfQoE_th (Fig. 7b)
   kCompressionRatio, ///< ω (Fig. 7c)
-  kUsers,            ///< K (Fig. 8)
+  kUsers,            ///< K (Fig. 8), the cell's budgets B_max, f_max fixed (the paper)
+  /// K (Fig. 8s) with B_max and f_max scaled per user ([system]
+  /// resource_scaling = "per_user"): more users, not a fuller cell.
+  kUsersScaled,
   kCpuMax,           ///< f_max (Fig. 9)
   kBandwidthMax,     ///< B_max (Fig. 10)
 };
-inline constexpr int kSweepParameters = 9;
+inline constexpr int kSweepParameters = 10;
 
 /// The profile key of a parameter ("alpha", "deadline_s", ...).
 std::string_view sweep_key(SweepParameter p);
@@ -60,7 +63,8 @@ struct Profile {
   int checkpoint_every = 0;
   int timing_repetitions = 0;    ///< Table IV: timed updates per row (0: no Table IV)
 
-  // Figs. 4 and 5 and the gap table: every algorithm on the base setting.
+  // Figs. 4 and 5 and the gap table: every algorithm on the base setting
+  // (empty in a profile of sweeps only).
   int curve_rounds = 0;
   int curve_tail_rounds = 0;     ///< window of the per-run means (Fig. 5, gap table)
   std::vector<std::uint64_t> curve_seeds;
@@ -72,9 +76,15 @@ struct Profile {
   std::vector<std::uint64_t> sweep_seeds;
   std::vector<std::string> sweep_algorithms;  ///< Figs. 7-10; Fig. 6 is FPER-CDDPG's
   std::vector<SweepGrid> grids;               ///< in SweepParameter order, absent ones omitted
+  /// [reproduce.sweeps] fairness and fairness_algorithms: these sweep
+  /// algorithms again at every value of Figs. 7-10, once per mode, with
+  /// [fairness] mode set to it (their own series, paired by seed with the
+  /// reward-maximising runs: the price of fairness).
+  std::vector<FairnessMode> sweep_fairness;
+  std::vector<std::string> fairness_algorithms;
 
   // [reproduce.scenarios]: every controller in every world (docs/scenarios.md).
-  // A profile with scenarios may leave out the curves and the sweeps.
+  // A profile needs at least one of curves, sweeps and scenarios.
   std::vector<Scenario> scenarios;            ///< in the profile's order
   int scenario_rounds = 0;
   int scenario_tail_rounds = 0;
@@ -83,7 +93,8 @@ struct Profile {
   /// dt-opt again, once per estimator, with [twin] channel_estimator set to it.
   std::vector<ChannelEstimator> scenario_estimators;
 
-  bool has_figures() const { return !curve_algorithms.empty(); }  ///< Figs. 4-10
+  /// Figs. 4-10: the curves, the sweeps or both.
+  bool has_figures() const { return !curve_algorithms.empty() || !grids.empty(); }
 };
 
 /// Scenario files' texts by resolved path: what `dtec merge` reads from shard

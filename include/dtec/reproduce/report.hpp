@@ -30,6 +30,12 @@ struct ReportContext {
 std::string provenance_markdown(
     const std::vector<std::pair<nlohmann::json, std::vector<std::string>>>& made_by);
 
+/// The section "The price of fairness" (empty without fairness variants):
+/// per sweep, value and variant, the variant's tail reward minus the plain
+/// (reward-maximising) run's, paired by seed, with both runs' Jain index
+/// of the delivered fractions and longest starvation.
+std::string price_of_fairness_markdown(const Aggregates& a, const Plan& plan);
+
 /// REPORT.md's text.
 std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportContext& ctx);
 
