@@ -104,6 +104,10 @@ public:
     return out;
   }
 
+  /// Counts `key` as known, read or not (so that finish() blames only
+  /// the keys nobody reads).
+  void known(std::string_view key) { used_.insert(std::string(key)); }
+
   /// Unknown keys are errors, not silently ignored settings.
   void finish() const {
     if (!table_) return;
@@ -234,7 +238,13 @@ void parse_scenarios(const registry::Registry& table, Profile& p, Table& t,
 /// algorithms that run again under each.
 void parse_fairness(Profile& p, Table& t) {
   if (!t.has("fairness") && !t.has("fairness_algorithms")) return;
-  if (!t.has("fairness")) t.fail(t.item("fairness_algorithms", 0), "fairness", "a mode: fairness_algorithms needs it");
+  // One without the other is most likely the other misspelt: say that first.
+  t.known("fairness");
+  t.known("fairness_algorithms");
+  t.finish();
+  if (!t.has("fairness")) {
+    t.fail(t.item("fairness_algorithms", 0), "fairness", "a mode: fairness_algorithms needs it");
+  }
   const std::vector<std::string> modes = t.strings("fairness");
   for (std::size_t i = 0; i < modes.size(); ++i) {
     const toml::node* at = t.item("fairness", i);

@@ -44,9 +44,13 @@ TEST(Profile, ShippedProfilesLoad) {
     const fs::path path = fs::path(DTEC_SOURCE_DIR) / "configs/reproduce" / (std::string(name) + ".toml");
     const Profile p = load_profile(kTable, path.string());
     EXPECT_FALSE(p.curve_algorithms.empty()) << name;
-    // `long` is Figs. 4-5 only; every other profile sweeps every parameter.
-    EXPECT_EQ(p.grids.size(), std::string(name) == "long" ? 0u : static_cast<std::size_t>(kSweepParameters))
+    // `long` is Figs. 4-5 only; every other profile sweeps every parameter
+    // of the paper (users_scaled, Fig. 8s, is the `users` profile's).
+    EXPECT_EQ(p.grids.size(),
+              std::string(name) == "long" ? 0u : static_cast<std::size_t>(kSweepParameters - 1))
         << name;
+    for (const SweepGrid& g : p.grids) EXPECT_NE(g.parameter, SweepParameter::kUsersScaled) << name;
+    EXPECT_TRUE(p.sweep_fairness.empty()) << name;
     EXPECT_GE(p.curve_seeds.size(), 2u) << name;
   }
   const Profile quick =
@@ -90,8 +94,8 @@ TEST(Profile, BadProfilesAreRejectedWithFileLineAndKey) {
   const std::vector<Case> cases = {
       {"empty", "", "needs the key 'base_config'"},
       {"not_toml", "[reproduce\n", "invalid TOML"},
-      {"no_curves", head + sweeps, "needs a [reproduce.curves] table"},
-      {"no_sweeps", head + curves, "needs a [reproduce.sweeps] table"},
+      {"no_tables", head, "an empty profile: it needs at least one of [reproduce.curves]"},
+      {"sweeps_without_grids", head + sweeps, "an empty profile: it runs nothing"},
       {"unknown_key", head + "colour = 3\n" + curves + sweeps, "unknown key 'reproduce.colour'"},
       {"unknown_sweep", head + curves + sweeps + "gamma = [0.5]\n", "unknown key 'reproduce.sweeps.gamma'"},
       {"grid_without_algorithms", head + curves + "[reproduce.sweeps]\nrounds = 4\ntail_rounds = 2\nusers = [2]\n",
