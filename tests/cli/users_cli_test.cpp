@@ -82,6 +82,7 @@ TEST_F(UsersReproduce, AKilledReproductionResumesToTheSameNumbers) {
     ::waitpid(pid, nullptr, 0);
     ++kills;
   }
+  EXPECT_GE(kills, 1);
   const auto r = test::run_command(command(out));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(figure_csvs(out), want);
