@@ -159,6 +159,44 @@ TEST(ExpectedReward, HfqoeTermIsBitIdenticalToUpdatingACopyPerOutcome) {
   EXPECT_TRUE(some_split);  // the penalty is decided leaf by leaf, not all or nothing
 }
 
+// Past 16 users, subtrees whose penalty the bounds decide are counted whole:
+// the same probability as the full walk (without pruning, to the rounding of
+// summing leaves instead of one node), with and without the penalty in play.
+TEST(ExpectedReward, BoundedSubtreesGiveTheFullWalksPenaltyProbability) {
+  const int users = 18;  // 2 undecided levels above kBoundedSubtreeUsers
+  static_assert(ExpectedReward::kBoundedSubtreeUsers < users);
+  int decided_whole = 0, split = 0;
+  for (const FairnessHorizon horizon : {FairnessHorizon::kRun, FairnessHorizon::kRound}) {
+    Config c = test::oracle_config(users);
+    c.system.hfqoe_horizon = horizon;
+    const model::SystemParams p(c.system);
+    SlotOracle solver(p);
+    ExpectedReward expected(p, 0.0);
+    model::HorizonFairness fairness(users, horizon, c.system.hfqoe_window_slots);
+    Rng rng(11);
+    model::SlotConditions truth(users);
+    model::Allocation a(users);
+    for (int trial = 0; trial < 6; ++trial) {
+      test::random_truth(rng, truth);
+      test::warm_fairness(rng, users, trial < 2 ? 1 + trial : 40 * trial, fairness);
+      candidate(truth, rng.uniform(0.05, 0.6), solver, a);
+      expected.evaluate(truth, a, &fairness);
+      std::vector<double> delivered_qoe(users), qoe(users, 0.0);
+      for (int k = 0; k < users; ++k) {
+        delivered_qoe[k] = model::delivered_qoe(p, truth.tiles[k], a.resolution[k]);
+      }
+      double paying = 0;
+      penalty_by_copies(p, expected.delivery_probabilities(), delivered_qoe, fairness, 0.0, 0,
+                        1.0, qoe, paying);
+      EXPECT_NEAR(expected.hfqoe_penalty_probability(), paying, 1e-12) << "trial " << trial;
+      const bool whole = paying < 1e-12 || paying > 1 - 1e-12;
+      decided_whole += whole;
+      split += !whole;
+    }
+  }
+  EXPECT_GT(decided_whole, 0);
+}
+
 double total(const std::vector<double>& v) {
   double s = 0;
   for (double x : v) s += x;

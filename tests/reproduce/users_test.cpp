@@ -31,9 +31,8 @@ TEST(UsersProfile, ShippedProfileSweepsKBothWaysWithFairVariants) {
   ASSERT_EQ(p.grids.size(), 2u);
   EXPECT_EQ(p.grids[0].parameter, SweepParameter::kUsers);
   EXPECT_EQ(p.grids[1].parameter, SweepParameter::kUsersScaled);
-  // Fig. 8s stops at K = 32 (the profile's comment says why).
   const std::vector<double> ks = {2, 4, 8, 16, 32, 64};
-  const std::vector<double> scaled_ks = {2, 4, 8, 16, 32};
+  const std::vector<double> scaled_ks = ks;
   EXPECT_EQ(p.grids[0].values, ks);
   EXPECT_EQ(p.grids[1].values, scaled_ks);
   EXPECT_EQ(p.sweep_seeds, (std::vector<std::uint64_t>{1, 2, 3, 4, 5}));

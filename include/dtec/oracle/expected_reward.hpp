@@ -12,8 +12,12 @@
 /// users are missed together; it is summed over the delivery outcomes,
 /// depth first, dropping branches less likely than `prune_probability` and
 /// counting them as paying the penalty (so the value is a lower bound within
-/// pruned_probability()·ϖ2 of the exact one). Nothing allocates after
-/// construction.
+/// pruned_probability()·ϖ2 of the exact one). Past 16 users, a subtree
+/// of more than 16 undecided users is first bounded (the spread and range
+/// of eq. 9 over every outcome below it, run and round horizons) and, where
+/// the bounds decide the penalty for all of it, counted whole instead of
+/// walked (`kBoundedSubtreeUsers`): exact, and O(K) instead of the K^m
+/// leaves of K = 64 (docs/oracle.md). Nothing allocates after construction.
 #include <vector>
 
 #include "dtec/model/fairness.hpp"
@@ -25,6 +29,10 @@ namespace dtec::oracle {
 
 class ExpectedReward {
 public:
+  /// Subtrees of more undecided users than this are bounded before they
+  /// are walked (none at K ≤ 16: every result there is the full walk's).
+  static constexpr int kBoundedSubtreeUsers = 16;
+
   explicit ExpectedReward(const model::SystemParams& params, double prune_probability = 1e-9);
 
   /// E[eq. 13] of `a` under `known` (tiles and biases; its gains are not
@@ -43,6 +51,10 @@ private:
   /// Depth first over users k.. of the delivery outcomes; qoe_max and
   /// qoe_min are of users 0..k-1's QoE on this branch.
   void enumerate(int k, double probability, double qoe_max, double qoe_min);
+  /// Whether eq. 15's penalty is the same on every outcome of users k.. on
+  /// this branch, by bounds on eq. 10's σ and on H − L (run and round
+  /// horizons); if so, adds `probability` to the penalty's where it is paid.
+  bool subtree_decided(int k, double probability, double qoe_max, double qoe_min);
   /// hfQoE after this slot at a leaf, from mean_ (run and round horizons).
   double hfqoe_at_leaf(double qoe_max, double qoe_min) const;
 
