@@ -2,6 +2,8 @@
 // the reward-maximising controllers, and what it buys their users.
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "claims_detail.hpp"
 #include "dtec/reproduce/plots.hpp"
 #include "dtec/reproduce/report.hpp"
@@ -16,6 +18,12 @@ namespace {
 std::string_view price_word(const MeanCi& d) {
   const std::string_view w = difference_word(d);
   return w == "below" ? "costs reward" : w == "above" ? "gains reward" : "inconclusive";
+}
+
+/// Two decimals, or four where both the price and its interval would read
+/// 0.00 (an interval that excludes 0 must show why).
+int price_digits(const MeanCi& d) {
+  return std::abs(d.mean) < 0.005 && !(d.ci95 >= 0.005) ? 4 : 2;
 }
 
 std::string sweep_heading(SweepParameter p) {
@@ -71,7 +79,8 @@ std::string price_of_fairness_markdown(const Aggregates& a, const Plan& plan) {
         md += fmt::format("| {:g} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
                           sweep_display_value(r.parameter, r.values[v]),
                           display_name(table, f.algorithm), pm(plain.reward), pm(fair.reward),
-                          claims_detail::signed_pm(f.price[v], 2), price_word(f.price[v]),
+                          claims_detail::signed_pm(f.price[v], price_digits(f.price[v])),
+                          price_word(f.price[v]),
                           pm(plain.jain_delivered, 4), pm(fair.jain_delivered, 4),
                           pm(plain.longest_starvation_slots, 1),
                           pm(fair.longest_starvation_slots, 1));
