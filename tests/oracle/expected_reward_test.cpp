@@ -165,7 +165,7 @@ TEST(ExpectedReward, HfqoeTermIsBitIdenticalToUpdatingACopyPerOutcome) {
 TEST(ExpectedReward, BoundedSubtreesGiveTheFullWalksPenaltyProbability) {
   const int users = 18;  // 2 undecided levels above kBoundedSubtreeUsers
   static_assert(ExpectedReward::kBoundedSubtreeUsers < users);
-  int decided_whole = 0, split = 0;
+  int decided_whole = 0;
   for (const FairnessHorizon horizon : {FairnessHorizon::kRun, FairnessHorizon::kRound}) {
     Config c = test::oracle_config(users);
     c.system.hfqoe_horizon = horizon;
@@ -189,9 +189,7 @@ TEST(ExpectedReward, BoundedSubtreesGiveTheFullWalksPenaltyProbability) {
       penalty_by_copies(p, expected.delivery_probabilities(), delivered_qoe, fairness, 0.0, 0,
                         1.0, qoe, paying);
       EXPECT_NEAR(expected.hfqoe_penalty_probability(), paying, 1e-12) << "trial " << trial;
-      const bool whole = paying < 1e-12 || paying > 1 - 1e-12;
-      decided_whole += whole;
-      split += !whole;
+      decided_whole += paying < 1e-12 || paying > 1 - 1e-12;
     }
   }
   EXPECT_GT(decided_whole, 0);
