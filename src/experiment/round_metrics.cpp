@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "csv_rows.hpp"
 #include "dtec/util/error.hpp"
 
 namespace dtec::experiment {
@@ -69,20 +70,6 @@ void append_cell(std::string& out, const MetricColumn& c, const RoundMetrics& m)
 }
 
 /// One field of a metrics.csv row; InputError naming the file, line and column.
-template <class T>
-T parse_field(std::string_view cell, std::string_view name, int line, std::string_view column) {
-  T value{};
-  const char* end = cell.data() + cell.size();
-  const auto [ptr, ec] = std::from_chars(cell.data(), end, value);
-  bool ok = ec == std::errc() && ptr == end;
-  if constexpr (std::is_floating_point_v<T>) ok = ok && std::isfinite(value);
-  if (!ok) {
-    throw InputError(fmt::format("{}:{}: column {}: expected a finite number, got '{}'", name,
-                                 line, column, cell));
-  }
-  return value;
-}
-
 }  // namespace
 
 std::span<const MetricColumn> metric_columns() { return kColumns; }
@@ -131,47 +118,15 @@ std::string metrics_csv(const std::vector<RoundMetrics>& rounds) {
 
 std::vector<RoundMetrics> parse_metrics_csv(std::string_view text, std::string_view name) {
   std::vector<RoundMetrics> rows;
-  std::array<std::string_view, kColumns.size()> cells;
-  int line = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const std::size_t eol = text.find('\n', pos);
-    if (eol == std::string_view::npos) {
-      throw InputError(fmt::format("{}:{}: truncated: the last line has no newline", name,
-                                   line + 1));
-    }
-    const std::string_view row = text.substr(pos, eol - pos);
-    pos = eol + 1;
-    ++line;
-    std::size_t n = 0, start = 0;
-    for (;;) {
-      const std::size_t comma = row.find(',', start);
-      if (n < cells.size()) cells[n] = row.substr(start, comma - start);
-      ++n;
-      if (comma == std::string_view::npos) break;
-      start = comma + 1;
-    }
-    if (n != cells.size()) {
-      throw InputError(fmt::format("{}:{}: expected {} columns, got {}", name, line,
-                                   cells.size(), n));
-    }
-    if (line == 1) {
-      for (std::size_t c = 0; c < cells.size(); ++c) {
-        if (cells[c] != kColumns[c].name) {
-          throw InputError(fmt::format("{}:1: not a dtec metrics.csv: column {} is '{}', "
-                                       "expected '{}'",
-                                       name, c + 1, cells[c], kColumns[c].name));
-        }
-      }
-      continue;
-    }
+  const auto header = [](std::size_t c) { return kColumns[c].name; };
+  const auto row = [&](int line, const std::array<std::string_view, kColumns.size()>& cells) {
     RoundMetrics m;
     for (std::size_t c = 0; c < cells.size(); ++c) {
       const MetricColumn& col = kColumns[c];
       std::visit(
           [&](auto member) {
             using T = std::remove_reference_t<decltype(m.*member)>;
-            m.*member = parse_field<T>(cells[c], name, line, col.name);
+            m.*member = detail::parse_csv_number<T>(cells[c], name, line, col.name);
           },
           col.member);
       if (col.format == F::kRound) {
@@ -183,8 +138,10 @@ std::vector<RoundMetrics> parse_metrics_csv(std::string_view text, std::string_v
       }
     }
     rows.push_back(m);
+  };
+  if (detail::for_each_csv_row<kColumns.size()>(text, name, "metrics.csv", header, row) == 0) {
+    throw InputError(fmt::format("{}: empty file, expected a metrics.csv", name));
   }
-  if (line == 0) throw InputError(fmt::format("{}: empty file, expected a metrics.csv", name));
   return rows;
 }
 

@@ -9,6 +9,7 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "csv_rows.hpp"
 #include "dtec/util/error.hpp"
 
 namespace dtec::experiment {
@@ -16,20 +17,6 @@ namespace {
 
 constexpr std::array<std::string_view, 5> kHeader = {
     "round", "user", "delivered_fraction", "qoe", "longest_starvation_slots"};
-
-template <class T>
-T parse_cell(std::string_view cell, std::string_view name, int line, std::string_view column) {
-  T value{};
-  const char* end = cell.data() + cell.size();
-  const auto [ptr, ec] = std::from_chars(cell.data(), end, value);
-  bool ok = ec == std::errc() && ptr == end;
-  if constexpr (std::is_floating_point_v<T>) ok = ok && std::isfinite(value);
-  if (!ok) {
-    throw InputError(fmt::format("{}:{}: column {}: expected a finite number, got '{}'", name,
-                                 line, column, cell));
-  }
-  return value;
-}
 
 }  // namespace
 
@@ -113,55 +100,26 @@ std::vector<UserRoundMetrics> parse_users_csv(std::string_view text, std::string
                                               int users) {
   if (users <= 0) throw std::logic_error("parse_users_csv: no users");
   std::vector<UserRoundMetrics> rows;
-  std::array<std::string_view, kHeader.size()> cells;
-  int line = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const std::size_t eol = text.find('\n', pos);
-    if (eol == std::string_view::npos) {
-      throw InputError(fmt::format("{}:{}: truncated: the last line has no newline", name,
-                                   line + 1));
-    }
-    const std::string_view row = text.substr(pos, eol - pos);
-    pos = eol + 1;
-    ++line;
-    std::size_t n = 0, start = 0;
-    for (;;) {
-      const std::size_t comma = row.find(',', start);
-      if (n < cells.size()) cells[n] = row.substr(start, comma - start);
-      ++n;
-      if (comma == std::string_view::npos) break;
-      start = comma + 1;
-    }
-    if (n != cells.size()) {
-      throw InputError(fmt::format("{}:{}: expected {} columns, got {}", name, line,
-                                   cells.size(), n));
-    }
-    if (line == 1) {
-      for (std::size_t c = 0; c < cells.size(); ++c) {
-        if (cells[c] != kHeader[c]) {
-          throw InputError(fmt::format("{}:1: not a dtec users.csv: column {} is '{}', "
-                                       "expected '{}'",
-                                       name, c + 1, cells[c], kHeader[c]));
-        }
-      }
-      continue;
-    }
+  const auto header = [](std::size_t c) { return kHeader[c]; };
+  const auto row = [&](int line, const std::array<std::string_view, kHeader.size()>& cells) {
     const std::size_t i = rows.size();
-    const auto round = parse_cell<std::uint64_t>(cells[0], name, line, kHeader[0]);
-    const auto user = parse_cell<std::uint64_t>(cells[1], name, line, kHeader[1]);
+    const auto round = detail::parse_csv_number<std::uint64_t>(cells[0], name, line, kHeader[0]);
+    const auto user = detail::parse_csv_number<std::uint64_t>(cells[1], name, line, kHeader[1]);
     const std::size_t k = static_cast<std::size_t>(users);
     if (round != i / k + 1 || user != i % k + 1) {
       throw InputError(fmt::format("{}:{}: expected round {} user {}, got round {} user {}", name,
                                    line, i / k + 1, i % k + 1, cells[0], cells[1]));
     }
     UserRoundMetrics u;
-    u.delivered_fraction = parse_cell<double>(cells[2], name, line, kHeader[2]);
-    u.qoe = parse_cell<double>(cells[3], name, line, kHeader[3]);
-    u.longest_starvation_slots = parse_cell<std::int32_t>(cells[4], name, line, kHeader[4]);
+    u.delivered_fraction = detail::parse_csv_number<double>(cells[2], name, line, kHeader[2]);
+    u.qoe = detail::parse_csv_number<double>(cells[3], name, line, kHeader[3]);
+    u.longest_starvation_slots =
+        detail::parse_csv_number<std::int32_t>(cells[4], name, line, kHeader[4]);
     rows.push_back(u);
+  };
+  if (detail::for_each_csv_row<kHeader.size()>(text, name, "users.csv", header, row) == 0) {
+    throw InputError(fmt::format("{}: empty file, expected a users.csv", name));
   }
-  if (line == 0) throw InputError(fmt::format("{}: empty file, expected a users.csv", name));
   if (rows.size() % static_cast<std::size_t>(users) != 0) {
     throw InputError(fmt::format("{}: {} rows, not whole rounds of {} users", name, rows.size(),
                                  users));

@@ -267,6 +267,19 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
     std::vector<SweepParameter> params;
     std::vector<std::pair<const char*, MeanCi Tail::*>> metrics;
   };
+  // Figs. 8-10's tables: the resources' measures; the users sweeps add
+  // who is left behind.
+  const std::vector<std::pair<const char*, MeanCi Tail::*>> resource_metrics = {
+      {"latency (ms)", &Tail::latency_ms},
+      {"latency of delivered FoVs (ms)", &Tail::delivered_latency_ms},
+      {"p95 latency (ms)", &Tail::p95_latency_ms}, {"delivery rate", &Tail::delivery_rate},
+      {"QoE per user", &Tail::qoe}, {"hfQoE", &Tail::hfqoe}, {"reward", &Tail::reward}};
+  std::vector<std::pair<const char*, MeanCi Tail::*>> users_metrics = resource_metrics;
+  users_metrics.insert(
+      users_metrics.end(),
+      {{"Jain's index of the users' delivered fractions, per round", &Tail::jain_delivered},
+       {"starved users per round", &Tail::starved_users},
+       {"longest starvation (slots)", &Tail::longest_starvation_slots}});
   const std::vector<FigureText> figures = {
       {"fig6", "Fig. 6: FPER-CDDPG's replay parameters β1, β2, μ",
        {SweepParameter::kAlpha, SweepParameter::kBeta, SweepParameter::kMu},
@@ -277,34 +290,16 @@ std::string report_markdown(const Aggregates& a, const Plan& plan, const ReportC
        {{"reward", &Tail::reward}}},
       {"fig8", "Fig. 8: scalability in the number of users",
        {SweepParameter::kUsers},
-       {{"latency (ms)", &Tail::latency_ms},
-        {"latency of delivered FoVs (ms)", &Tail::delivered_latency_ms},
-        {"p95 latency (ms)", &Tail::p95_latency_ms}, {"delivery rate", &Tail::delivery_rate},
-        {"QoE per user", &Tail::qoe}, {"hfQoE", &Tail::hfqoe}, {"reward", &Tail::reward},
-        {"Jain's index of the users' delivered fractions, per round", &Tail::jain_delivered},
-        {"starved users per round", &Tail::starved_users},
-        {"longest starvation (slots)", &Tail::longest_starvation_slots}}},
+       users_metrics},
       {"fig8s", "Fig. 8s: the number of users, resources scaled per user",
        {SweepParameter::kUsersScaled},
-       {{"latency (ms)", &Tail::latency_ms},
-        {"latency of delivered FoVs (ms)", &Tail::delivered_latency_ms},
-        {"p95 latency (ms)", &Tail::p95_latency_ms}, {"delivery rate", &Tail::delivery_rate},
-        {"QoE per user", &Tail::qoe}, {"hfQoE", &Tail::hfqoe}, {"reward", &Tail::reward},
-        {"Jain's index of the users' delivered fractions, per round", &Tail::jain_delivered},
-        {"starved users per round", &Tail::starved_users},
-        {"longest starvation (slots)", &Tail::longest_starvation_slots}}},
+       users_metrics},
       {"fig9", "Fig. 9: CPU capacity f_max",
        {SweepParameter::kCpuMax},
-       {{"latency (ms)", &Tail::latency_ms},
-        {"latency of delivered FoVs (ms)", &Tail::delivered_latency_ms},
-        {"p95 latency (ms)", &Tail::p95_latency_ms}, {"delivery rate", &Tail::delivery_rate},
-        {"QoE per user", &Tail::qoe}, {"hfQoE", &Tail::hfqoe}, {"reward", &Tail::reward}}},
+       resource_metrics},
       {"fig10", "Fig. 10: bandwidth B_max",
        {SweepParameter::kBandwidthMax},
-       {{"latency (ms)", &Tail::latency_ms},
-        {"latency of delivered FoVs (ms)", &Tail::delivered_latency_ms},
-        {"p95 latency (ms)", &Tail::p95_latency_ms}, {"delivery rate", &Tail::delivery_rate},
-        {"QoE per user", &Tail::qoe}, {"hfQoE", &Tail::hfqoe}, {"reward", &Tail::reward}}},
+       resource_metrics},
   };
   for (const FigureText& f : figures) {
     bool any = false;
