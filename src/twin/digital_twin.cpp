@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace dtec::twin {
 
@@ -30,19 +31,44 @@ void DigitalTwin::reset() {
   if (estimate_) estimate_->reset();
 }
 
-void DigitalTwin::begin_round(int round, const gaze::AttentionTrace& attention) {
+void DigitalTwin::round_reports(int round, const gaze::AttentionTrace& attention,
+                                std::span<gaze::TileCounts> out) const {
   const int users = params_.users();
   const int per_round = params_.config.slots_per_round;
-  round_first_slot_ = round * per_round;
-  // Users' DT update: the round's attention data.
+  if (static_cast<int>(out.size()) != per_round * users) {
+    throw std::invalid_argument("DigitalTwin::round_reports: room for " +
+                                std::to_string(out.size()) + " counts, a round has " +
+                                std::to_string(per_round * users));
+  }
+  const int first = round * per_round;
   const int lag = config_.attention_prediction == AttentionPrediction::kLag ? config_.attention_lag_slots : 0;
   for (int i = 0; i < per_round; ++i) {
-    const int slot = std::min(round_first_slot_ + i, attention.slots - 1);
+    const int slot = std::min(first + i, attention.slots - 1);
     const int source = std::max(0, slot - lag);
     for (int k = 0; k < users; ++k) {
-      round_tiles_[static_cast<std::size_t>(i) * users + k] = attention.at(source, k);
+      out[static_cast<std::size_t>(i) * users + k] = attention.at(source, k);
     }
   }
+}
+
+void DigitalTwin::begin_round(int round, const gaze::AttentionTrace& attention) {
+  round_reports(round, attention, round_tiles_);
+  begin_round_reported(round);
+}
+
+void DigitalTwin::begin_round(int round, std::span<const gaze::TileCounts> reports) {
+  if (reports.size() != round_tiles_.size()) {
+    throw std::invalid_argument("DigitalTwin::begin_round: " + std::to_string(reports.size()) +
+                                " attention reports, a round has " +
+                                std::to_string(round_tiles_.size()));
+  }
+  std::copy(reports.begin(), reports.end(), round_tiles_.begin());
+  begin_round_reported(round);
+}
+
+void DigitalTwin::begin_round_reported(int round) {
+  const int users = params_.users();
+  round_first_slot_ = round * params_.config.slots_per_round;
   // DTEC update: bias estimates are the previous round's mean feedback.
   if (config_.bias_estimator == BiasEstimator::kPreviousRound && feedback_count_ > 0) {
     for (int k = 0; k < users; ++k) {

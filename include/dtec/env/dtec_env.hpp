@@ -13,6 +13,7 @@
 
 #include "dtec/config/config.hpp"
 #include "dtec/gaze/gaze.hpp"
+#include "dtec/env/edge_state.hpp"
 #include "dtec/model/fairness.hpp"
 #include "dtec/model/system.hpp"
 #include "dtec/policy/decision_context.hpp"
@@ -50,35 +51,38 @@ public:
     return step_allocation(allocation);
   }
 
-  /// Actor output → allocation: per user (r_{k,1}, r_{k,2}, bandwidth
-  /// weight, CPU weight); r in its range, shares normalised over users.
-  void map_action(std::span<const float> action, model::Allocation& out) const override;
+  /// Actor output → allocation (EdgeState::map_action): per user
+  /// (r_{k,1}, r_{k,2}, bandwidth weight, CPU weight); r in its range,
+  /// shares normalised over users.
+  void map_action(std::span<const float> action, model::Allocation& out) const override {
+    edge_.map_action(action, out);
+  }
+  /// The inverse of map_action (EdgeState::action_of).
+  void action_of(const model::Allocation& allocation, std::span<float> action) const override {
+    edge_.action_of(allocation, action);
+  }
 
-  /// The inverse of map_action: the actor output in [−1, 1]^(4K) whose
-  /// mapping has `allocation`'s resolutions (clamped to their ranges) and
-  /// its shares' proportions, the whole budget spread in them. Exact on
-  /// map_action's image; a share under the floor's proportion rises to it.
-  void action_of(const model::Allocation& allocation, std::span<float> action) const override;
-
-  int state_dim() const override { return state_dim_; }
-  int action_dim() const override { return 4 * params_.users(); }
+  int state_dim() const override { return edge_.state_dim(); }
+  int action_dim() const override { return edge_.action_dim(); }
   /// The same for `users` users, before an environment exists.
-  static int state_dim_for(int users);
+  static int state_dim_for(int users) { return EdgeState::state_dim_for(users); }
   static int action_dim_for(int users) { return 4 * users; }
-  int slot() const override { return slot_; }  ///< the slot the next step executes
-  int round() const { return slot_ / params_.config.slots_per_round; }
+  int slot() const override { return edge_.slot(); }  ///< the slot the next step executes
+  int round() const { return edge_.round(); }
   int total_slots() const { return world_.slots_available(); }
-  std::span<const float> observation() const override { return state_; }
-  const model::SystemParams& params() const override { return params_; }
-  const twin::DigitalTwin& twin() const override { return twin_; }
+  std::span<const float> observation() const override { return edge_.observation(); }
+  const model::SystemParams& params() const override { return edge_.params(); }
+  const twin::DigitalTwin& twin() const override { return edge_.twin(); }
   /// The physical truth of the slot about to execute: for the bounds, the
   /// run loop's measures and tests; a deployable policy sees the twin.
   const world::PhysicalWorld& world() const override { return world_; }
   /// The hfQoE history of the QoE the users experienced.
-  const model::HorizonFairness& fairness() const override { return physical_fairness_; }
-  const model::HorizonFairness& twin_fairness() const override { return twin_fairness_; }
-  const world::Feedback& last_feedback() const override { return world_.feedback(); }
-  const model::DeliveryLedger& deliveries() const override { return deliveries_; }
+  const model::HorizonFairness& fairness() const override { return edge_.fairness(); }
+  const model::HorizonFairness& twin_fairness() const override { return edge_.twin_fairness(); }
+  const world::Feedback& last_feedback() const override { return edge_.last_feedback(); }
+  const model::DeliveryLedger& deliveries() const override { return edge_.deliveries(); }
+  /// The DTEC's side of the environment: what a served DTEC holds too.
+  const EdgeState& edge() const { return edge_; }
 
   /// Full state for checkpoints, as three sections (util/sections.hpp):
   /// kSection (the environment's own fields: slot, fairness trackers, the
@@ -97,37 +101,18 @@ public:
   /// visit_state's fields change.
   static constexpr std::uint32_t kStateVersion = 2;  // 2: the delivery ledger
 
-  /// The environment's own fields (util/archive.hpp), for save() and
-  /// load(): each field once, with its checks on reading. `Self` is DtecEnv
-  /// or const DtecEnv.
-  template <class A, class Self>
-  static void visit_state(A& archive, Self& self);
-
 private:
-  void advance();
-  void write_state();
+  void begin_slot();
 
-  Config config_;
-  model::SystemParams params_;
   /// The users' attention data: the world shows it, the twin receives it
   /// as the users' reports.
   std::shared_ptr<const gaze::AttentionTrace> attention_;
+  EdgeState edge_;  // before world_: the world reads its params
   world::PhysicalWorld world_;
-  twin::DigitalTwin twin_;
-  model::HorizonFairness physical_fairness_, twin_fairness_;
-  model::DeliveryLedger deliveries_;  ///< from the physical outcomes (the users' acknowledgements)
-  int slot_ = 0;
-  int state_dim_ = 0;
   // Preallocated: step() allocates nothing.
   model::Allocation allocation_;
-  model::SlotOutcome physical_, twin_outcome_;
-  std::vector<double> qoe_scratch_;
-  std::vector<float> state_;
-  std::vector<gaze::TileCounts> previous_tiles_;
-  StepInfo info_;
-  // Normalisation scales.
-  double qoe_scale_ = 1;
-  std::vector<double> rate_scale_;
+  model::SlotOutcome physical_;
+  std::vector<gaze::TileCounts> reports_;
 };
 
 }  // namespace dtec::env

@@ -13,6 +13,7 @@
 /// physical feedback of each executed slot (record_feedback).
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "dtec/config/config.hpp"
@@ -39,6 +40,15 @@ public:
   /// receive the round's attention reports (perfect, or lagged) and the
   /// DTEC re-estimates ΔR_k, Δf_k from the previous round's feedback.
   void begin_round(int round, const gaze::AttentionTrace& attention);
+  /// The same with the round's reports given: slots_per_round × K counts,
+  /// [slot in round · K + user], as round_reports() makes them (a served
+  /// DTEC receives them from the headsets).
+  void begin_round(int round, std::span<const gaze::TileCounts> reports);
+  /// What the users' DTs receive at the start of round `round` from the
+  /// users' attention data: their N_{k,a} for each slot of the round,
+  /// perfect or lagged by `[twin] attention_lag_slots`.
+  void round_reports(int round, const gaze::AttentionTrace& attention,
+                     std::span<gaze::TileCounts> out) const;
 
   /// The twin's N_{k,a}(t) for slot `slot` of the current round.
   const gaze::TileCounts& tiles(int slot, int user) const;
@@ -88,6 +98,7 @@ public:
 private:
   template <class A, class Self>
   static void visit_state(A& archive, Self& self);
+  void begin_round_reported(int round);
 
   const model::SystemParams& params_;
   TwinConfig config_;
