@@ -80,7 +80,7 @@ std::string missing_command_message(CLI::App& app, int argc, char** argv) {
 
 }  // namespace
 
-int run_cli(int argc, char** argv) {
+int run_cli(int argc, char** argv, std::span<const CommandGroup> extra) {
   // The product kernels are chosen once, here (cpuid, or DTEC_KERNELS): a
   // forced path the CPU lacks is bad input, before anything runs.
   try {
@@ -107,6 +107,7 @@ int run_cli(int argc, char** argv) {
   add_reproduce_commands(app);
   add_bench_command(app);
   add_channel_commands(app);
+  for (const CommandGroup add : extra) add(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "dtec/model/slot_checks.hpp"
 #include "dtec/util/atomic_file.hpp"
 #include "dtec/util/error.hpp"
 #include "dtec/util/strict_json.hpp"
@@ -80,19 +81,19 @@ SlotInput parse_slot(std::string_view text, std::string_view name, const SystemC
   const json& jt = in.array_of_users(root, "tiles");
   for (int k = 0; k < users; ++k) {
     const std::string path = fmt::format("/tiles/{}", k);
-    const std::string expected =
-        fmt::format("3 non-negative integers [n1, n2, n3] summing to N = {}", s.tiles());
+    const std::string expected = model::tile_counts_expected(s.tiles());
     if (!jt[k].is_array() || jt[k].size() != 3) in.fail(path, "expected " + expected);
-    int sum = 0;
     for (int a = 0; a < 3; ++a) {
       const json& v = jt[k][a];
       if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > s.tiles()) {
         in.fail(fmt::format("{}/{}", path, a), "expected " + expected + ", got " + v.dump());
       }
       c.tiles[k][a] = static_cast<std::uint16_t>(v.get<long long>());
-      sum += c.tiles[k][a];
     }
-    if (sum != s.tiles()) in.fail(path, fmt::format("expected {}, got sum {}", expected, sum));
+    if (const auto problem = model::tile_counts_problem(c.tiles[k][0], c.tiles[k][1],
+                                                        c.tiles[k][2], s.tiles())) {
+      in.fail(path, *problem);
+    }
   }
   const json& jr = in.array_of_users(root, "resolution");
   for (int k = 0; k < users; ++k) {
@@ -115,15 +116,8 @@ SlotInput parse_slot(std::string_view text, std::string_view name, const SystemC
     b_sum += alloc.bandwidth_hz[k];
     f_sum += alloc.cpu_hz[k];
   }
-  // Relative slack for decimal round-off in hand-written inputs.
-  if (b_sum > s.bandwidth_budget_hz() * (1 + 1e-9)) {
-    in.fail("/bandwidth_hz", fmt::format("sum {} exceeds B_max = {} (system.bandwidth_max_hz, scaled by system.resource_scaling)",
-                                         b_sum, s.bandwidth_budget_hz()));
-  }
-  if (f_sum > s.cpu_budget_hz() * (1 + 1e-9)) {
-    in.fail("/cpu_hz",
-            fmt::format("sum {} exceeds f_max = {} (system.cpu_max_hz, scaled by system.resource_scaling)", f_sum, s.cpu_budget_hz()));
-  }
+  if (const auto problem = model::bandwidth_sum_problem(b_sum, s)) in.fail("/bandwidth_hz", *problem);
+  if (const auto problem = model::cpu_sum_problem(f_sum, s)) in.fail("/cpu_hz", *problem);
   return slot;
 }
 

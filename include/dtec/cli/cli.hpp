@@ -5,14 +5,20 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace dtec::cli {
 
+/// Registers a group of subcommands (as the add_*_command functions below).
+using CommandGroup = void (*)(CLI::App& app);
+
 /// Parses argv, runs the chosen command, returns the process exit code.
-int run_cli(int argc, char** argv);
+/// `extra`: command groups of modules the CLI does not depend on (the
+/// executable adds `dtec serve` and `dtec headsets` from the serve module).
+int run_cli(int argc, char** argv, std::span<const CommandGroup> extra = {});
 
 /// A seed argument: a decimal integer in [0, 2^64), strictly (CLI11 would
 /// clamp an overflowing value to the largest one without a word).

@@ -1,0 +1,147 @@
+#pragma once
+/// One served cell (docs/serve.md, "Sessions"): the DTEC of K users as
+/// `dtec run` runs it — an env::EdgeState and a registry policy — fed by a
+/// client's reports instead of a simulated world. Each session runs its
+/// policy on a thread of its own, in the policy's own step(): the
+/// environment it steps is the stream (ServedEnvironment), whose execute()
+/// publishes the slot's decision and waits for the next report. So a served
+/// run computes exactly what `dtec run` computes on the same reports.
+///
+/// Checkpoints (atomic, checksummed: experiment/checkpoint.hpp) hold the
+/// state as it waits for a report: the DTEC's state, the policy's, the last
+/// decision and the slot expected next; a restored session resends that
+/// decision and continues. They are written every round, every
+/// checkpoint_interval_s and when the session stops.
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "dtec/config/config.hpp"
+#include "dtec/env/edge_state.hpp"
+#include "dtec/model/slot_conditions.hpp"
+#include "dtec/policy/policy.hpp"
+#include "dtec/registry/registry.hpp"
+#include "dtec/serve/protocol.hpp"
+#include "dtec/v1/edge.pb.h"
+
+namespace dtec::serve {
+
+/// What the server sets for every session.
+struct SessionOptions {
+  std::string algorithm;            ///< a deployable row of the registry
+  std::string profile = "tuned";    ///< agent profile (learners)
+  std::uint64_t seed = 1;           ///< the policy's streams
+  double decision_deadline_s = 0.1; ///< beyond it, the 2K fallback
+  double checkpoint_interval_s = 10;
+};
+
+/// Where a session's decisions go: the stream attached to it, if any.
+/// Called on the session's thread with the session's lock held.
+class DecisionSink {
+public:
+  virtual ~DecisionSink() = default;
+  virtual void send(const v1::Decision& decision) = 0;
+};
+
+/// The session was stopped while it waited (server shutdown).
+struct SessionStopped {};
+
+class Session {
+public:
+  /// A new session `id` of `tenant`; its thread starts and waits for slot 0.
+  Session(const Config& config, const registry::Registry& table, SessionOptions options,
+          std::string id, std::string tenant, std::filesystem::path checkpoint_path,
+          std::function<void(double latency_s, bool fallback)> on_decision = {},
+          std::function<void()> on_checkpoint = {});
+  /// The session stored at `checkpoint_path`: InputError naming the file
+  /// unless it is one of this configuration and algorithm.
+  static std::unique_ptr<Session> restore(
+      const Config& config, const registry::Registry& table, const SessionOptions& options,
+      const std::filesystem::path& checkpoint_path,
+      std::function<void(double, bool)> on_decision = {}, std::function<void()> on_checkpoint = {});
+  /// Stops the thread; writes a final checkpoint if the session is waiting
+  /// for a report (the state a restart resumes).
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  const std::string& id() const { return id_; }
+  const std::string& tenant() const { return tenant_; }
+  const SessionShape& shape() const { return shape_; }
+
+  /// Attaches `sink` (replacing any other) once the session waits for a
+  /// report; fills the Welcome (next slot, last decision). Returns the sink
+  /// it replaced (to be finished by the caller), or nullptr.
+  DecisionSink* attach(DecisionSink* sink, v1::Welcome& welcome);
+  /// Detaches `sink` if it is the attached one.
+  void detach(DecisionSink* sink);
+
+  /// Decodes `message` into the waiting report and hands it to the session
+  /// thread; the decision goes to the attached sink. A ProtocolError leaves
+  /// the session as it was.
+  std::optional<ProtocolError> deliver(const v1::SlotReport& message);
+
+  /// Writes a checkpoint now if the session waits for a report (drain).
+  void checkpoint_if_waiting();
+  /// Seconds since the session's last checkpoint.
+  double checkpoint_age_s() const;
+
+private:
+  class ServedEnvironment;
+  Session(const Config& config, const registry::Registry& table, SessionOptions options,
+          std::string id, std::string tenant, std::filesystem::path checkpoint_path,
+          std::function<void(double, bool)> on_decision, std::function<void()> on_checkpoint,
+          const std::string* payload);
+
+  void run();
+  /// Blocks the session thread until deliver() hands it the report of
+  /// `slot`; throws SessionStopped on stop.
+  void wait_report(std::int64_t slot);
+  /// Publishes `allocation` as slot's decision, then waits for the next
+  /// report and records it into the edge state.
+  void publish_and_wait(const model::Allocation& allocation, bool fallback);
+  void record_report();
+  void write_checkpoint_locked();
+  std::string checkpoint_payload() const;
+  void load_payload(const std::string& payload, const std::string& name);
+
+  Config config_;
+  SessionOptions options_;
+  std::string id_, tenant_, config_hash_;
+  std::filesystem::path checkpoint_path_;
+  SessionShape shape_;
+  std::function<void(double, bool)> on_decision_;
+  std::function<void()> on_checkpoint_;
+
+  env::EdgeState edge_;
+  std::unique_ptr<policy::Policy> policy_;
+  std::unique_ptr<policy::Policy> fallback_;  ///< avg2k
+  std::unique_ptr<ServedEnvironment> env_;
+
+  mutable std::mutex mu_;
+  std::condition_variable cv_;
+  DecisionSink* sink_ = nullptr;
+  bool waiting_ = false;       ///< the thread waits for the report of next_slot_
+  bool report_ready_ = false;  ///< deliver() filled report_
+  bool stop_ = false;
+  bool started_ = false;       ///< slot 0 was reported (edge_ was reset)
+  std::int64_t next_slot_ = 0;
+  SlotReport report_;
+  model::Allocation allocation_, fallback_allocation_;
+  model::SlotOutcome physical_;
+  model::SlotConditions measured_;  ///< the previous slot as the headsets measured it
+  v1::Decision last_decision_;
+  bool has_decision_ = false;
+  std::chrono::steady_clock::time_point report_time_, last_checkpoint_;
+  std::int64_t durable_slot_ = 0;
+  std::thread thread_;
+};
+
+}  // namespace dtec::serve

@@ -1,0 +1,380 @@
+#include "dtec/serve/session.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <sstream>
+#include <stdexcept>
+
+#include "dtec/env/dtec_env.hpp"
+#include "dtec/experiment/checkpoint.hpp"
+#include "dtec/experiment/policy_file.hpp"
+#include "dtec/gaze/attention_trace.hpp"
+#include "dtec/model/equations.hpp"
+#include "dtec/policy/names.hpp"
+#include "dtec/util/archive.hpp"
+#include "dtec/util/error.hpp"
+#include "dtec/util/sections.hpp"
+
+namespace dtec::serve {
+namespace {
+
+constexpr std::string_view kSessionSection = "session";
+constexpr std::uint32_t kSessionSectionVersion = 1;
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+policy::PolicyOptions policy_options(const SessionOptions& o, const env::EdgeState& edge) {
+  policy::PolicyOptions p;
+  p.profile = o.profile;
+  p.seed = o.seed;
+  p.state_dim = edge.state_dim();
+  p.action_dim = edge.action_dim();
+  return p;
+}
+
+}  // namespace
+
+/// The stream as the policy's environment: the decision context is the
+/// session's EdgeState; executing a slot publishes its decision and returns
+/// once the next report has been recorded.
+class Session::ServedEnvironment final : public policy::Environment {
+public:
+  explicit ServedEnvironment(Session& s) : s_(s) {}
+  int slot() const override { return s_.edge_.slot(); }
+  std::span<const float> observation() const override { return s_.edge_.observation(); }
+  int state_dim() const override { return s_.edge_.state_dim(); }
+  int action_dim() const override { return s_.edge_.action_dim(); }
+  const model::SystemParams& params() const override { return s_.edge_.params(); }
+  const twin::DigitalTwin& twin() const override { return s_.edge_.twin(); }
+  const model::HorizonFairness& fairness() const override { return s_.edge_.fairness(); }
+  const model::HorizonFairness& twin_fairness() const override {
+    return s_.edge_.twin_fairness();
+  }
+  const world::Feedback& last_feedback() const override { return s_.edge_.last_feedback(); }
+  const model::DeliveryLedger& deliveries() const override { return s_.edge_.deliveries(); }
+  void map_action(std::span<const float> action, model::Allocation& out) const override {
+    s_.edge_.map_action(action, out);
+  }
+  void action_of(const model::Allocation& a, std::span<float> action) const override {
+    s_.edge_.action_of(a, action);
+  }
+
+  policy::StepResult execute(const model::Allocation& allocation) override {
+    // A decision later than the deadline is replaced by the 2K fallback
+    // (decided on the same context: it needs no solver).
+    const bool late = seconds_since(s_.report_time_) > s_.options_.decision_deadline_s;
+    if (late) s_.fallback_->decide(*this, s_.fallback_allocation_);
+    s_.publish_and_wait(late ? s_.fallback_allocation_ : allocation, late);
+    policy::StepResult r;
+    r.state = s_.edge_.observation();
+    r.reward = s_.edge_.info().twin_reward;
+    r.truncated = s_.edge_.round_starts();
+    r.info = &s_.edge_.info();
+    return r;
+  }
+
+private:
+  Session& s_;
+};
+
+Session::Session(const Config& config, const registry::Registry& table, SessionOptions options,
+                 std::string id, std::string tenant, std::filesystem::path checkpoint_path,
+                 std::function<void(double, bool)> on_decision,
+                 std::function<void()> on_checkpoint)
+    : Session(config, table, std::move(options), std::move(id), std::move(tenant),
+              std::move(checkpoint_path), std::move(on_decision), std::move(on_checkpoint),
+              nullptr) {}
+
+Session::Session(const Config& config, const registry::Registry& table, SessionOptions options,
+                 std::string id, std::string tenant, std::filesystem::path checkpoint_path,
+                 std::function<void(double, bool)> on_decision,
+                 std::function<void()> on_checkpoint, const std::string* payload)
+    : config_(config),
+      options_(std::move(options)),
+      id_(std::move(id)),
+      tenant_(std::move(tenant)),
+      config_hash_(config_hash(config)),
+      checkpoint_path_(std::move(checkpoint_path)),
+      shape_(config.system),
+      on_decision_(std::move(on_decision)),
+      on_checkpoint_(std::move(on_checkpoint)),
+      edge_(config),
+      report_(shape_),
+      allocation_(config.system.users),
+      fallback_allocation_(config.system.users),
+      physical_(config.system.users),
+      measured_(config.system.users) {
+  const policy::PolicyInfo& row = table.at(options_.algorithm);
+  if (!row.deployable()) {
+    throw InputError(fmt::format(
+        "--algorithm {}: not deployable (it reads the physical world's truth); a served DTEC "
+        "runs a deployable controller",
+        row.name));
+  }
+  if (row.training != policy::Training::kNone) {
+    throw InputError(fmt::format(
+        "--algorithm {}: a learner; `dtec serve` serves the controllers that do not train "
+        "(dt-opt, avg, avg2k) in this version (docs/serve.md, \"What is not served yet\")",
+        row.name));
+  }
+  policy_ = row.make(row, config_, policy_options(options_, edge_));
+  const policy::PolicyInfo& fb = table.at(policy::kAvg2k);
+  fallback_ = fb.make(fb, config_, policy_options(options_, edge_));
+  policy_->prepare(config_, std::make_shared<gaze::AttentionTrace>(), options_.seed);
+  env_ = std::make_unique<ServedEnvironment>(*this);
+  last_checkpoint_ = Clock::now();
+  if (payload) load_payload(*payload, checkpoint_path_.string());
+  thread_ = std::thread([this] { run(); });
+}
+
+std::unique_ptr<Session> Session::restore(const Config& config, const registry::Registry& table,
+                                          const SessionOptions& options,
+                                          const std::filesystem::path& path,
+                                          std::function<void(double, bool)> on_decision,
+                                          std::function<void()> on_checkpoint) {
+  const std::string payload = experiment::read_checkpoint(path);
+  // The id and tenant are read from the payload by load_payload.
+  return std::unique_ptr<Session>(new Session(config, table, options, "", "", path,
+                                              std::move(on_decision), std::move(on_checkpoint),
+                                              &payload));
+}
+
+Session::~Session() {
+  {
+    std::lock_guard lock(mu_);
+    stop_ = true;
+    if (waiting_ && started_) write_checkpoint_locked();
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void Session::run() {
+  try {
+    if (!started_) {
+      wait_report(0);
+      edge_.reset(report_.round_attention);
+      started_ = true;
+    } else {
+      wait_report(next_slot_);  // restored: its last decision went out with the Welcome
+      record_report();
+    }
+    for (;;) {
+      if (policy_->step(*env_).truncated) policy_->on_round_end();
+    }
+  } catch (const SessionStopped&) {
+  } catch (const std::exception& e) {
+    // A bug: the session ends, the server and the other sessions carry on.
+    spdlog::error("session={} event=session_failed error=\"{}\"", id_, e.what());
+    std::lock_guard lock(mu_);
+    stop_ = true;
+    cv_.notify_all();
+  }
+}
+
+void Session::wait_report(std::int64_t slot) {
+  std::unique_lock lock(mu_);
+  next_slot_ = slot;
+  waiting_ = true;
+  cv_.notify_all();  // attach() waits for this
+  cv_.wait(lock, [this] { return report_ready_ || stop_; });
+  if (stop_) throw SessionStopped{};
+  waiting_ = false;
+  report_ready_ = false;
+}
+
+void Session::publish_and_wait(const model::Allocation& allocation, bool fallback) {
+  const std::int64_t slot = edge_.slot();
+  edge_.predict(allocation);
+  {
+    std::lock_guard lock(mu_);
+    next_slot_ = slot + 1;
+    const bool round_ends = next_slot_ % shape_.slots_per_round == 0;
+    const bool due = round_ends || seconds_since(last_checkpoint_) >= options_.checkpoint_interval_s;
+    if (due) durable_slot_ = next_slot_;
+    encode_decision(slot, allocation, fallback, durable_slot_, last_decision_);
+    has_decision_ = true;
+    waiting_ = true;  // the state a checkpoint holds: waiting for next_slot_'s report
+    if (due) write_checkpoint_locked();
+    if (sink_) sink_->send(last_decision_);
+  }
+  if (on_decision_) on_decision_(seconds_since(report_time_), fallback);
+  wait_report(slot + 1);
+  record_report();
+}
+
+void Session::record_report() {
+  // The previous slot as the headsets measured it: its tiles, the effective
+  // gain and the shortfalls price it with the model's own equations; the
+  // users' acknowledgements (delivered or not) and measured latency and rate
+  // are the truth where they differ from that pricing.
+  const int users = shape_.users;
+  for (int k = 0; k < users; ++k) {
+    measured_.tiles[k] = report_.shown[k];
+    measured_.channel_gain[k] = report_.feedback.channel_gain[k];
+    measured_.rate_bias[k] = report_.feedback.rate_bias_fraction[k];
+    measured_.cpu_bias[k] = report_.feedback.cpu_bias_fraction[k];
+  }
+  const model::SystemParams& p = edge_.params();
+  model::evaluate_slot(p, measured_, edge_.last_allocation(), physical_);
+  for (int k = 0; k < users; ++k) {
+    model::UserOutcome& u = physical_.users[k];
+    const Measurement& m = report_.measured[k];
+    u.t_total_s = m.latency_s;
+    u.rate_bps = m.rate_bps;
+    if (u.delivered != m.delivered) {
+      std::array<double, model::kLevels> bits{};
+      for (int a = 0; a < model::kLevels; ++a) {
+        bits[a] = model::tile_bits(edge_.last_allocation().resolution[k][a],
+                                   p.config.tile_bits_max);
+      }
+      u.delivered = m.delivered;
+      u.psnr_db = model::psnr_db(u.delivered, p.config.psnr_epsilon);
+      u.qoe = model::qoe(u.psnr_db, measured_.tiles[k], bits, p.config.tile_bits_th);
+    }
+  }
+  model::summarise(p, physical_);
+  edge_.record(physical_, report_.feedback);
+  edge_.begin_slot(report_.round_attention);
+}
+
+DecisionSink* Session::attach(DecisionSink* sink, v1::Welcome& welcome) {
+  std::unique_lock lock(mu_);
+  cv_.wait(lock, [this] { return (waiting_ && !report_ready_) || stop_; });
+  if (stop_) throw SessionStopped{};
+  DecisionSink* old = sink_;
+  sink_ = sink;
+  welcome.set_protocol_version(kProtocolVersion);
+  welcome.set_session_id(id_);
+  welcome.set_next_slot(next_slot_);
+  welcome.set_decision_deadline_s(options_.decision_deadline_s);
+  welcome.set_slots_per_round(static_cast<std::uint32_t>(shape_.slots_per_round));
+  welcome.set_algorithm(options_.algorithm);
+  if (has_decision_) *welcome.mutable_last_decision() = last_decision_;
+  return old == sink ? nullptr : old;
+}
+
+void Session::detach(DecisionSink* sink) {
+  std::lock_guard lock(mu_);
+  if (sink_ == sink) sink_ = nullptr;
+}
+
+std::optional<ProtocolError> Session::deliver(const v1::SlotReport& message) {
+  std::lock_guard lock(mu_);
+  if (stop_) return ProtocolError{"slot", "the session has stopped"};
+  if (!waiting_ || report_ready_) {
+    return ProtocolError{"slot", fmt::format("slot {}: the decision of the previous report is "
+                                             "not out yet (one report at a time)",
+                                             message.slot())};
+  }
+  if (auto e = decode_report(message, shape_, next_slot_, report_)) return e;
+  report_time_ = Clock::now();
+  report_ready_ = true;
+  cv_.notify_all();
+  return std::nullopt;
+}
+
+void Session::checkpoint_if_waiting() {
+  std::lock_guard lock(mu_);
+  if (waiting_ && !report_ready_ && started_) write_checkpoint_locked();
+}
+
+double Session::checkpoint_age_s() const {
+  std::lock_guard lock(mu_);
+  return seconds_since(last_checkpoint_);
+}
+
+void Session::write_checkpoint_locked() {
+  if (!started_) return;  // nothing learned before slot 0
+  durable_slot_ = next_slot_;
+  last_decision_.set_durable_slot(durable_slot_);
+  experiment::write_checkpoint(checkpoint_path_, checkpoint_payload());
+  last_checkpoint_ = Clock::now();
+  if (on_checkpoint_) on_checkpoint_();
+}
+
+std::string Session::checkpoint_payload() const {
+  bin::SectionWriter out;
+  out.add(kSessionSection, kSessionSectionVersion, [&](bin::ArchiveWriter& a) {
+    a.field("id", id_);
+    a.field("tenant", tenant_);
+    a.field("config hash", config_hash_);
+    a.field("algorithm", options_.algorithm);
+    std::int64_t next = next_slot_;
+    a.field("next slot", next);
+    a.field("feedback", edge_.last_feedback().channel_gain);
+    a.field("feedback", edge_.last_feedback().rate_bias_fraction);
+    a.field("feedback", edge_.last_feedback().cpu_bias_fraction);
+    a.field("last decision", last_decision_.SerializeAsString());
+  });
+  out.add(env::DtecEnv::kSection, env::DtecEnv::kStateVersion,
+          [&](bin::ArchiveWriter& a) { env::EdgeState::visit_state(a, edge_); });
+  out.add(env::DtecEnv::kTwinSection, twin::DigitalTwin::kStateVersion,
+          [&](bin::ArchiveWriter& a) { edge_.twin().save_state(a); });
+  experiment::write_policy_section(
+      out, experiment::policy_identity(*policy_, config_, policy_options(options_, edge_)),
+      *policy_);
+  return out.payload();
+}
+
+void Session::load_payload(const std::string& payload, const std::string& name) {
+  try {
+    bin::SectionReader in(payload);
+    const auto k = bin::exactly(shape_.users);
+    in.read(kSessionSection, kSessionSectionVersion, [&](bin::ArchiveReader& a) {
+      a.field("id", id_);
+      a.field("tenant", tenant_);
+      std::string hash, algorithm, decision;
+      a.field("config hash", hash);
+      if (hash != config_hash_) {
+        a.fail(fmt::format("a session of configuration {}, this server's is {}", hash,
+                           config_hash_));
+      }
+      a.field("algorithm", algorithm);
+      if (algorithm != options_.algorithm) {
+        a.fail(fmt::format("a session of --algorithm {}, this server runs {}", algorithm,
+                           options_.algorithm));
+      }
+      std::int64_t next = 0;
+      a.field("next slot", next);
+      if (next < 1) a.fail("the next slot is not after slot 0");
+      world::Feedback f = edge_.last_feedback();
+      a.field("feedback", f.channel_gain, k);
+      a.field("feedback", f.rate_bias_fraction, k);
+      a.field("feedback", f.cpu_bias_fraction, k);
+      a.field("last decision", decision);
+      if (!last_decision_.ParseFromString(decision) || last_decision_.slot() != next - 1) {
+        a.fail("the last decision is not the previous slot's");
+      }
+      edge_.set_last_feedback(f);
+      next_slot_ = next;
+    });
+    in.read(env::DtecEnv::kSection, env::DtecEnv::kStateVersion,
+            [&](bin::ArchiveReader& a) { env::EdgeState::visit_state(a, edge_); });
+    in.read(env::DtecEnv::kTwinSection, twin::DigitalTwin::kStateVersion,
+            [&](bin::ArchiveReader& a) { edge_.twin().load_state(a); });
+    experiment::read_policy_section(
+        in, experiment::policy_identity(*policy_, config_, policy_options(options_, edge_)),
+        *policy_);
+    in.expect_all_read("a served session's checkpoint");
+    if (edge_.slot() != next_slot_ - 1) {
+      in.fail(env::DtecEnv::kSection,
+              fmt::format("the DTEC decided slot {}, the session waits for slot {}", edge_.slot(),
+                          next_slot_));
+    }
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw InputError(fmt::format("{}: {}", name, e.what()));
+  }
+  started_ = true;
+  has_decision_ = true;
+  durable_slot_ = next_slot_;
+}
+
+}  // namespace dtec::serve
