@@ -81,6 +81,7 @@ find_package(benchmark REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # headers only: Boost.Math (model::NoncentralFading)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # serve's status endpoints
 
 add_library(dtec_options INTERFACE)
 target_compile_options(dtec_options INTERFACE -Wall -Wextra -Wpedantic)
@@ -221,6 +222,10 @@ dtec_module(reproduce DEPS util config model world policy registry experiment
 target_compile_definitions(dtec_reproduce PRIVATE DTEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dtec_module(cli      DEPS util config model gaze env policy baseline registry experiment reproduce
                      EXTERNAL nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)
+# The network service `dtec serve` (docs/serve.md): the top of the graph,
+# so nothing else may depend on it; its metrics and health endpoints are
+# served over HTTP on a side port (cpp-httplib).
+dtec_module(serve    DEPS util EXTERNAL PkgConfig::HTTPLIB)
 
 add_executable(dtec apps/dtec_main.cpp)
 target_link_libraries(dtec PRIVATE dtec_cli)
@@ -284,7 +289,14 @@ foreach(dir ${test_dirs})
       if(mod STREQUAL "cli")
         add_dependencies(dtec-test-${mod} dtec)
       endif()
-      gtest_discover_tests(dtec-test-${mod} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+      # The service's tests carry its name (serve.Suite.Test), so that those
+      # who work on it run them alone with `ctest -R serve`.
+      set(prefix_args)
+      if(mod STREQUAL "serve")
+        set(prefix_args TEST_PREFIX serve.)
+      endif()
+      gtest_discover_tests(dtec-test-${mod} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                           ${prefix_args})
     endif()
   endif()
 endforeach()

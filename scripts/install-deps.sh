@@ -30,6 +30,8 @@ packages=(
   # dtec-channel-ns3 (`dtec channel generate`): ns-3.37's 3GPP TR 38.901
   # channel; ns3 has its CMake package, libgsl-dev what ns3-mobility links
   libns3-dev ns3 libgsl-dev
+  libcpp-httplib-dev   # `dtec serve`'s HTTP status endpoints (/metrics, /healthz, /readyz)
+  prometheus           # promtool and the Prometheus server its metrics tests scrape with
 )
 if [ $# -gt 0 ]; then
   packages=("$@")
