@@ -225,10 +225,42 @@ dtec_module(cli      DEPS util config model gaze env policy baseline registry ex
 # The network service `dtec serve` (docs/serve.md): the top of the graph,
 # so nothing else may depend on it; its metrics and health endpoints are
 # served over HTTP on a side port (cpp-httplib).
-dtec_module(serve    DEPS util EXTERNAL PkgConfig::HTTPLIB)
+# Its protocol (proto/dtec/v1/*.proto) is compiled at build time by
+# Debian's protoc and grpc_cpp_plugin into a library of its own, built
+# without the project's warnings (the generated code is not ours).
+find_package(Protobuf REQUIRED)
+find_package(gRPC CONFIG REQUIRED)
+find_program(DTEC_GRPC_CPP_PLUGIN grpc_cpp_plugin REQUIRED)
+set(dtec_proto_out ${PROJECT_BINARY_DIR}/generated/proto)
+set(dtec_protos dtec/v1/edge)
+set(dtec_proto_srcs)
+foreach(p ${dtec_protos})
+  list(APPEND dtec_proto_srcs ${dtec_proto_out}/${p}.pb.cc ${dtec_proto_out}/${p}.grpc.pb.cc)
+  add_custom_command(
+    OUTPUT ${dtec_proto_out}/${p}.pb.cc ${dtec_proto_out}/${p}.pb.h
+           ${dtec_proto_out}/${p}.grpc.pb.cc ${dtec_proto_out}/${p}.grpc.pb.h
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${dtec_proto_out}
+    COMMAND protobuf::protoc --proto_path=${PROJECT_SOURCE_DIR}/proto --cpp_out=${dtec_proto_out}
+            --grpc_out=${dtec_proto_out} --plugin=protoc-gen-grpc=${DTEC_GRPC_CPP_PLUGIN}
+            ${PROJECT_SOURCE_DIR}/proto/${p}.proto
+    DEPENDS ${PROJECT_SOURCE_DIR}/proto/${p}.proto
+    COMMENT "protoc ${p}.proto"
+    VERBATIM)
+endforeach()
+add_library(dtec_proto STATIC ${dtec_proto_srcs})
+target_include_directories(dtec_proto SYSTEM PUBLIC ${dtec_proto_out})
+target_link_libraries(dtec_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
+if(DTEC_SANITIZE)
+  target_compile_options(dtec_proto PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+endif()
+if(DTEC_FUZZ)
+  target_compile_options(dtec_proto PRIVATE -fsanitize=fuzzer-no-link)
+endif()
+dtec_module(serve    DEPS util config model gaze world twin env policy registry experiment
+                     EXTERNAL dtec_proto PkgConfig::HTTPLIB spdlog::spdlog fmt::fmt CLI11::CLI11)
 
 add_executable(dtec apps/dtec_main.cpp)
-target_link_libraries(dtec PRIVATE dtec_cli)
+target_link_libraries(dtec PRIVATE dtec_cli dtec_serve)
 set_target_properties(dtec PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The channel-trace generator dtec-channel-ns3 (docs/channel-traces.md),

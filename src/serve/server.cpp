@@ -40,7 +40,8 @@ public:
     if (!tenant) return refuse("unknown token");
     context->AddProperty(kTenantProperty, *tenant);
     context->SetPeerIdentityPropertyName(kTenantProperty);
-    consumed->insert(*it);  // the token goes no further than this check
+    // The token goes no further than this check.
+    consumed->insert({std::string(it->first.data(), it->first.size()), std::string(value)});
     return grpc::Status::OK;
   }
 
@@ -175,7 +176,7 @@ private:
       return finish({grpc::StatusCode::UNAVAILABLE, "the server is shutting down"});
     }
     if (auto problem = handshake_problem(h, core_.config_hash, core_.config.system.users)) {
-      core_.metrics.refused(Metrics::Refusal::kFailedPrecondition);
+      core_.metrics.refused(RefusalReason::failed_precondition);
       return finish({grpc::StatusCode::FAILED_PRECONDITION, *problem});
     }
     Session* session = nullptr;
@@ -183,7 +184,7 @@ private:
       std::lock_guard lock(core_.mu);
       if (h.session_id().empty()) {
         if (static_cast<int>(core_.sessions.size()) >= core_.options.max_sessions) {
-          core_.metrics.refused(Metrics::Refusal::kResourceExhausted);
+          core_.metrics.refused(RefusalReason::resource_exhausted);
           return finish({grpc::StatusCode::RESOURCE_EXHAUSTED,
                          fmt::format("the server holds its maximum of {} sessions (--max-sessions)",
                                      core_.options.max_sessions)});
@@ -194,7 +195,7 @@ private:
                                            core_.decision_hook(), core_.checkpoint_hook());
         session = s.get();
         core_.sessions.emplace(id, std::move(s));
-        core_.metrics.set_sessions(static_cast<double>(core_.sessions.size()));
+        core_.metrics.session_opened();
         spdlog::info("event=session_opened session={} tenant={}", id, tenant);
       } else {
         const auto it = core_.sessions.find(h.session_id());
@@ -203,7 +204,7 @@ private:
                          fmt::format("session_id: no session '{}'", h.session_id())});
         }
         if (it->second->tenant() != tenant) {
-          core_.metrics.refused(Metrics::Refusal::kPermissionDenied);
+          core_.metrics.refused(RefusalReason::permission_denied);
           spdlog::warn("event=permission_denied session={} tenant={}", h.session_id(), tenant);
           return finish({grpc::StatusCode::PERMISSION_DENIED,
                          fmt::format("session_id: session '{}' is not tenant '{}''s",
@@ -268,10 +269,6 @@ private:
 
 }  // namespace
 
-struct ServiceHolder {
-  std::unique_ptr<EdgeService> service;
-};
-
 Server::Server(const Config& config, const registry::Registry& table, ServerOptions options)
     : metrics_(std::make_unique<Metrics>()) {
   core_ = std::make_unique<Core>(config, table, std::move(options), *metrics_);
@@ -291,8 +288,8 @@ Server::Server(const Config& config, const registry::Registry& table, ServerOpti
                               c.decision_hook(), c.checkpoint_hook());
     spdlog::info("event=session_restored session={} tenant={}", s->id(), s->tenant());
     c.sessions.emplace(s->id(), std::move(s));
+    metrics_->session_opened();
   }
-  metrics_->set_sessions(static_cast<double>(c.sessions.size()));
 
   std::shared_ptr<grpc::ServerCredentials> credentials;
   const bool tls = !c.options.tls_cert.empty() || !c.options.tls_key.empty();
@@ -305,7 +302,9 @@ Server::Server(const Config& config, const registry::Registry& table, ServerOpti
                                     : GRPC_SSL_REQUEST_AND_REQUIRE_CLIENT_CERTIFICATE_AND_VERIFY);
     ssl.pem_key_cert_pairs.push_back(
         {read_pem(c.options.tls_key, "--tls-key"), read_pem(c.options.tls_cert, "--tls-cert")});
-    if (!c.options.client_ca.empty()) ssl.pem_root_certs = read_pem(c.options.client_ca, "--client-ca");
+    if (!c.options.client_ca.empty()) {
+      ssl.pem_root_certs = read_pem(c.options.client_ca, "--client-ca");
+    }
     credentials = grpc::SslServerCredentials(ssl);
   } else if (!c.options.client_ca.empty()) {
     throw InputError("--client-ca: mutual TLS needs --tls-cert and --tls-key");
@@ -356,17 +355,18 @@ void Server::shutdown() {
   shut_down_ = true;
   Core& c = *core_;
   c.draining = true;
-  if (status_) status_->set_ready(false);
+  if (status_) status_->set_draining(true);
   if (server_) {
     server_->GetHealthCheckService()->SetServingStatus(false);
     // Streams in flight get a moment to finish their slot, then are cancelled.
     server_->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
   }
+  if (server_) server_->Wait();  // every stream has ended: no reactor refers to a session
   {
     std::lock_guard lock(c.mu);
+    for (std::size_t i = 0; i < c.sessions.size(); ++i) metrics_->session_closed();
     c.sessions.clear();  // each writes its final checkpoint if it waits for a report
   }
-  if (server_) server_->Wait();
   spdlog::info("event=stopped");
   {
     std::lock_guard lock(c.wait_mu);

@@ -18,7 +18,8 @@
 
 namespace grpc {
 class Server;
-}
+class Service;
+}  // namespace grpc
 
 namespace dtec::serve {
 
@@ -77,6 +78,7 @@ private:
   std::unique_ptr<Core> core_;
   std::unique_ptr<Metrics> metrics_;
   std::unique_ptr<StatusServer> status_;
+  std::unique_ptr<grpc::Service> service_;
   std::unique_ptr<grpc::Server> server_;
   int port_ = 0;
   std::mutex shutdown_mu_;
