@@ -1,6 +1,7 @@
 # The Python package dtec (docs/python.md): build/python/dtec/ holds the
-# pure-Python part (copied from python/dtec/) and the compiled _dtec module,
-# so that `PYTHONPATH=build/python python3 -c "import dtec"` works.
+# pure-Python part (copied from python/dtec/), the compiled _dtec module and
+# the packaged configs/paper.toml, so that
+# `PYTHONPATH=build/python /usr/bin/python3 -c "import dtec"` works.
 #
 # The interpreter: Debian's /usr/bin/python3 (where python3-numpy and
 # python3-torch are installed) unless -DPython_EXECUTABLE=... says otherwise;
@@ -28,6 +29,15 @@ foreach(f ${dtec_py_srcs})
                      DEPENDS ${f} VERBATIM)
   list(APPEND dtec_py_copies ${dtec_py_dir}/${n})
 endforeach()
+# The paper's configuration, the default of dtec.Env, VectorEnv and run
+# (dtec.DEFAULT_CONFIG): packaged next to __init__.py, so that the default
+# never depends on the current directory (configs/paper.toml includes no
+# other file).
+add_custom_command(OUTPUT ${dtec_py_dir}/configs/paper.toml
+                   COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/configs/paper.toml
+                           ${dtec_py_dir}/configs/paper.toml
+                   DEPENDS ${PROJECT_SOURCE_DIR}/configs/paper.toml VERBATIM)
+list(APPEND dtec_py_copies ${dtec_py_dir}/configs/paper.toml)
 add_custom_target(dtec_python ALL DEPENDS ${dtec_py_copies} _dtec)
 
 # The C++ side of the bit-equality tests: scripted actions through DtecEnv
@@ -43,3 +53,4 @@ add_test(NAME python-pytest
 set_tests_properties(python-pytest PROPERTIES
   ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;DTEC_BINARY=$<TARGET_FILE:dtec>;DTEC_PYTHON_REFERENCE=$<TARGET_FILE:dtec-python-reference>;OMP_NUM_THREADS=1"
   TIMEOUT 300)
+

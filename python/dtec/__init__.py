@@ -22,7 +22,11 @@ __all__ = [
     "policy_names", "read_users", "run",
 ]
 
-DEFAULT_CONFIG = "configs/paper.toml"
+# The paper's configuration (configs/paper.toml), packaged next to this file
+# (build/python/dtec/configs/, and in a pip install): the default never
+# depends on the current directory. An explicit relative path is read from
+# the current directory, as `dtec run --config` reads it.
+DEFAULT_CONFIG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "configs", "paper.toml")
 DEFAULT_ROUNDS = 10
 
 Overrides = Union[None, Mapping[str, Any], Sequence[str]]
@@ -110,7 +114,9 @@ class Box:
 class Env(_dtec._Env):
     """The DTEC environment (eq. 12 state, eq. 13 reward) of one run.
 
-    Env(config="configs/paper.toml", seed=None, overrides=None, rounds=10)
+    Env(config=DEFAULT_CONFIG, seed=None, overrides=None, rounds=10)
+
+    `config` defaults to the paper's configuration packaged with dtec.
 
     An episode is `rounds` DT-update rounds (the attention data is built
     for them exactly as `dtec run --rounds` builds it). `truncated` is True
