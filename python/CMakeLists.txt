@@ -1,7 +1,9 @@
 # The Python package dtec (docs/python.md): build/python/dtec/ holds the
 # pure-Python part (copied from python/dtec/), the compiled _dtec module and
 # the packaged configs/paper.toml, so that
-# `PYTHONPATH=build/python /usr/bin/python3 -c "import dtec"` works.
+# `PYTHONPATH=build/python /usr/bin/python3 -c "import dtec"` works; `pip
+# install .` (pyproject.toml, setup.py) builds the target dtec_python and
+# installs that directory.
 #
 # The interpreter: Debian's /usr/bin/python3 (where python3-numpy and
 # python3-torch are installed) unless -DPython_EXECUTABLE=... says otherwise;
@@ -38,6 +40,9 @@ add_custom_command(OUTPUT ${dtec_py_dir}/configs/paper.toml
                            ${dtec_py_dir}/configs/paper.toml
                    DEPENDS ${PROJECT_SOURCE_DIR}/configs/paper.toml VERBATIM)
 list(APPEND dtec_py_copies ${dtec_py_dir}/configs/paper.toml)
+# Everything the package holds is built into ${dtec_py_dir} by this target;
+# `pip install .` (setup.py) builds it and installs that directory whole,
+# so a file generated into it here is installed too.
 add_custom_target(dtec_python ALL DEPENDS ${dtec_py_copies} _dtec)
 
 # The C++ side of the bit-equality tests: scripted actions through DtecEnv

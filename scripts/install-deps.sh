@@ -25,6 +25,10 @@ packages=(
   pybind11-dev         # the Python module dtec (python/, docs/python.md)
   python3-numpy        # its arrays (observations, actions, info)
   python3-pytest       # its tests, run by ctest (python/tests)
+  # `pip install --no-build-isolation .` (pyproject.toml, setup.py) into a
+  # venv, offline: pip, the setuptools backend and its bdist_wheel, and
+  # `python3 -m venv` (python/tests/test_pip_install.py does all of it)
+  python3-pip python3-setuptools python3-wheel python3-venv
   python3-torch        # examples/python/ddpg_torch.py and its test
   libopenblas0-pthread # the BLAS python3-torch and NumPy load
   # dtec-channel-ns3 (`dtec channel generate`): ns-3.37's 3GPP TR 38.901
