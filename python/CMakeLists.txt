@@ -54,8 +54,19 @@ set_target_properties(dtec-python-reference PROPERTIES RUNTIME_OUTPUT_DIRECTORY 
 # pytest through ctest, from the repository root (the tests read configs/).
 add_test(NAME python-pytest
          COMMAND ${Python_EXECUTABLE} -m pytest python/tests -q -p no:cacheprovider
+                 --ignore=python/tests/test_pip_install.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(python-pytest PROPERTIES
   ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;DTEC_BINARY=$<TARGET_FILE:dtec>;DTEC_PYTHON_REFERENCE=$<TARGET_FILE:dtec-python-reference>;OMP_NUM_THREADS=1"
   TIMEOUT 300)
 
+# `pip install --no-build-isolation --no-index .` into a fresh venv, then
+# dtec from outside the repository (python/tests/test_pip_install.py). Its
+# own CMake build of the package is kept in pip-test/ (a rerun rebuilds
+# nothing); the first one takes minutes without ccache, hence the timeout.
+add_test(NAME python-pip-install
+         COMMAND ${Python_EXECUTABLE} -m pytest python/tests/test_pip_install.py -q -p no:cacheprovider
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python-pip-install PROPERTIES
+  ENVIRONMENT "DTEC_PIP_TEST_BUILD_DIR=${PROJECT_BINARY_DIR}/pip-test"
+  PROCESSORS 2 TIMEOUT 1800)
