@@ -4,7 +4,7 @@ DtecEnv::step rate (a bare C++ loop inside the module, no Python between
 steps), one Env.step from Python, and VectorEnv(64) with random actions,
 all in this process on the paper's configuration (K = 4).
 
-  PYTHONPATH=build/python python3 bench/python_bench.py [--quick]
+  PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py [--quick]
 
 Each figure is the best of --repeats timings (the machine may be shared).
 Random actions are drawn beforehand (seeded), so the figures are the

@@ -3,7 +3,7 @@
 (frozen, without exploration noise) by dtec.run into a run directory that
 sits beside the built-in algorithms' runs.
 
-  PYTHONPATH=build/python python3 examples/python/ddpg_torch.py --rounds 20 --out out/torch-ddpg
+  PYTHONPATH=build/python /usr/bin/python3 examples/python/ddpg_torch.py --rounds 20 --out out/torch-ddpg
 
 --rounds counts the DT-update rounds of training per environment (each of
 --num-envs environments steps 100 slots a round); --eval-rounds the rounds

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Random actions vs avg2k vs dt-opt for a few rounds, one table.
 
-  PYTHONPATH=build/python python3 examples/python/random_and_baselines.py --rounds 3
+  PYTHONPATH=build/python /usr/bin/python3 examples/python/random_and_baselines.py --rounds 3
 
 Each row is a run written by dtec.run (metrics.csv, summary.json, run.json
 under --out); the random agent is a Python callable run through the same
