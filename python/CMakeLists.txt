@@ -1,6 +1,9 @@
 # The Python package dtec (docs/python.md): build/python/dtec/ holds the
-# pure-Python part (copied from python/dtec/) and the compiled _dtec module,
-# so that `PYTHONPATH=build/python python3 -c "import dtec"` works.
+# pure-Python part (copied from python/dtec/), the compiled _dtec module and
+# the packaged configs/paper.toml, so that
+# `PYTHONPATH=build/python /usr/bin/python3 -c "import dtec"` works; `pip
+# install .` (pyproject.toml, setup.py) builds the target dtec_python and
+# installs that directory.
 #
 # The interpreter: Debian's /usr/bin/python3 (where python3-numpy and
 # python3-torch are installed) unless -DPython_EXECUTABLE=... says otherwise;
@@ -28,6 +31,18 @@ foreach(f ${dtec_py_srcs})
                      DEPENDS ${f} VERBATIM)
   list(APPEND dtec_py_copies ${dtec_py_dir}/${n})
 endforeach()
+# The paper's configuration, the default of dtec.Env, VectorEnv and run
+# (dtec.DEFAULT_CONFIG): packaged next to __init__.py, so that the default
+# never depends on the current directory (configs/paper.toml includes no
+# other file).
+add_custom_command(OUTPUT ${dtec_py_dir}/configs/paper.toml
+                   COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/configs/paper.toml
+                           ${dtec_py_dir}/configs/paper.toml
+                   DEPENDS ${PROJECT_SOURCE_DIR}/configs/paper.toml VERBATIM)
+list(APPEND dtec_py_copies ${dtec_py_dir}/configs/paper.toml)
+# Everything the package holds is built into ${dtec_py_dir} by this target;
+# `pip install .` (setup.py) builds it and installs that directory whole,
+# so a file generated into it here is installed too.
 add_custom_target(dtec_python ALL DEPENDS ${dtec_py_copies} _dtec)
 
 # The C++ side of the bit-equality tests: scripted actions through DtecEnv
@@ -39,7 +54,19 @@ set_target_properties(dtec-python-reference PROPERTIES RUNTIME_OUTPUT_DIRECTORY 
 # pytest through ctest, from the repository root (the tests read configs/).
 add_test(NAME python-pytest
          COMMAND ${Python_EXECUTABLE} -m pytest python/tests -q -p no:cacheprovider
+                 --ignore=python/tests/test_pip_install.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(python-pytest PROPERTIES
   ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;DTEC_BINARY=$<TARGET_FILE:dtec>;DTEC_PYTHON_REFERENCE=$<TARGET_FILE:dtec-python-reference>;OMP_NUM_THREADS=1"
   TIMEOUT 300)
+
+# `pip install --no-build-isolation --no-index .` into a fresh venv, then
+# dtec from outside the repository (python/tests/test_pip_install.py). Its
+# own CMake build of the package is kept in pip-test/ (a rerun rebuilds
+# nothing); the first one takes minutes without ccache, hence the timeout.
+add_test(NAME python-pip-install
+         COMMAND ${Python_EXECUTABLE} -m pytest python/tests/test_pip_install.py -q -p no:cacheprovider
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python-pip-install PROPERTIES
+  ENVIRONMENT "DTEC_PIP_TEST_BUILD_DIR=${PROJECT_BINARY_DIR}/pip-test"
+  PROCESSORS 2 TIMEOUT 1800)
