@@ -336,8 +336,9 @@ Server::Server(const Config& config, const registry::Registry& table, ServerOpti
   }
   server_->GetHealthCheckService()->SetServingStatus(true);
   if (status_) status_->set_ready(true);
-  spdlog::info("event=serving listen={} port={} algorithm={} sessions={}", c.options.listen, port_,
-               c.options.session.algorithm, c.sessions.size());
+  spdlog::info("event=serving listen={} port={} algorithm={} config_hash={} sessions={}",
+               c.options.listen, port_, c.options.session.algorithm, c.config_hash,
+               c.sessions.size());
 }
 
 Server::~Server() { shutdown(); }
