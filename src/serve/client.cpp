@@ -189,11 +189,13 @@ void Connection::connect(std::int64_t slot) {
     }
     const v1::Welcome& w = in_.welcome();
     session_id_ = w.session_id();
+    explores_ = w.explores();
     const std::int64_t next = w.next_slot();
     if (next == slot + 1 && w.has_last_decision()) {  // the server had decided it already
       pending_ = w.last_decision();
       return;
     }
+    if (next == slot) return;  // nothing lost
     if (next > slot + 1 || log_.empty() || next < log_.front().slot()) {
       throw RunFailure(fmt::format("session {}: the server continues from slot {}, this client "
                                    "is at slot {} and keeps its reports from slot {}",
@@ -217,7 +219,12 @@ void Connection::connect(std::int64_t slot) {
   }
 }
 
-void Connection::decide(const v1::SlotReport& report, model::Allocation& out) {
+void Connection::open() {
+  if (!stream_) connect(0);
+}
+
+void Connection::decide(const v1::SlotReport& report, model::Allocation& out,
+                        model::Allocation& greedy, bool* has_greedy, policy::RoundStats& stats) {
   const std::int64_t slot = report.slot();
   log_.push_back(report);
   v1::Decision decision;
@@ -238,7 +245,7 @@ void Connection::decide(const v1::SlotReport& report, model::Allocation& out) {
                  status_name(stream_->status().error_code()));
     stream_.reset();
   }
-  if (auto e = decode_decision(decision, system_, slot, out)) {
+  if (auto e = decode_decision(decision, system_, slot, out, greedy, has_greedy, stats)) {
     throw RunFailure(fmt::format("{}: the server's decision: {}", options_.connect, e->text()));
   }
   while (!log_.empty() && log_.front().slot() < decision.durable_slot()) log_.pop_front();

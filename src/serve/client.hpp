@@ -14,6 +14,7 @@
 
 #include "dtec/config/config.hpp"
 #include "dtec/model/system.hpp"
+#include "dtec/policy/policy.hpp"
 #include "dtec/serve/headsets.hpp"
 #include "dtec/v1/edge.grpc.pb.h"
 
@@ -54,9 +55,17 @@ private:
 class Connection {
 public:
   Connection(const Config& config, const HeadsetsOptions& options);
-  /// The server's decision for `report` (slot report.slot()), checked.
-  void decide(const v1::SlotReport& report, model::Allocation& out);
+  /// Opens the session (before the first report: the Welcome says whether
+  /// the controller explores).
+  void open();
+  /// The server's decision for `report` (slot report.slot()), checked:
+  /// the allocation to execute, the greedy one where the controller
+  /// explored (*has_greedy) and, at a round's first slot, the last round's
+  /// learning statistics.
+  void decide(const v1::SlotReport& report, model::Allocation& out, model::Allocation& greedy,
+              bool* has_greedy, policy::RoundStats& stats);
   const std::string& session_id() const { return session_id_; }
+  bool explores() const { return explores_; }
 
 private:
   /// (Re)connects and resumes until the server can take report `slot`, or
@@ -74,6 +83,7 @@ private:
   std::string session_id_;
   std::deque<v1::SlotReport> log_;  ///< reports from the server's durable slot on
   std::optional<v1::Decision> pending_;
+  bool explores_ = false;
   v1::ClientMessage out_;
   v1::ServerMessage in_;
   std::mt19937_64 jitter_;

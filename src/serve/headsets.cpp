@@ -25,7 +25,8 @@ public:
       : shape_(config.system),
         connection_(std::move(connection)),
         report_(shape_),
-        allocation_(config.system.users),
+        now_(config.system.users),
+        next_(config.system.users),
         last_(config.system.users),
         slot_s_(config.system.frames_per_gop / config.system.frame_rate_hz),
         realtime_(realtime) {}
@@ -39,9 +40,46 @@ public:
     trace_ = std::move(trace);
     start_ = std::chrono::steady_clock::now();
   }
+  bool explores() const override { return connection_->explores(); }
+  const model::Allocation* greedy_allocation() const override {
+    return now_.has_greedy ? &now_.greedy : nullptr;
+  }
+  policy::RoundStats on_round_end() override { return next_.stats; }
 
   policy::StepResult step(policy::Environment& env) override {
     const int slot = env.slot();
+    if (next_.slot == slot) {
+      std::swap(now_, next_);  // asked for when the last round ended
+    } else {
+      if (realtime_) {  // a GoP of F frames at the frame rate per slot
+        std::this_thread::sleep_until(
+            start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(slot * slot_s_)));
+      }
+      ask(env, slot, now_);
+    }
+    const policy::StepResult r = env.execute(now_.allocation);
+    last_.users = r.info->physical->users;
+    // A round's first report goes out as soon as the round's last slot
+    // ended: its decision carries what the controller learned in the round,
+    // which the round's metrics row needs.
+    if ((slot + 1) % shape_.slots_per_round == 0) ask(env, slot + 1, next_);
+    return r;
+  }
+
+private:
+  struct Asked {
+    std::int64_t slot = -1;
+    model::Allocation allocation, greedy;
+    bool has_greedy = false;
+    policy::RoundStats stats;
+    explicit Asked(int users) : allocation(users), greedy(users) {}
+  };
+
+  /// What the headsets report before slot `slot`: the round's attention
+  /// reports at its first slot, and the previous slot's tiles and
+  /// measurements (env has executed slot − 1).
+  void ask(const policy::Environment& env, int slot, Asked& into) {
     const int users = shape_.users;
     report_.slot = slot;
     if (slot % shape_.slots_per_round == 0) {
@@ -60,22 +98,15 @@ public:
       report_.feedback = env.last_feedback();
     }
     encode_report(report_, message_);
-    if (realtime_) {  // a GoP of F frames at the frame rate per slot
-      std::this_thread::sleep_until(start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                 std::chrono::duration<double>(slot * slot_s_)));
-    }
-    connection_->decide(message_, allocation_);
-    const policy::StepResult r = env.execute(allocation_);
-    last_.users = r.info->physical->users;
-    return r;
+    connection_->decide(message_, into.allocation, into.greedy, &into.has_greedy, into.stats);
+    into.slot = slot;
   }
 
-private:
   SessionShape shape_;
   std::shared_ptr<Connection> connection_;
   SlotReport report_;
   v1::SlotReport message_;
-  model::Allocation allocation_;
+  Asked now_, next_;
   model::SlotOutcome last_;
   std::shared_ptr<const gaze::AttentionTrace> trace_;
   double slot_s_;
@@ -100,6 +131,7 @@ std::unique_ptr<policy::Policy> make_served(const policy::PolicyInfo& self, cons
 experiment::RunResult run_headsets(const Config& config, const HeadsetsOptions& options) {
   auto served = std::make_shared<Served>();
   served->connection = std::make_shared<Connection>(config, options);
+  served->connection->open();
   served->realtime = options.realtime;
   policy::PolicyInfo row{.name = kServedAlgorithm,
                          .display_name = "served (dtec serve)",

@@ -153,17 +153,16 @@ void encode_report(const SlotReport& report, v1::SlotReport& out) {
   }
 }
 
-void encode_decision(std::int64_t slot, const model::Allocation& a, bool fallback,
-                     std::int64_t durable_slot, v1::Decision& out) {
-  out.set_slot(slot);
-  out.set_fallback(fallback);
-  out.set_durable_slot(durable_slot);
+namespace {
+
+void encode_users(const model::Allocation& a,
+                  google::protobuf::RepeatedPtrField<v1::UserAllocation>& out) {
   const int users = a.users();
   // Reuses the message's elements: a session's decisions allocate once.
-  while (out.users_size() > users) out.mutable_users()->RemoveLast();
-  while (out.users_size() < users) out.add_users();
+  while (out.size() > users) out.RemoveLast();
+  while (out.size() < users) out.Add();
   for (int k = 0; k < users; ++k) {
-    v1::UserAllocation* u = out.mutable_users(k);
+    v1::UserAllocation* u = out.Mutable(k);
     u->set_resolution_sd(a.resolution[k][0]);
     u->set_resolution_hd(a.resolution[k][1]);
     u->set_resolution_uhd(a.resolution[k][2]);
@@ -172,19 +171,17 @@ void encode_decision(std::int64_t slot, const model::Allocation& a, bool fallbac
   }
 }
 
-std::optional<ProtocolError> decode_decision(const v1::Decision& in, const SystemConfig& system,
-                                             std::int64_t expected_slot, model::Allocation& out) {
-  if (in.slot() != expected_slot) {
-    return ProtocolError{"slot", fmt::format("expected slot {}, got {}", expected_slot, in.slot())};
-  }
-  if (in.users_size() != system.users || out.users() != system.users) {
-    return ProtocolError{"users", fmt::format("expected {} entries (K), got {}", system.users,
-                                              in.users_size())};
+std::optional<ProtocolError> decode_users(
+    const google::protobuf::RepeatedPtrField<v1::UserAllocation>& in, const SystemConfig& system,
+    const char* name, model::Allocation& out) {
+  if (in.size() != system.users || out.users() != system.users) {
+    return ProtocolError{name, fmt::format("expected {} entries (K), got {}", system.users,
+                                           in.size())};
   }
   double b_sum = 0, f_sum = 0;
   for (int k = 0; k < system.users; ++k) {
-    const v1::UserAllocation& u = in.users(k);
-    const auto field = [k](const char* name) { return fmt::format("users[{}].{}", k, name); };
+    const v1::UserAllocation& u = in.Get(k);
+    const auto field = [&](const char* f) { return fmt::format("{}[{}].{}", name, k, f); };
     const double r[3] = {u.resolution_sd(), u.resolution_hd(), u.resolution_uhd()};
     const char* names[3] = {"resolution_sd", "resolution_hd", "resolution_uhd"};
     for (int a = 0; a < 3; ++a) {
@@ -207,8 +204,56 @@ std::optional<ProtocolError> decode_decision(const v1::Decision& in, const Syste
     b_sum += u.bandwidth_hz();
     f_sum += u.cpu_hz();
   }
-  if (auto e = check(model::bandwidth_sum_problem(b_sum, system), "users[].bandwidth_hz")) return e;
-  if (auto e = check(model::cpu_sum_problem(f_sum, system), "users[].cpu_hz")) return e;
+  if (auto e = check(model::bandwidth_sum_problem(b_sum, system),
+                     fmt::format("{}[].bandwidth_hz", name))) {
+    return e;
+  }
+  return check(model::cpu_sum_problem(f_sum, system), fmt::format("{}[].cpu_hz", name));
+}
+
+}  // namespace
+
+void encode_decision(std::int64_t slot, const model::Allocation& a, bool fallback,
+                     std::int64_t durable_slot, const DecisionExtras& extras, v1::Decision& out) {
+  out.set_slot(slot);
+  out.set_fallback(fallback);
+  out.set_durable_slot(durable_slot);
+  encode_users(a, *out.mutable_users());
+  if (extras.greedy) {
+    encode_users(*extras.greedy, *out.mutable_greedy());
+  } else {
+    out.clear_greedy();
+  }
+  if (extras.round_stats) {
+    v1::RoundStats* st = out.mutable_round_stats();
+    st->set_critic_loss(extras.round_stats->critic_loss);
+    st->set_mean_abs_td(extras.round_stats->mean_abs_td);
+    st->set_actor_q(extras.round_stats->actor_q);
+    st->set_updates(extras.round_stats->updates);
+  } else {
+    out.clear_round_stats();
+  }
+}
+
+std::optional<ProtocolError> decode_decision(const v1::Decision& in, const SystemConfig& system,
+                                             std::int64_t expected_slot, model::Allocation& out,
+                                             model::Allocation& greedy, bool* has_greedy,
+                                             policy::RoundStats& stats) {
+  if (in.slot() != expected_slot) {
+    return ProtocolError{"slot", fmt::format("expected slot {}, got {}", expected_slot, in.slot())};
+  }
+  if (auto e = decode_users(in.users(), system, "users", out)) return e;
+  *has_greedy = in.greedy_size() > 0;
+  if (*has_greedy) {
+    if (auto e = decode_users(in.greedy(), system, "greedy", greedy)) return e;
+  }
+  const v1::RoundStats& st = in.round_stats();
+  for (const auto& [x, name] : {std::pair{st.critic_loss(), "round_stats.critic_loss"},
+                                std::pair{st.mean_abs_td(), "round_stats.mean_abs_td"},
+                                std::pair{st.actor_q(), "round_stats.actor_q"}}) {
+    if (!std::isfinite(x)) return ProtocolError{name, fmt::format("expected a finite number, got {}", x)};
+  }
+  stats = {st.critic_loss(), st.mean_abs_td(), st.actor_q(), st.updates()};
   return std::nullopt;
 }
 

@@ -116,12 +116,13 @@ Session::Session(const Config& config, const registry::Registry& table, SessionO
         "runs a deployable controller",
         row.name));
   }
-  if (row.training != policy::Training::kNone) {
+  if (row.training == policy::Training::kOffline) {
     throw InputError(fmt::format(
-        "--algorithm {}: a learner; `dtec serve` serves the controllers that do not train "
-        "(dt-opt, avg, avg2k) in this version (docs/serve.md, \"What is not served yet\")",
+        "--algorithm {}: trains offline on a run's attention data before its first slot; "
+        "serve a continual learner or a controller that does not train",
         row.name));
   }
+  learning_ = row.training == policy::Training::kContinual;
   policy_ = row.make(row, config_, policy_options(options_, edge_));
   const policy::PolicyInfo& fb = table.at(policy::kAvg2k);
   fallback_ = fb.make(fb, config_, policy_options(options_, edge_));
@@ -148,7 +149,7 @@ Session::~Session() {
   {
     std::lock_guard lock(mu_);
     stop_ = true;
-    if (waiting_ && started_) write_checkpoint_locked();
+    if (waiting_ && started_ && !learning_) write_checkpoint_locked(Phase::kAwaitingReport);
   }
   cv_.notify_all();
   if (thread_.joinable()) thread_.join();
@@ -160,12 +161,17 @@ void Session::run() {
       wait_report(0);
       edge_.reset(report_.round_attention);
       started_ = true;
-    } else {
+    } else if (restored_phase_ == Phase::kAwaitingReport) {
       wait_report(next_slot_);  // restored: its last decision went out with the Welcome
       record_report();
-    }
+    }  // else restored between two slots: the next decision is made at once
     for (;;) {
-      if (policy_->step(*env_).truncated) policy_->on_round_end();
+      if (!policy_->step(*env_).truncated) continue;
+      stats_ = policy_->on_round_end();
+      if (learning_) {
+        std::lock_guard lock(mu_);
+        write_checkpoint_locked(Phase::kBetweenSteps);
+      }
     }
   } catch (const SessionStopped&) {
   } catch (const std::exception& e) {
@@ -195,12 +201,16 @@ void Session::publish_and_wait(const model::Allocation& allocation, bool fallbac
     std::lock_guard lock(mu_);
     next_slot_ = slot + 1;
     const bool round_ends = next_slot_ % shape_.slots_per_round == 0;
-    const bool due = round_ends || seconds_since(last_checkpoint_) >= options_.checkpoint_interval_s;
+    const bool due = !learning_ && (slot == 0 || round_ends ||
+                                    seconds_since(last_checkpoint_) >= options_.checkpoint_interval_s);
     if (due) durable_slot_ = next_slot_;
-    encode_decision(slot, allocation, fallback, durable_slot_, last_decision_);
+    DecisionExtras extras;
+    extras.greedy = policy_->greedy_allocation();
+    if (slot > 0 && slot % shape_.slots_per_round == 0) extras.round_stats = &stats_;
+    encode_decision(slot, allocation, fallback, durable_slot_, extras, last_decision_);
     has_decision_ = true;
     waiting_ = true;  // the state a checkpoint holds: waiting for next_slot_'s report
-    if (due) write_checkpoint_locked();
+    if (due) write_checkpoint_locked(Phase::kAwaitingReport);
     if (sink_) sink_->send(last_decision_);
   }
   if (on_decision_) on_decision_(seconds_since(report_time_), fallback);
@@ -255,6 +265,7 @@ DecisionSink* Session::attach(DecisionSink* sink, v1::Welcome& welcome) {
   welcome.set_decision_deadline_s(options_.decision_deadline_s);
   welcome.set_slots_per_round(static_cast<std::uint32_t>(shape_.slots_per_round));
   welcome.set_algorithm(options_.algorithm);
+  welcome.set_explores(policy_->explores());
   if (has_decision_) *welcome.mutable_last_decision() = last_decision_;
   return old == sink ? nullptr : old;
 }
@@ -281,7 +292,9 @@ std::optional<ProtocolError> Session::deliver(const v1::SlotReport& message) {
 
 void Session::checkpoint_if_waiting() {
   std::lock_guard lock(mu_);
-  if (waiting_ && !report_ready_ && started_) write_checkpoint_locked();
+  if (waiting_ && !report_ready_ && started_ && !learning_) {
+    write_checkpoint_locked(Phase::kAwaitingReport);
+  }
 }
 
 double Session::checkpoint_age_s() const {
@@ -289,24 +302,30 @@ double Session::checkpoint_age_s() const {
   return seconds_since(last_checkpoint_);
 }
 
-void Session::write_checkpoint_locked() {
+void Session::write_checkpoint_locked(Phase phase) {
   if (!started_) return;  // nothing learned before slot 0
-  durable_slot_ = next_slot_;
+  // The client keeps its reports from the first one this state has not seen.
+  durable_slot_ = phase == Phase::kAwaitingReport ? next_slot_ : edge_.slot() + 1;
   last_decision_.set_durable_slot(durable_slot_);
-  experiment::write_checkpoint(checkpoint_path_, checkpoint_payload());
+  experiment::write_checkpoint(checkpoint_path_, checkpoint_payload(phase));
   last_checkpoint_ = Clock::now();
   if (on_checkpoint_) on_checkpoint_();
 }
 
-std::string Session::checkpoint_payload() const {
+std::string Session::checkpoint_payload(Phase phase) const {
   bin::SectionWriter out;
   out.add(kSessionSection, kSessionSectionVersion, [&](bin::ArchiveWriter& a) {
     a.field("id", id_);
     a.field("tenant", tenant_);
     a.field("config hash", config_hash_);
     a.field("algorithm", options_.algorithm);
-    std::int64_t next = next_slot_;
+    const auto phase_byte = static_cast<std::uint8_t>(phase);
+    a.field("phase", phase_byte);
+    // Awaiting a report: the slot of that report; between steps: the slot
+    // to decide next (its report was recorded).
+    std::int64_t next = phase == Phase::kAwaitingReport ? next_slot_ : edge_.slot();
     a.field("next slot", next);
+    a.field("round stats", stats_);
     a.field("feedback", edge_.last_feedback().channel_gain);
     a.field("feedback", edge_.last_feedback().rate_bias_fraction);
     a.field("feedback", edge_.last_feedback().cpu_bias_fraction);
@@ -340,9 +359,17 @@ void Session::load_payload(const std::string& payload, const std::string& name) 
         a.fail(fmt::format("a session of --algorithm {}, this server runs {}", algorithm,
                            options_.algorithm));
       }
+      std::uint8_t phase = 0;
+      a.field("phase", phase);
+      if (phase > 1) a.fail("unknown phase");
+      restored_phase_ = static_cast<Phase>(phase);
+      if (learning_ != (restored_phase_ == Phase::kBetweenSteps)) {
+        a.fail("a checkpoint of another phase than this controller's");
+      }
       std::int64_t next = 0;
       a.field("next slot", next);
       if (next < 1) a.fail("the next slot is not after slot 0");
+      a.field("round stats", stats_);
       world::Feedback f = edge_.last_feedback();
       a.field("feedback", f.channel_gain, k);
       a.field("feedback", f.rate_bias_fraction, k);
@@ -362,10 +389,12 @@ void Session::load_payload(const std::string& payload, const std::string& name) 
         in, experiment::policy_identity(*policy_, config_, policy_options(options_, edge_)),
         *policy_);
     in.expect_all_read("a served session's checkpoint");
-    if (edge_.slot() != next_slot_ - 1) {
+    const std::int64_t edge_slot =
+        restored_phase_ == Phase::kAwaitingReport ? next_slot_ - 1 : next_slot_;
+    if (edge_.slot() != edge_slot) {
       in.fail(env::DtecEnv::kSection,
-              fmt::format("the DTEC decided slot {}, the session waits for slot {}", edge_.slot(),
-                          next_slot_));
+              fmt::format("the DTEC is at slot {}, the session's section says slot {}",
+                          edge_.slot(), edge_slot));
     }
   } catch (const InputError&) {
     throw;
@@ -374,7 +403,7 @@ void Session::load_payload(const std::string& payload, const std::string& name) 
   }
   started_ = true;
   has_decision_ = true;
-  durable_slot_ = next_slot_;
+  durable_slot_ = restored_phase_ == Phase::kAwaitingReport ? next_slot_ : next_slot_ + 1;
 }
 
 }  // namespace dtec::serve

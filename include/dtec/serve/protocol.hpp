@@ -13,6 +13,7 @@
 #include "dtec/config/config.hpp"
 #include "dtec/gaze/tile_counts.hpp"
 #include "dtec/model/system.hpp"
+#include "dtec/policy/policy.hpp"
 #include "dtec/world/physical_world.hpp"
 
 namespace dtec::v1 {
@@ -85,13 +86,23 @@ std::optional<ProtocolError> decode_report(const v1::SlotReport& in, const Sessi
 /// The client's side: `report` as a message.
 void encode_report(const SlotReport& report, v1::SlotReport& out);
 
+/// What a decision carries besides the executed allocation.
+struct DecisionExtras {
+  const model::Allocation* greedy = nullptr;  ///< where the controller explored
+  const policy::RoundStats* round_stats = nullptr;  ///< at a round's first slot
+};
+
 /// The server's side: the decision of `slot`.
 void encode_decision(std::int64_t slot, const model::Allocation& allocation, bool fallback,
-                     std::int64_t durable_slot, v1::Decision& out);
+                     std::int64_t durable_slot, const DecisionExtras& extras, v1::Decision& out);
 
 /// The client's side: checks a decision (its slot, K users, finite
-/// resolutions > 0, shares ≥ 0 within the budgets) and decodes it.
+/// resolutions > 0, shares ≥ 0 within the budgets) and decodes it; the
+/// greedy allocation likewise into `greedy` (*has_greedy says whether
+/// there is one) and the round's statistics into `stats`.
 std::optional<ProtocolError> decode_decision(const v1::Decision& in, const SystemConfig& system,
-                                             std::int64_t expected_slot, model::Allocation& out);
+                                             std::int64_t expected_slot, model::Allocation& out,
+                                             model::Allocation& greedy, bool* has_greedy,
+                                             policy::RoundStats& stats);
 
 }  // namespace dtec::serve

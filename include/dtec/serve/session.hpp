@@ -8,10 +8,14 @@
 /// run computes exactly what `dtec run` computes on the same reports.
 ///
 /// Checkpoints (atomic, checksummed: experiment/checkpoint.hpp) hold the
-/// state as it waits for a report: the DTEC's state, the policy's, the last
-/// decision and the slot expected next; a restored session resends that
-/// decision and continues. They are written every round, every
-/// checkpoint_interval_s and when the session stops.
+/// DTEC's state, the policy's, the last decision and the slot expected
+/// next; a restored session resends that decision and continues. A
+/// controller that does not train is checkpointed as it waits for a
+/// report: after its first decision, every round, every
+/// checkpoint_interval_s and when the session stops. A learner is
+/// checkpointed between two slots, after each round's on_round_end (its
+/// learning state is consistent only there): a restart loses at most the
+/// round in progress, which the client's reports replay.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -108,8 +112,12 @@ private:
   /// report and records it into the edge state.
   void publish_and_wait(const model::Allocation& allocation, bool fallback);
   void record_report();
-  void write_checkpoint_locked();
-  std::string checkpoint_payload() const;
+  /// Where a checkpoint is taken (docs/serve.md, "Checkpoints"): waiting
+  /// for a report (controllers that do not train: any time), or between two
+  /// slots of a learner, after a round's last on_round_end.
+  enum class Phase : std::uint8_t { kAwaitingReport = 0, kBetweenSteps = 1 };
+  void write_checkpoint_locked(Phase phase);
+  std::string checkpoint_payload(Phase phase) const;
   void load_payload(const std::string& payload, const std::string& name);
 
   Config config_;
@@ -139,6 +147,9 @@ private:
   model::SlotConditions measured_;  ///< the previous slot as the headsets measured it
   v1::Decision last_decision_;
   bool has_decision_ = false;
+  bool learning_ = false;  ///< the policy trains (checkpoints between steps only)
+  Phase restored_phase_ = Phase::kAwaitingReport;
+  policy::RoundStats stats_;  ///< the last round's, sent with the next round's first decision
   std::chrono::steady_clock::time_point report_time_, last_checkpoint_;
   std::int64_t durable_slot_ = 0;
   std::thread thread_;
