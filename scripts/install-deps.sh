@@ -34,6 +34,10 @@ packages=(
   # dtec-channel-ns3 (`dtec channel generate`): ns-3.37's 3GPP TR 38.901
   # channel; ns3 has its CMake package, libgsl-dev what ns3-mobility links
   libns3-dev ns3 libgsl-dev
+  # `dtec serve` (docs/serve.md): gRPC and protobuf, with the compilers that
+  # generate the protocol's code at build time (proto/dtec/v1/)
+  libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
+  openssl              # the service tests' certificates (TLS, mutual TLS)
   libcpp-httplib-dev   # `dtec serve`'s HTTP status endpoints (/metrics, /healthz, /readyz)
   prometheus           # promtool and the Prometheus server its metrics tests scrape with
 )

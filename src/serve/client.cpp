@@ -141,6 +141,11 @@ Connection::Connection(const Config& config, const HeadsetsOptions& options)
   if (!options.tls_server_name.empty()) args.SetSslTargetNameOverride(options.tls_server_name);
   args.SetInt(GRPC_ARG_KEEPALIVE_TIME_MS, 10000);
   args.SetInt(GRPC_ARG_KEEPALIVE_TIMEOUT_MS, 5000);
+  // gRPC's own reconnect backoff (1 s growing to 120 s by default) would
+  // fail every call fast in between: the backoff above is the one in charge.
+  args.SetInt(GRPC_ARG_INITIAL_RECONNECT_BACKOFF_MS, 50);
+  args.SetInt(GRPC_ARG_MIN_RECONNECT_BACKOFF_MS, 50);
+  args.SetInt(GRPC_ARG_MAX_RECONNECT_BACKOFF_MS, 2000);
   channel_ = grpc::CreateCustomChannel(options.connect, credentials, args);
   stub_ = v1::EdgeController::NewStub(channel_);
 }

@@ -273,6 +273,7 @@ Server::Server(const Config& config, const registry::Registry& table, ServerOpti
     : metrics_(std::make_unique<Metrics>()) {
   core_ = std::make_unique<Core>(config, table, std::move(options), *metrics_);
   Core& c = *core_;
+  Session::check_algorithm(c.table, c.options.session.algorithm);  // before anything starts
   const auto sessions_dir = c.options.state_dir / "sessions";
   std::error_code ec;
   std::filesystem::create_directories(sessions_dir, ec);
@@ -282,8 +283,19 @@ Server::Server(const Config& config, const registry::Registry& table, ServerOpti
     status_ = std::make_unique<StatusServer>(*metrics_, c.options.metrics_listen);
   }
   // The state first: the health service says SERVING only once it is loaded.
+  // A checkpoint is renamed into place only once whole (experiment/checkpoint.hpp),
+  // so a temporary left by a write the server was killed in is never read: removed.
+  int stale = 0;
   for (const auto& entry : std::filesystem::directory_iterator(sessions_dir)) {
-    if (entry.path().extension() != ".ckpt") continue;  // temporaries of an interrupted write
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with(".") && name.find(".tmp.") != std::string::npos) {
+      std::filesystem::remove(entry.path(), ec);
+      ++stale;
+    }
+  }
+  if (stale > 0) spdlog::info("event=stale_temporaries_removed count={}", stale);
+  for (const auto& entry : std::filesystem::directory_iterator(sessions_dir)) {
+    if (entry.path().extension() != ".ckpt") continue;
     auto s = Session::restore(c.config, c.table, c.options.session, entry.path(),
                               c.decision_hook(), c.checkpoint_hook());
     spdlog::info("event=session_restored session={} tenant={}", s->id(), s->tenant());

@@ -109,7 +109,21 @@ Session::Session(const Config& config, const registry::Registry& table, SessionO
       fallback_allocation_(config.system.users),
       physical_(config.system.users),
       measured_(config.system.users) {
-  const policy::PolicyInfo& row = table.at(options_.algorithm);
+  const policy::PolicyInfo& row = check_algorithm(table, options_.algorithm);
+  learning_ = row.training == policy::Training::kContinual;
+  policy_ = row.make(row, config_, policy_options(options_, edge_));
+  const policy::PolicyInfo& fb = table.at(policy::kAvg2k);
+  fallback_ = fb.make(fb, config_, policy_options(options_, edge_));
+  policy_->prepare(config_, std::make_shared<gaze::AttentionTrace>(), options_.seed);
+  env_ = std::make_unique<ServedEnvironment>(*this);
+  last_checkpoint_ = Clock::now();
+  if (payload) load_payload(*payload, checkpoint_path_.string());
+  thread_ = std::thread([this] { run(); });
+}
+
+const policy::PolicyInfo& Session::check_algorithm(const registry::Registry& table,
+                                                  const std::string& name) {
+  const policy::PolicyInfo& row = table.at(name);
   if (!row.deployable()) {
     throw InputError(fmt::format(
         "--algorithm {}: not deployable (it reads the physical world's truth); a served DTEC "
@@ -122,15 +136,7 @@ Session::Session(const Config& config, const registry::Registry& table, SessionO
         "serve a continual learner or a controller that does not train",
         row.name));
   }
-  learning_ = row.training == policy::Training::kContinual;
-  policy_ = row.make(row, config_, policy_options(options_, edge_));
-  const policy::PolicyInfo& fb = table.at(policy::kAvg2k);
-  fallback_ = fb.make(fb, config_, policy_options(options_, edge_));
-  policy_->prepare(config_, std::make_shared<gaze::AttentionTrace>(), options_.seed);
-  env_ = std::make_unique<ServedEnvironment>(*this);
-  last_checkpoint_ = Clock::now();
-  if (payload) load_payload(*payload, checkpoint_path_.string());
-  thread_ = std::thread([this] { run(); });
+  return row;
 }
 
 std::unique_ptr<Session> Session::restore(const Config& config, const registry::Registry& table,
@@ -161,6 +167,10 @@ void Session::run() {
       wait_report(0);
       edge_.reset(report_.round_attention);
       started_ = true;
+      if (learning_) {  // the session exists on disk from its first report on
+        std::lock_guard lock(mu_);
+        write_checkpoint_locked(Phase::kBetweenSteps);
+      }
     } else if (restored_phase_ == Phase::kAwaitingReport) {
       wait_report(next_slot_);  // restored: its last decision went out with the Welcome
       record_report();
@@ -368,14 +378,18 @@ void Session::load_payload(const std::string& payload, const std::string& name) 
       }
       std::int64_t next = 0;
       a.field("next slot", next);
-      if (next < 1) a.fail("the next slot is not after slot 0");
+      // Between steps a session may be stored before its first decision.
+      const std::int64_t first = restored_phase_ == Phase::kBetweenSteps ? 0 : 1;
+      if (next < first) a.fail(fmt::format("the next slot {} is before slot {}", next, first));
       a.field("round stats", stats_);
       world::Feedback f = edge_.last_feedback();
       a.field("feedback", f.channel_gain, k);
       a.field("feedback", f.rate_bias_fraction, k);
       a.field("feedback", f.cpu_bias_fraction, k);
       a.field("last decision", decision);
-      if (!last_decision_.ParseFromString(decision) || last_decision_.slot() != next - 1) {
+      has_decision_ = next > 0;
+      if (has_decision_ &&
+          (!last_decision_.ParseFromString(decision) || last_decision_.slot() != next - 1)) {
         a.fail("the last decision is not the previous slot's");
       }
       edge_.set_last_feedback(f);
@@ -402,7 +416,6 @@ void Session::load_payload(const std::string& payload, const std::string& name) 
     throw InputError(fmt::format("{}: {}", name, e.what()));
   }
   started_ = true;
-  has_decision_ = true;
   durable_slot_ = restored_phase_ == Phase::kAwaitingReport ? next_slot_ : next_slot_ + 1;
 }
 

@@ -76,6 +76,11 @@ public:
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
 
+  /// The registry row of `name` if a session can serve it: deployable, and
+  /// not trained offline; InputError naming --algorithm otherwise.
+  static const policy::PolicyInfo& check_algorithm(const registry::Registry& table,
+                                                   const std::string& name);
+
   const std::string& id() const { return id_; }
   const std::string& tenant() const { return tenant_; }
   const SessionShape& shape() const { return shape_; }

@@ -1,0 +1,274 @@
+// `dtec serve` and `dtec headsets` as processes: a served run equals the
+// in-process run byte for byte, survives SIGKILLs of the server, drains on
+// SIGTERM, and the emulator exits 2 on a refusal it cannot get past.
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <thread>
+
+#include "../support/run_command.hpp"
+#include "../support/temp_dir.hpp"
+
+namespace dtec {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using test::quoted;
+
+constexpr char kToken[] = "0123456789abcdef0123";
+
+/// A free loopback port (bound to 0, then released: a restarted server
+/// takes the same one again).
+int free_port() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = 0;
+  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t n = sizeof a;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+pid_t spawn(const std::string& command, const fs::path& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", ("exec " + command + " >>" + quoted(log.string()) + " 2>&1").c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+/// Waits for `pid` at most `limit`; its exit code, or -1 (then it is killed).
+int wait_exit(pid_t pid, std::chrono::milliseconds limit) {
+  const auto until = std::chrono::steady_clock::now() + limit;
+  int status = 0;
+  while (std::chrono::steady_clock::now() < until) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
+    std::this_thread::sleep_for(5ms);
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, &status, 0);
+  return -1;
+}
+
+class ServedRun : public ::testing::Test {
+protected:
+  void SetUp() override {
+    std::ofstream(dir_.path() / "tokens") << "# tenant token\nalice " << kToken
+                                          << "\nbob bbbbbbbbbbbbbbbbbbbbbbbb\n";
+    std::ofstream(dir_.path() / "token") << kToken << "\n";
+    std::ofstream(dir_.path() / "bad-token") << "not-a-token-of-anyone\n";
+  }
+
+  std::string config() const { return test::source_file("configs/paper.toml"); }
+
+  /// `dtec serve` on `port` with `extra` flags, its log in serve.log.
+  pid_t serve(int port, const std::string& algorithm, const std::string& extra = "") {
+    const std::string cmd = test::dtec_binary() + " serve --config " + config() +
+                            " --algorithm " + algorithm + " --listen 127.0.0.1:" +
+                            std::to_string(port) + " --state " +
+                            quoted((dir_.path() / "state").string()) + " --tokens " +
+                            quoted((dir_.path() / "tokens").string()) + " --seed 3 " + extra;
+    const pid_t pid = spawn(cmd, dir_.path() / "serve.log");
+    wait_listening(port);
+    return pid;
+  }
+
+  /// Until a TCP connect to the port succeeds (at most 20 s).
+  static void wait_listening(int port) {
+    const auto until = std::chrono::steady_clock::now() + 20s;
+    while (std::chrono::steady_clock::now() < until) {
+      const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+      sockaddr_in a{};
+      a.sin_family = AF_INET;
+      a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+      a.sin_port = htons(static_cast<std::uint16_t>(port));
+      const bool up = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+      ::close(fd);
+      if (up) return;
+      std::this_thread::sleep_for(10ms);
+    }
+    FAIL() << "no server on port " << port;
+  }
+
+  std::string headsets(int port, const std::string& out, int rounds,
+                       const std::string& extra = "", const char* token = "token") const {
+    return "timeout 180 " + test::dtec_binary() + " headsets --connect 127.0.0.1:" + std::to_string(port) +
+           " --token-file " + quoted((dir_.path() / token).string()) + " --config " + config() +
+           " --rounds " + std::to_string(rounds) + " --seed 3 --out " +
+           quoted((dir_.path() / out).string()) + " " + extra;
+  }
+
+  std::string in_process(const std::string& algorithm, const std::string& out, int rounds,
+                         const std::string& extra = "") const {
+    return "timeout 180 " + test::dtec_binary() + " -q run --config " + config() + " --algorithm " + algorithm +
+           " --rounds " + std::to_string(rounds) + " --seed 3 --out " +
+           quoted((dir_.path() / out).string()) + " " + extra;
+  }
+
+  void expect_same_outputs(const std::string& a, const std::string& b) const {
+    for (const char* f : {"metrics.csv", "users.csv"}) {
+      const std::string x = test::slurp(dir_.path() / a / f), y = test::slurp(dir_.path() / b / f);
+      EXPECT_FALSE(x.empty()) << a << "/" << f;
+      EXPECT_EQ(x, y) << f << " of the served run differs from the in-process run's";
+    }
+  }
+
+  std::string log() const { return test::slurp(dir_.path() / "serve.log"); }
+
+  /// Until the session's first checkpoint exists (at most 60 s): from then
+  /// on a restarted server has it to resume.
+  void wait_first_checkpoint() const {
+    const auto until = std::chrono::steady_clock::now() + 60s;
+    const fs::path dir = dir_.path() / "state" / "sessions";
+    while (std::chrono::steady_clock::now() < until) {
+      std::error_code ec;
+      for (const auto& e : fs::directory_iterator(dir, ec)) {
+        if (e.path().extension() == ".ckpt") return;
+      }
+      std::this_thread::sleep_for(10ms);
+    }
+    FAIL() << "no session checkpoint in " << dir;
+  }
+
+  test::TempDir dir_{"dtec-served"};
+};
+
+TEST_F(ServedRun, DtOptEqualsTheInProcessRunByteForByte) {
+  const int port = free_port();
+  const pid_t server = serve(port, "dt-opt");
+  const auto r = test::run_command(headsets(port, "served", 3));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_EQ(test::run_command(in_process("dt-opt", "local", 3)).exit_code, 0);
+  expect_same_outputs("served", "local");
+  ::kill(server, SIGTERM);
+  EXPECT_EQ(wait_exit(server, 30s), 0) << log();
+  EXPECT_NE(log().find("event=stopped"), std::string::npos) << log();
+}
+
+TEST_F(ServedRun, SynchronousLearnerEqualsTheInProcessRun) {
+  const int port = free_port();
+  // A deadline its training fits in: no decision is replaced by the fallback.
+  const pid_t server = serve(port, "fper-cddpg", "--decision-deadline 600");
+  const auto r = test::run_command(headsets(port, "served", 3));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_EQ(test::run_command(in_process("fper-cddpg", "local", 3)).exit_code, 0);
+  expect_same_outputs("served", "local");
+  ::kill(server, SIGTERM);
+  EXPECT_EQ(wait_exit(server, 30s), 0) << log();
+}
+
+/// SIGKILLs at random instants while the emulator runs at a real (fast)
+/// slot rate; every restart resumes the session, and the run's outputs are
+/// those of an uninterrupted in-process run.
+TEST_F(ServedRun, DtOptSurvivesTwentySigkillsOfTheServer) {
+  const int port = free_port();
+  const std::string rate = "--set system.frame_rate_hz=4000";
+  // A checkpoint after every decision: many kills land inside a write.
+  pid_t server = serve(port, "dt-opt", rate + " --checkpoint-interval 0");
+  const pid_t client = spawn(headsets(port, "served", 20, rate + " --realtime --retry-for 60"),
+                             dir_.path() / "headsets.log");
+  wait_first_checkpoint();
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> pause_ms(60, 220);
+  int kills = 0;
+  for (; kills < 20; ++kills) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(pause_ms(rng)));
+    if (::waitpid(client, nullptr, WNOHANG) == client) break;  // finished early
+    ::kill(server, SIGKILL);
+    ::waitpid(server, nullptr, 0);
+    server = serve(port, "dt-opt", rate + " --checkpoint-interval 0");
+  }
+  EXPECT_EQ(kills, 20) << "the run ended before 20 kills; slow the slot rate";
+  EXPECT_EQ(wait_exit(client, 120s), 0) << test::slurp(dir_.path() / "headsets.log");
+  ::kill(server, SIGTERM);
+  EXPECT_EQ(wait_exit(server, 30s), 0);
+  ASSERT_EQ(test::run_command(in_process("dt-opt", "local", 20, rate)).exit_code, 0);
+  expect_same_outputs("served", "local");
+  const std::string l = log();
+  // Every restart after the first decision found the session and loaded it.
+  std::size_t restored = 0;
+  for (auto at = l.find("event=session_restored"); at != std::string::npos;
+       at = l.find("event=session_restored", at + 1)) {
+    ++restored;
+  }
+  EXPECT_GE(restored, 19u) << l;
+  EXPECT_EQ(l.find("internal error"), std::string::npos) << l;
+}
+
+TEST_F(ServedRun, LearnerResumesItsLastRoundAfterSigkills) {
+  const int port = free_port();
+  const std::string rate = "--set system.frame_rate_hz=8000";
+  const std::string flags = rate + " --decision-deadline 600";
+  pid_t server = serve(port, "fper-cddpg", flags);
+  const pid_t client = spawn(headsets(port, "served", 6, rate + " --realtime --retry-for 60"),
+                             dir_.path() / "headsets.log");
+  wait_first_checkpoint();
+  for (int i = 0; i < 4; ++i) {
+    std::this_thread::sleep_for(250ms);
+    ::kill(server, SIGKILL);
+    ::waitpid(server, nullptr, 0);
+    server = serve(port, "fper-cddpg", flags);
+  }
+  EXPECT_EQ(wait_exit(client, 120s), 0) << test::slurp(dir_.path() / "headsets.log");
+  ::kill(server, SIGTERM);
+  EXPECT_EQ(wait_exit(server, 30s), 0);
+  ASSERT_EQ(test::run_command(in_process("fper-cddpg", "local", 6, rate)).exit_code, 0);
+  expect_same_outputs("served", "local");
+}
+
+TEST_F(ServedRun, HeadsetsExitTwoNamingTheStatusOfARefusal) {
+  const int port = free_port();
+  const pid_t server = serve(port, "dt-opt");
+  auto r = test::run_command(headsets(port, "a", 1, "", "bad-token"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("UNAUTHENTICATED"), std::string::npos) << r.output;
+  r = test::run_command(headsets(port, "b", 1, "--set system.users=3"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("FAILED_PRECONDITION"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("config_hash"), std::string::npos) << r.output;
+  ::kill(server, SIGTERM);
+  EXPECT_EQ(wait_exit(server, 30s), 0);
+}
+
+TEST_F(ServedRun, ServeRefusesBadOptionsWithExitTwo) {
+  // A server that starts instead of refusing is stopped by the timeout (exit 124).
+  const std::string base = "timeout 60 " + test::dtec_binary() + " serve --config " + config() +
+                           " --state " + quoted((dir_.path() / "s").string()) + " --tokens " +
+                           quoted((dir_.path() / "tokens").string());
+  auto r = test::run_command(base + " --algorithm dt-opt --listen 0.0.0.0:0");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("TLS is required"), std::string::npos) << r.output;
+  r = test::run_command(base + " --algorithm oracle --listen 127.0.0.1:0");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("not deployable"), std::string::npos) << r.output;
+  r = test::run_command(base + " --algorithm ddpg --listen 127.0.0.1:0");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("offline"), std::string::npos) << r.output;
+  std::ofstream(dir_.path() / "short-tokens") << "alice short\n";
+  r = test::run_command("timeout 60 " + test::dtec_binary() + " serve --config " + config() +
+                        " --state " + quoted((dir_.path() / "s").string()) +
+                        " --algorithm dt-opt --listen 127.0.0.1:0 --tokens " +
+                        quoted((dir_.path() / "short-tokens").string()));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("short-tokens:1"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace dtec
