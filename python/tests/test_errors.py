@@ -68,7 +68,7 @@ def test_bad_actions(config):
         env.step(np.zeros(n, np.int64))
     bad = np.zeros(n, np.float32)
     bad[3] = np.nan
-    with pytest.raises(ValueError, match="^DtecEnv::map_action: NaN in actor output at index 3$"):
+    with pytest.raises(ValueError, match="^EdgeState::map_action: NaN in actor output at index 3$"):
         env.step(bad)
     assert env.slot == 0  # nothing was executed
 
