@@ -1,6 +1,6 @@
 # The Python package dtec (docs/python.md): build/python/dtec/ holds the
-# pure-Python part (copied from python/dtec/), the compiled _dtec module and
-# the packaged configs/paper.toml, so that
+# pure-Python part (copied from python/dtec/), the compiled _dtec module, the
+# packaged configs/paper.toml and the service's gRPC stubs (dtec/v1/), so that
 # `PYTHONPATH=build/python /usr/bin/python3 -c "import dtec"` works; `pip
 # install .` (pyproject.toml, setup.py) builds the target dtec_python and
 # installs that directory.
@@ -22,15 +22,37 @@ pybind11_add_module(_dtec NO_EXTRAS ${dtec_py_module_srcs})
 target_link_libraries(_dtec PRIVATE dtec_experiment dtec_options)
 set_target_properties(_dtec PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${dtec_py_dir})
 
-# The pure-Python files, copied at every build (so edits reach build/python).
-file(GLOB dtec_py_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dtec/*.py)
+# The pure-Python files (python/dtec/ and its subpackages), copied at every
+# build (so edits reach build/python).
+file(GLOB_RECURSE dtec_py_srcs RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/dtec CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/dtec/*.py)
 set(dtec_py_copies)
-foreach(f ${dtec_py_srcs})
-  get_filename_component(n ${f} NAME)
-  add_custom_command(OUTPUT ${dtec_py_dir}/${n} COMMAND ${CMAKE_COMMAND} -E copy ${f} ${dtec_py_dir}/${n}
-                     DEPENDS ${f} VERBATIM)
+foreach(n ${dtec_py_srcs})
+  add_custom_command(OUTPUT ${dtec_py_dir}/${n}
+                     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/dtec/${n} ${dtec_py_dir}/${n}
+                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dtec/${n} VERBATIM)
   list(APPEND dtec_py_copies ${dtec_py_dir}/${n})
 endforeach()
+# The service's protocol for dtec.client: proto/dtec/v1/edge.proto compiled
+# at build time by Debian's protoc and its gRPC Python plugin
+# (protobuf-compiler-grpc) into dtec/v1/edge_pb2.py and edge_pb2_grpc.py.
+# The output root is build/python, so that the generated
+# `from dtec.v1 import edge_pb2` finds the stubs inside the package
+# (python/dtec/v1/__init__.py makes dtec.v1 a package). They import the
+# runtime of python3-protobuf and python3-grpcio, matched to this protoc.
+find_program(DTEC_GRPC_PYTHON_PLUGIN grpc_python_plugin REQUIRED)
+set(dtec_py_stubs ${dtec_py_dir}/v1/edge_pb2.py ${dtec_py_dir}/v1/edge_pb2_grpc.py)
+add_custom_command(
+  OUTPUT ${dtec_py_stubs}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${dtec_py_dir}/v1
+  COMMAND protobuf::protoc --proto_path=${PROJECT_SOURCE_DIR}/proto
+          --python_out=${PROJECT_BINARY_DIR}/python --grpc_out=${PROJECT_BINARY_DIR}/python
+          --plugin=protoc-gen-grpc=${DTEC_GRPC_PYTHON_PLUGIN}
+          ${PROJECT_SOURCE_DIR}/proto/dtec/v1/edge.proto
+  DEPENDS ${PROJECT_SOURCE_DIR}/proto/dtec/v1/edge.proto
+  COMMENT "protoc dtec/v1/edge.proto (Python)"
+  VERBATIM)
+list(APPEND dtec_py_copies ${dtec_py_stubs})
 # The paper's configuration, the default of dtec.Env, VectorEnv and run
 # (dtec.DEFAULT_CONFIG): packaged next to __init__.py, so that the default
 # never depends on the current directory (configs/paper.toml includes no

@@ -35,6 +35,12 @@ packages=(
   # channel; ns3 has its CMake package, libgsl-dev what ns3-mobility links
   libns3-dev ns3 libgsl-dev
   libcpp-httplib-dev   # `dtec serve`'s HTTP status endpoints (/metrics, /healthz, /readyz)
+  # dtec.client, the Python client of `dtec serve` (docs/python.md): the
+  # build generates its stubs with protoc's gRPC Python plugin
+  # (grpc_python_plugin, in protobuf-compiler-grpc, which also has the C++
+  # plugin); they run on Debian's gRPC and protobuf runtimes, which match
+  # that protoc (python3-grpc-tools is too old to generate them)
+  protobuf-compiler-grpc python3-grpcio python3-protobuf
   prometheus           # promtool and the Prometheus server its metrics tests scrape with
 )
 if [ $# -gt 0 ]; then

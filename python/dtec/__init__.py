@@ -1,5 +1,7 @@
 """dtec from Python: the DTEC environment, a vectorised form, the registry's
-policies and runs that write what `dtec run` writes (docs/python.md).
+policies and runs that write what `dtec run` writes (docs/python.md), and
+in dtec.client a client of `dtec serve` (imported on its own: it needs
+grpcio and protobuf).
 
 The compiled module ``dtec._dtec`` holds everything that steps or decides;
 this file adds the spaces, the keyword signatures and the overrides' dict
@@ -18,8 +20,8 @@ from ._dtec import Allocation, InputError, RunFailure, policy_names
 from . import _dtec
 
 __all__ = [
-    "Allocation", "Box", "Env", "InputError", "RunFailure", "VectorEnv", "policy",
-    "policy_names", "read_users", "run",
+    "Allocation", "Box", "Env", "InputError", "RunFailure", "VectorEnv", "config_hash",
+    "policy", "policy_names", "read_users", "run",
 ]
 
 # The paper's configuration (configs/paper.toml), packaged next to this file
@@ -207,6 +209,13 @@ def run(config: str = DEFAULT_CONFIG, policy: Union[str, Callable] = "avg2k", ro
         summary = json.load(f)
     summary["dir"] = d
     return summary
+
+
+def config_hash(config: str = DEFAULT_CONFIG, overrides: Overrides = None) -> str:
+    """The configuration's fingerprint, as `dtec serve` computes it and
+    compares in the handshake (dtec.client): FNV-1a 64 of the resolved
+    configuration's TOML text, 16 hex digits."""
+    return _dtec._config_hash(os.fspath(config), _overrides(overrides))
 
 
 def read_users(run_dir: str) -> dict:

@@ -102,5 +102,6 @@ private:
 void bind_env(py::module_& m);
 void bind_vector_env(py::module_& m);
 void bind_policies(py::module_& m);
+void bind_config(py::module_& m);
 
 }  // namespace dtec::python

@@ -1,8 +1,9 @@
 // The compiled part of the Python package dtec (docs/python.md): the
 // module's exceptions and its parts, the environment (env.cpp), its
 // vectorised form (vector_env.cpp), the registry's policies and runs
-// (policies.cpp). The pure-Python part (python/dtec/__init__.py) adds the
-// spaces and the friendlier signatures. Episodes are built by the library's
+// (policies.cpp), the configuration's hash for dtec.client (config.cpp).
+// The pure-Python part (python/dtec/__init__.py) adds the spaces and the
+// friendlier signatures. Episodes are built by the library's
 // episode builder and every outcome is the library's own code, so results
 // are bit-identical to `dtec run`.
 #include <pybind11/pybind11.h>
@@ -36,4 +37,5 @@ PYBIND11_MODULE(_dtec, m) {
   python::bind_env(m);
   python::bind_vector_env(m);
   python::bind_policies(m);
+  python::bind_config(m);
 }

@@ -28,6 +28,9 @@ std::optional<ProtocolError> check(std::optional<std::string> problem, std::stri
 
 }  // namespace
 
+// The Python package computes the same text without linking this module
+// (python/src/config.cpp, dtec.config_hash): change both together
+// (python/tests/test_client.py compares them).
 std::string config_hash(const Config& config) {
   return fmt::format("{:016x}", bin::fnv1a64(to_toml(config)));
 }
