@@ -13,6 +13,7 @@
 #include "dtec/model/equations.hpp"
 #include "dtec/policy/names.hpp"
 #include "dtec/util/archive.hpp"
+#include "dtec/util/binary_io.hpp"
 #include "dtec/util/error.hpp"
 #include "dtec/util/sections.hpp"
 
@@ -145,6 +146,8 @@ std::unique_ptr<Session> Session::restore(const Config& config, const registry::
                                           std::function<void(double, bool)> on_decision,
                                           std::function<void()> on_checkpoint) {
   const std::string payload = experiment::read_checkpoint(path);
+  spdlog::info("event=checkpoint_read file={} state_hash={:016x}", path.filename().string(),
+               bin::fnv1a64(payload));
   // The id and tenant are read from the payload by load_payload.
   return std::unique_ptr<Session>(new Session(config, table, options, "", "", path,
                                               std::move(on_decision), std::move(on_checkpoint),
@@ -317,7 +320,15 @@ void Session::write_checkpoint_locked(Phase phase) {
   // The client keeps its reports from the first one this state has not seen.
   durable_slot_ = phase == Phase::kAwaitingReport ? next_slot_ : edge_.slot() + 1;
   last_decision_.set_durable_slot(durable_slot_);
-  experiment::write_checkpoint(checkpoint_path_, checkpoint_payload(phase));
+  const std::string payload = checkpoint_payload(phase);
+  // Round ends and a learner's checkpoints are logged with the state's hash,
+  // which a restart's event=checkpoint_read repeats (docs/serve.md); before
+  // the write, so that a file read back is always one logged.
+  if (learning_ || next_slot_ % shape_.slots_per_round == 0) {
+    spdlog::info("event=checkpoint session={} next_slot={} state_hash={:016x}", id_,
+                 durable_slot_, bin::fnv1a64(payload));
+  }
+  experiment::write_checkpoint(checkpoint_path_, payload);
   last_checkpoint_ = Clock::now();
   if (on_checkpoint_) on_checkpoint_();
 }

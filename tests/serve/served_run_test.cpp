@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
+#include <vector>
 #include <string>
 #include <thread>
 
@@ -108,18 +110,19 @@ protected:
   }
 
   std::string headsets(int port, const std::string& out, int rounds,
-                       const std::string& extra = "", const char* token = "token") const {
+                       const std::string& extra = "", const char* token = "token",
+                       int seed = 3) const {
     return "timeout 180 " + test::dtec_binary() + " headsets --connect 127.0.0.1:" + std::to_string(port) +
            " --token-file " + quoted((dir_.path() / token).string()) + " --config " + config() +
-           " --rounds " + std::to_string(rounds) + " --seed 3 --out " +
-           quoted((dir_.path() / out).string()) + " " + extra;
+           " --rounds " + std::to_string(rounds) + " --seed " + std::to_string(seed) +
+           " --out " + quoted((dir_.path() / out).string()) + " " + extra;
   }
 
   std::string in_process(const std::string& algorithm, const std::string& out, int rounds,
-                         const std::string& extra = "") const {
+                         const std::string& extra = "", int seed = 3) const {
     return "timeout 180 " + test::dtec_binary() + " -q run --config " + config() + " --algorithm " + algorithm +
-           " --rounds " + std::to_string(rounds) + " --seed 3 --out " +
-           quoted((dir_.path() / out).string()) + " " + extra;
+           " --rounds " + std::to_string(rounds) + " --seed " + std::to_string(seed) +
+           " --out " + quoted((dir_.path() / out).string()) + " " + extra;
   }
 
   void expect_same_outputs(const std::string& a, const std::string& b) const {
@@ -182,33 +185,46 @@ TEST_F(ServedRun, DtOptSurvivesTwentySigkillsOfTheServer) {
   const std::string rate = "--set system.frame_rate_hz=4000";
   // A checkpoint after every decision: many kills land inside a write.
   pid_t server = serve(port, "dt-opt", rate + " --checkpoint-interval 0");
-  const pid_t client = spawn(headsets(port, "served", 20, rate + " --realtime --retry-for 60"),
-                             dir_.path() / "headsets.log");
+  // Three cells, each its own session, world and seed.
+  const int seeds[] = {3, 4, 5};
+  std::vector<pid_t> clients;
+  for (const int seed : seeds) {
+    clients.push_back(spawn(headsets(port, "served-" + std::to_string(seed), 20,
+                                     rate + " --realtime --retry-for 60", "token", seed),
+                            dir_.path() / ("headsets-" + std::to_string(seed) + ".log")));
+  }
   wait_first_checkpoint();
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> pause_ms(60, 220);
   int kills = 0;
   for (; kills < 20; ++kills) {
     std::this_thread::sleep_for(std::chrono::milliseconds(pause_ms(rng)));
-    if (::waitpid(client, nullptr, WNOHANG) == client) break;  // finished early
+    if (::waitpid(clients[0], nullptr, WNOHANG) == clients[0]) break;  // finished early
     ::kill(server, SIGKILL);
     ::waitpid(server, nullptr, 0);
     server = serve(port, "dt-opt", rate + " --checkpoint-interval 0");
   }
   EXPECT_EQ(kills, 20) << "the run ended before 20 kills; slow the slot rate";
-  EXPECT_EQ(wait_exit(client, 120s), 0) << test::slurp(dir_.path() / "headsets.log");
+  for (std::size_t i = 0; i < clients.size(); ++i) {
+    const std::string seed = std::to_string(seeds[i]);
+    EXPECT_EQ(wait_exit(clients[i], 120s), 0)
+        << test::slurp(dir_.path() / ("headsets-" + seed + ".log"));
+  }
   ::kill(server, SIGTERM);
   EXPECT_EQ(wait_exit(server, 30s), 0);
-  ASSERT_EQ(test::run_command(in_process("dt-opt", "local", 20, rate)).exit_code, 0);
-  expect_same_outputs("served", "local");
+  for (const int seed : seeds) {
+    const std::string s = std::to_string(seed);
+    ASSERT_EQ(test::run_command(in_process("dt-opt", "local-" + s, 20, rate, seed)).exit_code, 0);
+    expect_same_outputs("served-" + s, "local-" + s);
+  }
   const std::string l = log();
-  // Every restart after the first decision found the session and loaded it.
+  // Every restart found the sessions and loaded them.
   std::size_t restored = 0;
   for (auto at = l.find("event=session_restored"); at != std::string::npos;
        at = l.find("event=session_restored", at + 1)) {
     ++restored;
   }
-  EXPECT_GE(restored, 19u) << l;
+  EXPECT_GE(restored, 20u) << l;
   EXPECT_EQ(l.find("internal error"), std::string::npos) << l;
 }
 
@@ -231,6 +247,27 @@ TEST_F(ServedRun, LearnerResumesItsLastRoundAfterSigkills) {
   EXPECT_EQ(wait_exit(server, 30s), 0);
   ASSERT_EQ(test::run_command(in_process("fper-cddpg", "local", 6, rate)).exit_code, 0);
   expect_same_outputs("served", "local");
+  // The learned state each restart read is the last checkpoint logged before
+  // the kill, or the one before it when the kill fell inside the write: at
+  // most one checkpoint interval (a round) of learning is lost.
+  std::vector<std::string> written;
+  int reads = 0;
+  std::istringstream lines(log());
+  for (std::string line; std::getline(lines, line);) {
+    const auto at = line.find("state_hash=");
+    if (at == std::string::npos) continue;
+    const std::string hash = line.substr(at + 11, 16);
+    if (line.find("event=checkpoint_read") != std::string::npos) {
+      ++reads;
+      ASSERT_FALSE(written.empty()) << line;
+      const bool last = written.back() == hash;
+      const bool one_before = written.size() > 1 && written[written.size() - 2] == hash;
+      EXPECT_TRUE(last || one_before) << "read " << hash << ", last written " << written.back();
+    } else if (line.find("event=checkpoint ") != std::string::npos) {
+      written.push_back(hash);
+    }
+  }
+  EXPECT_EQ(reads, 4) << log();
 }
 
 TEST_F(ServedRun, HeadsetsExitTwoNamingTheStatusOfARefusal) {
