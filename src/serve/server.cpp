@@ -8,7 +8,9 @@
 #include <spdlog/spdlog.h>
 
 #include <condition_variable>
+#include <optional>
 #include <random>
+#include <string_view>
 
 #include "dtec/serve/metrics.hpp"
 #include "dtec/serve/status_http.hpp"
@@ -20,28 +22,32 @@
 namespace dtec::serve {
 namespace {
 
-constexpr char kTenantProperty[] = "dtec-tenant";
+constexpr std::string_view kBearer = "Bearer ";
+
+/// The token of an `authorization: Bearer TOKEN` value, or nothing.
+std::optional<std::string_view> bearer_token(std::string_view authorization) {
+  if (!authorization.starts_with(kBearer)) return std::nullopt;
+  return authorization.substr(kBearer.size());
+}
 
 /// Checks `authorization: Bearer TOKEN` before any handler runs: a call
 /// without a known token is UNAUTHENTICATED and never reaches the service,
-/// so no session state exists for it.
+/// so no session state exists for it. It names no tenant: the AuthContext it
+/// is given is the connection's, shared by every call on that connection
+/// (grpc/grpc#28809), so a property added here would stay for the next
+/// calls, those of other tenants included. The reactor looks the tenant up
+/// from its own call's token (Server::Reactor::call_tenant).
 class TokenAuth final : public grpc::AuthMetadataProcessor {
 public:
   TokenAuth(const TokenTable& tokens, Metrics& metrics) : tokens_(tokens), metrics_(metrics) {}
   bool IsBlocking() const override { return false; }  // an in-memory lookup
-  grpc::Status Process(const InputMetadata& metadata, grpc::AuthContext* context,
-                       OutputMetadata* consumed, OutputMetadata* /*response*/) override {
+  grpc::Status Process(const InputMetadata& metadata, grpc::AuthContext* /*context*/,
+                       OutputMetadata* /*consumed*/, OutputMetadata* /*response*/) override {
     const auto it = metadata.find("authorization");
-    constexpr std::string_view kBearer = "Bearer ";
     if (it == metadata.end()) return refuse("no bearer token (metadata 'authorization')");
-    const std::string_view value(it->second.data(), it->second.size());
-    if (!value.starts_with(kBearer)) return refuse("the authorization is not 'Bearer TOKEN'");
-    const auto tenant = tokens_.tenant_of(value.substr(kBearer.size()));
-    if (!tenant) return refuse("unknown token");
-    context->AddProperty(kTenantProperty, *tenant);
-    context->SetPeerIdentityPropertyName(kTenantProperty);
-    // The token goes no further than this check.
-    consumed->insert({std::string(it->first.data(), it->first.size()), std::string(value)});
+    const auto token = bearer_token(std::string_view(it->second.data(), it->second.size()));
+    if (!token) return refuse("the authorization is not 'Bearer TOKEN'");
+    if (!tokens_.tenant_of(*token)) return refuse("unknown token");
     return grpc::Status::OK;
   }
 
@@ -166,12 +172,12 @@ public:
 
 private:
   void hello(const v1::Hello& h) {
-    const auto ids = context_->auth_context()->FindPropertyValues(kTenantProperty);
-    if (ids.empty()) {
+    const auto found = call_tenant();
+    if (!found) {  // the token was removed by a reload since TokenAuth checked it
       core_.metrics.auth_failure();
-      return finish({grpc::StatusCode::UNAUTHENTICATED, "no tenant"});
+      return finish({grpc::StatusCode::UNAUTHENTICATED, "unknown token"});
     }
-    const std::string tenant(ids.front().data(), ids.front().size());
+    const std::string& tenant = *found;
     if (core_.draining) {
       return finish({grpc::StatusCode::UNAVAILABLE, "the server is shutting down"});
     }
@@ -228,6 +234,17 @@ private:
     if (finished_) return;
     out_ = std::move(welcome);
     StartWrite(&out_);
+  }
+
+  /// The tenant of this call's bearer token (TokenAuth let only known
+  /// tokens through).
+  std::optional<std::string> call_tenant() const {
+    const auto& metadata = context_->client_metadata();
+    const auto it = metadata.find("authorization");
+    if (it == metadata.end()) return std::nullopt;
+    const auto token = bearer_token(std::string_view(it->second.data(), it->second.size()));
+    if (!token) return std::nullopt;
+    return core_.tokens.tenant_of(*token);
   }
 
   void invalid(const std::string& message) {
