@@ -133,8 +133,11 @@ public:
     StartWrite(&out_);
   }
 
-  /// Another stream resumed this session.
-  void kick() { finish({grpc::StatusCode::ABORTED, "the session was resumed on another stream"}); }
+  /// Another stream resumed this session (called with the session's lock
+  /// held: this reactor cannot reach OnDone meanwhile).
+  void replaced() override {
+    finish({grpc::StatusCode::ABORTED, "the session was resumed on another stream"});
+  }
 
   void OnReadDone(bool ok) override {
     if (!ok) {  // the client closed its side, or the stream broke
@@ -220,13 +223,11 @@ private:
       }
     }
     v1::ServerMessage welcome;
-    DecisionSink* old = nullptr;
     try {
-      old = session->attach(this, *welcome.mutable_welcome());
+      session->attach(this, *welcome.mutable_welcome());
     } catch (const SessionStopped&) {
       return finish({grpc::StatusCode::UNAVAILABLE, "the session has stopped"});
     }
-    if (old) static_cast<Reactor*>(old)->kick();
     session_ = session;
     spdlog::info("event=stream_attached session={} next_slot={}", session->id(),
                  welcome.welcome().next_slot());

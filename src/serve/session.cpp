@@ -243,11 +243,13 @@ void Session::record_report() {
   edge_.begin_slot(report_.round_attention);
 }
 
-DecisionSink* Session::attach(DecisionSink* sink, v1::Welcome& welcome) {
+void Session::attach(DecisionSink* sink, v1::Welcome& welcome) {
   std::unique_lock lock(mu_);
   cv_.wait(lock, [this] { return (waiting_ && !report_ready_) || stop_; });
   if (stop_) throw SessionStopped{};
-  DecisionSink* old = sink_;
+  // Under the lock: the old sink's stream may be ending, and it detaches
+  // itself (taking this lock) before it is destroyed.
+  if (sink_ && sink_ != sink) sink_->replaced();
   sink_ = sink;
   welcome.set_protocol_version(kProtocolVersion);
   welcome.set_session_id(id_);
@@ -256,7 +258,6 @@ DecisionSink* Session::attach(DecisionSink* sink, v1::Welcome& welcome) {
   welcome.set_slots_per_round(static_cast<std::uint32_t>(shape_.slots_per_round));
   welcome.set_algorithm(options_.algorithm);
   if (has_decision_) *welcome.mutable_last_decision() = last_decision_;
-  return old == sink ? nullptr : old;
 }
 
 void Session::detach(DecisionSink* sink) {

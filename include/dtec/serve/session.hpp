@@ -43,11 +43,16 @@ struct SessionOptions {
 };
 
 /// Where a session's decisions go: the stream attached to it, if any.
-/// Called on the session's thread with the session's lock held.
+/// Called with the session's lock held, so that a sink cannot be detached
+/// (and destroyed) during a call.
 class DecisionSink {
 public:
   virtual ~DecisionSink() = default;
+  /// On the session's thread.
   virtual void send(const v1::Decision& decision) = 0;
+  /// Another sink was attached in this one's place (a resume on another
+  /// stream); on the thread that attached it.
+  virtual void replaced() = 0;
 };
 
 /// The session was stopped while it waited (server shutdown).
@@ -76,10 +81,10 @@ public:
   const std::string& tenant() const { return tenant_; }
   const SessionShape& shape() const { return shape_; }
 
-  /// Attaches `sink` (replacing any other) once the session waits for a
-  /// report; fills the Welcome (next slot, last decision). Returns the sink
-  /// it replaced (to be finished by the caller), or nullptr.
-  DecisionSink* attach(DecisionSink* sink, v1::Welcome& welcome);
+  /// Attaches `sink` once the session waits for a report, replacing any
+  /// other (whose replaced() it calls); fills the Welcome (next slot, last
+  /// decision).
+  void attach(DecisionSink* sink, v1::Welcome& welcome);
   /// Detaches `sink` if it is the attached one.
   void detach(DecisionSink* sink);
 
