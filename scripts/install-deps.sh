@@ -35,6 +35,10 @@ packages=(
   # channel; ns3 has its CMake package, libgsl-dev what ns3-mobility links
   libns3-dev ns3 libgsl-dev
   libcpp-httplib-dev   # `dtec serve`'s HTTP status endpoints (/metrics, /healthz, /readyz)
+  # `dtec serve`'s gRPC service: proto/dtec/v1 compiled at build time by
+  # protoc and grpc_cpp_plugin, linked with libprotobuf and libgrpc++
+  libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
+  openssl              # the CLI that makes the serve tests' TLS certificates
   prometheus           # promtool and the Prometheus server its metrics tests scrape with
 )
 if [ $# -gt 0 ]; then
