@@ -258,6 +258,28 @@ if(DTEC_FUZZ)
 endif()
 dtec_module(serve    DEPS util config model gaze world twin env policy registry experiment
                      EXTERNAL dtec_proto PkgConfig::HTTPLIB spdlog::spdlog fmt::fmt CLI11::CLI11)
+# The serve tests' client of grpc.health.v1: Debian's libgrpc++ serves the
+# health service but ships neither its .proto nor C++ stubs of it, so the
+# tests compile their own copy of its messages (tests/serve/health.proto).
+set(dtec_test_proto_out ${PROJECT_BINARY_DIR}/generated/test-proto)
+add_custom_command(
+  OUTPUT ${dtec_test_proto_out}/health.pb.cc ${dtec_test_proto_out}/health.pb.h
+         ${dtec_test_proto_out}/health.grpc.pb.cc ${dtec_test_proto_out}/health.grpc.pb.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${dtec_test_proto_out}
+  COMMAND protobuf::protoc --proto_path=${PROJECT_SOURCE_DIR}/tests/serve
+          --cpp_out=${dtec_test_proto_out} --grpc_out=${dtec_test_proto_out}
+          --plugin=protoc-gen-grpc=${DTEC_GRPC_CPP_PLUGIN}
+          ${PROJECT_SOURCE_DIR}/tests/serve/health.proto
+  DEPENDS ${PROJECT_SOURCE_DIR}/tests/serve/health.proto
+  COMMENT "protoc tests/serve/health.proto"
+  VERBATIM)
+add_library(dtec_test_health_proto STATIC EXCLUDE_FROM_ALL
+            ${dtec_test_proto_out}/health.pb.cc ${dtec_test_proto_out}/health.grpc.pb.cc)
+target_include_directories(dtec_test_health_proto SYSTEM PUBLIC ${dtec_test_proto_out})
+target_link_libraries(dtec_test_health_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
+if(DTEC_SANITIZE)
+  target_compile_options(dtec_test_health_proto PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+endif()
 
 add_executable(dtec apps/dtec_main.cpp)
 target_link_libraries(dtec PRIVATE dtec_cli dtec_serve)
@@ -320,6 +342,9 @@ foreach(dir ${test_dirs})
         DTEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DTEC_BINARY="$<TARGET_FILE:dtec>")
       if(mod STREQUAL "cli")
         add_dependencies(dtec-test-${mod} dtec)
+      endif()
+      if(mod STREQUAL "serve")
+        target_link_libraries(dtec-test-${mod} PRIVATE dtec_test_health_proto)
       endif()
       # The service's tests carry its name (serve.Suite.Test), so that those
       # who work on it run them alone with `ctest -R serve`.
