@@ -150,7 +150,7 @@ public:
     }
     if (!in_.has_report()) return invalid("body: neither a Hello nor a SlotReport");
     if (!session_) return invalid("report: the first message of a stream must be a Hello");
-    if (auto e = session_->deliver(in_.report())) return invalid(e->text());
+    if (auto e = session_->deliver(in_.report(), this)) return invalid(e->text());
     // The decision comes from the session's thread through send().
   }
 

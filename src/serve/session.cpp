@@ -68,8 +68,13 @@ public:
   policy::StepResult execute(const model::Allocation& allocation) override {
     // A decision later than the deadline is replaced by the 2K fallback
     // (decided on the same context: it needs no solver).
-    const bool late = seconds_since(s_.report_time_) > s_.options_.decision_deadline_s;
-    if (late) s_.fallback_->decide(*this, s_.fallback_allocation_);
+    const double decision_s = seconds_since(s_.report_time_);
+    const bool late = decision_s > s_.options_.decision_deadline_s;
+    if (late) {
+      s_.fallback_->decide(*this, s_.fallback_allocation_);
+      spdlog::warn("event=fallback session={} slot={} decision_s={:.6f}", s_.id_, slot(),
+                   decision_s);
+    }
     s_.publish_and_wait(late ? s_.fallback_allocation_ : allocation, late);
     policy::StepResult r;
     r.state = s_.edge_.observation();
@@ -177,7 +182,12 @@ void Session::run() {
     } else if (restored_phase_ == Phase::kAwaitingReport) {
       wait_report(next_slot_);  // restored: its last decision went out with the Welcome
       record_report();
-    }  // else restored between two slots: the next decision is made at once
+    } else {
+      // Restored between two slots: the next decision is made at once, its
+      // deadline counted from now (no report started it).
+      std::lock_guard lock(mu_);
+      report_time_ = Clock::now();
+    }
     for (;;) {
       if (!policy_->step(*env_).truncated) continue;
       stats_ = policy_->on_round_end();
@@ -289,9 +299,11 @@ void Session::detach(DecisionSink* sink) {
   if (sink_ == sink) sink_ = nullptr;
 }
 
-std::optional<ProtocolError> Session::deliver(const v1::SlotReport& message) {
+std::optional<ProtocolError> Session::deliver(const v1::SlotReport& message,
+                                             const DecisionSink* from) {
   std::lock_guard lock(mu_);
   if (stop_) return ProtocolError{"slot", "the session has stopped"};
+  if (from != sink_) return ProtocolError{"session_id", "the session was resumed on another stream"};
   if (!waiting_ || report_ready_) {
     return ProtocolError{"slot", fmt::format("slot {}: the decision of the previous report is "
                                              "not out yet (one report at a time)",

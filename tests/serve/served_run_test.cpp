@@ -248,8 +248,9 @@ TEST_F(ServedRun, LearnerResumesItsLastRoundAfterSigkills) {
   ASSERT_EQ(test::run_command(in_process("fper-cddpg", "local", 6, rate)).exit_code, 0);
   expect_same_outputs("served", "local");
   // The learned state each restart read is the last checkpoint logged before
-  // the kill, or the one before it when the kill fell inside the write: at
-  // most one checkpoint interval (a round) of learning is lost.
+  // the kill, or the one before it when the kill fell inside the write
+  // (logged, then written): at most one checkpoint interval, a round, of
+  // learning is lost.
   std::vector<std::string> written;
   int reads = 0;
   std::istringstream lines(log());
@@ -264,10 +265,14 @@ TEST_F(ServedRun, LearnerResumesItsLastRoundAfterSigkills) {
       const bool one_before = written.size() > 1 && written[written.size() - 2] == hash;
       EXPECT_TRUE(last || one_before) << "read " << hash << ", last written " << written.back();
     } else if (line.find("event=checkpoint ") != std::string::npos) {
-      written.push_back(hash);
+      // A restarted server, given the same reports again, writes the same
+      // state again: one checkpoint, whichever process wrote it.
+      if (written.empty() || written.back() != hash) written.push_back(hash);
     }
   }
   EXPECT_EQ(reads, 4) << log();
+  // No decision missed the deadline, the restored ones included.
+  EXPECT_EQ(log().find("event=fallback"), std::string::npos) << log();
 }
 
 TEST_F(ServedRun, HeadsetsExitTwoNamingTheStatusOfARefusal) {

@@ -100,7 +100,9 @@ public:
   /// Decodes `message` into the waiting report and hands it to the session
   /// thread; the decision goes to the attached sink. A ProtocolError leaves
   /// the session as it was.
-  std::optional<ProtocolError> deliver(const v1::SlotReport& message);
+  /// `from` is the stream it came on: a stream that another one replaced
+  /// delivers nothing more.
+  std::optional<ProtocolError> deliver(const v1::SlotReport& message, const DecisionSink* from);
 
   /// Writes a checkpoint now if the session waits for a report (drain).
   void checkpoint_if_waiting();
