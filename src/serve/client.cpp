@@ -186,10 +186,20 @@ void Connection::connect(std::int64_t slot) {
     hello->set_session_id(session_id_);
     if (!stream_->exchange(out_, in_, options_.decision_timeout_s) || !in_.has_welcome()) {
       const grpc::Status status = stream_->status();
+      // A server killed before the session's first checkpoint lost it; this
+      // client still holds every report since slot 0, so a new session
+      // given them again is the same session.
+      if (status.error_code() == grpc::StatusCode::NOT_FOUND && !session_id_.empty() &&
+          (log_.empty() || log_.front().slot() == 0)) {
+        spdlog::info("event=session_lost session={} (opening it again from slot 0)", session_id_);
+        session_id_.clear();
+        retire();
+        continue;
+      }
       give_up_if_final(status);
       spdlog::info("event=reconnect attempt={} status={} message=\"{}\"", attempt + 1,
                    status_name(status.error_code()), status.error_message());
-      stream_.reset();
+      retire();
       continue;
     }
     const v1::Welcome& w = in_.welcome();
@@ -220,8 +230,19 @@ void Connection::connect(std::int64_t slot) {
     }
     if (replayed) return;
     give_up_if_final(stream_->status());
-    stream_.reset();
+    retire();
   }
+}
+
+void Connection::retire() {
+  // gRPC 1.51 can still finish an operation's bookkeeping on its own thread
+  // after OnDone returned (AddressSanitizer caught it reading the call's
+  // ClientContext): an ended stream is kept a while before it is freed.
+  const auto now = std::chrono::steady_clock::now();
+  while (!retired_.empty() && now - retired_.front().first > std::chrono::seconds(10)) {
+    retired_.pop_front();
+  }
+  if (stream_) retired_.emplace_back(now, std::move(stream_));
 }
 
 void Connection::open() {
@@ -248,7 +269,7 @@ void Connection::decide(const v1::SlotReport& report, model::Allocation& out,
     give_up_if_final(stream_->status());
     spdlog::info("event=server_lost slot={} status={}", slot,
                  status_name(stream_->status().error_code()));
-    stream_.reset();
+    retire();
   }
   if (auto e = decode_decision(decision, system_, slot, out, greedy, has_greedy, stats)) {
     throw RunFailure(fmt::format("{}: the server's decision: {}", options_.connect, e->text()));

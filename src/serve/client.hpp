@@ -71,6 +71,8 @@ private:
   /// (Re)connects and resumes until the server can take report `slot`, or
   /// until `pending_` holds its decision.
   void connect(std::int64_t slot);
+  /// Ends stream_, keeping it alive a while (client.cpp says why).
+  void retire();
   /// Throws the InputError of a refusal that retrying cannot change.
   void give_up_if_final(const grpc::Status& status) const;
 
@@ -80,6 +82,7 @@ private:
   std::shared_ptr<grpc::Channel> channel_;
   std::unique_ptr<v1::EdgeController::Stub> stub_;
   std::unique_ptr<Stream> stream_;
+  std::deque<std::pair<std::chrono::steady_clock::time_point, std::unique_ptr<Stream>>> retired_;
   std::string session_id_;
   std::deque<v1::SlotReport> log_;  ///< reports from the server's durable slot on
   std::optional<v1::Decision> pending_;
