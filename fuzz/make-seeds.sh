@@ -4,7 +4,9 @@
 # next to dtec) and checkpoints (checkpoint/) of fuzz/checkpoint.toml's
 # run, each as a file (first byte 0) and, for checkpoints, as a payload to be
 # sealed (first byte 1); see the fuzzers' comments. Run it when a format's
-# version changes. The text seeds (config/, slot/, gaze/) are written by hand.
+# version changes. The text seeds (config/, slot/, gaze/) are written by hand;
+# those of serve_message/ by build-fuzz/fuzz/serve-message-seeds
+# (fuzz/serve_message_seeds.cpp).
 # Usage: fuzz/make-seeds.sh PATH/TO/dtec
 set -euo pipefail
 dtec=${1:?usage: make-seeds.sh PATH/TO/dtec}

@@ -10,7 +10,7 @@ build=${1:?usage: run-fuzzers.sh BUILD_DIR SECONDS}
 seconds=${2:?usage: run-fuzzers.sh BUILD_DIR SECONDS}
 cd "$(dirname "$0")/.."
 failed=()
-for target in config slot gaze gaze_cache channel_trace checkpoint; do
+for target in config slot gaze gaze_cache channel_trace checkpoint serve_message; do
   corpus="$build/corpus/$target"
   findings="$build/findings"
   mkdir -p "$corpus" "$findings"
