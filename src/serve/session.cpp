@@ -241,40 +241,43 @@ void Session::publish_and_wait(const model::Allocation& allocation, bool fallbac
   record_report();
 }
 
-void Session::record_report() {
+void record_report(env::EdgeState& edge, const SlotReport& report,
+                   model::SlotConditions& measured, model::SlotOutcome& physical) {
   // The previous slot as the headsets measured it: its tiles, the effective
   // gain and the shortfalls price it with the model's own equations; the
   // users' acknowledgements (delivered or not) and measured latency and rate
   // are the truth where they differ from that pricing.
-  const int users = shape_.users;
+  const int users = edge.params().users();
   for (int k = 0; k < users; ++k) {
-    measured_.tiles[k] = report_.shown[k];
-    measured_.channel_gain[k] = report_.feedback.channel_gain[k];
-    measured_.rate_bias[k] = report_.feedback.rate_bias_fraction[k];
-    measured_.cpu_bias[k] = report_.feedback.cpu_bias_fraction[k];
+    measured.tiles[k] = report.shown[k];
+    measured.channel_gain[k] = report.feedback.channel_gain[k];
+    measured.rate_bias[k] = report.feedback.rate_bias_fraction[k];
+    measured.cpu_bias[k] = report.feedback.cpu_bias_fraction[k];
   }
-  const model::SystemParams& p = edge_.params();
-  model::evaluate_slot(p, measured_, edge_.last_allocation(), physical_);
+  const model::SystemParams& p = edge.params();
+  model::evaluate_slot(p, measured, edge.last_allocation(), physical);
   for (int k = 0; k < users; ++k) {
-    model::UserOutcome& u = physical_.users[k];
-    const Measurement& m = report_.measured[k];
+    model::UserOutcome& u = physical.users[k];
+    const Measurement& m = report.measured[k];
     u.t_total_s = m.latency_s;
     u.rate_bps = m.rate_bps;
     if (u.delivered != m.delivered) {
       std::array<double, model::kLevels> bits{};
       for (int a = 0; a < model::kLevels; ++a) {
-        bits[a] = model::tile_bits(edge_.last_allocation().resolution[k][a],
+        bits[a] = model::tile_bits(edge.last_allocation().resolution[k][a],
                                    p.config.tile_bits_max);
       }
       u.delivered = m.delivered;
       u.psnr_db = model::psnr_db(u.delivered, p.config.psnr_epsilon);
-      u.qoe = model::qoe(u.psnr_db, measured_.tiles[k], bits, p.config.tile_bits_th);
+      u.qoe = model::qoe(u.psnr_db, measured.tiles[k], bits, p.config.tile_bits_th);
     }
   }
-  model::summarise(p, physical_);
-  edge_.record(physical_, report_.feedback);
-  edge_.begin_slot(report_.round_attention);
+  model::summarise(p, physical);
+  edge.record(physical, report.feedback);
+  edge.begin_slot(report.round_attention);
 }
+
+void Session::record_report() { serve::record_report(edge_, report_, measured_, physical_); }
 
 void Session::attach(DecisionSink* sink, v1::Welcome& welcome) {
   std::unique_lock lock(mu_);

@@ -62,6 +62,15 @@ public:
 /// The session was stopped while it waited (server shutdown).
 struct SessionStopped {};
 
+/// What a session does with the report of a slot after slot 0 (`report`,
+/// decoded): prices the previous slot as the headsets measured it (the
+/// users' acknowledgements, latency and rate overriding the model where they
+/// differ), records it into `edge` and begins the reported slot (at a
+/// round's start, the DT update with its attention). `measured` and
+/// `physical` are scratch of K users.
+void record_report(env::EdgeState& edge, const SlotReport& report,
+                   model::SlotConditions& measured, model::SlotOutcome& physical);
+
 class Session {
 public:
   /// A new session `id` of `tenant`; its thread starts and waits for slot 0.
