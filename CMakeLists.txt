@@ -367,6 +367,18 @@ if(DTEC_BUILD_PYTHON)
 endif()
 
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+# bench/serve_load*.cpp: the load generator of `dtec serve`, a program of its
+# own (docs/performance.md, "Serving"); it drives sessions through the
+# service's private client header (src/serve).
+set(serve_load_srcs ${bench_srcs})
+list(FILTER serve_load_srcs INCLUDE REGEX "/serve_load[^/]*\\.cpp$")
+list(FILTER bench_srcs EXCLUDE REGEX "/serve_load[^/]*\\.cpp$")
+if(serve_load_srcs)
+  add_executable(dtec-serve-load ${serve_load_srcs})
+  target_link_libraries(dtec-serve-load PRIVATE dtec_cli dtec_serve)
+  target_include_directories(dtec-serve-load PRIVATE ${PROJECT_SOURCE_DIR}/src/serve)
+  set_target_properties(dtec-serve-load PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()
 if(bench_srcs)
   add_executable(dtec-bench ${bench_srcs})
   target_link_libraries(dtec-bench PRIVATE dtec_cli dtec_nn dtec_replay benchmark::benchmark)

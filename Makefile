@@ -72,9 +72,16 @@ fuzz: deps
 	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target dtec-fuzzers
 	@$(SAN_ENV) bash fuzz/run-fuzzers.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
 
-# The C++ benchmarks, then the Python module's overhead (bench/python_bench.py).
+# The C++ benchmarks, the serving load (bench/serve_load.cpp: a dtec serve
+# started in the load generator's process, 5 s each: open loop at 100 slots/s,
+# the same reports decided in-process, 64 sessions closed loop; the pinned
+# two-process measurements are scripts/serve-bench.sh), then the Python
+# module's overhead (bench/python_bench.py).
 bench: build
 	@$(BUILD_DIR)/dtec-bench
+	@$(BUILD_DIR)/dtec-serve-load --duration-s 5
+	@$(BUILD_DIR)/dtec-serve-load --duration-s 5 --in-process
+	@$(BUILD_DIR)/dtec-serve-load --duration-s 5 --closed --sessions 64
 	@PYTHONPATH=$(BUILD_DIR)/python $(PYTHON) bench/python_bench.py
 
 clean:
