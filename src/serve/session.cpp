@@ -220,23 +220,29 @@ void Session::wait_report(std::int64_t slot) {
 void Session::publish_and_wait(const model::Allocation& allocation, bool fallback) {
   const std::int64_t slot = edge_.slot();
   edge_.predict(allocation);
+  double latency_s = 0;
   {
     std::lock_guard lock(mu_);
     next_slot_ = slot + 1;
     const bool round_ends = next_slot_ % shape_.slots_per_round == 0;
     const bool due = !learning_ && (slot == 0 || round_ends ||
                                     seconds_since(last_checkpoint_) >= options_.checkpoint_interval_s);
-    if (due) durable_slot_ = next_slot_;
+    // The decision goes out first, then the checkpoint is written (a write
+    // and two fsyncs, milliseconds, are not the slot's latency). So the
+    // decision names the durable slot of the checkpoint before (the client
+    // keeps its reports from there: correct if the server dies before the
+    // new one is complete); the next decision names the new one.
     DecisionExtras extras;
     extras.greedy = policy_->greedy_allocation();
     if (slot > 0 && slot % shape_.slots_per_round == 0) extras.round_stats = &stats_;
     encode_decision(slot, allocation, fallback, durable_slot_, extras, last_decision_);
     has_decision_ = true;
     waiting_ = true;  // the state a checkpoint holds: waiting for next_slot_'s report
-    if (due) write_checkpoint_locked(Phase::kAwaitingReport);
     if (sink_) sink_->send(last_decision_);
+    latency_s = seconds_since(report_time_);
+    if (due) write_checkpoint_locked(Phase::kAwaitingReport);
   }
-  if (on_decision_) on_decision_(seconds_since(report_time_), fallback);
+  if (on_decision_) on_decision_(latency_s, fallback);
   wait_report(slot + 1);
   record_report();
 }

@@ -11,9 +11,10 @@
 /// DTEC's state, the policy's, the last decision and the slot expected
 /// next; a restored session resends that decision and continues. A
 /// controller that does not train is checkpointed as it waits for a
-/// report: after its first decision, every round, every
-/// checkpoint_interval_s and when the session stops. A learner is
-/// checkpointed between two slots, after each round's on_round_end (its
+/// report: after its first decision, every round and every
+/// checkpoint_interval_s, each written once that decision went out (the
+/// next decision announces it as Decision.durable_slot), and when the
+/// session stops. A learner is checkpointed between two slots, after each round's on_round_end (its
 /// learning state is consistent only there): a restart loses at most the
 /// round in progress, which the client's reports replay.
 #include <atomic>
