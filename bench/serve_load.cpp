@@ -97,7 +97,8 @@ std::string first_line(const std::filesystem::path& path) {
 }
 
 struct Args {
-  std::string config = "configs/paper.toml", token_file, tls_ca, server_name, json, label;
+  std::string config = "configs/paper.toml", token_file, tls_ca, server_name, json, label,
+      samples;
   std::vector<std::string> sets;
   serve_load::Options o;
   bool closed = false, in_process = false, no_spin = false;
@@ -188,6 +189,13 @@ int run(const Args& a) {
   }
   if (!r.first_error.empty()) std::printf("first error: %s\n", r.first_error.c_str());
   if (!a.json.empty()) write_file_atomic(a.json, j.dump(2) + "\n");
+  if (!a.samples.empty()) {
+    std::string csv = "session,slot,latency_ms\n";
+    for (std::size_t i = 0; i < r.latency_s.size(); ++i) {
+      csv += fmt::format("{},{},{:.4f}\n", r.session_of[i], r.slot_of[i], 1e3 * r.latency_s[i]);
+    }
+    write_file_atomic(a.samples, csv);
+  }
   return o.mode != Mode::attempts && (r.errors > 0 || r.decisions == 0) ? 1 : 0;
 }
 
@@ -226,6 +234,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-spin", a.no_spin, "open loop: sleep to each send time, no final spin");
   app.add_option("--json", a.json, "write the results there as JSON");
   app.add_option("--label", a.label, "a name for this run in the JSON");
+  app.add_option("--samples", a.samples, "write every counted latency there (CSV: session, slot)");
   CLI11_PARSE(app, argc, argv);
   try {
     return run(a);

@@ -44,6 +44,8 @@ struct Options {
 /// Latencies in seconds, and what came back.
 struct Result {
   std::vector<double> latency_s;       ///< one per counted decision
+  std::vector<int> session_of;         ///< its session
+  std::vector<std::int64_t> slot_of;   ///< its slot
   std::vector<double> send_late_s;     ///< open loop: actual send − scheduled send
   std::int64_t decisions = 0;          ///< counted (after the warm-up)
   std::int64_t fallbacks = 0;          ///< counted decisions that were the 2K fallback

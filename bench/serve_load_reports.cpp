@@ -169,6 +169,8 @@ Result run_in_process(const Config& config, const Options& o) {
     if (!ok) ++r.errors;
     if ((paced ? schedule.due(s, slot[s]) : start) >= count_from) {
       r.latency_s.push_back(std::chrono::duration<double>(done - start).count());
+      r.session_of.push_back(static_cast<int>(s));
+      r.slot_of.push_back(slot[s]);
       ++r.decisions;
     }
     sessions[s]->prepare(++slot[s]);

@@ -110,6 +110,8 @@ public:
   void collect(Result& r) {
     std::lock_guard lock(mu_);
     r.latency_s.insert(r.latency_s.end(), latency_.begin(), latency_.end());
+    r.slot_of.insert(r.slot_of.end(), slots_.begin(), slots_.end());
+    r.session_of.insert(r.session_of.end(), slots_.size(), static_cast<int>(index_));
     r.send_late_s.insert(r.send_late_s.end(), late_.begin(), late_.end());
     r.decisions += static_cast<std::int64_t>(latency_.size());
     r.fallbacks += fallbacks_;
@@ -152,6 +154,7 @@ public:
       const auto from = closed_loop() ? sent_at_ : schedule_.due(index_, slot);
       if (from >= count_from_) {
         latency_.push_back(std::chrono::duration<double>(now - from).count());
+        slots_.push_back(slot);
         if (in_.decision().fallback()) ++fallbacks_;
       }
       awaiting_ = false;
@@ -220,6 +223,7 @@ private:
   std::int64_t next_ = 0, released_ = -1, answered_ = 0;
   Clock::time_point sent_at_, count_from_ = Clock::time_point::max();
   std::vector<double> latency_, late_;
+  std::vector<std::int64_t> slots_;
   std::int64_t fallbacks_ = 0, errors_ = 0;
   std::string error_;
   grpc::Status status_;
