@@ -11,18 +11,22 @@
 namespace dtec::serve {
 namespace {
 
-std::optional<ProtocolError> tiles_into(const v1::TileCounts& in, int tiles,
-                                        const std::string& field, gaze::TileCounts& out) {
-  if (const auto problem = model::tile_counts_problem(in.sd(), in.hd(), in.uhd(), tiles)) {
-    return ProtocolError{field, *problem};
+// The field's name is built only for an error (`field` is called then): a
+// message that passes allocates nothing.
+template <class Field>
+std::optional<ProtocolError> tiles_into(const v1::TileCounts& in, int tiles, const Field& field,
+                                        gaze::TileCounts& out) {
+  if (auto problem = model::tile_counts_problem(in.sd(), in.hd(), in.uhd(), tiles)) {
+    return ProtocolError{field(), std::move(*problem)};
   }
   out = {static_cast<std::uint16_t>(in.sd()), static_cast<std::uint16_t>(in.hd()),
          static_cast<std::uint16_t>(in.uhd())};
   return std::nullopt;
 }
 
-std::optional<ProtocolError> check(std::optional<std::string> problem, std::string field) {
-  if (problem) return ProtocolError{std::move(field), std::move(*problem)};
+template <class Field>
+std::optional<ProtocolError> check(std::optional<std::string> problem, const Field& field) {
+  if (problem) return ProtocolError{field(), std::move(*problem)};
   return std::nullopt;
 }
 
@@ -88,7 +92,8 @@ std::optional<ProtocolError> decode_report(const v1::SlotReport& in, const Sessi
   out.round_attention.resize(static_cast<std::size_t>(want_attention));  // within the reserve
   for (int i = 0; i < want_attention; ++i) {
     if (auto e = tiles_into(in.round_attention(i), shape.tiles,
-                            fmt::format("round_attention[{}]", i), out.round_attention[i])) {
+                            [i] { return fmt::format("round_attention[{}]", i); },
+                            out.round_attention[i])) {
       return e;
     }
   }
@@ -102,11 +107,13 @@ std::optional<ProtocolError> decode_report(const v1::SlotReport& in, const Sessi
   out.has_feedback = want_feedback > 0;
   for (int k = 0; k < want_feedback; ++k) {
     const v1::UserFeedback& f = in.feedback(k);
-    const auto field = [k](const char* name) { return fmt::format("feedback[{}].{}", k, name); };
-    if (!f.has_shown()) return ProtocolError{field("shown"), "missing"};
+    const auto field = [k](const char* name) {
+      return [k, name] { return fmt::format("feedback[{}].{}", k, name); };
+    };
+    if (!f.has_shown()) return ProtocolError{field("shown")(), "missing"};
     if (auto e = tiles_into(f.shown(), shape.tiles, field("shown"), out.shown[k])) return e;
     if (std::isnan(f.latency_s()) || f.latency_s() < 0) {
-      return ProtocolError{field("latency_s"),
+      return ProtocolError{field("latency_s")(),
                            fmt::format("expected a number >= 0 (or +inf), got {}", f.latency_s())};
     }
     if (auto e = check(model::number_problem(f.rate_bps(), 0, false, "a finite number >= 0"),
@@ -184,7 +191,9 @@ std::optional<ProtocolError> decode_users(
   double b_sum = 0, f_sum = 0;
   for (int k = 0; k < system.users; ++k) {
     const v1::UserAllocation& u = in.Get(k);
-    const auto field = [&](const char* f) { return fmt::format("{}[{}].{}", name, k, f); };
+    const auto field = [name, k](const char* f) {
+      return [name, k, f] { return fmt::format("{}[{}].{}", name, k, f); };
+    };
     const double r[3] = {u.resolution_sd(), u.resolution_hd(), u.resolution_uhd()};
     const char* names[3] = {"resolution_sd", "resolution_hd", "resolution_uhd"};
     for (int a = 0; a < 3; ++a) {
@@ -208,10 +217,11 @@ std::optional<ProtocolError> decode_users(
     f_sum += u.cpu_hz();
   }
   if (auto e = check(model::bandwidth_sum_problem(b_sum, system),
-                     fmt::format("{}[].bandwidth_hz", name))) {
+                     [name] { return fmt::format("{}[].bandwidth_hz", name); })) {
     return e;
   }
-  return check(model::cpu_sum_problem(f_sum, system), fmt::format("{}[].cpu_hz", name));
+  return check(model::cpu_sum_problem(f_sum, system),
+               [name] { return fmt::format("{}[].cpu_hz", name); });
 }
 
 }  // namespace

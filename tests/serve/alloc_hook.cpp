@@ -1,0 +1,2 @@
+// This binary's counting operator new (see the header).
+#include "../support/counting_new.hpp"
