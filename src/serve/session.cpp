@@ -310,17 +310,23 @@ void Session::detach(DecisionSink* sink) {
 
 std::optional<ProtocolError> Session::deliver(const v1::SlotReport& message,
                                              const DecisionSink* from) {
-  std::lock_guard lock(mu_);
-  if (stop_) return ProtocolError{"slot", "the session has stopped"};
-  if (from != sink_) return ProtocolError{"session_id", "the session was resumed on another stream"};
-  if (!waiting_ || report_ready_) {
-    return ProtocolError{"slot", fmt::format("slot {}: the decision of the previous report is "
-                                             "not out yet (one report at a time)",
-                                             message.slot())};
+  {
+    std::lock_guard lock(mu_);
+    if (stop_) return ProtocolError{"slot", "the session has stopped"};
+    if (from != sink_) {
+      return ProtocolError{"session_id", "the session was resumed on another stream"};
+    }
+    if (!waiting_ || report_ready_) {
+      return ProtocolError{"slot", fmt::format("slot {}: the decision of the previous report is "
+                                               "not out yet (one report at a time)",
+                                               message.slot())};
+    }
+    if (auto e = decode_report(message, shape_, next_slot_, report_)) return e;
+    report_time_ = Clock::now();
+    report_ready_ = true;
   }
-  if (auto e = decode_report(message, shape_, next_slot_, report_)) return e;
-  report_time_ = Clock::now();
-  report_ready_ = true;
+  // Woken after the unlock: a session thread woken under the lock would
+  // block on it at once (two more context switches on a busy core).
   cv_.notify_all();
   return std::nullopt;
 }
