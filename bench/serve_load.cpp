@@ -51,6 +51,7 @@ const char* mode_name(Mode m) {
     case Mode::closed_loop: return "closed";
     case Mode::in_process: return "in-process";
     case Mode::attempts: return "attempts";
+    case Mode::wakeups: return "wakeups";
   }
   return "?";
 }
@@ -101,13 +102,14 @@ struct Args {
       samples;
   std::vector<std::string> sets;
   serve_load::Options o;
-  bool closed = false, in_process = false, no_spin = false;
+  bool closed = false, in_process = false, no_spin = false, wakeups = false;
   double attempts_hz = 0;
 };
 
 int run(const Args& a) {
   serve_load::Options o = a.o;
-  o.mode = a.in_process           ? Mode::in_process
+  o.mode = a.wakeups              ? Mode::wakeups
+           : a.in_process         ? Mode::in_process
            : a.attempts_hz > 0    ? Mode::attempts
            : a.closed             ? Mode::closed_loop
                                   : Mode::open_loop;
@@ -118,7 +120,7 @@ int run(const Args& a) {
   o.tls_server_name = a.server_name;
   const Config config = apply_overrides(load_config(a.config), a.sets);
   std::unique_ptr<OwnServer> own;
-  if (o.mode != Mode::in_process) {
+  if (o.mode != Mode::in_process && o.mode != Mode::wakeups) {
     if (a.o.connect.empty()) {
       own = std::make_unique<OwnServer>(config, o.algorithm);
       o.connect = own->address();
@@ -132,13 +134,14 @@ int run(const Args& a) {
   switch (o.mode) {
     case Mode::in_process: r = serve_load::run_in_process(config, o); break;
     case Mode::attempts: r = serve_load::run_attempts(config, o); break;
+    case Mode::wakeups: r = serve_load::run_wakeups(o); break;
     default: r = serve_load::run_rpc(config, o); break;
   }
   own.reset();
 
   nlohmann::json j = {{"mode", mode_name(o.mode)},
                       {"label", a.label},
-                      {"server", o.mode == Mode::in_process ? "none"
+                      {"server", o.mode == Mode::in_process || o.mode == Mode::wakeups ? "none"
                                  : a.o.connect.empty()      ? "in this process"
                                                             : a.o.connect},
                       {"tls", !a.tls_ca.empty()},
@@ -146,7 +149,15 @@ int run(const Args& a) {
                       {"sessions", o.sessions},
                       {"duration_s", o.duration_s},
                       {"seed", o.seed}};
-  if (o.mode == Mode::attempts) {
+  if (o.mode == Mode::wakeups) {
+    j["lateness_ms"] = summary_ms(r.latency_s);
+    const auto& l = j["lateness_ms"];
+    std::printf("| mode | sleeps | p50 ms | p90 ms | p99 ms | p99.9 ms | max ms |\n"
+                "|---|---|---|---|---|---|---|\n| wakeups (1 ms sleeps) | %lld | %.3f | %.3f | "
+                "%.3f | %.3f | %.3f |\n",
+                static_cast<long long>(r.decisions), l["p50"].get<double>(), l["p90"].get<double>(),
+                l["p99"].get<double>(), l["p99_9"].get<double>(), l["max"].get<double>());
+  } else if (o.mode == Mode::attempts) {
     j["attempt_rate_hz"] = o.attempt_rate_hz;
     j["attempts"] = r.attempts;
     j["attempts_per_s"] = static_cast<double>(r.attempts) / o.duration_s;
@@ -196,7 +207,8 @@ int run(const Args& a) {
     }
     write_file_atomic(a.samples, csv);
   }
-  return o.mode != Mode::attempts && (r.errors > 0 || r.decisions == 0) ? 1 : 0;
+  const bool decides = o.mode != Mode::attempts && o.mode != Mode::wakeups;
+  return decides && (r.errors > 0 || r.decisions == 0) ? 1 : 0;
 }
 
 }  // namespace
@@ -224,6 +236,8 @@ int main(int argc, char** argv) {
                  "instead: this many calls per second, each on a new connection (a bad token: "
                  "all refused)")
       ->check(CLI::Range(0.001, 1e6));
+  app.add_flag("--wakeups", a.wakeups,
+               "instead: how late a thread sleeping 1 ms at a time wakes here (no server)");
   app.add_option("--max-in-flight", a.o.max_in_flight, "--attempts: calls open at most (256)")
       ->check(CLI::Range(1, 100000));
   app.add_option("--duration-s", a.o.duration_s, "seconds counted (default 10)")

@@ -8,7 +8,8 @@
 // report as soon as the decision is in: throughput). --in-process decides the
 // same reports on an env::EdgeState in this process (no RPC): the baseline of
 // the RPC's overhead. --attempts floods the server with calls that are
-// refused (a bad token) and counts them.
+// refused (a bad token) and counts them. --wakeups measures how late a
+// sleeping thread wakes on this machine (no server).
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -21,7 +22,7 @@
 
 namespace dtec::serve_load {
 
-enum class Mode { open_loop, closed_loop, in_process, attempts };
+enum class Mode { open_loop, closed_loop, in_process, attempts, wakeups };
 
 struct Options {
   Mode mode = Mode::open_loop;
@@ -84,5 +85,8 @@ Result run_rpc(const Config& config, const Options& options);
 Result run_in_process(const Config& config, const Options& options);
 /// Calls at attempt_rate_hz, each on a new connection, with options.token.
 Result run_attempts(const Config& config, const Options& options);
+/// What this machine gives any thread: sleeps of 1 ms for the duration,
+/// each one's lateness (latency_s) past its time (no spin).
+Result run_wakeups(const Options& options);
 
 }  // namespace dtec::serve_load

@@ -179,4 +179,22 @@ Result run_in_process(const Config& config, const Options& o) {
   return r;
 }
 
+Result run_wakeups(const Options& o) {
+  Result r;
+  const auto start = Clock::now();
+  const auto end = start + seconds(o.warmup_s + o.duration_s);
+  const auto count_from = start + seconds(o.warmup_s);
+  for (auto t = start + std::chrono::milliseconds(1); t < end; t += std::chrono::milliseconds(1)) {
+    wait_until(t, Clock::duration::zero());
+    if (t >= count_from) {
+      r.latency_s.push_back(std::chrono::duration<double>(Clock::now() - t).count());
+      r.session_of.push_back(0);
+      r.slot_of.push_back(static_cast<std::int64_t>(r.slot_of.size()));
+    }
+  }
+  r.decisions = static_cast<std::int64_t>(r.latency_s.size());
+  r.measured_s = o.duration_s;
+  return r;
+}
+
 }  // namespace dtec::serve_load

@@ -12,7 +12,10 @@
 #   (e) (a) while a second load process makes 1000 calls/s with a bad token,
 #       each on a new connection, against (a) alone, in turns
 # Each run writes OUT/NAME.json (dtec-serve-load --json) and its table to
-# OUT/summary.md; the server's CPU time per run is in OUT/server-cpu.txt.
+# OUT/summary.md with the server's CPU per decision and its own latency
+# (its /metrics histogram, OUT/NAME-metrics.txt), after the wake-up
+# lateness of a sleeping thread on each core (what the machine gives any
+# thread).
 # Usage: scripts/serve-bench.sh [BUILD_DIR] [OUT_DIR]
 #   DURATION_S (default 20) seconds counted per run, after 1 s of warm-up;
 #   REPEATS (default 3) turns of the A/B pairs of (d) and (e).
@@ -48,89 +51,124 @@ openssl req -x509 -newkey rsa:2048 -nodes -days 2 -subj "/CN=localhost" \
   echo "# server on CPU $server_cpu, load on CPU $load_cpu, $duration s per run"
   lscpu | head -20 | sed 's/^/# /'
 } >"$out/summary.md"
-: >"$out/server-cpu.txt"
 
-cpu_ticks() { awk '{print $14 + $15}' "/proc/$1/stat"; }  # utime + stime of a process
+cpu_ticks() { awk '{print $14 + $15}' "/proc/$1/stat"; }  # utime + stime, in clock ticks
 
-# start_server NAME ARGS...: a fresh server on a free loopback port
+# start_server NAME ARGS...: a fresh server on a free loopback port (and a
+# metrics port: its decision-latency histogram is read after the run)
 start_server() {
   local name=$1
   shift
   rm -f "$tmp/port"
   taskset -c "$server_cpu" "$build/dtec" -q serve --config configs/paper.toml --listen 127.0.0.1:0 \
-    --state "$tmp/state-$name" --tokens "$tmp/tokens" --port-file "$tmp/port" --max-sessions 1000 \
-    "$@" >"$out/server-$name.log" 2>&1 &
+    --metrics-listen 127.0.0.1:0 --state "$tmp/state-$name" --tokens "$tmp/tokens" \
+    --port-file "$tmp/port" --max-sessions 1000 "$@" >"$out/server-$name.log" 2>&1 &
   server_pid=$!
   for _ in $(seq 100); do [ -s "$tmp/port" ] && break; sleep 0.1; done
   [ -s "$tmp/port" ] || { echo "serve-bench: the server of $name did not start" >&2; cat "$out/server-$name.log" >&2; exit 1; }
-  port=$(head -1 "$tmp/port")
-  server_ticks=$(cpu_ticks "$server_pid")
+  port=$(sed -n 1p "$tmp/port")
+  metrics_port=$(sed -n 2p "$tmp/port")
 }
 stop_server() {
-  local ticks
-  ticks=$(cpu_ticks "$server_pid")
-  echo "$1 server CPU $(( (ticks - server_ticks) ))/$(getconf CLK_TCK) s" >>"$out/server-cpu.txt"
   kill -TERM "$server_pid"
   wait "$server_pid" || true
   server_pid=
+}
+# server_report NAME TICKS: the server's CPU per counted decision over the
+# run (warm-up included, so an upper bound) and its own decision latency
+# (report in -> decision out, the /metrics histogram's buckets: p50 and p99
+# are "at most" the bucket's bound)
+server_report() {
+  local name=$1 ticks=$2
+  curl -s "http://127.0.0.1:$metrics_port/metrics" >"$out/$name-metrics.txt" || true
+  python3 - "$out/$name.json" "$out/$name-metrics.txt" "$ticks" "$(getconf CLK_TCK)" <<'PY' | tee -a "$out/summary.md"
+import json, re, sys
+r = json.load(open(sys.argv[1]))
+buckets = [(float(m.group(1)), int(m.group(2))) for m in re.finditer(
+    r'^dtec_decision_latency_seconds_bucket\{le="([^"]+)"\} (\d+)$', open(sys.argv[2]).read(), re.M)]
+total = buckets[-1][1] if buckets else 0
+def bound(q):
+    for le, n in buckets:
+        if n >= q * total:
+            return "%g ms" % (le * 1e3)
+    return "?"
+ticks, hz = int(sys.argv[3]), int(sys.argv[4])
+cpu = ticks / hz
+n = r["decisions"]
+print("server: %.2f s CPU over the run, %.1f us per counted decision; its own latency "
+      "(report in -> decision out, %d decisions): p50 <= %s, p99 <= %s" %
+      (cpu, 1e6 * cpu / n if n else float("nan"), total, bound(0.5), bound(0.99)))
+PY
 }
 # load NAME ARGS...: the load generator on its core, its table into the summary
 load() {
   local name=$1
   shift
-  echo "## $name" >>"$out/summary.md"
+  echo "## $name (load average $(cut -d' ' -f1-3 /proc/loadavg))" >>"$out/summary.md"
   taskset -c "$load_cpu" "$build/dtec-serve-load" --json "$out/$name.json" --label "$name" \
     --duration-s "$duration" "$@" | tee -a "$out/summary.md"
 }
-remote() { echo --connect "127.0.0.1:$port" --token-file "$tmp/token"; }
+# measure NAME SERVER_ARGS... -- LOAD_ARGS...: a fresh server, the load, the server's side
+measure() {
+  local name=$1
+  shift
+  local server_args=()
+  while [ "$1" != "--" ]; do server_args+=("$1"); shift; done
+  shift
+  start_server "$name" "${server_args[@]}"
+  local t0
+  t0=$(cpu_ticks "$server_pid")
+  load "$name" --connect "127.0.0.1:$port" --token-file "$tmp/token" "$@"
+  server_report "$name" $(( $(cpu_ticks "$server_pid") - t0 ))
+  stop_server
+}
 k16=(--set system.users=16 --set system.user_placement=extend_uniform)
 
+echo "wake-up lateness of a thread sleeping 1 ms at a time, on each core"
+for cpu in "$server_cpu" "$load_cpu"; do
+  echo "## wakeups-cpu$cpu (load average $(cut -d' ' -f1-3 /proc/loadavg))" >>"$out/summary.md"
+  taskset -c "$cpu" "$build/dtec-serve-load" --wakeups --duration-s 10 \
+    --json "$out/wakeups-cpu$cpu.json" | tee -a "$out/summary.md"
+done
+
 echo "(a) K = 4, dt-opt, 1 session at 100 slots/s; in-process baseline"
-start_server a --algorithm dt-opt
-load a-k4-open $(remote) --sessions 1 --rate 100
-stop_server a-k4-open
+measure a-k4-open --algorithm dt-opt -- --sessions 1 --rate 100
 load a-k4-in-process --in-process --algorithm dt-opt --sessions 1 --rate 100
 
 echo "(b) K = 16, dt-opt, 1 session at 100 slots/s; in-process baseline"
-start_server b --algorithm dt-opt "${k16[@]}"
-load b-k16-open $(remote) --sessions 1 --rate 100 "${k16[@]}"
-stop_server b-k16-open
+measure b-k16-open --algorithm dt-opt "${k16[@]}" -- --sessions 1 --rate 100 "${k16[@]}"
 load b-k16-in-process --in-process --algorithm dt-opt --sessions 1 --rate 100 "${k16[@]}"
 
-echo "(c) K = 4, 64 sessions closed loop, dt-opt and avg2k"
+echo "(c) K = 4, 64 sessions closed loop, dt-opt and avg2k; in-process alike"
 for algorithm in dt-opt avg2k; do
-  start_server "c-$algorithm" --algorithm "$algorithm"
-  load "c-k4-closed-64-$algorithm" $(remote) --sessions 64 --closed
-  stop_server "c-k4-closed-64-$algorithm"
+  measure "c-k4-closed-64-$algorithm" --algorithm "$algorithm" -- --sessions 64 --closed
   load "c-k4-in-process-closed-64-$algorithm" --in-process --algorithm "$algorithm" --sessions 64 --closed
 done
 
 echo "(d) TLS against local credentials, $repeats turns"
 for r in $(seq "$repeats"); do
-  start_server "d-local-$r" --algorithm dt-opt
-  load "d-local-$r" $(remote) --sessions 1 --rate 100
-  stop_server "d-local-$r"
-  start_server "d-tls-$r" --algorithm dt-opt --tls-cert "$tmp/cert.pem" --tls-key "$tmp/key.pem"
-  load "d-tls-$r" $(remote) --tls-ca "$tmp/cert.pem" --tls-server-name localhost --sessions 1 --rate 100
-  stop_server "d-tls-$r"
+  measure "d-local-$r" --algorithm dt-opt -- --sessions 1 --rate 100
+  measure "d-tls-$r" --algorithm dt-opt --tls-cert "$tmp/cert.pem" --tls-key "$tmp/key.pem" -- \
+    --tls-ca "$tmp/cert.pem" --tls-server-name localhost --sessions 1 --rate 100
 done
 
 echo "(e) 1000 unauthenticated calls/s beside the load, against none, $repeats turns"
 for r in $(seq "$repeats"); do
-  start_server "e-quiet-$r" --algorithm dt-opt
-  load "e-quiet-$r" $(remote) --sessions 1 --rate 100
-  stop_server "e-quiet-$r"
+  measure "e-quiet-$r" --algorithm dt-opt -- --sessions 1 --rate 100
   start_server "e-flood-$r" --algorithm dt-opt
-  # The flood starts first and outlasts the measured run (its warm-up included).
+  # The flood (on the load's core) starts first and outlasts the measured run.
   taskset -c "$load_cpu" "$build/dtec-serve-load" --connect "127.0.0.1:$port" \
     --token-file "$tmp/bad-token" --attempts 1000 --duration-s "$((duration + 3))" \
     --json "$out/e-flood-$r-attempts.json" --label "e-flood-$r-attempts" \
     >"$out/e-flood-$r-attempts.txt" 2>&1 &
   flood_pid=$!
   sleep 1
-  load "e-flood-$r" $(remote) --sessions 1 --rate 100
+  t0=$(cpu_ticks "$server_pid")
+  load "e-flood-$r" --connect "127.0.0.1:$port" --token-file "$tmp/token" --sessions 1 --rate 100
+  server_report "e-flood-$r" $(( $(cpu_ticks "$server_pid") - t0 ))
   wait "$flood_pid" || true
   { echo "## e-flood-$r-attempts"; cat "$out/e-flood-$r-attempts.txt"; } >>"$out/summary.md"
-  stop_server "e-flood-$r"
+  curl -s "http://127.0.0.1:$metrics_port/metrics" | grep '^dtec_auth_failures_total' >>"$out/summary.md" || true
+  stop_server
 done
-echo "serve-bench: results in $out (summary.md, *.json, server-cpu.txt)"
+echo "serve-bench: results in $out (summary.md, *.json, *-metrics.txt)"
