@@ -1,5 +1,6 @@
 #include "dtec/serve/server.hpp"
 
+#include <absl/synchronization/mutex.h>
 #include <fmt/format.h>
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
@@ -347,6 +348,10 @@ Server::Server(const Config& config, const registry::Registry& table, ServerOpti
   }
   credentials->SetAuthMetadataProcessor(std::make_shared<TokenAuth>(c.tokens, *metrics_));
 
+  // gRPC's mutexes are abseil's, and Debian's abseil tracks every lock's
+  // order for deadlock reports (its debug default): about 2% of the
+  // server's CPU under load, 2.5% under a flood of refused connections.
+  absl::SetMutexDeadlockDetectionMode(absl::OnDeadlockCycle::kIgnore);
   grpc::EnableDefaultHealthCheckService(true);
   grpc::ServerBuilder builder;
   builder.AddListeningPort(c.options.listen, credentials, &port_);
