@@ -159,6 +159,7 @@ int run(const Args& a) {
                 l["p99"].get<double>(), l["p99_9"].get<double>(), l["max"].get<double>());
   } else if (o.mode == Mode::attempts) {
     j["attempt_rate_hz"] = o.attempt_rate_hz;
+    j["reuse_connection"] = o.reuse_connection;
     j["attempts"] = r.attempts;
     j["attempts_per_s"] = static_cast<double>(r.attempts) / o.duration_s;
     j["unauthenticated"] = r.refused;
@@ -238,6 +239,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.001, 1e6));
   app.add_flag("--wakeups", a.wakeups,
                "instead: how late a thread sleeping 1 ms at a time wakes here (no server)");
+  app.add_flag("--reuse-connection", a.o.reuse_connection,
+               "--attempts: every call on one connection (new streams), not a new one each");
   app.add_option("--max-in-flight", a.o.max_in_flight, "--attempts: calls open at most (256)")
       ->check(CLI::Range(1, 100000));
   app.add_option("--duration-s", a.o.duration_s, "seconds counted (default 10)")

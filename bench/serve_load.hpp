@@ -35,6 +35,7 @@ struct Options {
   double rate_hz = 100;                ///< per session (open loop; in-process paced alike)
   double attempt_rate_hz = 1000;       ///< --attempts
   int max_in_flight = 256;             ///< --attempts: calls open at once at most
+  bool reuse_connection = false;       ///< --attempts: all on one connection
   double duration_s = 10;
   double warmup_s = 1;                 ///< decisions before it are not counted
   double drain_s = 10;                 ///< after the duration: time to finish the backlog
@@ -83,7 +84,8 @@ private:
 Result run_rpc(const Config& config, const Options& options);
 /// The same reports decided in this process on an env::EdgeState.
 Result run_in_process(const Config& config, const Options& options);
-/// Calls at attempt_rate_hz, each on a new connection, with options.token.
+/// Calls at attempt_rate_hz, each on a new connection (or all on one:
+/// reuse_connection), with options.token.
 Result run_attempts(const Config& config, const Options& options);
 /// What this machine gives any thread: sleeps of 1 ms for the duration,
 /// each one's lateness (latency_s) past its time (no spin).

@@ -295,8 +295,10 @@ namespace {
 /// the status it ends with.
 class Attempt final : public grpc::ClientBidiReactor<v1::ClientMessage, v1::ServerMessage> {
 public:
-  Attempt(const Options& o, const v1::ClientMessage& hello, std::function<void(Attempt*)> done)
-      : channel_(make_channel(o, true)),
+  /// `shared`: the connection to use, else one of its own.
+  Attempt(const Options& o, std::shared_ptr<grpc::Channel> shared, const v1::ClientMessage& hello,
+          std::function<void(Attempt*)> done)
+      : channel_(shared ? std::move(shared) : make_channel(o, true)),
         stub_(v1::EdgeController::NewStub(channel_)),
         hello_(hello),
         done_(std::move(done)) {
@@ -366,6 +368,7 @@ Result run_attempts(const Config& config, const Options& o) {
       retired.pop_front();
     }
   };
+  const auto shared = o.reuse_connection ? make_channel(o, true) : nullptr;
   const auto t0 = Clock::now();
   const auto end = t0 + seconds(o.duration_s);
   for (std::int64_t i = 0;; ++i) {
@@ -382,7 +385,7 @@ Result run_attempts(const Config& config, const Options& o) {
     lock.lock();
     ++in_flight;
     lock.unlock();
-    new Attempt(o, hello, record);
+    new Attempt(o, shared, hello, record);
   }
   std::unique_lock lock(mu);
   cv.wait_for(lock, std::chrono::seconds(10), [&] {

@@ -10,15 +10,17 @@
 #   (d) (a) over TLS (a self-signed certificate made with openssl) against
 #       (a) with local credentials, run in turns
 #   (e) (a) while a second load process makes 1000 calls/s with a bad token,
-#       each on a new connection, against (a) alone, in turns
-# Each run writes OUT/NAME.json (dtec-serve-load --json) and its table to
+#       each on a new connection (and, apart, all on one connection),
+#       against (a) alone, in turns
+# Each run writes OUT/NAME-RUN.json (dtec-serve-load --json) and its table to
 # OUT/summary.md with the server's CPU per decision and its own latency
 # (its /metrics histogram, OUT/NAME-metrics.txt), after the wake-up
 # lateness of a sleeping thread on each core (what the machine gives any
 # thread).
 # Usage: scripts/serve-bench.sh [BUILD_DIR] [OUT_DIR]
 #   DURATION_S (default 20) seconds counted per run, after 1 s of warm-up;
-#   REPEATS (default 3) turns of the A/B pairs of (d) and (e).
+#   REPEATS (default 3) runs of each measurement ((d) and (e) in turns);
+#   OUT/medians.md: each measurement's median over its runs.
 set -euo pipefail
 build=${1:-build}
 out=${2:-out/serve-bench}
@@ -74,8 +76,8 @@ stop_server() {
   wait "$server_pid" || true
   server_pid=
 }
-# server_report NAME TICKS: the server's CPU per counted decision over the
-# run (warm-up included, so an upper bound) and its own decision latency
+# server_report NAME TICKS: the server's CPU over the run per decision it
+# made (warm-up included; at 100 slots/s mostly its idle cost) and its own decision latency
 # (report in -> decision out, the /metrics histogram's buckets: p50 and p99
 # are "at most" the bucket's bound)
 server_report() {
@@ -94,10 +96,12 @@ def bound(q):
     return "?"
 ticks, hz = int(sys.argv[3]), int(sys.argv[4])
 cpu = ticks / hz
-n = r["decisions"]
-print("server: %.2f s CPU over the run, %.1f us per counted decision; its own latency "
+per = 1e6 * cpu / total if total else float("nan")
+print("server: %.2f s CPU over the run, %.1f us per decision it made; its own latency "
       "(report in -> decision out, %d decisions): p50 <= %s, p99 <= %s" %
-      (cpu, 1e6 * cpu / n if n else float("nan"), total, bound(0.5), bound(0.99)))
+      (cpu, per, total, bound(0.5), bound(0.99)))
+json.dump({"cpu_s": cpu, "cpu_us_per_decision": per, "own_p50_at_most": bound(0.5),
+           "own_p99_at_most": bound(0.99)}, open(sys.argv[1][:-5] + "-server.json", "w"))
 PY
 }
 # load NAME ARGS...: the load generator on its core, its table into the summary
@@ -131,18 +135,25 @@ for cpu in "$server_cpu" "$load_cpu"; do
     --json "$out/wakeups-cpu$cpu.json" | tee -a "$out/summary.md"
 done
 
-echo "(a) K = 4, dt-opt, 1 session at 100 slots/s; in-process baseline"
-measure a-k4-open --algorithm dt-opt -- --sessions 1 --rate 100
-load a-k4-in-process --in-process --algorithm dt-opt --sessions 1 --rate 100
+echo "(a) K = 4, dt-opt, 1 session at 100 slots/s; in-process baseline; $repeats runs"
+for r in $(seq "$repeats"); do
+  measure "a-k4-open-$r" --algorithm dt-opt -- --sessions 1 --rate 100
+  load "a-k4-in-process-$r" --in-process --algorithm dt-opt --sessions 1 --rate 100
+done
 
-echo "(b) K = 16, dt-opt, 1 session at 100 slots/s; in-process baseline"
-measure b-k16-open --algorithm dt-opt "${k16[@]}" -- --sessions 1 --rate 100 "${k16[@]}"
-load b-k16-in-process --in-process --algorithm dt-opt --sessions 1 --rate 100 "${k16[@]}"
+echo "(b) K = 16, dt-opt, 1 session at 100 slots/s; in-process baseline; $repeats runs"
+for r in $(seq "$repeats"); do
+  measure "b-k16-open-$r" --algorithm dt-opt "${k16[@]}" -- --sessions 1 --rate 100 "${k16[@]}"
+  load "b-k16-in-process-$r" --in-process --algorithm dt-opt --sessions 1 --rate 100 "${k16[@]}"
+done
 
-echo "(c) K = 4, 64 sessions closed loop, dt-opt and avg2k; in-process alike"
-for algorithm in dt-opt avg2k; do
-  measure "c-k4-closed-64-$algorithm" --algorithm "$algorithm" -- --sessions 64 --closed
-  load "c-k4-in-process-closed-64-$algorithm" --in-process --algorithm "$algorithm" --sessions 64 --closed
+echo "(c) K = 4, 64 sessions closed loop, dt-opt and avg2k; in-process alike; $repeats runs"
+for r in $(seq "$repeats"); do
+  for algorithm in dt-opt avg2k; do
+    measure "c-k4-closed-64-$algorithm-$r" --algorithm "$algorithm" -- --sessions 64 --closed
+    load "c-k4-in-process-closed-64-$algorithm-$r" --in-process --algorithm "$algorithm" \
+      --sessions 64 --closed
+  done
 done
 
 echo "(d) TLS against local credentials, $repeats turns"
@@ -152,23 +163,53 @@ for r in $(seq "$repeats"); do
     --tls-ca "$tmp/cert.pem" --tls-server-name localhost --sessions 1 --rate 100
 done
 
-echo "(e) 1000 unauthenticated calls/s beside the load, against none, $repeats turns"
+echo "(e) 1000 unauthenticated calls/s beside the load (each on a new connection; all on one), against none, $repeats turns"
 for r in $(seq "$repeats"); do
   measure "e-quiet-$r" --algorithm dt-opt -- --sessions 1 --rate 100
-  start_server "e-flood-$r" --algorithm dt-opt
-  # The flood (on the load's core) starts first and outlasts the measured run.
-  taskset -c "$load_cpu" "$build/dtec-serve-load" --connect "127.0.0.1:$port" \
-    --token-file "$tmp/bad-token" --attempts 1000 --duration-s "$((duration + 3))" \
-    --json "$out/e-flood-$r-attempts.json" --label "e-flood-$r-attempts" \
-    >"$out/e-flood-$r-attempts.txt" 2>&1 &
-  flood_pid=$!
-  sleep 1
-  t0=$(cpu_ticks "$server_pid")
-  load "e-flood-$r" --connect "127.0.0.1:$port" --token-file "$tmp/token" --sessions 1 --rate 100
-  server_report "e-flood-$r" $(( $(cpu_ticks "$server_pid") - t0 ))
-  wait "$flood_pid" || true
-  { echo "## e-flood-$r-attempts"; cat "$out/e-flood-$r-attempts.txt"; } >>"$out/summary.md"
-  curl -s "http://127.0.0.1:$metrics_port/metrics" | grep '^dtec_auth_failures_total' >>"$out/summary.md" || true
-  stop_server
+  for flood in new reuse; do
+    name="e-flood-$flood-$r"
+    flood_args=()
+    [ "$flood" = reuse ] && flood_args=(--reuse-connection)
+    start_server "$name" --algorithm dt-opt
+    # The flood (on the load's core) starts first and outlasts the measured run.
+    taskset -c "$load_cpu" "$build/dtec-serve-load" --connect "127.0.0.1:$port" \
+      --token-file "$tmp/bad-token" --attempts 1000 "${flood_args[@]}" \
+      --duration-s "$((duration + 3))" --json "$out/$name-attempts.json" \
+      --label "$name-attempts" >"$out/$name-attempts.txt" 2>&1 &
+    flood_pid=$!
+    sleep 1
+    t0=$(cpu_ticks "$server_pid")
+    load "$name" --connect "127.0.0.1:$port" --token-file "$tmp/token" --sessions 1 --rate 100
+    server_report "$name" $(( $(cpu_ticks "$server_pid") - t0 ))
+    wait "$flood_pid" || true
+    { echo "## $name-attempts"; cat "$out/$name-attempts.txt"; } >>"$out/summary.md"
+    curl -s "http://127.0.0.1:$metrics_port/metrics" | grep '^dtec_auth_failures_total' >>"$out/summary.md" || true
+    stop_server
+  done
 done
-echo "serve-bench: results in $out (summary.md, *.json, *-metrics.txt)"
+# Each measurement's median over its runs (NAME-1, NAME-2, ...).
+python3 - "$out" <<'PY' | tee "$out/medians.md"
+import glob, json, os, re, statistics, sys
+out = sys.argv[1]
+runs = {}
+for f in sorted(glob.glob(os.path.join(out, "*.json"))):
+    m = re.match(r"(.*)-(\d+)\.json$", os.path.basename(f))
+    if not m or m.group(1).endswith("-attempts"):
+        continue
+    r = json.load(open(f))
+    if "latency_ms" not in r:
+        continue
+    server = f[:-5] + "-server.json"
+    r["server"] = json.load(open(server)) if os.path.exists(server) else {}
+    runs.setdefault(m.group(1), []).append(r)
+med = lambda xs: statistics.median(xs) if xs else float("nan")
+print("| measurement | runs | decisions/s | p50 ms | p90 ms | p99 ms | p99.9 ms | max ms | server CPU us/decision |")
+print("|---|---|---|---|---|---|---|---|---|")
+for name, rs in runs.items():
+    l = lambda k: med([r["latency_ms"][k] for r in rs])
+    cpu = [r["server"]["cpu_us_per_decision"] for r in rs if r["server"]]
+    print("| %s | %d | %.0f | %.3f | %.3f | %.3f | %.3f | %.3f | %s |" % (
+        name, len(rs), med([r["decisions_per_s"] for r in rs]), l("p50"), l("p90"), l("p99"),
+        l("p99_9"), l("max"), "%.1f" % med(cpu) if cpu else "-"))
+PY
+echo "serve-bench: results in $out (summary.md, medians.md, *.json, *-metrics.txt)"
