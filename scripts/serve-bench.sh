@@ -20,12 +20,15 @@
 # Usage: scripts/serve-bench.sh [BUILD_DIR] [OUT_DIR]
 #   DURATION_S (default 20) seconds counted per run, after 1 s of warm-up;
 #   REPEATS (default 3) runs of each measurement ((d) and (e) in turns);
+#   PARTS (default "a b c d e") the measurements to run;
 #   OUT/medians.md: each measurement's median over its runs.
 set -euo pipefail
 build=${1:-build}
 out=${2:-out/serve-bench}
 duration=${DURATION_S:-20}
 repeats=${REPEATS:-3}
+parts=" ${PARTS:-a b c d e} "
+part() { [[ "$parts" == *" $1 "* ]]; }
 server_cpu=${SERVER_CPU:-0}
 load_cpu=${LOAD_CPU:-1}
 cd "$(dirname "$0")/.."
@@ -135,18 +138,23 @@ for cpu in "$server_cpu" "$load_cpu"; do
     --json "$out/wakeups-cpu$cpu.json" | tee -a "$out/summary.md"
 done
 
+if part a; then
 echo "(a) K = 4, dt-opt, 1 session at 100 slots/s; in-process baseline; $repeats runs"
 for r in $(seq "$repeats"); do
   measure "a-k4-open-$r" --algorithm dt-opt -- --sessions 1 --rate 100
   load "a-k4-in-process-$r" --in-process --algorithm dt-opt --sessions 1 --rate 100
 done
+fi
 
+if part b; then
 echo "(b) K = 16, dt-opt, 1 session at 100 slots/s; in-process baseline; $repeats runs"
 for r in $(seq "$repeats"); do
   measure "b-k16-open-$r" --algorithm dt-opt "${k16[@]}" -- --sessions 1 --rate 100 "${k16[@]}"
   load "b-k16-in-process-$r" --in-process --algorithm dt-opt --sessions 1 --rate 100 "${k16[@]}"
 done
+fi
 
+if part c; then
 echo "(c) K = 4, 64 sessions closed loop, dt-opt and avg2k; in-process alike; $repeats runs"
 for r in $(seq "$repeats"); do
   for algorithm in dt-opt avg2k; do
@@ -155,14 +163,18 @@ for r in $(seq "$repeats"); do
       --sessions 64 --closed
   done
 done
+fi
 
+if part d; then
 echo "(d) TLS against local credentials, $repeats turns"
 for r in $(seq "$repeats"); do
   measure "d-local-$r" --algorithm dt-opt -- --sessions 1 --rate 100
   measure "d-tls-$r" --algorithm dt-opt --tls-cert "$tmp/cert.pem" --tls-key "$tmp/key.pem" -- \
     --tls-ca "$tmp/cert.pem" --tls-server-name localhost --sessions 1 --rate 100
 done
+fi
 
+if part e; then
 echo "(e) 1000 unauthenticated calls/s beside the load (each on a new connection; all on one), against none, $repeats turns"
 for r in $(seq "$repeats"); do
   measure "e-quiet-$r" --algorithm dt-opt -- --sessions 1 --rate 100
@@ -187,6 +199,8 @@ for r in $(seq "$repeats"); do
     stop_server
   done
 done
+fi
+
 # Each measurement's median over its runs (NAME-1, NAME-2, ...).
 python3 - "$out" <<'PY' | tee "$out/medians.md"
 import glob, json, os, re, statistics, sys
