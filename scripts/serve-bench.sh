@@ -184,7 +184,10 @@ for r in $(seq "$repeats"); do
     [ "$flood" = reuse ] && flood_args=(--reuse-connection)
     start_server "$name" --algorithm dt-opt
     # The flood (on the load's core) starts first and outlasts the measured run.
-    taskset -c "$load_cpu" "$build/dtec-serve-load" --connect "127.0.0.1:$port" \
+    # It stands for remote clients, so its own CPU yields to the measuring
+    # load generator on their shared core (nice 10): what is measured is the
+    # server's side of it.
+    nice -n 10 taskset -c "$load_cpu" "$build/dtec-serve-load" --connect "127.0.0.1:$port" \
       --token-file "$tmp/bad-token" --attempts 1000 "${flood_args[@]}" \
       --duration-s "$((duration + 3))" --json "$out/$name-attempts.json" \
       --label "$name-attempts" >"$out/$name-attempts.txt" 2>&1 &
