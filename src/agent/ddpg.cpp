@@ -137,9 +137,20 @@ DdpgAgent::DdpgAgent(const DdpgConfig& config, const replay::ReplayConfig& buffe
 }
 
 void DdpgAgent::act(std::span<const float> state, std::span<float> action) {
+  act_with(actor_, state, action);
+}
+
+void DdpgAgent::act_with(const nn::Mlp& actor, std::span<const float> state,
+                         std::span<float> action) {
   const Eigen::Map<const Eigen::VectorXf> s(state.data(), state_dim_);
-  actor_.infer(s, buf_.act_out, buf_.act_ws);
+  actor.infer(s, buf_.act_out, buf_.act_ws);
   if (!buf_.act_out.allFinite()) {
+    // A published copy is diagnosed by its trainer (check_finite): actor_
+    // may be mid-update on the training thread.
+    if (&actor != &actor_) {
+      throw DivergenceError("the published actor's output at step " + std::to_string(steps_ + 1) +
+                            " is not finite");
+    }
     throw DivergenceError(diagnose("the actor's output at step " + std::to_string(steps_ + 1)));
   }
   for (int i = 0; i < action_dim_; ++i) action[static_cast<std::size_t>(i)] = buf_.act_out[i];
@@ -152,11 +163,16 @@ double DdpgAgent::noise_std() const {
 }
 
 void DdpgAgent::explore(std::span<const float> state, std::span<float> action) {
-  if (uniform_warmup_ && replay_.size() < static_cast<std::size_t>(config_.learning_starts)) {
+  explore_with(actor_, replay_.size(), state, action);
+}
+
+void DdpgAgent::explore_with(const nn::Mlp& actor, std::size_t stored,
+                             std::span<const float> state, std::span<float> action) {
+  if (uniform_warmup_ && stored < static_cast<std::size_t>(config_.learning_starts)) {
     // Warm-up: uniform random actions fill the buffer before learning starts.
     for (float& a : action) a = static_cast<float>(exploration_rng_.uniform(-1.0, 1.0));
   } else {
-    act(state, action);
+    act_with(actor, state, action);
     const double sigma = noise_std();
     for (float& a : action) {
       a = static_cast<float>(std::clamp(a + sigma * exploration_rng_.normal(), -1.0, 1.0));

@@ -35,7 +35,9 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
       action_(static_cast<std::size_t>(mapping_.dim())),
       greedy_action_(action_.size()),
       greedy_allocation_(config.system.users),
-      current_(config, state_dim, mapping_.dim()) {
+      current_(config, state_dim, mapping_.dim()),
+      state_dim_(state_dim),
+      slots_per_round_(static_cast<std::size_t>(config.system.slots_per_round)) {
   if (label_->waits_for_round_end()) {
     pending_.reserve(static_cast<std::size_t>(config.system.slots_per_round));
     for (int i = 0; i < config.system.slots_per_round; ++i) {
@@ -48,8 +50,32 @@ void LearnerPolicy::decide(const policy::DecisionContext& context, model::Alloca
   const auto obs = context.observation();
   std::copy(obs.begin(), obs.end(), state_.begin());
   mapping_.begin_slot(context);
-  agent_.act(state_, action_);
+  if (async_) {
+    async_->act(state_, action_);
+  } else {
+    agent_.act(state_, action_);
+  }
   mapping_.map(context, action_, out);
+}
+
+bool LearnerPolicy::learn_asynchronously() {
+  if (!training_) return false;
+  if (!async_) {
+    // Twice a round's transitions staged before the thread takes them, so
+    // that a round-end label's burst allocates nothing either.
+    async_ = std::make_unique<AsyncLearning>(agent_, learner_.gradient_steps, state_dim_,
+                                             mapping_.dim(), 2 * slots_per_round_);
+  }
+  return true;
+}
+
+void LearnerPolicy::store(std::span<const float> state, std::span<const float> action,
+                          double reward, std::span<const float> next_state, bool terminated) {
+  if (async_) {
+    async_->store(state, action, reward, next_state, terminated);
+  } else {
+    agent_.store(state, action, reward, next_state, terminated);
+  }
 }
 
 policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
@@ -59,9 +85,17 @@ policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
   // run loop prices it in the world (what the learner would score without
   // its noise). act() draws no randomness.
   mapping_.begin_slot(env);
-  agent_.act(state_, greedy_action_);
+  if (async_) {
+    async_->act(state_, greedy_action_);
+  } else {
+    agent_.act(state_, greedy_action_);
+  }
   mapping_.map(env, greedy_action_, greedy_allocation_);
-  agent_.explore(state_, action_);
+  if (async_) {
+    async_->explore(state_, action_);
+  } else {
+    agent_.explore(state_, action_);
+  }
   DecidedSlot& slot = next_slot();
   mapping_.map(env, action_, slot.executed);
   if (label_->prices_view()) {
@@ -81,9 +115,9 @@ policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
     ++pending_count_;
     env_ = &env;
   } else {
-    agent_.store(state_, action_, label_->value(slot), r.state, r.terminated);
+    store(state_, action_, label_->value(slot), r.state, r.terminated);
   }
-  train();
+  if (!async_) train();  // else the store made the updates due on the training thread
   return r;
 }
 
@@ -120,7 +154,7 @@ void LearnerPolicy::store_pending(const policy::DecisionContext& context) {
   for (std::size_t i = 0; i < pending_count_; ++i) {
     DecidedSlot& p = pending_[i];
     label_->round_ended(context, p);
-    agent_.store(p.state, p.action, label_->value(p), p.next_state, p.terminated);
+    store(p.state, p.action, label_->value(p), p.next_state, p.terminated);
   }
   pending_count_ = 0;
 }
@@ -165,11 +199,21 @@ void LearnerPolicy::prepare(const Config& config,
 }
 
 void LearnerPolicy::save(std::ostream& out) const {
-  bin::write<std::uint8_t>(out, training_ ? 1 : 0);
-  agent_.save(out);
+  const auto write = [&] {
+    bin::write<std::uint8_t>(out, training_ ? 1 : 0);
+    agent_.save(out);
+  };
+  // Learning asynchronously: the training thread held between two updates.
+  // Updates still due are not part of the state (a restart does not run them).
+  if (async_) {
+    async_->paused(write);
+  } else {
+    write();
+  }
 }
 
 void LearnerPolicy::load(std::istream& in) {
+  if (async_) throw std::logic_error("LearnerPolicy: load() while learning asynchronously");
   // Online learners train throughout; offline DDPG is frozen from its first
   // round on (checkpoints are written only after prepare()).
   const auto training = bin::read<std::uint8_t>(in, "learner");
@@ -183,8 +227,12 @@ void LearnerPolicy::load(std::istream& in) {
 
 policy::RoundStats LearnerPolicy::on_round_end() {
   if (pending_count_ > 0) store_pending(*env_);
-  agent_.check_finite();
   policy::RoundStats s = stats_;
+  if (async_) {
+    s = async_->flush_and_take_stats();  // checks the agent is finite
+  } else {
+    agent_.check_finite();
+  }
   if (s.updates > 0) {
     s.critic_loss /= static_cast<double>(s.updates);
     s.mean_abs_td /= static_cast<double>(s.updates);

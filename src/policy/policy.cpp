@@ -12,6 +12,8 @@ void Policy::prepare(const Config&, std::shared_ptr<const gaze::AttentionTrace>,
 RoundStats Policy::on_round_end() { return {}; }
 bool Policy::explores() const { return false; }
 const model::Allocation* Policy::greedy_allocation() const { return nullptr; }
+bool Policy::learn_asynchronously() { return false; }
+double Policy::learner_lag_slots() const { return 0.0; }
 void Policy::save(std::ostream&) const {}
 void Policy::load(std::istream&) {}
 

@@ -86,12 +86,22 @@ public:
 
   /// μ(s), the deterministic policy, into `action`.
   void act(std::span<const float> state, std::span<float> action);
+  /// The same with `actor`, a copy of actor() that another thread published
+  /// while this agent trains (learning on a thread of its own: the learner
+  /// module's AsyncLearning). Uses only the acting workspace, which update()
+  /// never touches.
+  void act_with(const nn::Mlp& actor, std::span<const float> state, std::span<float> action);
 
   /// The action to execute while learning: uniform random before
   /// learning_starts transitions (unless the ActorStart said otherwise),
   /// then μ(s) + N(0, σ(t)²) clipped to [−1, 1],
   /// σ decaying linearly from noise_std_start to noise_std_end.
   void explore(std::span<const float> state, std::span<float> action);
+  /// The same with `actor` (see act_with), warming up while fewer than
+  /// learning_starts of the `stored` transitions are in the replay (the
+  /// replay itself belongs to the training thread then).
+  void explore_with(const nn::Mlp& actor, std::size_t stored, std::span<const float> state,
+                    std::span<float> action);
 
   /// Stores one transition (Algorithm 1, line 10). `terminated` only for a
   /// true terminal state: a round's end is a truncation and bootstraps.

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dtec/agent/ddpg.hpp"
+#include "dtec/learner/async_learning.hpp"
 #include "dtec/learner/action_mapping.hpp"
 #include "dtec/learner/planned_risk.hpp"
 #include "dtec/learner/reward_label.hpp"
@@ -59,6 +60,12 @@ public:
     return training_ ? &greedy_allocation_ : nullptr;
   }
 
+  /// From now on its updates run on a thread of its own and it acts with
+  /// the actor that thread last published (AsyncLearning); false for a
+  /// frozen learner (offline DDPG), which has nothing to train.
+  bool learn_asynchronously() override;
+  double learner_lag_slots() const override { return async_ ? async_->lag_slots() : 0.0; }
+
   bool training() const { return training_; }
   agent::DdpgAgent& agent() { return agent_; }
   const agent::DdpgAgent& agent() const { return agent_; }
@@ -80,6 +87,9 @@ private:
   /// Labels and stores the round's pending transitions (labels that wait
   /// for the round's end), with the context after the round's feedback.
   void store_pending(const policy::DecisionContext& context);
+  /// Into the replay, or staged for the training thread.
+  void store(std::span<const float> state, std::span<const float> action, double reward,
+             std::span<const float> next_state, bool terminated);
 
   std::string name_;
   bool offline_;
@@ -97,6 +107,11 @@ private:
   std::size_t pending_count_ = 0;
   /// The environment the pending slots ran in.
   const policy::DecisionContext* env_ = nullptr;
+  int state_dim_;
+  std::size_t slots_per_round_;
+  /// Learning on its own thread (null: in step()). Last, so that its thread
+  /// stops before the agent it trains is destroyed.
+  std::unique_ptr<AsyncLearning> async_;
 };
 
 }  // namespace dtec::learner

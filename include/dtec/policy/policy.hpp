@@ -55,6 +55,14 @@ public:
   /// was the greedy one. The run loop prices it in the world (metrics.csv's
   /// greedy_reward) — the policy itself never sees the truth.
   virtual const model::Allocation* greedy_allocation() const;
+  /// Moves the policy's training off step() onto a thread of its own, its
+  /// decisions made with what that thread last published (a served
+  /// learner, docs/learning.md "Asynchronous learning"): no longer
+  /// deterministic for a seed. Returns whether it did; default false (a
+  /// policy that does not train).
+  virtual bool learn_asynchronously();
+  /// Slots of training that thread has yet to do (0 when not asynchronous).
+  virtual double learner_lag_slots() const;
   /// Full learning state, for checkpoints (stateless policies write nothing).
   virtual void save(std::ostream& out) const;
   /// Restores what save() wrote.

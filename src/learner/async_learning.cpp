@@ -1,0 +1,172 @@
+#include "dtec/learner/async_learning.hpp"
+
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "dtec/nn/polyak.hpp"
+
+namespace dtec::learner {
+namespace {
+
+/// Nice +10 for the calling thread only (Linux schedules threads as tasks):
+/// an update, milliseconds long, then yields the core to a waiting decision.
+void lower_this_threads_priority() {
+  const auto tid = static_cast<id_t>(::syscall(SYS_gettid));
+  (void)::setpriority(PRIO_PROCESS, tid, 10);  // best effort: a failure only costs latency
+}
+
+}  // namespace
+
+AsyncLearning::AsyncLearning(agent::DdpgAgent& agent, int gradient_steps, int state_dim,
+                             int action_dim, std::size_t staging_reserve)
+    : agent_(agent),
+      gradient_steps_(gradient_steps),
+      state_dim_(state_dim),
+      action_dim_(action_dim),
+      replay_capacity_(agent.replay().capacity()),
+      stored_(agent.replay().size()),
+      published_(agent.actor()) {
+  const auto sd = static_cast<std::size_t>(state_dim), ad = static_cast<std::size_t>(action_dim);
+  for (auto* v : {&front_, &back_}) {
+    v->resize(std::max<std::size_t>(staging_reserve, 1));
+    for (Staged& s : *v) {
+      s.state.resize(sd);
+      s.action.resize(ad);
+      s.next_state.resize(sd);
+    }
+  }
+  thread_ = std::thread([this] { train_forever(); });
+}
+
+AsyncLearning::~AsyncLearning() {
+  {
+    std::lock_guard lock(staging_mu_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void AsyncLearning::rethrow_training_error() const {
+  if (!failed_.load(std::memory_order_acquire)) return;
+  std::lock_guard lock(staging_mu_);
+  std::rethrow_exception(error_);
+}
+
+void AsyncLearning::act(std::span<const float> state, std::span<float> action) {
+  rethrow_training_error();
+  std::lock_guard lock(snapshot_mu_);
+  agent_.act_with(published_, state, action);
+}
+
+void AsyncLearning::explore(std::span<const float> state, std::span<float> action) {
+  rethrow_training_error();
+  std::lock_guard lock(snapshot_mu_);
+  agent_.explore_with(published_, std::min(stored_, replay_capacity_), state, action);
+}
+
+void AsyncLearning::store(std::span<const float> state, std::span<const float> action,
+                          double reward, std::span<const float> next_state, bool terminated) {
+  rethrow_training_error();
+  {
+    std::lock_guard lock(staging_mu_);
+    if (front_count_ == front_.size()) {  // more staged at once than ever: grows once
+      Staged s;
+      s.state.resize(static_cast<std::size_t>(state_dim_));
+      s.action.resize(static_cast<std::size_t>(action_dim_));
+      s.next_state.resize(static_cast<std::size_t>(state_dim_));
+      front_.push_back(std::move(s));
+    }
+    Staged& s = front_[front_count_++];
+    std::copy(state.begin(), state.end(), s.state.begin());
+    std::copy(action.begin(), action.end(), s.action.begin());
+    std::copy(next_state.begin(), next_state.end(), s.next_state.begin());
+    s.reward = reward;
+    s.terminated = terminated;
+    due_ += static_cast<std::uint64_t>(std::max(gradient_steps_, 0));
+    due_snapshot_.store(due_, std::memory_order_relaxed);
+  }
+  ++stored_;
+  cv_.notify_one();
+}
+
+void AsyncLearning::move_staged_locked() {
+  std::size_t n = 0;
+  {
+    std::lock_guard lock(staging_mu_);
+    std::swap(front_, back_);
+    n = front_count_;
+    front_count_ = 0;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Staged& s = back_[i];
+    agent_.store(s.state, s.action, s.reward, s.next_state, s.terminated);
+  }
+}
+
+void AsyncLearning::train_forever() {
+  lower_this_threads_priority();
+  try {
+    for (;;) {
+      {
+        std::unique_lock lock(staging_mu_);
+        cv_.wait(lock, [this] { return stop_ || front_count_ > 0 || due_ > 0; });
+        if (stop_) return;
+      }
+      std::lock_guard hold(training_mu_);
+      move_staged_locked();
+      bool update = false;
+      {
+        std::lock_guard lock(staging_mu_);
+        update = due_ > 0;
+      }
+      if (!update) continue;
+      const agent::UpdateStats u = agent_.update();
+      if (u.updated) {
+        sums_.critic_loss += u.critic_loss;
+        sums_.mean_abs_td += u.mean_abs_td;
+        sums_.actor_q += u.actor_q;
+        ++sums_.updates;
+        std::lock_guard lock(snapshot_mu_);
+        nn::hard_update(published_, agent_.actor());  // same shapes: copies, allocates nothing
+      }
+      updates_run_.fetch_add(1, std::memory_order_relaxed);
+      std::lock_guard lock(staging_mu_);
+      --due_;
+      due_snapshot_.store(due_, std::memory_order_relaxed);
+    }
+  } catch (...) {
+    std::lock_guard lock(staging_mu_);
+    error_ = std::current_exception();
+    failed_.store(true, std::memory_order_release);
+  }
+}
+
+policy::RoundStats AsyncLearning::flush_and_take_stats() {
+  rethrow_training_error();
+  std::lock_guard hold(training_mu_);
+  move_staged_locked();
+  agent_.check_finite();
+  const policy::RoundStats s = sums_;
+  sums_ = policy::RoundStats{};
+  return s;
+}
+
+void AsyncLearning::check_nothing_staged() const {
+  std::lock_guard lock(staging_mu_);
+  if (front_count_ > 0) {
+    throw std::logic_error("AsyncLearning: a consistent state was asked for with transitions "
+                           "staged (flush_and_take_stats first)");
+  }
+}
+
+double AsyncLearning::lag_slots() const {
+  const auto due = static_cast<double>(due_snapshot_.load(std::memory_order_relaxed));
+  return gradient_steps_ > 0 ? due / gradient_steps_ : 0.0;
+}
+
+}  // namespace dtec::learner
