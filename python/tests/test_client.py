@@ -198,14 +198,19 @@ def test_the_lost_reports_are_sent_again_after_a_restart(dtec_binary, tmp_path):
         with connect(srv.address, overrides=sets) as s:
             s.hello()
             for slot in range(5):
-                check_decision(s, s.decide(report(s, slot)), slot)
-            srv.kill()  # SIGKILL: slot 4's decision is lost, the checkpoint waits for its report
+                d = s.decide(report(s, slot))
+                check_decision(s, d, slot)
+            # SIGKILL: the checkpoint after slot 3's decision (a round's end) is
+            # written by the server's writer thread, maybe not yet whole; the
+            # server promised only what the last decision names as durable.
+            durable = d.durable_slot
+            srv.kill()
             with pytest.raises(client.ServeError) as e:
                 s.decide(report(s, 5))
             assert e.value.code.name in ("UNAVAILABLE", "CANCELLED", "UNKNOWN"), e.value
             srv = Server(dtec_binary, tmp_path, listen=srv.address, sets=sets)
             w = s.resume()
-            assert w.next_slot == 4 and s.next_slot == 5  # slot 4 was sent again
+            assert durable <= w.next_slot <= 4 and s.next_slot == 5  # the lost ones sent again
             check_decision(s, s.decide(report(s, 5)), 5)
             check_decision(s, s.decide(report(s, 6)), 6)
         assert srv.stop() == 0

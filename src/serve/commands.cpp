@@ -29,6 +29,7 @@ struct ServeArgs {
   int max_message_bytes = 64 * 1024;
   double deadline_s = 0.1;
   double checkpoint_interval_s = 10;
+  std::string learning = "async";
 };
 
 /// Serves until SIGTERM or SIGINT (drain, final checkpoints, exit 0);
@@ -51,6 +52,7 @@ void run_serve(const ServeArgs& a) {
   o.session.seed = a.seed.empty() ? 1 : cli::parse_seed(a.seed, "--seed");
   o.session.decision_deadline_s = a.deadline_s;
   o.session.checkpoint_interval_s = a.checkpoint_interval_s;
+  o.session.asynchronous_learning = a.learning == "async";
   registry::builtin().at(a.algorithm);  // an unknown name before anything starts
 
   sigset_t signals;
@@ -152,6 +154,10 @@ void add_serve_commands(CLI::App& app) {
   serve->add_option("--checkpoint-interval", s->checkpoint_interval_s,
                     "seconds between a session's checkpoints besides every round (default 10)")
       ->check(CLI::Range(0.0, 86400.0));
+  serve->add_option("--learning", s->learning,
+                    "a learner trains on its own thread (async, the default) or in each "
+                    "slot's step, as dtec run does (sync: a served run equals dtec run)")
+      ->check(CLI::IsMember({"async", "sync"}));
   cli::add_set_option(serve, s->sets);
   serve->callback([s] { run_serve(*s); });
 

@@ -178,7 +178,8 @@ std::string Metrics::render() const {
 
   family(out, "dtec_learner_lag_rounds", "gauge",
          "The largest learner lag over the open sessions, in rounds.");
-  sample(out, "dtec_learner_lag_rounds", "", format_value(learner_lag_.load(kRelaxed)));
+  sample(out, "dtec_learner_lag_rounds", "", format_value(learner_lag_source_ ? learner_lag_source_()
+                                                            : learner_lag_.load(kRelaxed)));
 
   counter(out, "dtec_auth_failures_total", "Requests whose credentials failed authentication.",
           auth_failures_.load(kRelaxed));

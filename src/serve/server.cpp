@@ -293,6 +293,12 @@ Server::Server(const Config& config, const registry::Registry& table, ServerOpti
   core_ = std::make_unique<Core>(config, table, std::move(options), *metrics_);
   Core& c = *core_;
   Session::check_algorithm(c.table, c.options.session.algorithm);  // before anything starts
+  metrics_->set_learner_lag_source([&c] {
+    std::lock_guard lock(c.mu);
+    double lag = 0;
+    for (const auto& [id, s] : c.sessions) lag = std::max(lag, s->learner_lag_rounds());
+    return lag;
+  });
   const auto sessions_dir = c.options.state_dir / "sessions";
   std::error_code ec;
   std::filesystem::create_directories(sessions_dir, ec);

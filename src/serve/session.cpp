@@ -122,8 +122,11 @@ Session::Session(const Config& config, const registry::Registry& table, SessionO
   fallback_ = fb.make(fb, config_, policy_options(options_, edge_));
   policy_->prepare(config_, std::make_shared<gaze::AttentionTrace>(), options_.seed);
   env_ = std::make_unique<ServedEnvironment>(*this);
-  last_checkpoint_ = Clock::now();
+  last_checkpoint_ = checkpoint_taken_ = Clock::now();
   if (payload) load_payload(*payload, checkpoint_path_.string());
+  // After the restore: the training thread starts on the state it loaded.
+  if (learning_ && options_.asynchronous_learning) policy_->learn_asynchronously();
+  writer_ = std::thread([this] { write_checkpoints(); });
   thread_ = std::thread([this] { run(); });
 }
 
@@ -163,10 +166,16 @@ Session::~Session() {
   {
     std::lock_guard lock(mu_);
     stop_ = true;
-    if (waiting_ && started_ && !learning_) write_checkpoint_locked(Phase::kAwaitingReport);
+    if (waiting_ && started_ && !learning_) checkpoint_locked(Phase::kAwaitingReport);
   }
   cv_.notify_all();
   if (thread_.joinable()) thread_.join();
+  {
+    std::lock_guard lock(mu_);
+    writer_stop_ = true;  // once the checkpoint handed over last is written
+  }
+  writer_cv_.notify_all();
+  if (writer_.joinable()) writer_.join();
 }
 
 void Session::run() {
@@ -177,7 +186,7 @@ void Session::run() {
       started_ = true;
       if (learning_) {  // the session exists on disk from its first report on
         std::lock_guard lock(mu_);
-        write_checkpoint_locked(Phase::kBetweenSteps);
+        checkpoint_locked(Phase::kBetweenSteps);
       }
     } else if (restored_phase_ == Phase::kAwaitingReport) {
       wait_report(next_slot_);  // restored: its last decision went out with the Welcome
@@ -193,7 +202,7 @@ void Session::run() {
       stats_ = policy_->on_round_end();
       if (learning_) {
         std::lock_guard lock(mu_);
-        write_checkpoint_locked(Phase::kBetweenSteps);
+        checkpoint_locked(Phase::kBetweenSteps);
       }
     }
   } catch (const SessionStopped&) {
@@ -226,7 +235,7 @@ void Session::publish_and_wait(const model::Allocation& allocation, bool fallbac
     next_slot_ = slot + 1;
     const bool round_ends = next_slot_ % shape_.slots_per_round == 0;
     const bool due = !learning_ && (slot == 0 || round_ends ||
-                                    seconds_since(last_checkpoint_) >= options_.checkpoint_interval_s);
+                                    seconds_since(checkpoint_taken_) >= options_.checkpoint_interval_s);
     // The decision goes out first, then the checkpoint is written (a write
     // and two fsyncs, milliseconds, are not the slot's latency). So the
     // decision names the durable slot of the checkpoint before (the client
@@ -240,7 +249,7 @@ void Session::publish_and_wait(const model::Allocation& allocation, bool fallbac
     waiting_ = true;  // the state a checkpoint holds: waiting for next_slot_'s report
     if (sink_) sink_->send(last_decision_);
     latency_s = seconds_since(report_time_);
-    if (due) write_checkpoint_locked(Phase::kAwaitingReport);
+    if (due) checkpoint_locked(Phase::kAwaitingReport);
   }
   if (on_decision_) on_decision_(latency_s, fallback);
   wait_report(slot + 1);
@@ -334,7 +343,7 @@ std::optional<ProtocolError> Session::deliver(const v1::SlotReport& message,
 void Session::checkpoint_if_waiting() {
   std::lock_guard lock(mu_);
   if (waiting_ && !report_ready_ && started_ && !learning_) {
-    write_checkpoint_locked(Phase::kAwaitingReport);
+    checkpoint_locked(Phase::kAwaitingReport);
   }
 }
 
@@ -343,22 +352,54 @@ double Session::checkpoint_age_s() const {
   return seconds_since(last_checkpoint_);
 }
 
-void Session::write_checkpoint_locked(Phase phase) {
+double Session::learner_lag_rounds() const {
+  // The policy reads an atomic of its training thread: no session lock.
+  return policy_->learner_lag_slots() / shape_.slots_per_round;
+}
+
+void Session::checkpoint_locked(Phase phase) {
   if (!started_) return;  // nothing learned before slot 0
   // The client keeps its reports from the first one this state has not seen.
-  durable_slot_ = phase == Phase::kAwaitingReport ? next_slot_ : edge_.slot() + 1;
-  last_decision_.set_durable_slot(durable_slot_);
-  const std::string payload = checkpoint_payload(phase);
+  pending_durable_slot_ = phase == Phase::kAwaitingReport ? next_slot_ : edge_.slot() + 1;
+  pending_payload_ = checkpoint_payload(phase);
+  checkpoint_taken_ = Clock::now();
   // Round ends and a learner's checkpoints are logged with the state's hash,
-  // which a restart's event=checkpoint_read repeats (docs/serve.md); before
-  // the write, so that a file read back is always one logged.
-  if (learning_ || next_slot_ % shape_.slots_per_round == 0) {
-    spdlog::info("event=checkpoint session={} next_slot={} state_hash={:016x}", id_,
-                 durable_slot_, bin::fnv1a64(payload));
+  // which a restart's event=checkpoint_read repeats (docs/serve.md).
+  pending_logged_ = learning_ || next_slot_ % shape_.slots_per_round == 0;
+  writer_cv_.notify_one();
+}
+
+void Session::write_checkpoints() {
+  std::unique_lock lock(mu_);
+  for (;;) {
+    writer_cv_.wait(lock, [this] { return pending_durable_slot_ >= 0 || writer_stop_; });
+    if (pending_durable_slot_ < 0) return;  // stopped, everything written
+    const std::string payload = std::move(pending_payload_);
+    const std::int64_t durable = pending_durable_slot_;
+    const bool logged = pending_logged_;
+    pending_durable_slot_ = -1;
+    lock.unlock();
+    // Logged as its write begins, so that a file read back is always one
+    // logged: the last, or the one before when a kill fell inside the write.
+    if (logged) {
+      spdlog::info("event=checkpoint session={} next_slot={} state_hash={:016x}", id_, durable,
+                   bin::fnv1a64(payload));
+    }
+    bool written = true;
+    try {
+      experiment::write_checkpoint(checkpoint_path_, payload);
+    } catch (const std::exception& e) {
+      // The session serves on from its older checkpoint (dtec_checkpoint_age_seconds grows).
+      spdlog::error("event=checkpoint_failed session={} error=\"{}\"", id_, e.what());
+      written = false;
+    }
+    lock.lock();
+    if (written) {
+      durable_slot_ = durable;
+      last_checkpoint_ = Clock::now();
+      if (on_checkpoint_) on_checkpoint_();
+    }
   }
-  experiment::write_checkpoint(checkpoint_path_, payload);
-  last_checkpoint_ = Clock::now();
-  if (on_checkpoint_) on_checkpoint_();
 }
 
 std::string Session::checkpoint_payload(Phase phase) const {
@@ -378,7 +419,10 @@ std::string Session::checkpoint_payload(Phase phase) const {
     a.field("feedback", edge_.last_feedback().channel_gain);
     a.field("feedback", edge_.last_feedback().rate_bias_fraction);
     a.field("feedback", edge_.last_feedback().cpu_bias_fraction);
-    a.field("last decision", last_decision_.SerializeAsString());
+    // As a restored session resends it: naming this checkpoint's durable slot.
+    v1::Decision last = last_decision_;
+    last.set_durable_slot(pending_durable_slot_);
+    a.field("last decision", last.SerializeAsString());
   });
   out.add(env::DtecEnv::kSection, env::DtecEnv::kStateVersion,
           [&](bin::ArchiveWriter& a) { env::EdgeState::visit_state(a, edge_); });

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -168,11 +169,51 @@ TEST_F(ServedRun, DtOptEqualsTheInProcessRunByteForByte) {
 TEST_F(ServedRun, SynchronousLearnerEqualsTheInProcessRun) {
   const int port = free_port();
   // A deadline its training fits in: no decision is replaced by the fallback.
-  const pid_t server = serve(port, "fper-cddpg", "--decision-deadline 600");
+  const pid_t server = serve(port, "fper-cddpg", "--learning sync --decision-deadline 600");
   const auto r = test::run_command(headsets(port, "served", 3));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_EQ(test::run_command(in_process("fper-cddpg", "local", 3)).exit_code, 0);
   expect_same_outputs("served", "local");
+  ::kill(server, SIGTERM);
+  EXPECT_EQ(wait_exit(server, 30s), 0) << log();
+}
+
+/// The column `name` of metrics.csv's data rows.
+std::vector<double> metrics_column(const std::string& csv, const std::string& name) {
+  std::istringstream in(csv);
+  std::string line, cell;
+  std::getline(in, line);
+  std::istringstream header(line);
+  int index = -1;
+  for (int i = 0; std::getline(header, cell, ','); ++i) {
+    if (cell == name) index = i;
+  }
+  std::vector<double> values;
+  if (index < 0) return values;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    for (int i = 0; std::getline(row, cell, ','); ++i) {
+      if (i == index) values.push_back(std::stod(cell));
+    }
+  }
+  return values;
+}
+
+TEST_F(ServedRun, AsynchronousLearnerTrainsOnItsOwnThread) {
+  const int port = free_port();
+  // Updates from the first round's 50th slot on; the default deadline.
+  const std::string sets = " --set agent.tuned.learning_starts=50";
+  const pid_t server = serve(port, "fper-cddpg", sets);
+  const auto r = test::run_command(headsets(port, "served", 3, sets));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string metrics = test::slurp(dir_.path() / "served" / "metrics.csv");
+  const std::vector<double> updates = metrics_column(metrics, "updates");
+  ASSERT_EQ(updates.size(), 3U) << metrics;
+  // The training thread ran updates and the rounds' statistics reached the
+  // client; a decision never waited for them (no fallback).
+  EXPECT_GT(updates[1] + updates[2], 0) << metrics;
+  for (const double loss : metrics_column(metrics, "critic_loss")) EXPECT_TRUE(std::isfinite(loss));
+  EXPECT_EQ(log().find("event=fallback"), std::string::npos) << log();
   ::kill(server, SIGTERM);
   EXPECT_EQ(wait_exit(server, 30s), 0) << log();
 }
@@ -231,7 +272,7 @@ TEST_F(ServedRun, DtOptSurvivesTwentySigkillsOfTheServer) {
 TEST_F(ServedRun, LearnerResumesItsLastRoundAfterSigkills) {
   const int port = free_port();
   const std::string rate = "--set system.frame_rate_hz=8000";
-  const std::string flags = rate + " --decision-deadline 600";
+  const std::string flags = rate + " --learning sync --decision-deadline 600";
   pid_t server = serve(port, "fper-cddpg", flags);
   const pid_t client = spawn(headsets(port, "served", 6, rate + " --realtime --retry-for 60"),
                              dir_.path() / "headsets.log");

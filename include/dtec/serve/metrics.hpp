@@ -70,6 +70,11 @@ public:
   /// The largest learner lag over open sessions, in rounds (the caller
   /// takes the maximum; this stores it).
   void set_learner_lag(double rounds) noexcept;
+  /// Or: render() asks `source` for it (the server's maximum over its
+  /// sessions, read when scraped). Set before render() may run.
+  void set_learner_lag_source(std::function<double()> source) {
+    learner_lag_source_ = std::move(source);
+  }
   /// The last complete checkpoint was written at `when`.
   void checkpoint_written(Clock::time_point when) noexcept;
 
@@ -95,6 +100,7 @@ private:
   std::atomic<std::uint64_t> auth_failures_{0};
   std::atomic<std::uint64_t> invalid_messages_{0};
   std::atomic<double> learner_lag_{0.0};
+  std::function<double()> learner_lag_source_;
   // Nanoseconds since the clock's epoch of the last checkpoint, or of the
   // construction while there has been none: an integer, so it is lock-free.
   std::atomic<std::int64_t> checkpoint_ns_{0};

@@ -7,7 +7,8 @@
 /// publishes the slot's decision and waits for the next report. So a served
 /// run computes exactly what `dtec run` computes on the same reports.
 ///
-/// Checkpoints (atomic, checksummed: experiment/checkpoint.hpp) hold the
+/// Checkpoints (atomic, checksummed: experiment/checkpoint.hpp; written by
+/// a thread of their own, from a payload taken at the instant named) hold the
 /// DTEC's state, the policy's, the last decision and the slot expected
 /// next; a restored session resends that decision and continues. A
 /// controller that does not train is checkpointed as it waits for a
@@ -45,6 +46,11 @@ struct SessionOptions {
   std::uint64_t seed = 1;           ///< the policy's streams
   double decision_deadline_s = 0.1; ///< beyond it, the 2K fallback
   double checkpoint_interval_s = 10;
+  /// A learner trains on a thread of its own and decides with the actor it
+  /// last published (policy::Policy::learn_asynchronously); false: it
+  /// trains in its step(), as `dtec run` does, so that a served run equals
+  /// the in-process one byte for byte (--learning sync).
+  bool asynchronous_learning = true;
 };
 
 /// Where a session's decisions go: the stream attached to it, if any.
@@ -118,6 +124,9 @@ public:
   void checkpoint_if_waiting();
   /// Seconds since the session's last checkpoint.
   double checkpoint_age_s() const;
+  /// How far its learner's training is behind the transitions it stored, in
+  /// rounds (0 for a controller that does not train, or trains in step()).
+  double learner_lag_rounds() const;
 
 private:
   class ServedEnvironment;
@@ -138,7 +147,12 @@ private:
   /// for a report (controllers that do not train: any time), or between two
   /// slots of a learner, after a round's last on_round_end.
   enum class Phase : std::uint8_t { kAwaitingReport = 0, kBetweenSteps = 1 };
-  void write_checkpoint_locked(Phase phase);
+  /// Takes the checkpoint of this instant (its payload) and hands it to the
+  /// writer thread: the file's write and fsyncs are off the decision path.
+  void checkpoint_locked(Phase phase);
+  /// The writer thread: writes the latest checkpoint handed over (a newer
+  /// one replaces one not yet begun), then announces its durable slot.
+  void write_checkpoints();
   std::string checkpoint_payload(Phase phase) const;
   void load_payload(const std::string& payload, const std::string& name);
 
@@ -173,8 +187,15 @@ private:
   Phase restored_phase_ = Phase::kAwaitingReport;
   policy::RoundStats stats_;  ///< the last round's, sent with the next round's first decision
   std::chrono::steady_clock::time_point report_time_, last_checkpoint_;
-  std::int64_t durable_slot_ = 0;
-  std::thread thread_;
+  std::chrono::steady_clock::time_point checkpoint_taken_;  ///< the last handed to the writer
+  std::int64_t durable_slot_ = 0;  ///< of the last checkpoint written whole
+  // The checkpoint handed to the writer and not yet begun (mu_).
+  std::string pending_payload_;
+  std::int64_t pending_durable_slot_ = -1;  ///< -1: none
+  bool pending_logged_ = false;
+  bool writer_stop_ = false;
+  std::condition_variable writer_cv_;
+  std::thread thread_, writer_;
 };
 
 }  // namespace dtec::serve
