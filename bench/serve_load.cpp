@@ -177,6 +177,7 @@ int run(const Args& a) {
     j["decisions"] = r.decisions;
     j["decisions_per_s"] = static_cast<double>(r.decisions) / r.measured_s;
     j["fallbacks"] = r.fallbacks;
+    j["learner_updates"] = r.learner_updates;
     j["errors"] = r.errors;
     j["unanswered"] = r.unsent;
     j["latency_ms"] = summary_ms(r.latency_s);
@@ -193,6 +194,10 @@ int run(const Args& a) {
                 j["decisions_per_s"].get<double>(), static_cast<long long>(r.fallbacks),
                 static_cast<long long>(r.errors), l["p50"].get<double>(), l["p90"].get<double>(),
                 l["p99"].get<double>(), l["p99_9"].get<double>(), l["max"].get<double>());
+    if (r.learner_updates > 0) {
+      std::printf("learner updates reported by the rounds' statistics: %lld\n",
+                  static_cast<long long>(r.learner_updates));
+    }
     if (o.mode == Mode::open_loop) {
       std::printf("send lateness (actual - scheduled): p99 %.3f ms, max %.3f ms; unanswered %lld\n",
                   j["send_late_ms"]["p99"].get<double>(), j["send_late_ms"]["max"].get<double>(),

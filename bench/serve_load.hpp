@@ -51,6 +51,7 @@ struct Result {
   std::vector<double> send_late_s;     ///< open loop: actual send − scheduled send
   std::int64_t decisions = 0;          ///< counted (after the warm-up)
   std::int64_t fallbacks = 0;          ///< counted decisions that were the 2K fallback
+  std::int64_t learner_updates = 0;    ///< gradient updates the rounds' statistics reported (all)
   std::int64_t errors = 0;             ///< streams that failed, decisions refused
   std::int64_t unsent = 0;             ///< open loop: scheduled slots never sent (drain ran out)
   double measured_s = 0;               ///< the counted window's length

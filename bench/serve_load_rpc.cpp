@@ -115,6 +115,7 @@ public:
     r.send_late_s.insert(r.send_late_s.end(), late_.begin(), late_.end());
     r.decisions += static_cast<std::int64_t>(latency_.size());
     r.fallbacks += fallbacks_;
+    r.learner_updates += learner_updates_;
     r.errors += errors_;
     if (!status_.ok() && status_.error_code() != grpc::StatusCode::CANCELLED) ++r.errors;
     if (r.first_error.empty() && !status_.ok()) {
@@ -156,6 +157,10 @@ public:
         latency_.push_back(std::chrono::duration<double>(now - from).count());
         slots_.push_back(slot);
         if (in_.decision().fallback()) ++fallbacks_;
+      }
+      // A learner's round statistics ride on each round's first decision.
+      if (in_.decision().has_round_stats()) {
+        learner_updates_ += static_cast<std::int64_t>(in_.decision().round_stats().updates());
       }
       awaiting_ = false;
       answered_ = slot + 1;
@@ -224,7 +229,7 @@ private:
   Clock::time_point sent_at_, count_from_ = Clock::time_point::max();
   std::vector<double> latency_, late_;
   std::vector<std::int64_t> slots_;
-  std::int64_t fallbacks_ = 0, errors_ = 0;
+  std::int64_t fallbacks_ = 0, errors_ = 0, learner_updates_ = 0;
   std::string error_;
   grpc::Status status_;
 };

@@ -12,6 +12,11 @@
 #   (e) (a) while a second load process makes 1000 calls/s with a bad token,
 #       each on a new connection (and, apart, all on one connection),
 #       against (a) alone, in turns
+#   (f) K = 4, FPER-CDDPG learning asynchronously in each of 64 sessions at
+#       the real slot rate (F / frame rate: 1.875 slots/s), updates from the
+#       100th transition on (agent.tuned.learning_starts = 100), for
+#       LEARN_DURATION_S (default 170: three rounds); the server's learner
+#       lag (/metrics) sampled every second
 # Each run writes OUT/NAME-RUN.json (dtec-serve-load --json) and its table to
 # OUT/summary.md with the server's CPU per decision and its own latency
 # (its /metrics histogram, OUT/NAME-metrics.txt), after the wake-up
@@ -20,14 +25,14 @@
 # Usage: scripts/serve-bench.sh [BUILD_DIR] [OUT_DIR]
 #   DURATION_S (default 20) seconds counted per run, after 1 s of warm-up;
 #   REPEATS (default 3) runs of each measurement ((d) and (e) in turns);
-#   PARTS (default "a b c d e") the measurements to run;
+#   PARTS (default "a b c d e f") the measurements to run;
 #   OUT/medians.md: each measurement's median over its runs.
 set -euo pipefail
 build=${1:-build}
 out=${2:-out/serve-bench}
 duration=${DURATION_S:-20}
 repeats=${REPEATS:-3}
-parts=" ${PARTS:-a b c d e} "
+parts=" ${PARTS:-a b c d e f} "
 part() { [[ "$parts" == *" $1 "* ]]; }
 server_cpu=${SERVER_CPU:-0}
 load_cpu=${LOAD_CPU:-1}
@@ -65,7 +70,7 @@ start_server() {
   local name=$1
   shift
   rm -f "$tmp/port"
-  taskset -c "$server_cpu" "$build/dtec" -q serve --config configs/paper.toml --listen 127.0.0.1:0 \
+  taskset -c "$server_cpu" "$build/dtec" ${quiet--q} serve --config configs/paper.toml --listen 127.0.0.1:0 \
     --metrics-listen 127.0.0.1:0 --state "$tmp/state-$name" --tokens "$tmp/tokens" \
     --port-file "$tmp/port" --max-sessions 1000 "$@" >"$out/server-$name.log" 2>&1 &
   server_pid=$!
@@ -202,6 +207,31 @@ for r in $(seq "$repeats"); do
     stop_server
   done
 done
+fi
+
+if part f; then
+echo "(f) K = 4, FPER-CDDPG learning in 64 sessions at 1.875 slots/s, ${LEARN_DURATION_S:-170} s"
+learn=(--set agent.tuned.learning_starts=100)
+saved_duration=$duration
+duration=${LEARN_DURATION_S:-170}
+name="f-learning-64-1"
+quiet=""  # its log: checkpoints and fallbacks counted below
+start_server "$name" --algorithm fper-cddpg "${learn[@]}"
+unset quiet
+( while kill -0 "$server_pid" 2>/dev/null; do
+    curl -s "http://127.0.0.1:$metrics_port/metrics" | awk '/^dtec_learner_lag_rounds /{print $2}'
+    sleep 1
+  done ) >"$out/$name-lag.txt" 2>/dev/null &
+sampler_pid=$!
+t0=$(cpu_ticks "$server_pid")
+load "$name" --connect "127.0.0.1:$port" --token-file "$tmp/token" --sessions 64 --rate 1.875 \
+  "${learn[@]}"
+server_report "$name" $(( $(cpu_ticks "$server_pid") - t0 ))
+stop_server
+wait "$sampler_pid" 2>/dev/null || true
+sort -g "$out/$name-lag.txt" | tail -1 | sed 's/^/learner lag, the largest sample (rounds): /' | tee -a "$out/summary.md"
+echo "checkpoints logged: $(grep -c 'event=checkpoint ' "$out/server-$name.log" || true); fallbacks logged: $(grep -c 'event=fallback' "$out/server-$name.log" || true)" | tee -a "$out/summary.md"
+duration=$saved_duration
 fi
 
 # Each measurement's median over its runs (NAME-1, NAME-2, ...).
