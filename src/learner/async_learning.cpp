@@ -1,25 +1,12 @@
 #include "dtec/learner/async_learning.hpp"
 
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <stdexcept>
 
 #include "dtec/nn/polyak.hpp"
+#include "dtec/util/thread_priority.hpp"
 
 namespace dtec::learner {
-namespace {
-
-/// Nice +10 for the calling thread only (Linux schedules threads as tasks):
-/// an update, milliseconds long, then yields the core to a waiting decision.
-void lower_this_threads_priority() {
-  const auto tid = static_cast<id_t>(::syscall(SYS_gettid));
-  (void)::setpriority(PRIO_PROCESS, tid, 10);  // best effort: a failure only costs latency
-}
-
-}  // namespace
 
 AsyncLearning::AsyncLearning(agent::DdpgAgent& agent, int gradient_steps, int state_dim,
                              int action_dim, std::size_t staging_reserve)
@@ -29,7 +16,7 @@ AsyncLearning::AsyncLearning(agent::DdpgAgent& agent, int gradient_steps, int st
       action_dim_(action_dim),
       replay_capacity_(agent.replay().capacity()),
       stored_(agent.replay().size()),
-      published_(agent.actor()) {
+      actors_{agent.actor(), agent.actor(), agent.actor()} {
   const auto sd = static_cast<std::size_t>(state_dim), ad = static_cast<std::size_t>(action_dim);
   for (auto* v : {&front_, &back_}) {
     v->resize(std::max<std::size_t>(staging_reserve, 1));
@@ -59,14 +46,19 @@ void AsyncLearning::rethrow_training_error() const {
 
 void AsyncLearning::act(std::span<const float> state, std::span<float> action) {
   rethrow_training_error();
-  std::lock_guard lock(snapshot_mu_);
-  agent_.act_with(published_, state, action);
+  agent_.act_with(published_actor(), state, action);
 }
 
 void AsyncLearning::explore(std::span<const float> state, std::span<float> action) {
   rethrow_training_error();
-  std::lock_guard lock(snapshot_mu_);
-  agent_.explore_with(published_, std::min(stored_, replay_capacity_), state, action);
+  agent_.explore_with(published_actor(), std::min(stored_, replay_capacity_), state, action);
+}
+
+const nn::Mlp& AsyncLearning::published_actor() {
+  if (ready_.load(std::memory_order_relaxed) & kFresh) {
+    front_actor_ = ready_.exchange(front_actor_, std::memory_order_acq_rel) & ~kFresh;
+  }
+  return actors_[front_actor_];
 }
 
 void AsyncLearning::store(std::span<const float> state, std::span<const float> action,
@@ -109,12 +101,15 @@ void AsyncLearning::move_staged_locked() {
 }
 
 void AsyncLearning::train_forever() {
-  lower_this_threads_priority();
+  util::lower_this_threads_priority();  // an update yields the core to a decision
   try {
     for (;;) {
       {
         std::unique_lock lock(staging_mu_);
-        cv_.wait(lock, [this] { return stop_ || front_count_ > 0 || due_ > 0; });
+        // Not while the acting thread waits for training_mu_: a mutex is not
+        // fair, and a thread that re-locks it at once can starve the other
+        // for many updates (a decision waited 0.5 s so at a round's end).
+        cv_.wait(lock, [this] { return stop_ || (waiting_ == 0 && (front_count_ > 0 || due_ > 0)); });
         if (stop_) return;
       }
       std::lock_guard hold(training_mu_);
@@ -131,8 +126,10 @@ void AsyncLearning::train_forever() {
         sums_.mean_abs_td += u.mean_abs_td;
         sums_.actor_q += u.actor_q;
         ++sums_.updates;
-        std::lock_guard lock(snapshot_mu_);
-        nn::hard_update(published_, agent_.actor());  // same shapes: copies, allocates nothing
+        // Same shapes: copies, allocates nothing. The release publishes the
+        // copy to the acting thread's acquire.
+        nn::hard_update(actors_[back_actor_], agent_.actor());
+        back_actor_ = ready_.exchange(back_actor_ | kFresh, std::memory_order_acq_rel) & ~kFresh;
       }
       updates_run_.fetch_add(1, std::memory_order_relaxed);
       std::lock_guard lock(staging_mu_);
@@ -146,9 +143,23 @@ void AsyncLearning::train_forever() {
   }
 }
 
+std::unique_lock<std::mutex> AsyncLearning::hold_training() const {
+  {
+    std::lock_guard lock(staging_mu_);
+    ++waiting_;
+  }
+  std::unique_lock hold(training_mu_);
+  {
+    std::lock_guard lock(staging_mu_);
+    --waiting_;
+  }
+  cv_.notify_all();
+  return hold;
+}
+
 policy::RoundStats AsyncLearning::flush_and_take_stats() {
   rethrow_training_error();
-  std::lock_guard hold(training_mu_);
+  const auto hold = hold_training();
   move_staged_locked();
   agent_.check_finite();
   const policy::RoundStats s = sums_;

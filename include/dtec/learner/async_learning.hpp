@@ -55,7 +55,7 @@ public:
   /// if one is staged (flush_and_take_stats first).
   template <class F>
   void paused(F&& f) const {
-    std::lock_guard hold(training_mu_);
+    const auto hold = hold_training();
     check_nothing_staged();
     f();
   }
@@ -72,6 +72,8 @@ private:
     bool terminated = false;
   };
   void train_forever();
+  /// training_mu_, the training thread kept from taking it again meanwhile.
+  std::unique_lock<std::mutex> hold_training() const;
   /// Under training_mu_: the staged transitions into the replay.
   void move_staged_locked();
   void check_nothing_staged() const;
@@ -82,18 +84,29 @@ private:
   const std::size_t replay_capacity_;
   std::size_t stored_;  ///< transitions ever stored (acting thread)
 
-  // Lock order: training_mu_, then staging_mu_, then snapshot_mu_.
+  // Lock order: training_mu_, then staging_mu_.
   mutable std::mutex training_mu_;  ///< held by each update and by flush/paused
   mutable std::mutex staging_mu_;
-  std::condition_variable cv_;
+  mutable std::condition_variable cv_;
+  mutable int waiting_ = 0;  ///< acting-thread calls waiting for training_mu_ (staging_mu_)
   std::vector<Staged> front_, back_;  ///< front_: being staged; back_: being stored
   std::size_t front_count_ = 0;
   std::uint64_t due_ = 0;  ///< updates due (staging_mu_)
   std::atomic<std::uint64_t> due_snapshot_{0}, updates_run_{0};
   bool stop_ = false;
 
-  mutable std::mutex snapshot_mu_;
-  nn::Mlp published_;  ///< the actor as of the last update
+  // The published actor, triple-buffered so that neither thread ever waits
+  // for the other (a lock here made a decision wait for a low-priority
+  // thread's copy): the training thread copies the actor into
+  // actors_[back_] and exchanges that index into ready_, marked fresh; the
+  // acting thread, before it acts, exchanges its front_ for a fresh ready_.
+  static constexpr unsigned kFresh = 4;
+  nn::Mlp actors_[3];
+  unsigned front_actor_ = 0;           ///< acting thread's
+  unsigned back_actor_ = 1;            ///< training thread's
+  std::atomic<unsigned> ready_{2};     ///< index, | kFresh when published since taken
+  /// The acting thread's actor, the newest published.
+  const nn::Mlp& published_actor();
 
   policy::RoundStats sums_;  ///< training_mu_
   std::exception_ptr error_;  ///< the training thread's (staging_mu_)

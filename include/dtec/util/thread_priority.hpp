@@ -1,0 +1,14 @@
+#pragma once
+/// Background work that must not delay a decision: a learner's training
+/// thread, the server's checkpoint writer.
+
+namespace dtec::util {
+
+/// Nice 19 for the calling thread only (Linux schedules each thread as a
+/// task of its own): a thread woken for a decision gets the core first,
+/// while this one still gets a share on a busy core (SCHED_IDLE would get
+/// none: a saturated server would never checkpoint). Best effort: where it
+/// fails, only latency suffers.
+void lower_this_threads_priority() noexcept;
+
+}  // namespace dtec::util
