@@ -225,7 +225,7 @@ unset quiet
 sampler_pid=$!
 t0=$(cpu_ticks "$server_pid")
 load "$name" --connect "127.0.0.1:$port" --token-file "$tmp/token" --sessions 64 --rate 1.875 \
-  "${learn[@]}"
+  --samples "$out/$name-samples.csv" "${learn[@]}"
 server_report "$name" $(( $(cpu_ticks "$server_pid") - t0 ))
 stop_server
 wait "$sampler_pid" 2>/dev/null || true

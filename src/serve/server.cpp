@@ -92,6 +92,7 @@ struct Server::Core {
   TokenTable tokens;
   std::unique_ptr<DirLock> lock;
   std::mutex mu;
+  CheckpointWriter checkpoint_writer;  ///< before the sessions: destroyed after them
   std::map<std::string, std::unique_ptr<Session>> sessions;
   std::atomic<bool> draining{false};
   std::mutex wait_mu;
@@ -202,7 +203,8 @@ private:
         const std::string id = new_session_id();
         auto s = std::make_unique<Session>(core_.config, core_.table, core_.options.session, id,
                                            tenant, core_.checkpoint_path(id),
-                                           core_.decision_hook(), core_.checkpoint_hook());
+                                           core_.checkpoint_writer, core_.decision_hook(),
+                                           core_.checkpoint_hook());
         session = s.get();
         core_.sessions.emplace(id, std::move(s));
         core_.metrics.session_opened();
@@ -322,7 +324,7 @@ Server::Server(const Config& config, const registry::Registry& table, ServerOpti
   for (const auto& entry : std::filesystem::directory_iterator(sessions_dir)) {
     if (entry.path().extension() != ".ckpt") continue;
     auto s = Session::restore(c.config, c.table, c.options.session, entry.path(),
-                              c.decision_hook(), c.checkpoint_hook());
+                              c.checkpoint_writer, c.decision_hook(), c.checkpoint_hook());
     spdlog::info("event=session_restored session={} tenant={}", s->id(), s->tenant());
     c.sessions.emplace(s->id(), std::move(s));
     metrics_->session_opened();

@@ -5,6 +5,7 @@
 
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "dtec/env/dtec_env.hpp"
 #include "dtec/experiment/checkpoint.hpp"
@@ -90,15 +91,15 @@ private:
 
 Session::Session(const Config& config, const registry::Registry& table, SessionOptions options,
                  std::string id, std::string tenant, std::filesystem::path checkpoint_path,
-                 std::function<void(double, bool)> on_decision,
+                 CheckpointWriter& writer, std::function<void(double, bool)> on_decision,
                  std::function<void()> on_checkpoint)
     : Session(config, table, std::move(options), std::move(id), std::move(tenant),
-              std::move(checkpoint_path), std::move(on_decision), std::move(on_checkpoint),
-              nullptr) {}
+              std::move(checkpoint_path), writer, std::move(on_decision),
+              std::move(on_checkpoint), nullptr) {}
 
 Session::Session(const Config& config, const registry::Registry& table, SessionOptions options,
                  std::string id, std::string tenant, std::filesystem::path checkpoint_path,
-                 std::function<void(double, bool)> on_decision,
+                 CheckpointWriter& writer, std::function<void(double, bool)> on_decision,
                  std::function<void()> on_checkpoint, const std::string* payload)
     : config_(config),
       options_(std::move(options)),
@@ -114,10 +115,18 @@ Session::Session(const Config& config, const registry::Registry& table, SessionO
       allocation_(config.system.users),
       fallback_allocation_(config.system.users),
       physical_(config.system.users),
-      measured_(config.system.users) {
+      measured_(config.system.users),
+      writer_(writer) {
   const policy::PolicyInfo& row = check_algorithm(table, options_.algorithm);
   learning_ = row.training == policy::Training::kContinual;
   policy_ = row.make(row, config_, policy_options(options_, edge_));
+  if (learning_ && row.bytes) {
+    // A learner's checkpoint is megabytes: its buffer's pages are faulted in
+    // here, as the session opens, not on its first round's decision path
+    // (64 sessions' first payloads so took 1.7 s at the end of a round).
+    payload_bytes_ = row.bytes(row, config_, policy_options(options_, edge_));
+    spare_payload_.assign(payload_bytes_ + payload_bytes_ / 8, '\0');
+  }
   const policy::PolicyInfo& fb = table.at(policy::kAvg2k);
   fallback_ = fb.make(fb, config_, policy_options(options_, edge_));
   policy_->prepare(config_, std::make_shared<gaze::AttentionTrace>(), options_.seed);
@@ -126,7 +135,6 @@ Session::Session(const Config& config, const registry::Registry& table, SessionO
   if (payload) load_payload(*payload, checkpoint_path_.string());
   // After the restore: the training thread starts on the state it loaded.
   if (learning_ && options_.asynchronous_learning) policy_->learn_asynchronously();
-  writer_ = std::thread([this] { write_checkpoints(); });
   thread_ = std::thread([this] { run(); });
 }
 
@@ -151,13 +159,14 @@ const policy::PolicyInfo& Session::check_algorithm(const registry::Registry& tab
 std::unique_ptr<Session> Session::restore(const Config& config, const registry::Registry& table,
                                           const SessionOptions& options,
                                           const std::filesystem::path& path,
+                                          CheckpointWriter& writer,
                                           std::function<void(double, bool)> on_decision,
                                           std::function<void()> on_checkpoint) {
   const std::string payload = experiment::read_checkpoint(path);
   spdlog::info("event=checkpoint_read file={} state_hash={:016x}", path.filename().string(),
                bin::fnv1a64(payload));
   // The id and tenant are read from the payload by load_payload.
-  return std::unique_ptr<Session>(new Session(config, table, options, "", "", path,
+  return std::unique_ptr<Session>(new Session(config, table, options, "", "", path, writer,
                                               std::move(on_decision), std::move(on_checkpoint),
                                               &payload));
 }
@@ -170,12 +179,7 @@ Session::~Session() {
   }
   cv_.notify_all();
   if (thread_.joinable()) thread_.join();
-  {
-    std::lock_guard lock(mu_);
-    writer_stop_ = true;  // once the checkpoint handed over last is written
-  }
-  writer_cv_.notify_all();
-  if (writer_.joinable()) writer_.join();
+  writer_.wait_idle(this);  // its last checkpoint written (the writer calls back into it)
 }
 
 void Session::run() {
@@ -183,11 +187,12 @@ void Session::run() {
     if (!started_) {
       wait_report(0);
       edge_.reset(report_.round_attention);
+      // A learner's first checkpoint is its first round's: before it there
+      // is nothing learned, and a server that lost the session answers
+      // NOT_FOUND, to which a client holding every report since slot 0
+      // opens a new one and sends them again. (Taken here, 64 sessions'
+      // first payloads of megabytes delayed their first decisions.)
       started_ = true;
-      if (learning_) {  // the session exists on disk from its first report on
-        std::lock_guard lock(mu_);
-        checkpoint_locked(Phase::kBetweenSteps);
-      }
     } else if (restored_phase_ == Phase::kAwaitingReport) {
       wait_report(next_slot_);  // restored: its last decision went out with the Welcome
       record_report();
@@ -359,51 +364,35 @@ double Session::learner_lag_rounds() const {
 
 void Session::checkpoint_locked(Phase phase) {
   if (!started_) return;  // nothing learned before slot 0
+  CheckpointWriter::Job job;
+  job.path = checkpoint_path_;
   // The client keeps its reports from the first one this state has not seen.
-  pending_durable_slot_ = phase == Phase::kAwaitingReport ? next_slot_ : edge_.slot() + 1;
-  pending_payload_ = checkpoint_payload(phase);
-  checkpoint_taken_ = Clock::now();
+  job.durable_slot = phase == Phase::kAwaitingReport ? next_slot_ : edge_.slot() + 1;
+  job.payload = checkpoint_payload(phase, job.durable_slot);
   // Round ends and a learner's checkpoints are logged with the state's hash,
   // which a restart's event=checkpoint_read repeats (docs/serve.md).
-  pending_logged_ = learning_ || next_slot_ % shape_.slots_per_round == 0;
-  writer_cv_.notify_one();
+  job.logged = learning_ || next_slot_ % shape_.slots_per_round == 0;
+  job.session_id = id_;
+  checkpoint_taken_ = Clock::now();
+  writer_.submit(this, std::move(job), [this](std::string&& storage, std::int64_t durable, bool ok) {
+    checkpoint_done(std::move(storage), durable, ok);
+  });
 }
 
-void Session::write_checkpoints() {
-  std::unique_lock lock(mu_);
-  for (;;) {
-    writer_cv_.wait(lock, [this] { return pending_durable_slot_ >= 0 || writer_stop_; });
-    if (pending_durable_slot_ < 0) return;  // stopped, everything written
-    const std::string payload = std::move(pending_payload_);
-    const std::int64_t durable = pending_durable_slot_;
-    const bool logged = pending_logged_;
-    pending_durable_slot_ = -1;
-    lock.unlock();
-    // Logged as its write begins, so that a file read back is always one
-    // logged: the last, or the one before when a kill fell inside the write.
-    if (logged) {
-      spdlog::info("event=checkpoint session={} next_slot={} state_hash={:016x}", id_, durable,
-                   bin::fnv1a64(payload));
-    }
-    bool written = true;
-    try {
-      experiment::write_checkpoint(checkpoint_path_, payload);
-    } catch (const std::exception& e) {
-      // The session serves on from its older checkpoint (dtec_checkpoint_age_seconds grows).
-      spdlog::error("event=checkpoint_failed session={} error=\"{}\"", id_, e.what());
-      written = false;
-    }
-    lock.lock();
-    if (written) {
-      durable_slot_ = durable;
-      last_checkpoint_ = Clock::now();
-      if (on_checkpoint_) on_checkpoint_();
-    }
-  }
+void Session::checkpoint_done(std::string&& storage, std::int64_t durable_slot, bool written) {
+  std::lock_guard lock(mu_);
+  spare_payload_ = std::move(storage);  // no fresh pages to fault in for the next payload
+  if (!written) return;
+  durable_slot_ = durable_slot;
+  last_checkpoint_ = Clock::now();
+  if (on_checkpoint_) on_checkpoint_();
 }
 
-std::string Session::checkpoint_payload(Phase phase) const {
-  bin::SectionWriter out;
+std::string Session::checkpoint_payload(Phase phase, std::int64_t durable_slot) {
+  // The last payload's size, reserved: no copy while the stream grows.
+  std::string buffer = std::move(spare_payload_);  // the last one written, if back
+  buffer.reserve(payload_bytes_ + payload_bytes_ / 8);
+  bin::SectionWriter out(std::move(buffer));
   out.add(kSessionSection, kSessionSectionVersion, [&](bin::ArchiveWriter& a) {
     a.field("id", id_);
     a.field("tenant", tenant_);
@@ -421,17 +410,19 @@ std::string Session::checkpoint_payload(Phase phase) const {
     a.field("feedback", edge_.last_feedback().cpu_bias_fraction);
     // As a restored session resends it: naming this checkpoint's durable slot.
     v1::Decision last = last_decision_;
-    last.set_durable_slot(pending_durable_slot_);
+    last.set_durable_slot(durable_slot);
     a.field("last decision", last.SerializeAsString());
   });
   out.add(env::DtecEnv::kSection, env::DtecEnv::kStateVersion,
-          [&](bin::ArchiveWriter& a) { env::EdgeState::visit_state(a, edge_); });
+          [&](bin::ArchiveWriter& a) { env::EdgeState::visit_state(a, std::as_const(edge_)); });
   out.add(env::DtecEnv::kTwinSection, twin::DigitalTwin::kStateVersion,
           [&](bin::ArchiveWriter& a) { edge_.twin().save_state(a); });
   experiment::write_policy_section(
       out, experiment::policy_identity(*policy_, config_, policy_options(options_, edge_)),
       *policy_);
-  return out.payload();
+  std::string payload = out.take_payload();
+  payload_bytes_ = payload.size();
+  return payload;
 }
 
 void Session::load_payload(const std::string& payload, const std::string& name) {

@@ -82,6 +82,11 @@ std::vector<Section> list_sections(std::string_view payload) {
   return sections;
 }
 
+SectionWriter::SectionWriter(std::string buffer) {
+  buffer.clear();  // keeps the capacity: the stream writes into it
+  out_ = std::ostringstream(std::move(buffer));
+}
+
 std::streampos SectionWriter::begin(std::string_view tag, std::uint32_t version) {
   // The writer's tags are constants: one the reader would refuse is a bug.
   if (tag.empty() || tag.size() > kMaxTag || !std::all_of(tag.begin(), tag.end(), valid_tag_char)) {

@@ -8,7 +8,7 @@
 /// run computes exactly what `dtec run` computes on the same reports.
 ///
 /// Checkpoints (atomic, checksummed: experiment/checkpoint.hpp; written by
-/// a thread of their own, from a payload taken at the instant named) hold the
+/// the server's CheckpointWriter, from a payload taken at the instant named) hold the
 /// DTEC's state, the policy's, the last decision and the slot expected
 /// next; a restored session resends that decision and continues. A
 /// controller that does not train is checkpointed as it waits for a
@@ -34,6 +34,7 @@
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/policy/policy.hpp"
 #include "dtec/registry/registry.hpp"
+#include "dtec/serve/checkpoint_writer.hpp"
 #include "dtec/serve/protocol.hpp"
 #include "dtec/v1/edge.pb.h"
 
@@ -83,13 +84,14 @@ public:
   /// A new session `id` of `tenant`; its thread starts and waits for slot 0.
   Session(const Config& config, const registry::Registry& table, SessionOptions options,
           std::string id, std::string tenant, std::filesystem::path checkpoint_path,
+          CheckpointWriter& writer,
           std::function<void(double latency_s, bool fallback)> on_decision = {},
           std::function<void()> on_checkpoint = {});
   /// The session stored at `checkpoint_path`: InputError naming the file
   /// unless it is one of this configuration and algorithm.
   static std::unique_ptr<Session> restore(
       const Config& config, const registry::Registry& table, const SessionOptions& options,
-      const std::filesystem::path& checkpoint_path,
+      const std::filesystem::path& checkpoint_path, CheckpointWriter& writer,
       std::function<void(double, bool)> on_decision = {}, std::function<void()> on_checkpoint = {});
   /// Stops the thread; writes a final checkpoint if the session is waiting
   /// for a report (the state a restart resumes).
@@ -132,8 +134,8 @@ private:
   class ServedEnvironment;
   Session(const Config& config, const registry::Registry& table, SessionOptions options,
           std::string id, std::string tenant, std::filesystem::path checkpoint_path,
-          std::function<void(double, bool)> on_decision, std::function<void()> on_checkpoint,
-          const std::string* payload);
+          CheckpointWriter& writer, std::function<void(double, bool)> on_decision,
+          std::function<void()> on_checkpoint, const std::string* payload);
 
   void run();
   /// Blocks the session thread until deliver() hands it the report of
@@ -148,12 +150,12 @@ private:
   /// slots of a learner, after a round's last on_round_end.
   enum class Phase : std::uint8_t { kAwaitingReport = 0, kBetweenSteps = 1 };
   /// Takes the checkpoint of this instant (its payload) and hands it to the
-  /// writer thread: the file's write and fsyncs are off the decision path.
+  /// server's writer: the file's write and fsyncs are off the decision path.
   void checkpoint_locked(Phase phase);
-  /// The writer thread: writes the latest checkpoint handed over (a newer
-  /// one replaces one not yet begun), then announces its durable slot.
-  void write_checkpoints();
-  std::string checkpoint_payload(Phase phase) const;
+  /// The writer wrote (or failed to write) the checkpoint of `durable_slot`.
+  void checkpoint_done(std::string&& storage, std::int64_t durable_slot, bool written);
+  std::string checkpoint_payload(Phase phase, std::int64_t durable_slot);
+  std::size_t payload_bytes_ = 0;  ///< the last checkpoint payload's size
   void load_payload(const std::string& payload, const std::string& name);
 
   Config config_;
@@ -189,13 +191,9 @@ private:
   std::chrono::steady_clock::time_point report_time_, last_checkpoint_;
   std::chrono::steady_clock::time_point checkpoint_taken_;  ///< the last handed to the writer
   std::int64_t durable_slot_ = 0;  ///< of the last checkpoint written whole
-  // The checkpoint handed to the writer and not yet begun (mu_).
-  std::string pending_payload_;
-  std::int64_t pending_durable_slot_ = -1;  ///< -1: none
-  bool pending_logged_ = false;
-  bool writer_stop_ = false;
-  std::condition_variable writer_cv_;
-  std::thread thread_, writer_;
+  CheckpointWriter& writer_;
+  std::string spare_payload_;  ///< a written payload's storage, for the next one
+  std::thread thread_;
 };
 
 }  // namespace dtec::serve

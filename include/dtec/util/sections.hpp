@@ -40,6 +40,12 @@ std::vector<Section> list_sections(std::string_view payload);
 /// Writes a payload section after section.
 class SectionWriter {
 public:
+  SectionWriter() = default;
+  /// Writing into `buffer`'s storage (its contents dropped): a writer given
+  /// the capacity of the last payload of its kind copies nothing while it
+  /// grows (a learner's checkpoint is megabytes, taken on a decision path).
+  explicit SectionWriter(std::string buffer);
+
   /// Appends section `tag` of format `version`; `write(ArchiveWriter&)`
   /// writes its body.
   template <class Write>
@@ -53,6 +59,8 @@ public:
 
   /// The payload written so far.
   std::string payload() const { return out_.str(); }
+  /// The payload, moved out without a copy; the writer is left empty.
+  std::string take_payload() { return std::move(out_).str(); }
 
 private:
   /// Writes the header with a size to be patched; returns where the size is.

@@ -1,0 +1,64 @@
+#pragma once
+/// The server's checkpoint writer (docs/serve.md, "Checkpoints"): one thread
+/// that writes the sessions' checkpoints, each taken by its session at the
+/// instant the checkpoint names, so that the write and its fsyncs are off
+/// every decision path. One thread for all sessions, at the lowest nice
+/// level: 64 writers of their own, runnable at once at a round's end,
+/// outweighed the decisions' threads and delayed them by hundreds of
+/// milliseconds; one is outweighed by any of them. A session's newer
+/// checkpoint replaces its one not yet begun, so at most one per session
+/// waits.
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <string>
+#include <thread>
+
+namespace dtec::serve {
+
+class CheckpointWriter {
+public:
+  struct Job {
+    std::filesystem::path path;
+    std::string payload;
+    std::int64_t durable_slot = 0;  ///< the first report this state has not seen
+    bool logged = false;            ///< logged with its hash as its write begins
+    std::string session_id;
+  };
+  /// On the writer thread once the job's write ended (`written`: whole and
+  /// renamed into place), handed back the payload's storage for reuse.
+  using Done = std::function<void(std::string&& storage, std::int64_t durable_slot, bool written)>;
+
+  CheckpointWriter();
+  /// Writes everything queued, then stops.
+  ~CheckpointWriter();
+  CheckpointWriter(const CheckpointWriter&) = delete;
+  CheckpointWriter& operator=(const CheckpointWriter&) = delete;
+
+  /// Queues `job` for `owner`, replacing the owner's job not yet begun.
+  void submit(const void* owner, Job job, Done done);
+  /// Returns once `owner` has nothing queued or being written. Not with a
+  /// lock held that `done` takes.
+  void wait_idle(const void* owner);
+
+private:
+  struct Entry {
+    Job job;
+    Done done;
+  };
+  void write_forever();
+
+  std::mutex mu_;
+  std::condition_variable work_cv_, idle_cv_;
+  std::deque<const void*> order_;
+  std::map<const void*, Entry> queued_;
+  const void* writing_ = nullptr;
+  bool stop_ = false;
+  std::thread thread_;
+};
+
+}  // namespace dtec::serve
