@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import collections
 import dataclasses
-import math
 import os
 import queue
 import threading
@@ -32,6 +31,7 @@ import grpc
 import numpy as np
 
 from . import DEFAULT_CONFIG, Allocation, Overrides, _dtec, _overrides, config_hash
+from ._checks import _int_rows, _number
 from .v1 import edge_pb2, edge_pb2_grpc
 
 __all__ = ["PROTOCOL_VERSION", "Decision", "Feedback", "Report", "RoundStats", "ServeError",
@@ -241,31 +241,6 @@ class _Stream:
             self._call.cancel()
 
 
-def _int_rows(x: Any, rows: int, field: str, tiles: int) -> np.ndarray:
-    a = np.asarray(x)
-    if a.dtype.kind not in "iu" or a.shape != (rows, 3):
-        raise ValueError(f"{field}: expected integer tile counts of shape ({rows}, 3), "
-                         f"got dtype {a.dtype} shape {a.shape}")
-    bad = np.flatnonzero((a < 0).any(axis=1) | (a.sum(axis=1) != tiles))
-    if bad.size:
-        i = int(bad[0])
-        raise ValueError(f"{field}[{i}]: expected three counts >= 0 summing to N = {tiles}, "
-                         f"got {a[i].tolist()}")
-    return a
-
-
-def _number(v: Any, field: str, high: float = math.inf, positive: bool = False,
-            inf_ok: bool = False) -> float:
-    """A float >= 0 (> 0 if positive), <= high, finite unless inf_ok."""
-    x = float(v)
-    if math.isnan(x) or x < 0 or (positive and x == 0) or x > high or \
-            (not inf_ok and math.isinf(x)):
-        want = f"in [0, {high:g}]" if high < math.inf else \
-            f"{'> 0' if positive else '>= 0'}{' (or inf)' if inf_ok else ', finite'}"
-        raise ValueError(f"{field}: expected a number {want}, got {v!r}")
-    return x
-
-
 def _feedback_columns(fb: Any, users: int) -> dict:
     """The feedback as columns: shown (K, 3), the others (K,)."""
     if isinstance(fb, Mapping):
@@ -393,10 +368,28 @@ class Session:
 
     def resume(self) -> Welcome:
         """hello(self.session_id): after a ServeError, or to move the session
-        onto a new stream."""
+        onto a new stream. A server that lost the session before its first
+        checkpoint answers NOT_FOUND; if this client still holds every report
+        from slot 0 (nothing was durable), it opens a new session and sends
+        them all again, which gives the same decisions (as dtec headsets does)."""
         if self.session_id is None:
             raise RuntimeError("resume: no session yet (call hello())")
-        return self.hello(self.session_id)
+        try:
+            return self.hello(self.session_id)
+        except ServeError as e:
+            if e.code.name != "NOT_FOUND" or not self._log or self._log[0].slot != 0:
+                raise
+        log, mine = list(self._log), self.next_slot
+        w = self.hello()
+        self._send_again(self._stream, w.session_id, [r for r in log if r.slot < mine])
+        self._log, self.next_slot = log, mine
+        return w
+
+    def _send_again(self, stream: _Stream, session_id: str, reports) -> None:
+        for r in reports:
+            answer = stream.exchange(edge_pb2.ClientMessage(report=r), self.timeout_s)
+            if not answer.HasField("decision") or answer.decision.slot != r.slot:
+                raise RuntimeError(f"session {session_id}: no decision of slot {r.slot} when sending it again")
 
     def _catch_up(self, stream: _Stream, w: edge_pb2.Welcome) -> None:
         """The resumed server's next slot against this client's: sends again
@@ -411,12 +404,7 @@ class Session:
         if theirs > mine or theirs < first:
             raise RuntimeError(f"session {w.session_id}: the server continues from slot {theirs}, "
                                f"this client is at slot {mine} and keeps its reports from slot {first}")
-        for r in list(self._log):
-            if theirs <= r.slot < mine:
-                answer = stream.exchange(edge_pb2.ClientMessage(report=r), self.timeout_s)
-                if not answer.HasField("decision") or answer.decision.slot != r.slot:
-                    raise RuntimeError(f"session {w.session_id}: no decision of slot {r.slot} "
-                                       "when sending it again")
+        self._send_again(stream, w.session_id, [r for r in self._log if theirs <= r.slot < mine])
 
     def _encode(self, report: Union[Report, Mapping]) -> edge_pb2.SlotReport:
         if isinstance(report, Report):
