@@ -6,18 +6,45 @@
 
 namespace dtec::experiment {
 
-std::shared_ptr<const gaze::AttentionTrace> make_attention_trace(const Config& config, int slots,
-                                                                 std::uint64_t seed) {
+namespace {
+
+/// A synthetic or dataset source's trace: the one place both
+/// make_attention_trace and make_gaze_trace assemble it, so that the
+/// recorded samples are those the counts were tiled from.
+gaze::AttentionTrace assemble(const Config& config, int slots, std::uint64_t seed,
+                              gaze::GazeTrace* samples) {
   const int users = config.system.users;
   const std::uint64_t assembly_seed = seed;
   if (config.gaze.source == GazeSource::kSynthetic) {
-    return std::make_shared<const gaze::AttentionTrace>(gaze::build_synthetic_trace(
-        config, users, slots, config.gaze.synthetic_seed, assembly_seed));
+    return gaze::build_synthetic_trace(config, users, slots, config.gaze.synthetic_seed,
+                                       assembly_seed, samples);
   }
-  if (config.gaze.source == GazeSource::kDataset) {
-    const auto files = gaze::list_dataset(config.gaze.dataset_dir);
-    return std::make_shared<const gaze::AttentionTrace>(
-        gaze::build_trace(files, gaze::tiling_params(config), users, slots, assembly_seed));
+  const auto files = gaze::list_dataset(config.gaze.dataset_dir);
+  return gaze::build_trace(files, gaze::tiling_params(config), users, slots, assembly_seed,
+                           samples);
+}
+
+}  // namespace
+
+bool attention_has_gaze(const Config& config) { return config.gaze.source != GazeSource::kCache; }
+
+gaze::GazeTrace make_gaze_trace(const Config& config, int slots, std::uint64_t seed) {
+  if (!attention_has_gaze(config)) {
+    throw InputError(config.source_name +
+                     ": the attention data comes from a trace cache (gaze.source = \"cache\"), "
+                     "which holds tile counts, not gaze samples; gaze samples need gaze.source "
+                     "= \"synthetic\" or \"dataset\"");
+  }
+  gaze::GazeTrace samples;
+  assemble(config, slots, seed, &samples);
+  return samples;
+}
+
+std::shared_ptr<const gaze::AttentionTrace> make_attention_trace(const Config& config, int slots,
+                                                                 std::uint64_t seed) {
+  const int users = config.system.users;
+  if (attention_has_gaze(config)) {
+    return std::make_shared<const gaze::AttentionTrace>(assemble(config, slots, seed, nullptr));
   }
   auto trace = gaze::load_trace(config.gaze.cache_file);
   const std::string& f = config.gaze.cache_file;

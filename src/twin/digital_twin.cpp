@@ -1,10 +1,20 @@
 #include "dtec/twin/digital_twin.hpp"
 
+#include "dtec/twin/attention_reports.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
 namespace dtec::twin {
+
+int attention_report_slot(const TwinConfig& config, int slots_per_round, int round, int i,
+                          int slots) {
+  const int lag =
+      config.attention_prediction == AttentionPrediction::kLag ? config.attention_lag_slots : 0;
+  const int slot = std::min(round * slots_per_round + i, slots - 1);
+  return std::max(0, slot - lag);
+}
 
 DigitalTwin::DigitalTwin(const model::SystemParams& params, const TwinConfig& config)
     : params_(params), config_(config) {
@@ -40,11 +50,9 @@ void DigitalTwin::round_reports(int round, const gaze::AttentionTrace& attention
                                 std::to_string(out.size()) + " counts, a round has " +
                                 std::to_string(per_round * users));
   }
-  const int first = round * per_round;
-  const int lag = config_.attention_prediction == AttentionPrediction::kLag ? config_.attention_lag_slots : 0;
   for (int i = 0; i < per_round; ++i) {
-    const int slot = std::min(first + i, attention.slots - 1);
-    const int source = std::max(0, slot - lag);
+    const int source =
+        attention_report_slot(config_, per_round, round, i, attention.slots);
     for (int k = 0; k < users; ++k) {
       out[static_cast<std::size_t>(i) * users + k] = attention.at(source, k);
     }
