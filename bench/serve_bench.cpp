@@ -35,7 +35,7 @@ v1::SlotReport report_message(const serve::SessionShape& shape, std::int64_t slo
 /// range(0) = K, range(1) = 1: a round's first slot (with its attention).
 void BM_Serve_DecodeReport(benchmark::State& state) {
   const Config config = bench::config_for(static_cast<int>(state.range(0)));
-  const serve::SessionShape shape(config.system);
+  const serve::SessionShape shape(config);
   const std::int64_t slot = state.range(1) != 0 ? 100 : 101;
   const v1::SlotReport m = report_message(shape, slot);
   serve::SlotReport out(shape);

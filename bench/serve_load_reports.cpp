@@ -20,7 +20,7 @@
 namespace dtec::serve_load {
 
 ReportSource::ReportSource(const Config& config, std::uint64_t seed, int session)
-    : shape_(config.system),
+    : shape_(config),
       rng_(seed, static_cast<std::uint64_t>(session)),
       report_(shape_) {
   const model::SystemParams params(config.system);
@@ -85,7 +85,7 @@ namespace {
 struct LocalSession {
   LocalSession(const Config& config, const Options& o, int index)
       : source(config, o.seed, index),
-        shape(config.system),
+        shape(config),
         edge(config),
         report(shape),
         allocation(config.system.users),

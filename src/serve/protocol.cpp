@@ -13,8 +13,9 @@ namespace {
 
 // The field's name is built only for an error (`field` is called then): a
 // message that passes allocates nothing.
-template <class Field>
-std::optional<ProtocolError> tiles_into(const v1::TileCounts& in, int tiles, const Field& field,
+// Message is TileCounts or UserAttention's counts form (the same fields).
+template <class Message, class Field>
+std::optional<ProtocolError> tiles_into(const Message& in, int tiles, const Field& field,
                                         gaze::TileCounts& out) {
   if (auto problem = model::tile_counts_problem(in.sd(), in.hd(), in.uhd(), tiles)) {
     return ProtocolError{field(), std::move(*problem)};
@@ -30,6 +31,49 @@ std::optional<ProtocolError> check(std::optional<std::string> problem, const Fie
   return std::nullopt;
 }
 
+/// A gaze-form entry of round_attention (`i`): F finite direction
+/// fractions in each array, no counts beside them; its counts are the gaze
+/// module's own tiling of the GoP, so that a served twin receives what
+/// `dtec run`'s receives from the same samples.
+std::optional<ProtocolError> gaze_into(const v1::UserAttention& in, int i,
+                                       const SessionShape& shape, SlotReport& scratch,
+                                       gaze::TileCounts& out) {
+  if (in.sd() != 0 || in.hd() != 0 || in.uhd() != 0) {
+    return ProtocolError{fmt::format("round_attention[{}]", i),
+                         "gives both counts (sd, hd, uhd) and gaze: expected one form"};
+  }
+  const v1::GazeSamples& g = in.gaze();
+  const int frames = shape.tiling.frames_per_gop;
+  using Samples = google::protobuf::RepeatedField<double>;
+  const std::pair<const Samples*, const char*> arrays[4] = {
+      {&g.head_x(), "head_x"}, {&g.head_y(), "head_y"}, {&g.gaze_x(), "gaze_x"},
+      {&g.gaze_y(), "gaze_y"}};
+  for (const auto& [values, name] : arrays) {
+    if (values->size() != frames) {
+      return ProtocolError{fmt::format("round_attention[{}].gaze.{}", i, name),
+                           fmt::format("expected {} samples (one per frame: frames_per_gop F), "
+                                       "got {}",
+                                       frames, values->size())};
+    }
+    for (int f = 0; f < frames; ++f) {
+      if (auto problem = model::range_problem(values->Get(f), 0, 1)) {
+        return ProtocolError{fmt::format("round_attention[{}].gaze.{}[{}]", i, name, f),
+                             std::move(*problem)};
+      }
+    }
+  }
+  for (int f = 0; f < frames; ++f) {
+    gaze::GazeSample& s = scratch.gop[static_cast<std::size_t>(f)];
+    s.frame = f;
+    s.head_x = g.head_x(f);
+    s.head_y = g.head_y(f);
+    s.gaze_x = g.gaze_x(f);
+    s.gaze_y = g.gaze_y(f);
+  }
+  out = gaze::gop_tile_counts(scratch.gop, scratch.counter);
+  return std::nullopt;
+}
+
 }  // namespace
 
 // The Python package computes the same text without linking this module
@@ -39,7 +83,8 @@ std::string config_hash(const Config& config) {
   return fmt::format("{:016x}", bin::fnv1a64(to_toml(config)));
 }
 
-SlotReport::SlotReport(const SessionShape& shape) {
+SlotReport::SlotReport(const SessionShape& shape)
+    : gop(static_cast<std::size_t>(shape.tiling.frames_per_gop)), counter(shape.tiling) {
   const auto k = static_cast<std::size_t>(shape.users);
   round_attention.reserve(k * static_cast<std::size_t>(shape.slots_per_round));
   shown.assign(k, {0, 0, 0});
@@ -91,9 +136,12 @@ std::optional<ProtocolError> decode_report(const v1::SlotReport& in, const Sessi
   }
   out.round_attention.resize(static_cast<std::size_t>(want_attention));  // within the reserve
   for (int i = 0; i < want_attention; ++i) {
-    if (auto e = tiles_into(in.round_attention(i), shape.tiles,
-                            [i] { return fmt::format("round_attention[{}]", i); },
-                            out.round_attention[i])) {
+    const v1::UserAttention& a = in.round_attention(i);
+    if (auto e = a.has_gaze()
+                     ? gaze_into(a, i, shape, out, out.round_attention[i])
+                     : tiles_into(a, shape.tiles,
+                                  [i] { return fmt::format("round_attention[{}]", i); },
+                                  out.round_attention[i])) {
       return e;
     }
   }
@@ -141,11 +189,23 @@ std::optional<ProtocolError> decode_report(const v1::SlotReport& in, const Sessi
 void encode_report(const SlotReport& report, v1::SlotReport& out) {
   out.Clear();
   out.set_slot(report.slot);
-  for (const gaze::TileCounts& t : report.round_attention) {
-    v1::TileCounts* m = out.add_round_attention();
-    m->set_sd(t[0]);
-    m->set_hd(t[1]);
-    m->set_uhd(t[2]);
+  if (!report.round_gaze.empty()) {
+    for (const std::span<const gaze::GazeSample> gop : report.round_gaze) {
+      v1::GazeSamples* g = out.add_round_attention()->mutable_gaze();
+      for (const gaze::GazeSample& x : gop) {
+        g->add_head_x(x.head_x);
+        g->add_head_y(x.head_y);
+        g->add_gaze_x(x.gaze_x);
+        g->add_gaze_y(x.gaze_y);
+      }
+    }
+  } else {
+    for (const gaze::TileCounts& t : report.round_attention) {
+      v1::UserAttention* m = out.add_round_attention();
+      m->set_sd(t[0]);
+      m->set_hd(t[1]);
+      m->set_uhd(t[2]);
+    }
   }
   if (!report.has_feedback) return;
   for (std::size_t k = 0; k < report.shown.size(); ++k) {

@@ -106,7 +106,7 @@ Session::Session(const Config& config, const registry::Registry& table, SessionO
       tenant_(std::move(tenant)),
       config_hash_(config_hash(config)),
       checkpoint_path_(std::move(checkpoint_path)),
-      shape_(config.system),
+      shape_(config),
       on_decision_(std::move(on_decision)),
       on_checkpoint_(std::move(on_checkpoint)),
       edge_(config),

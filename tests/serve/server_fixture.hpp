@@ -136,7 +136,7 @@ inline gaze::TileCounts tiles_of(std::int64_t slot, int k, int tiles) {
 /// round's first slot, the previous slot's feedback from slot 1 on. The
 /// same slot always gives the same report.
 inline v1::SlotReport valid_report(const Config& config, std::int64_t slot) {
-  const SessionShape shape(config.system);
+  const SessionShape shape(config);
   SlotReport r(shape);
   r.slot = slot;
   if (slot % shape.slots_per_round == 0) {

@@ -7,11 +7,15 @@
 /// allocates nothing once the targets are sized (the server's hot path).
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "dtec/config/config.hpp"
+#include "dtec/gaze/gaze_sample.hpp"
+#include "dtec/gaze/tile_counter.hpp"
 #include "dtec/gaze/tile_counts.hpp"
+#include "dtec/gaze/tiling_params.hpp"
 #include "dtec/model/system.hpp"
 #include "dtec/policy/policy.hpp"
 #include "dtec/world/physical_world.hpp"
@@ -37,8 +41,12 @@ struct SessionShape {
   int users = 0;            ///< K
   int slots_per_round = 0;  ///< ΔT
   int tiles = 0;            ///< N
-  explicit SessionShape(const SystemConfig& system)
-      : users(system.users), slots_per_round(system.slots_per_round), tiles(system.tiles()) {}
+  gaze::TilingParams tiling;  ///< how gaze-form attention is tiled (F frames a GoP)
+  explicit SessionShape(const Config& config)
+      : users(config.system.users),
+        slots_per_round(config.system.slots_per_round),
+        tiles(config.system.tiles()),
+        tiling(gaze::tiling_params(config)) {}
 };
 
 /// A field that is wrong: `field` as the .proto spells it, with indices
@@ -60,12 +68,20 @@ struct Measurement {
 /// A SlotReport in the project's types.
 struct SlotReport {
   std::int64_t slot = 0;
-  /// slots_per_round × K counts at a round's first slot, else empty.
+  /// slots_per_round × K counts at a round's first slot, else empty; a
+  /// gaze-form entry is decoded into the counts of its tiling.
   std::vector<gaze::TileCounts> round_attention;
+  /// The client's side: empty, or one GoP of samples per round_attention
+  /// entry, which encode_report then sends in the gaze form instead.
+  std::vector<std::span<const gaze::GazeSample>> round_gaze;
   bool has_feedback = false;  ///< false only at slot 0
   std::vector<gaze::TileCounts> shown;  ///< K: the tiles of the previous slot
   std::vector<Measurement> measured;    ///< K
   world::Feedback feedback;             ///< K each
+  /// Decoding's scratch for gaze-form entries, sized here so that decoding
+  /// allocates nothing: one GoP of samples and the tiling's counter.
+  std::vector<gaze::GazeSample> gop;
+  gaze::TileCounter counter;
   explicit SlotReport(const SessionShape& shape);
 };
 
@@ -79,7 +95,10 @@ std::optional<std::string> handshake_problem(const v1::Hello& hello, const std::
 /// or ahead), round_attention of the wrong length, or given off a round's
 /// start, feedback of the wrong length (or any at slot 0), tile counts that
 /// do not sum to N, NaN, and values out of range (a gain ≤ 0, a shortfall
-/// outside [0, 1], a negative latency or rate).
+/// outside [0, 1], a negative latency or rate). A gaze-form attention entry
+/// must have F samples in each of its four arrays, each finite in [0, 1],
+/// and no counts; it is tiled with gaze::gop_tile_counts, as `dtec run`
+/// tiles its gaze data.
 std::optional<ProtocolError> decode_report(const v1::SlotReport& in, const SessionShape& shape,
                                            std::int64_t expected_slot, SlotReport& out);
 
