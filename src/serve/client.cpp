@@ -150,7 +150,16 @@ Connection::Connection(const Config& config, const HeadsetsOptions& options)
   stub_ = v1::EdgeController::NewStub(channel_);
 }
 
-void Connection::give_up_if_final(const grpc::Status& status) const {
+void Connection::give_up_if_final(const grpc::Status& status, const v1::SlotReport* sent) const {
+  // On an open stream RESOURCE_EXHAUSTED is gRPC's refusal of a message over
+  // the server's limit (the session limit refuses only a Hello): the same
+  // report sent again would be refused again.
+  if (sent && status.error_code() == grpc::StatusCode::RESOURCE_EXHAUSTED) {
+    throw InputError(fmt::format(
+        "{}: RESOURCE_EXHAUSTED: {} (the report of slot {} takes {} bytes: serve with a larger "
+        "--max-message-bytes, docs/serve.md)",
+        options_.connect, status.error_message(), sent->slot(), sent->ByteSizeLong()));
+  }
   switch (status.error_code()) {
     case grpc::StatusCode::UNAUTHENTICATED:
     case grpc::StatusCode::PERMISSION_DENIED:
@@ -229,7 +238,7 @@ void Connection::connect(std::int64_t slot) {
       }
     }
     if (replayed) return;
-    give_up_if_final(stream_->status());
+    give_up_if_final(stream_->status(), &out_.report());
     retire();
   }
 }
@@ -266,7 +275,7 @@ void Connection::decide(const v1::SlotReport& report, model::Allocation& out,
       decision = in_.decision();
       break;
     }
-    give_up_if_final(stream_->status());
+    give_up_if_final(stream_->status(), &report);
     spdlog::info("event=server_lost slot={} status={}", slot,
                  status_name(stream_->status().error_code()));
     retire();

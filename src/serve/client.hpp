@@ -73,8 +73,9 @@ private:
   void connect(std::int64_t slot);
   /// Ends stream_, keeping it alive a while (client.cpp says why).
   void retire();
-  /// Throws the InputError of a refusal that retrying cannot change.
-  void give_up_if_final(const grpc::Status& status) const;
+  /// Throws the InputError of a refusal that retrying cannot change; with
+  /// `sent`, the report whose exchange ended with `status`.
+  void give_up_if_final(const grpc::Status& status, const v1::SlotReport* sent = nullptr) const;
 
   SystemConfig system_;
   HeadsetsOptions options_;

@@ -81,6 +81,7 @@ void run_serve(const ServeArgs& a) {
 
 struct HeadsetsArgs {
   std::string config, seed, connect, token_file, out, tls_ca, tls_cert, tls_key, server_name;
+  std::string attention = "counts";
   std::vector<std::string> sets;
   int rounds = 0;
   bool realtime = false, force = false;
@@ -104,6 +105,7 @@ void run_headsets_command(const HeadsetsArgs& a) {
   o.realtime = a.realtime;
   o.decision_timeout_s = a.decision_timeout_s;
   o.retry_for_s = a.retry_for_s;
+  o.attention = a.attention == "gaze" ? AttentionForm::kGaze : AttentionForm::kCounts;
   const auto result = run_headsets(config, o);
   std::printf("%s: %zu rounds against %s\n", a.out.c_str(), result.rounds.size(),
               a.connect.c_str());
@@ -187,6 +189,10 @@ void add_serve_commands(CLI::App& app) {
   headsets->add_option("--retry-for", h->retry_for_s,
                        "seconds to keep reconnecting before the run fails (default 60)")
       ->check(CLI::Range(0.0, 86400.0));
+  headsets->add_option("--attention", h->attention,
+                       "a round's attention as `counts` (N_k,a) or as the `gaze` samples they "
+                       "were tiled from, which the server tiles (default counts)")
+      ->check(CLI::IsMember({"counts", "gaze"}));
   cli::add_set_option(headsets, h->sets);
   headsets->callback([h] { run_headsets_command(*h); });
 }

@@ -6,10 +6,15 @@
 #include <thread>
 
 #include "client.hpp"
+#include "dtec/experiment/attention_trace.hpp"
 #include "dtec/experiment/run.hpp"
 #include "dtec/gaze/attention_trace.hpp"
+#include "dtec/gaze/tile_counter.hpp"
+#include "dtec/gaze/trace_assembly.hpp"
 #include "dtec/registry/registry.hpp"
 #include "dtec/serve/protocol.hpp"
+#include "dtec/twin/attention_reports.hpp"
+#include "dtec/util/error.hpp"
 
 namespace dtec::serve {
 namespace {
@@ -21,8 +26,11 @@ namespace {
 /// they showed.
 class ServedPolicy final : public policy::Policy {
 public:
-  ServedPolicy(const Config& config, std::shared_ptr<Connection> connection, bool realtime)
-      : shape_(config.system),
+  ServedPolicy(const Config& config, std::shared_ptr<Connection> connection, bool realtime,
+               bool send_gaze)
+      : shape_(config),
+        twin_(config.twin),
+        send_gaze_(send_gaze),
         connection_(std::move(connection)),
         report_(shape_),
         now_(config.system.users),
@@ -35,9 +43,25 @@ public:
   void decide(const policy::DecisionContext&, model::Allocation&) override {
     throw std::logic_error("ServedPolicy: the server decides; step() asks it");
   }
-  void prepare(const Config&, std::shared_ptr<const gaze::AttentionTrace> trace,
-               std::uint64_t) override {
+  void prepare(const Config& config, std::shared_ptr<const gaze::AttentionTrace> trace,
+               std::uint64_t seed) override {
     trace_ = std::move(trace);
+    if (send_gaze_) {
+      // The samples the run's trace was tiled from (the same assembly,
+      // recorded); checked against its counts, so that the server, tiling
+      // them, receives what `dtec run`'s twin receives.
+      gaze_ = experiment::make_gaze_trace(config, trace_->slots, seed);
+      gaze::TileCounter counter(shape_.tiling);
+      for (int t = 0; t < trace_->slots; ++t) {
+        for (int k = 0; k < shape_.users; ++k) {
+          if (gaze::gop_tile_counts(gaze_.at(t, k), counter) != trace_->at(t, k)) {
+            throw std::logic_error(fmt::format(
+                "headsets: the gaze samples of slot {} user {} do not tile to the trace's counts",
+                t, k));
+          }
+        }
+      }
+    }
     start_ = std::chrono::steady_clock::now();
   }
   bool explores() const override { return connection_->explores(); }
@@ -85,8 +109,10 @@ private:
     if (slot % shape_.slots_per_round == 0) {
       report_.round_attention.resize(static_cast<std::size_t>(shape_.slots_per_round * users));
       env.twin().round_reports(slot / shape_.slots_per_round, *trace_, report_.round_attention);
+      if (send_gaze_) round_gaze(slot / shape_.slots_per_round);
     } else {
       report_.round_attention.clear();
+      report_.round_gaze.clear();
     }
     report_.has_feedback = slot > 0;
     if (slot > 0) {
@@ -102,7 +128,24 @@ private:
     into.slot = slot;
   }
 
+  /// The gaze form of round `round`'s reports: each entry the samples of
+  /// the slot whose counts round_reports gives for it.
+  void round_gaze(int round) {
+    const int users = shape_.users;
+    report_.round_gaze.resize(report_.round_attention.size());
+    for (int i = 0; i < shape_.slots_per_round; ++i) {
+      const int source =
+          twin::attention_report_slot(twin_, shape_.slots_per_round, round, i, trace_->slots);
+      for (int k = 0; k < users; ++k) {
+        report_.round_gaze[static_cast<std::size_t>(i) * users + k] = gaze_.at(source, k);
+      }
+    }
+  }
+
   SessionShape shape_;
+  TwinConfig twin_;
+  bool send_gaze_;
+  gaze::GazeTrace gaze_;
   std::shared_ptr<Connection> connection_;
   SlotReport report_;
   v1::SlotReport message_;
@@ -117,19 +160,29 @@ private:
 struct Served {
   std::shared_ptr<Connection> connection;
   bool realtime = false;
+  bool send_gaze = false;
 };
 
 std::unique_ptr<policy::Policy> make_served(const policy::PolicyInfo& self, const Config& config,
                                             const policy::PolicyOptions&,
                                             const policy::WorldTruth&) {
   const auto* served = static_cast<const Served*>(self.context.get());
-  return std::make_unique<ServedPolicy>(config, served->connection, served->realtime);
+  return std::make_unique<ServedPolicy>(config, served->connection, served->realtime,
+                                        served->send_gaze);
 }
 
 }  // namespace
 
 experiment::RunResult run_headsets(const Config& config, const HeadsetsOptions& options) {
+  const bool send_gaze = options.attention == AttentionForm::kGaze;
+  if (send_gaze && !experiment::attention_has_gaze(config)) {
+    throw InputError("--attention gaze: " + config.source_name +
+                     " takes its attention data from a trace cache (gaze.source = \"cache\"), "
+                     "which holds tile counts, not gaze samples; use --attention counts, or "
+                     "gaze.source = \"synthetic\" or \"dataset\"");
+  }
   auto served = std::make_shared<Served>();
+  served->send_gaze = send_gaze;
   served->connection = std::make_shared<Connection>(config, options);
   served->connection->open();
   served->realtime = options.realtime;

@@ -165,6 +165,56 @@ TEST_F(ServedRun, DtOptEqualsTheInProcessRunByteForByte) {
   EXPECT_NE(log().find("event=stopped"), std::string::npos) << log();
 }
 
+/// The headsets send the gaze samples their traces were tiled from and the
+/// server tiles them: the same run again. A round's gaze at K = 4, ΔT = 100
+/// is about 207 KiB, over the default message limit.
+TEST_F(ServedRun, GazeAttentionEqualsTheInProcessRunByteForByte) {
+  const int port = free_port();
+  const std::string limit = "--max-message-bytes 262144";
+  const pid_t server = serve(port, "dt-opt", limit);
+  const auto r = test::run_command(headsets(port, "served", 3, "--attention gaze"));
+  ASSERT_EQ(r.exit_code, 0) << r.output << log();
+  ASSERT_EQ(test::run_command(in_process("dt-opt", "local", 3)).exit_code, 0);
+  expect_same_outputs("served", "local");
+  ::kill(server, SIGTERM);
+  EXPECT_EQ(wait_exit(server, 30s), 0) << log();
+}
+
+TEST_F(ServedRun, LaggedGazeAttentionEqualsTheInProcessRunByteForByte) {
+  // Each entry the samples of an earlier slot, as the twin's lagged reports.
+  const int port = free_port();
+  const std::string lag = "--set twin.attention_prediction=lag --set twin.attention_lag_slots=7";
+  const pid_t server = serve(port, "dt-opt", "--max-message-bytes 262144 " + lag);
+  const auto r = test::run_command(headsets(port, "served-lag", 2, "--attention gaze " + lag));
+  ASSERT_EQ(r.exit_code, 0) << r.output << log();
+  ASSERT_EQ(test::run_command(in_process("dt-opt", "local-lag", 2, lag)).exit_code, 0);
+  expect_same_outputs("served-lag", "local-lag");
+  ::kill(server, SIGTERM);
+  EXPECT_EQ(wait_exit(server, 30s), 0) << log();
+}
+
+TEST_F(ServedRun, GazeAttentionThatCannotBeServedExitsTwo) {
+  // A trace cache holds counts only; refused before connecting (no server).
+  auto r = test::run_command(headsets(free_port(), "a", 1,
+                                      "--attention gaze --set gaze.source=cache "
+                                      "--set gaze.cache_file=trace.bin"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--attention gaze"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("not gaze samples"), std::string::npos) << r.output;
+  r = test::run_command(headsets(free_port(), "b", 1, "--attention yaw"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--attention"), std::string::npos) << r.output;
+  // A round of gaze over the server's default limit: refused, not retried.
+  const int port = free_port();
+  const pid_t server = serve(port, "dt-opt");
+  r = test::run_command(headsets(port, "c", 1, "--attention gaze"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("RESOURCE_EXHAUSTED"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--max-message-bytes"), std::string::npos) << r.output;
+  ::kill(server, SIGTERM);
+  EXPECT_EQ(wait_exit(server, 30s), 0);
+}
+
 TEST_F(ServedRun, SynchronousLearnerEqualsTheInProcessRun) {
   const int port = free_port();
   // A deadline its training fits in: no decision is replaced by the fallback.

@@ -21,6 +21,12 @@
 
 namespace dtec::serve {
 
+/// What the headsets send as a round's attention (round_attention): the
+/// tile counts N_{k,a} of the run's attention trace, or the gaze samples
+/// that trace was tiled from (a synthetic or dataset gaze source), which
+/// the server tiles itself.
+enum class AttentionForm { kCounts, kGaze };
+
 struct HeadsetsOptions {
   std::string connect;                  ///< host:port of the server
   std::filesystem::path token_file;     ///< the bearer token, alone on its first line
@@ -34,9 +40,12 @@ struct HeadsetsOptions {
   bool realtime = false;  ///< one slot per F / frame_rate_hz seconds, else as fast as possible
   double decision_timeout_s = 5;  ///< a decision later than this counts as a lost server
   double retry_for_s = 60;        ///< reconnecting longer than this fails the run
+  AttentionForm attention = AttentionForm::kCounts;
 };
 
-/// Runs the emulation; the run's result, as start_run returns it.
+/// Runs the emulation; the run's result, as start_run returns it. Gaze
+/// attention from a configuration whose attention has no gaze samples (a
+/// trace cache) is an InputError before anything connects.
 experiment::RunResult run_headsets(const Config& config, const HeadsetsOptions& options);
 
 /// The registry name of the emulator's controller (run.json's algorithm).
