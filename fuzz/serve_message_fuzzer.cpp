@@ -1,7 +1,7 @@
 // The server's message decoding (serve/protocol.hpp), as `dtec serve` and
 // its client run it: the bytes as a dtec.v1.ClientMessage (a Hello goes to
 // handshake_problem, a SlotReport to decode_report against a session of
-// configs/paper.toml, K = 4), and the same bytes as a dtec.v1.Decision to
+// configs/paper.toml, K = 4, its attention as counts or as gaze), and the same bytes as a dtec.v1.Decision to
 // decode_decision. Every report and decision accepted must hold what the
 // session and the headsets rely on (fuzz::require).
 //
@@ -11,8 +11,10 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "dtec/config/config.hpp"
+#include "dtec/gaze/tile_counter.hpp"
 #include "dtec/model/system.hpp"
 #include "dtec/serve/protocol.hpp"
 #include "dtec/v1/edge.pb.h"
@@ -55,6 +57,28 @@ void check_report(const v1::SlotReport& in, const serve::SessionShape& shape,
                 "round_attention of the wrong length");
   for (const gaze::TileCounts& t : out.round_attention) {
     fuzz::require(sums_to(t, shape.tiles), "round_attention counts do not sum to N");
+  }
+  // An accepted gaze-form entry: F direction fractions per array, and the
+  // counts of the gaze module's tiling of exactly those samples.
+  const int frames = shape.tiling.frames_per_gop;
+  for (int i = 0; i < in.round_attention_size(); ++i) {
+    const v1::UserAttention& a = in.round_attention(i);
+    if (!a.has_gaze()) continue;
+    const v1::GazeSamples& g = a.gaze();
+    fuzz::require(a.sd() == 0 && a.hd() == 0 && a.uhd() == 0, "gaze accepted beside counts");
+    fuzz::require(g.head_x_size() == frames && g.head_y_size() == frames &&
+                      g.gaze_x_size() == frames && g.gaze_y_size() == frames,
+                  "gaze accepted with another number of samples than F");
+    std::vector<gaze::GazeSample> gop(static_cast<std::size_t>(frames));
+    for (int f = 0; f < frames; ++f) {
+      gop[f] = {f, g.head_x(f), g.head_y(f), g.gaze_x(f), g.gaze_y(f)};
+      for (const double x : {gop[f].head_x, gop[f].head_y, gop[f].gaze_x, gop[f].gaze_y}) {
+        fuzz::require(x >= 0 && x <= 1, "a gaze sample accepted outside [0, 1] or NaN");
+      }
+    }
+    fuzz::require(out.round_attention[static_cast<std::size_t>(i)] ==
+                      gaze::gop_tile_counts(gop, shape.tiling),
+                  "gaze decoded into other counts than the gaze module's tiling");
   }
   fuzz::require(out.has_feedback == (out.slot != 0), "feedback at slot 0, or none after it");
   if (!out.has_feedback) return;
@@ -110,7 +134,7 @@ extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, std::size_t siz
   }();
   (void)quiet;
   static const Config& config = fuzz_config();
-  static const serve::SessionShape shape(config.system);
+  static const serve::SessionShape shape(config);
   static const std::string hash = serve::config_hash(config);
   const unsigned char mode = data[0];
   const unsigned char* message = data + 1;

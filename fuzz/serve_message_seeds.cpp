@@ -1,16 +1,19 @@
 // Writes the seeds of the serve_message fuzzer (fuzz/corpus/serve_message/):
 // valid messages of a session of configs/paper.toml (K = 4, ΔT = 100, N =
-// 16), serialized, each after its mode byte (serve_message_fuzzer.cpp). Built
+// 16; attention as counts, and as gaze samples in the -gaze seeds), serialized, each after its mode byte (serve_message_fuzzer.cpp). Built
 // beside the fuzzers (build-fuzz/fuzz/serve-message-seeds); run it when
 // proto/dtec/v1/edge.proto or the configuration's hash changes:
 //   build-fuzz/fuzz/serve-message-seeds fuzz/corpus/serve_message
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "dtec/config/config.hpp"
+#include "dtec/gaze/gaze_sample.hpp"
 #include "dtec/model/system.hpp"
 #include "dtec/serve/protocol.hpp"
 #include "dtec/v1/edge.pb.h"
@@ -26,9 +29,22 @@ void write(const std::filesystem::path& dir, const std::string& name, unsigned c
   out << message.SerializeAsString();
 }
 
+/// A GoP of gaze samples: the head turning slowly, the gaze wandering
+/// about it (a different walk for each `seed`), inside [0, 1].
+std::vector<gaze::GazeSample> gop(int frames, int seed) {
+  std::vector<gaze::GazeSample> g(static_cast<std::size_t>(frames));
+  for (int f = 0; f < frames; ++f) {
+    const double head = 0.3 + 0.01 * seed + 0.002 * f;
+    g[f] = {f, head, 0.5, head + 0.05 * std::sin(0.7 * f + seed), 0.5 + 0.1 * std::cos(0.3 * f)};
+  }
+  return g;
+}
+
 /// A report of `slot` as a headset sends it: a round's attention at a
-/// round's start, the previous slot's feedback after slot 0.
-v1::ClientMessage report(const serve::SessionShape& shape, std::int64_t slot, bool lost) {
+/// round's start (with `gaze_entries`, its first entries as gaze samples,
+/// the rest as counts), the previous slot's feedback after slot 0.
+v1::ClientMessage report(const serve::SessionShape& shape, std::int64_t slot, bool lost,
+                         int gaze_entries = 0) {
   serve::SlotReport r(shape);
   r.slot = slot;
   if (slot % shape.slots_per_round == 0) {
@@ -53,6 +69,17 @@ v1::ClientMessage report(const serve::SessionShape& shape, std::int64_t slot, bo
   }
   v1::ClientMessage m;
   serve::encode_report(r, *m.mutable_report());
+  for (int i = 0; i < gaze_entries && i < m.report().round_attention_size(); ++i) {
+    v1::UserAttention* a = m.mutable_report()->mutable_round_attention(i);
+    a->Clear();
+    v1::GazeSamples* g = a->mutable_gaze();
+    for (const gaze::GazeSample& s : gop(shape.tiling.frames_per_gop, i)) {
+      g->add_head_x(s.head_x);
+      g->add_head_y(s.head_y);
+      g->add_gaze_x(s.gaze_x);
+      g->add_gaze_y(s.gaze_y);
+    }
+  }
   return m;
 }
 
@@ -78,7 +105,7 @@ int main(int argc, char** argv) {
   const std::filesystem::path dir = argv[1];
   std::filesystem::create_directories(dir);
   const Config config = load_config(DTEC_SOURCE_DIR "/configs/paper.toml");
-  const serve::SessionShape shape(config.system);
+  const serve::SessionShape shape(config);
 
   v1::ClientMessage hello;
   hello.mutable_hello()->set_protocol_version(serve::kProtocolVersion);
@@ -92,9 +119,10 @@ int main(int argc, char** argv) {
   // the first refusal.
   for (const std::int64_t slot : {0, 1, 100}) {
     serve::SlotReport decoded(shape);
-    for (const bool lost : {false, true}) {
-      if (const auto e = serve::decode_report(report(shape, slot, lost).report(), shape, slot,
-                                              decoded)) {
+    for (const int variant : {0, 1, 2}) {  // as written: lost, gaze-form attention
+      const bool lost = variant == 1;
+      if (const auto e = serve::decode_report(
+              report(shape, slot, lost, variant == 2 ? 8 : 0).report(), shape, slot, decoded)) {
         std::fprintf(stderr, "serve-message-seeds: report of slot %lld refused: %s\n",
                      static_cast<long long>(slot), e->text().c_str());
         return 1;
@@ -121,6 +149,9 @@ int main(int argc, char** argv) {
   write(dir, "report-slot57-expect-slot0", 3, report(shape, 57, false));
   write(dir, "report-slot100", 0, report(shape, 100, false));
   write(dir, "report-slot100-expect-101", 2, report(shape, 100, false));
+  // Gaze-form attention: the round's first slot of every user as samples.
+  write(dir, "report-slot0-gaze", 0, report(shape, 0, false, 8));
+  write(dir, "report-slot100-gaze", 0, report(shape, 100, false, 8));
 
   write(dir, "decision-slot1", 0, decision(config.system, 1, false));
   write(dir, "decision-slot100-fallback", 0, decision(config.system, 100, true));
