@@ -74,7 +74,8 @@ class Report:
     """One slot's report (SlotReport). round_attention: at a round's first
     slot (slot % slots_per_round == 0) an int array of shape
     (slots_per_round * K, 3), row [slot in round * K + k] = (SD, HD, UHD)
-    counts; else None. feedback: None at slot 0, else the previous slot's,
+    counts (the counts form: this client does not send gaze samples); else
+    None. feedback: None at slot 0, else the previous slot's,
     K Feedback objects (or dicts with their keys) or one dict of arrays
     (shown (K, 3), the others (K,))."""
 
