@@ -7,6 +7,7 @@
 #include "dtec/gaze/gaze_file_ref.hpp"
 #include "dtec/gaze/gaze_sample.hpp"
 #include "dtec/gaze/synthetic.hpp"
+#include "dtec/gaze/tile_counter.hpp"
 #include "dtec/gaze/tiling_params.hpp"
 #include "dtec/gaze/trace_assembly.hpp"
 #include "dtec/util/error.hpp"
@@ -74,6 +75,42 @@ TEST(BuildTrace, SyntheticInMemoryEqualsWrittenDataSet) {
   m.system.frames_per_gop = 7;
   EXPECT_EQ(build_synthetic_trace(m, 2, 300, 2018, 3).counts,
             build_trace(files, tiling_params(m), 2, 300, 3).counts);
+}
+
+TEST(BuildTrace, RecordsTheSamplesEachGopWasTiledFrom) {
+  // The hand-checked file above: GoP 1 is frames 16–19 then 0–11.
+  TempDir one;
+  std::vector<GazeSample> s(16, in_tile(1, 1));
+  s.insert(s.end(), 4, in_tile(1, 2));
+  for (std::size_t i = 0; i < s.size(); ++i) s[i].frame = static_cast<std::int64_t>(i);
+  std::filesystem::create_directories(one / "p001");
+  write_gaze_file(one / "p001/only.txt", s);
+  GazeTrace g;
+  build_trace(list_dataset(one.path()), TilingParams{}, 2, 3, 5, &g);
+  ASSERT_EQ(g.samples.size(), 2u * 3u * 16u);
+  for (int f = 0; f < 16; ++f) EXPECT_EQ(g.at(1, 1)[f].frame, (16 + f) % 20) << f;
+  // Many files, GoPs straddling them: recording changes no count, every
+  // GoP's samples count to its N_{k,a}, and the written data set holds the
+  // in-memory samples bit for bit.
+  const Config c = small_pool();
+  TempDir dir;
+  write_synthetic_dataset(dir.path(), c.gaze, 3, 4, 2018);
+  const auto files = list_dataset(dir.path());
+  GazeTrace from_files, in_memory;
+  const AttentionTrace t = build_trace(files, tiling_params(c), 3, 400, 77, &from_files);
+  EXPECT_EQ(t.counts, build_trace(files, tiling_params(c), 3, 400, 77).counts);
+  EXPECT_EQ(build_synthetic_trace(c, 3, 400, 2018, 77, &in_memory).counts, t.counts);
+  TileCounter counter(tiling_params(c));
+  for (int slot = 0; slot < t.slots; ++slot) {
+    for (int u = 0; u < t.users; ++u) {
+      EXPECT_EQ(gop_tile_counts(from_files.at(slot, u), counter), t.at(slot, u));
+      const auto a = from_files.at(slot, u), b = in_memory.at(slot, u);
+      for (std::size_t f = 0; f < a.size(); ++f) {
+        EXPECT_TRUE(a[f].head_x == b[f].head_x && a[f].head_y == b[f].head_y &&
+                    a[f].gaze_x == b[f].gaze_x && a[f].gaze_y == b[f].gaze_y);
+      }
+    }
+  }
 }
 
 TEST(BuildTrace, DeterministicForASeedAndDifferentAcrossSeeds) {
