@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include "dtec/nn/polyak.hpp"
-#include "dtec/util/thread_priority.hpp"
 
 namespace dtec::learner {
 
@@ -101,7 +100,10 @@ void AsyncLearning::move_staged_locked() {
 }
 
 void AsyncLearning::train_forever() {
-  util::lower_this_threads_priority();  // an update yields the core to a decision
+  // At the acting thread's own priority: a lower one made a round's end
+  // wait for an update that a busy core gave no time (the flush and the
+  // checkpoint wait for the update in progress), and a thread cannot raise
+  // its priority back without privileges.
   try {
     for (;;) {
       {

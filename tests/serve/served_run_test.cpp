@@ -251,10 +251,14 @@ std::vector<double> metrics_column(const std::string& csv, const std::string& na
 
 TEST_F(ServedRun, AsynchronousLearnerTrainsOnItsOwnThread) {
   const int port = free_port();
-  // Updates from the first round's 50th slot on; the default deadline.
-  const std::string sets = " --set agent.tuned.learning_starts=50";
+  // Updates from the first round's 50th slot on; the default deadline. At
+  // the real pace of a 1000 Hz frame rate (4.8 s), so that the training
+  // thread, at the lowest priority, gets a share of a core that the other
+  // tests keep busy: as fast as possible, the run can end before it ran.
+  const std::string sets =
+      " --set agent.tuned.learning_starts=50 --set system.frame_rate_hz=1000";
   const pid_t server = serve(port, "fper-cddpg", sets);
-  const auto r = test::run_command(headsets(port, "served", 3, sets));
+  const auto r = test::run_command(headsets(port, "served", 3, sets + " --realtime"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string metrics = test::slurp(dir_.path() / "served" / "metrics.csv");
   const std::vector<double> updates = metrics_column(metrics, "updates");

@@ -25,8 +25,7 @@ namespace dtec::learner {
 
 class AsyncLearning {
 public:
-  /// Publishes `agent`'s actor and starts the training thread, at a lower
-  /// scheduling priority than the acting thread (decisions first). `agent`
+  /// Publishes `agent`'s actor and starts the training thread. `agent`
   /// outlives this and is touched, from now on, only through it.
   AsyncLearning(agent::DdpgAgent& agent, int gradient_steps, int state_dim, int action_dim,
                 std::size_t staging_reserve);

@@ -1,6 +1,8 @@
 #pragma once
-/// Background work that must not delay a decision: a learner's training
-/// thread, the server's checkpoint writer.
+/// Background work that must not delay a decision: the server's checkpoint
+/// writer. (Not a learner's training thread: a decision at a round's end
+/// waits for its update in progress, and a low priority made that wait
+/// long on a busy core.)
 
 namespace dtec::util {
 
