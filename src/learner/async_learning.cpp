@@ -7,6 +7,14 @@
 
 namespace dtec::learner {
 
+void add_update_stats(policy::RoundStats& sums, const agent::UpdateStats& u) {
+  if (!u.updated) return;
+  sums.critic_loss += u.critic_loss;
+  sums.mean_abs_td += u.mean_abs_td;
+  sums.actor_q += u.actor_q;
+  ++sums.updates;
+}
+
 AsyncLearning::AsyncLearning(agent::DdpgAgent& agent, int gradient_steps, int state_dim,
                              int action_dim, std::size_t staging_reserve)
     : agent_(agent),
@@ -123,17 +131,13 @@ void AsyncLearning::train_forever() {
       }
       if (!update) continue;
       const agent::UpdateStats u = agent_.update();
+      add_update_stats(sums_, u);
       if (u.updated) {
-        sums_.critic_loss += u.critic_loss;
-        sums_.mean_abs_td += u.mean_abs_td;
-        sums_.actor_q += u.actor_q;
-        ++sums_.updates;
         // Same shapes: copies, allocates nothing. The release publishes the
         // copy to the acting thread's acquire.
         nn::hard_update(actors_[back_actor_], agent_.actor());
         back_actor_ = ready_.exchange(back_actor_ | kFresh, std::memory_order_acq_rel) & ~kFresh;
       }
-      updates_run_.fetch_add(1, std::memory_order_relaxed);
       std::lock_guard lock(staging_mu_);
       --due_;
       due_snapshot_.store(due_, std::memory_order_relaxed);

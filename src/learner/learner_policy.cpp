@@ -139,15 +139,7 @@ void LearnerPolicy::read_view(const policy::DecisionContext& context,
 }
 
 void LearnerPolicy::train() {
-  for (int i = 0; i < learner_.gradient_steps; ++i) {
-    const agent::UpdateStats u = agent_.update();
-    if (u.updated) {
-      stats_.critic_loss += u.critic_loss;
-      stats_.mean_abs_td += u.mean_abs_td;
-      stats_.actor_q += u.actor_q;
-      ++stats_.updates;
-    }
-  }
+  for (int i = 0; i < learner_.gradient_steps; ++i) add_update_stats(stats_, agent_.update());
 }
 
 void LearnerPolicy::store_pending(const policy::DecisionContext& context) {

@@ -23,6 +23,10 @@
 
 namespace dtec::learner {
 
+/// Adds one update's statistics to the round's sums (no update if it did
+/// not train): LearnerPolicy's training in step() and the training thread's.
+void add_update_stats(policy::RoundStats& sums, const agent::UpdateStats& u);
+
 class AsyncLearning {
 public:
   /// Publishes `agent`'s actor and starts the training thread. `agent`
@@ -62,7 +66,6 @@ public:
   /// Gradient updates due and not yet run, in slots (gradient_steps each):
   /// how far the published actor is behind the transitions stored.
   double lag_slots() const;
-  std::uint64_t updates_run() const { return updates_run_.load(std::memory_order_relaxed); }
 
 private:
   struct Staged {
@@ -91,7 +94,7 @@ private:
   std::vector<Staged> front_, back_;  ///< front_: being staged; back_: being stored
   std::size_t front_count_ = 0;
   std::uint64_t due_ = 0;  ///< updates due (staging_mu_)
-  std::atomic<std::uint64_t> due_snapshot_{0}, updates_run_{0};
+  std::atomic<std::uint64_t> due_snapshot_{0};
   bool stop_ = false;
 
   // The published actor, triple-buffered so that neither thread ever waits
