@@ -16,7 +16,8 @@
 #       the real slot rate (F / frame rate: 1.875 slots/s), updates from the
 #       100th transition on (agent.tuned.learning_starts = 100), for
 #       LEARN_DURATION_S (default 170: three rounds); the server's learner
-#       lag (/metrics) sampled every second
+#       lag (/metrics) sampled every second (LEARN_SET, LEARN_SERVER_ARGS:
+#       other settings)
 # Each run writes OUT/NAME-RUN.json (dtec-serve-load --json) and its table to
 # OUT/summary.md with the server's CPU per decision and its own latency
 # (its /metrics histogram, OUT/NAME-metrics.txt), after the wake-up
@@ -211,17 +212,24 @@ fi
 
 if part f; then
 echo "(f) K = 4, FPER-CDDPG learning in 64 sessions at 1.875 slots/s, ${LEARN_DURATION_S:-170} s"
-learn=(--set agent.tuned.learning_starts=100)
+# LEARN_SET: the configuration override of server and load (a hash of it
+# is checked at the handshake); LEARN_SERVER_ARGS: more for the server only
+# (--learning sync, say).
+read -r -a learn <<<"${LEARN_SET:---set agent.tuned.learning_starts=100}"
+read -r -a learn_server <<<"${LEARN_SERVER_ARGS:-}"
 saved_duration=$duration
 duration=${LEARN_DURATION_S:-170}
 name="f-learning-64-1"
 quiet=""  # its log: checkpoints and fallbacks counted below
-start_server "$name" --algorithm fper-cddpg "${learn[@]}"
+start_server "$name" --algorithm fper-cddpg "${learn[@]}" ${learn_server[@]+"${learn_server[@]}"}
 unset quiet
+# On the load's core: a curl started on the server's core every second
+# delayed the decisions there by its start-up (p99 13.8 ms, every second slot).
 ( while kill -0 "$server_pid" 2>/dev/null; do
     curl -s "http://127.0.0.1:$metrics_port/metrics" | awk '/^dtec_learner_lag_rounds /{print $2}'
     sleep 1
   done ) >"$out/$name-lag.txt" 2>/dev/null &
+taskset -a -p -c "$load_cpu" $! >/dev/null
 sampler_pid=$!
 t0=$(cpu_ticks "$server_pid")
 load "$name" --connect "127.0.0.1:$port" --token-file "$tmp/token" --sessions 64 --rate 1.875 \
@@ -229,6 +237,20 @@ load "$name" --connect "127.0.0.1:$port" --token-file "$tmp/token" --sessions 64
 server_report "$name" $(( $(cpu_ticks "$server_pid") - t0 ))
 stop_server
 wait "$sampler_pid" 2>/dev/null || true
+# A round's first decisions (a learner's checkpoint is taken before them)
+# apart from the others.
+python3 - "$out/$name-samples.csv" "$(awk -F' = ' '/^slots_per_round/{print $2+0}' configs/paper.toml)" <<'PY' | tee -a "$out/summary.md"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+spr = int(sys.argv[2])
+def q(v, p):
+    v = sorted(v)
+    return v[min(len(v) - 1, int(p * len(v)))] if v else float("nan")
+for label, keep in (("a round's first decisions", lambda s: s % spr == 0),
+                    ("the other decisions", lambda s: s % spr != 0)):
+    v = [float(r["latency_ms"]) for r in rows if keep(int(r["slot"]))]
+    print("%s: %d, p50 %.3f ms, p90 %.3f ms, p99 %.3f ms" % (label, len(v), q(v, .5), q(v, .9), q(v, .99)))
+PY
 sort -g "$out/$name-lag.txt" | tail -1 | sed 's/^/learner lag, the largest sample (rounds): /' | tee -a "$out/summary.md"
 echo "checkpoints logged: $(grep -c 'event=checkpoint ' "$out/server-$name.log" || true); fallbacks logged: $(grep -c 'event=fallback' "$out/server-$name.log" || true)" | tee -a "$out/summary.md"
 duration=$saved_duration

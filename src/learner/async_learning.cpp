@@ -88,8 +88,18 @@ void AsyncLearning::store(std::span<const float> state, std::span<const float> a
     s.terminated = terminated;
     due_ += static_cast<std::uint64_t>(std::max(gradient_steps_, 0));
     due_snapshot_.store(due_, std::memory_order_relaxed);
+    held_ = gated_;  // the next decision is computed now: released once it went out
   }
   ++stored_;
+  if (!gated_) cv_.notify_one();  // gated_ is the acting thread's to write
+}
+
+void AsyncLearning::decision_published() {
+  {
+    std::lock_guard lock(staging_mu_);
+    gated_ = true;
+    held_ = false;
+  }
   cv_.notify_one();
 }
 
@@ -119,7 +129,11 @@ void AsyncLearning::train_forever() {
         // Not while the acting thread waits for training_mu_: a mutex is not
         // fair, and a thread that re-locks it at once can starve the other
         // for many updates (a decision waited 0.5 s so at a round's end).
-        cv_.wait(lock, [this] { return stop_ || (waiting_ == 0 && (front_count_ > 0 || due_ > 0)); });
+        // Nor while the acting thread computes a decision (held_): an update
+        // started then would share its core with it.
+        cv_.wait(lock, [this] {
+          return stop_ || (waiting_ == 0 && !held_ && (front_count_ > 0 || due_ > 0));
+        });
         if (stop_) return;
       }
       std::lock_guard hold(training_mu_);

@@ -14,6 +14,7 @@ bool Policy::explores() const { return false; }
 const model::Allocation* Policy::greedy_allocation() const { return nullptr; }
 bool Policy::learn_asynchronously() { return false; }
 double Policy::learner_lag_slots() const { return 0.0; }
+void Policy::decision_published() {}
 void Policy::save(std::ostream&) const {}
 void Policy::load(std::istream&) {}
 

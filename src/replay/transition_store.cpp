@@ -25,8 +25,26 @@ TransitionStore::TransitionStore(std::size_t capacity, std::size_t state_dim,
   if (capacity == 0) throw std::invalid_argument("TransitionStore: capacity must be >= 1");
   if (state_dim == 0) throw std::invalid_argument("TransitionStore: state_dim must be >= 1");
   if (action_dim == 0) throw std::invalid_argument("TransitionStore: action_dim must be >= 1");
-  data_.assign(capacity_ * width_, 0.0f);
+  // Default-initialised: left untouched (a large block is mapped on demand).
+  data_.reset(new float[capacity_ * width_]);
   replay_counts_.assign(capacity_, 0);
+}
+
+TransitionStore::TransitionStore(const TransitionStore& other)
+    : capacity_(other.capacity_),
+      state_dim_(other.state_dim_),
+      action_dim_(other.action_dim_),
+      width_(other.width_),
+      size_(other.size_),
+      next_(other.next_),
+      data_(new float[other.capacity_ * other.width_]),
+      replay_counts_(other.replay_counts_) {
+  std::copy_n(other.data_.get(), size_ * width_, data_.get());
+}
+
+TransitionStore& TransitionStore::operator=(const TransitionStore& other) {
+  if (this != &other) *this = TransitionStore(other);
+  return *this;
 }
 
 std::size_t TransitionStore::write(std::span<const float> state, std::span<const float> action,
@@ -36,7 +54,7 @@ std::size_t TransitionStore::write(std::span<const float> state, std::span<const
   check_size(action.size(), action_dim_, "action");
   check_size(next_state.size(), state_dim_, "next_state");
   const std::size_t slot = next_;
-  float* row = data_.data() + slot * width_;
+  float* row = data_.get() + slot * width_;
   row = std::copy(state.begin(), state.end(), row);
   row = std::copy(action.begin(), action.end(), row);
   *row++ = reward;
@@ -65,7 +83,7 @@ void TransitionStore::visit_state(A& a, Self& self) {
   }
   // Read straight into the preallocated rows: a copy would double the memory
   // of a large buffer, and ReplayBuffer::load already loads into a fresh one.
-  a.items("transition rows", std::span(self.data_).first(size * self.width_));
+  a.items("transition rows", std::span(self.data_.get(), size * self.width_));
   a.items("replay counters", std::span(self.replay_counts_).first(size));
   if constexpr (A::kReading) {
     self.size_ = size;

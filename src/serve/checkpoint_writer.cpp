@@ -29,16 +29,41 @@ void CheckpointWriter::submit(const void* owner, Job job, Done done) {
   work_cv_.notify_one();
 }
 
+void CheckpointWriter::prepare(const void* owner, std::size_t bytes, Prepared done) {
+  {
+    std::lock_guard lock(mu_);
+    auto [it, added] = preparing_.try_emplace(owner);
+    it->second = Preparation{bytes, std::move(done)};
+    if (added) prepare_order_.push_back(owner);
+  }
+  work_cv_.notify_one();
+}
+
 void CheckpointWriter::wait_idle(const void* owner) {
   std::unique_lock lock(mu_);
-  idle_cv_.wait(lock, [&] { return writing_ != owner && !queued_.contains(owner); });
+  idle_cv_.wait(lock, [&] {
+    return writing_ != owner && !queued_.contains(owner) && !preparing_.contains(owner);
+  });
 }
 
 void CheckpointWriter::write_forever() {
   util::lower_this_threads_priority();
   std::unique_lock lock(mu_);
   for (;;) {
-    work_cv_.wait(lock, [this] { return stop_ || !order_.empty(); });
+    work_cv_.wait(lock, [this] { return stop_ || !order_.empty() || !prepare_order_.empty(); });
+    if (order_.empty() && !prepare_order_.empty()) {  // writes first: they make state durable
+      const void* owner = prepare_order_.front();
+      prepare_order_.pop_front();
+      auto node = preparing_.extract(owner);
+      writing_ = owner;
+      lock.unlock();
+      std::string storage(node.mapped().bytes, '\0');  // writes every page
+      node.mapped().done(std::move(storage));
+      lock.lock();
+      writing_ = nullptr;
+      idle_cv_.notify_all();
+      continue;
+    }
     if (order_.empty()) return;  // stopped, everything written
     const void* owner = order_.front();
     order_.pop_front();

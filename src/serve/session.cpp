@@ -121,11 +121,9 @@ Session::Session(const Config& config, const registry::Registry& table, SessionO
   learning_ = row.training == policy::Training::kContinual;
   policy_ = row.make(row, config_, policy_options(options_, edge_));
   if (learning_ && row.bytes) {
-    // A learner's checkpoint is megabytes: its buffer's pages are faulted in
-    // here, as the session opens, not on its first round's decision path
-    // (64 sessions' first payloads so took 1.7 s at the end of a round).
+    // A learner's checkpoint is megabytes: the first one's storage is
+    // prepared before its round ends (prepare_payload_storage), as every later one's.
     payload_bytes_ = row.bytes(row, config_, policy_options(options_, edge_));
-    spare_payload_.assign(payload_bytes_ + payload_bytes_ / 8, '\0');
   }
   const policy::PolicyInfo& fb = table.at(policy::kAvg2k);
   fallback_ = fb.make(fb, config_, policy_options(options_, edge_));
@@ -256,6 +254,10 @@ void Session::publish_and_wait(const model::Allocation& allocation, bool fallbac
     latency_s = seconds_since(report_time_);
     if (due) checkpoint_locked(Phase::kAwaitingReport);
   }
+  // An asynchronous learner's updates run from now until the next report's
+  // transition is stored: never while a decision is computed.
+  policy_->decision_published();
+  if (learning_) prepare_payload_storage();
   if (on_decision_) on_decision_(latency_s, fallback);
   wait_report(slot + 1);
   record_report();
@@ -379,9 +381,35 @@ void Session::checkpoint_locked(Phase phase) {
   });
 }
 
-void Session::checkpoint_done(std::string&& storage, std::int64_t durable_slot, bool written) {
+void Session::prepare_payload_storage() {
   std::lock_guard lock(mu_);
-  spare_payload_ = std::move(storage);  // no fresh pages to fault in for the next payload
+  // Reports still to come before the round's checkpoint (0: the next one).
+  const std::int64_t spr = shape_.slots_per_round;
+  const std::int64_t remaining = (spr - next_slot_ % spr) % spr;
+  const std::size_t bytes = payload_bytes_ + payload_bytes_ / 8;
+  if (preparing_payload_ || remaining > kPrepareSlotsAhead || spare_payload_.capacity() >= bytes) {
+    return;
+  }
+  preparing_payload_ = true;
+  writer_.prepare(this, bytes, [this](std::string&& storage) {
+    std::lock_guard l(mu_);
+    preparing_payload_ = false;
+    if (storage.capacity() > spare_payload_.capacity()) spare_payload_ = std::move(storage);
+  });
+}
+
+void Session::checkpoint_done(std::string&& storage, std::int64_t durable_slot, bool written) {
+  if (learning_) {
+    // Freed, here on the writer's thread: kept until the next round, a
+    // learner's megabytes would be resident memory untouched for a round,
+    // which a proactive-reclaim daemon scans and tries to page out (on a
+    // guest without swap, in vain, for milliseconds at a time on the
+    // decisions' core: docs/serve.md).
+    std::string().swap(storage);
+  }
+  std::lock_guard lock(mu_);
+  // A controller's small payload keeps its storage: no fresh pages next time.
+  if (!learning_) spare_payload_ = std::move(storage);
   if (!written) return;
   durable_slot_ = durable_slot;
   last_checkpoint_ = Clock::now();

@@ -1,7 +1,8 @@
 // Learning on a thread of its own (learner::AsyncLearning through
 // LearnerPolicy::learn_asynchronously): the updates the stored transitions
-// make due run beside the acting thread, their statistics reach
-// on_round_end, and a checkpoint taken while the thread trains holds every
+// make due run beside the acting thread (once publications are reported,
+// only between a decision's publication and the next transition), their
+// statistics reach on_round_end, and a checkpoint taken while the thread trains holds every
 // transition stored.
 #include <gtest/gtest.h>
 
@@ -94,6 +95,26 @@ TEST(AsyncLearning, ACheckpointWhileItTrainsHoldsEveryTransitionStored) {
   std::stringstream again;
   restored.policy.save(again);
   EXPECT_EQ(again.str(), bytes);
+}
+
+TEST(AsyncLearning, OnceDecisionsAreReportedPublishedUpdatesWaitForThem) {
+  // A served session reports each decision's publication: from then on an
+  // update made due by a stored transition runs only after the next
+  // decision went out, never while it is computed.
+  Rig rig(small_config(), 2);
+  ASSERT_TRUE(rig.policy.learn_asynchronously());
+  rig.round(true);  // past learning_starts, every update run
+  rig.policy.on_round_end();
+  rig.policy.decision_published();
+  rig.policy.step(rig.env);  // stores a transition: one update due, held
+  std::this_thread::sleep_for(200ms);
+  EXPECT_EQ(rig.policy.learner_lag_slots(), 1.0);
+  rig.policy.decision_published();
+  const auto until = std::chrono::steady_clock::now() + 60s;
+  while (rig.policy.learner_lag_slots() > 0 && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(1ms);
+  }
+  EXPECT_EQ(rig.policy.learner_lag_slots(), 0.0);
 }
 
 TEST(AsyncLearning, AFrozenLearnerHasNothingToTrain) {

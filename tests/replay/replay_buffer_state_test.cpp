@@ -45,6 +45,24 @@ std::string saved(const ReplayBuffer& buffer) {
   return os.str();
 }
 
+TEST(ReplayBuffer, ACopyHoldsTheRowsWrittenAndDrawsAlike) {
+  // The rows not yet written are never touched (nor copied); those written are.
+  ReplayBuffer buffer(config_of(ReplayKind::kFreshness, 64), kStateDim, kActionDim);
+  for (int k = 0; k < 5; ++k) add_numbered(buffer, k);
+  ReplayBuffer copy = buffer;
+  ASSERT_EQ(copy.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(copy.store().state(i)[0], static_cast<float>(i));
+    EXPECT_EQ(copy.store().reward(i), buffer.store().reward(i));
+  }
+  EXPECT_EQ(saved(copy), saved(buffer));
+  ReplayBuffer assigned(config_of(ReplayKind::kFreshness, 64), kStateDim, kActionDim);
+  assigned = copy;
+  add_numbered(copy, 5);  // the copies are independent
+  EXPECT_EQ(saved(assigned), saved(buffer));
+  EXPECT_NE(saved(copy), saved(buffer));
+}
+
 void expect_same_batches(const SampleBatch& a, const SampleBatch& b) {
   EXPECT_EQ(a.indices, b.indices);
   EXPECT_EQ(a.weights, b.weights);

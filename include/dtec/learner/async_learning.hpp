@@ -48,6 +48,12 @@ public:
   /// due. Allocates nothing once as many were staged at once before.
   void store(std::span<const float> state, std::span<const float> action, double reward,
              std::span<const float> next_state, bool terminated);
+  /// The decision the acting thread computed went out: the updates due may
+  /// run until the next store(). From the first call on, a store() no
+  /// longer wakes the training thread (it holds it until this call), so
+  /// that an update never starts while a decision is being computed; before
+  /// it, every store() wakes it (a caller that publishes nothing).
+  void decision_published();
   /// Moves every staged transition into the replay now (waiting for an
   /// update in progress), checks the agent is finite, and returns the sums
   /// of the updates' statistics since the last call (RoundStats with sums,
@@ -96,6 +102,8 @@ private:
   std::uint64_t due_ = 0;  ///< updates due (staging_mu_)
   std::atomic<std::uint64_t> due_snapshot_{0};
   bool stop_ = false;
+  bool held_ = false;  ///< a decision is being computed: no update starts (staging_mu_)
+  bool gated_ = false;  ///< decision_published() was called (staging_mu_)
 
   // The published actor, triple-buffered so that neither thread ever waits
   // for the other (a lock here made a decision wait for a low-priority

@@ -65,6 +65,9 @@ public:
   /// frozen learner (offline DDPG), which has nothing to train.
   bool learn_asynchronously() override;
   double learner_lag_slots() const override { return async_ ? async_->lag_slots() : 0.0; }
+  void decision_published() override {
+    if (async_) async_->decision_published();
+  }
 
   bool training() const { return training_; }
   agent::DdpgAgent& agent() { return agent_; }

@@ -63,6 +63,13 @@ public:
   virtual bool learn_asynchronously();
   /// Slots of training that thread has yet to do (0 when not asynchronous).
   virtual double learner_lag_slots() const;
+  /// From inside step(): the environment has sent the slot's decision out
+  /// (a served session). Once an environment calls this, an asynchronous
+  /// learner runs the updates its transitions make due only between a
+  /// decision's publication and the next transition's storing, so that no
+  /// update it starts shares a core with the computing of a decision.
+  /// Default: nothing.
+  virtual void decision_published();
   /// Full learning state, for checkpoints (stateless policies write nothing).
   virtual void save(std::ostream& out) const;
   /// Restores what save() wrote.

@@ -2,6 +2,7 @@
 /// Ring buffer of transitions in one preallocated row-major float matrix.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -15,8 +16,16 @@ namespace dtec::replay {
 class TransitionStore {
 public:
   /// M = `capacity` ≥ 1 rows of dimension S = `state_dim` ≥ 1, A = `action_dim` ≥ 1
-  /// (std::invalid_argument otherwise). Allocates everything once.
+  /// (std::invalid_argument otherwise). Allocates everything once; a row's
+  /// memory is touched first when it is written, so the rows not yet
+  /// written take no physical memory (a server's 64 learners each reserve
+  /// megabytes they fill over hours), and none is ever read.
   TransitionStore(std::size_t capacity, std::size_t state_dim, std::size_t action_dim);
+  /// Copies the rows written (and the counters).
+  TransitionStore(const TransitionStore& other);
+  TransitionStore& operator=(const TransitionStore& other);
+  TransitionStore(TransitionStore&&) noexcept = default;
+  TransitionStore& operator=(TransitionStore&&) noexcept = default;
 
   /// M, the number of rows.
   std::size_t capacity() const { return capacity_; }
@@ -39,7 +48,7 @@ public:
 
   /// Whole row i (i < size()).
   std::span<const float> row(std::size_t i) const {
-    return {data_.data() + i * width_, width_};
+    return {data_.get() + i * width_, width_};
   }
   /// State of row i (S values).
   std::span<const float> state(std::size_t i) const { return row(i).subspan(0, state_dim_); }
@@ -80,7 +89,7 @@ private:
   std::size_t width_;
   std::size_t size_ = 0;
   std::size_t next_ = 0;
-  std::vector<float> data_;                  // capacity × width, row-major
+  std::unique_ptr<float[]> data_;             // capacity × width, row-major; rows < size_ set
   std::vector<std::uint32_t> replay_counts_;  // capacity
 };
 

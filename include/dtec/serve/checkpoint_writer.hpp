@@ -7,7 +7,8 @@
 /// outweighed the decisions' threads and delayed them by hundreds of
 /// milliseconds; one is outweighed by any of them. A session's newer
 /// checkpoint replaces its one not yet begun, so at most one per session
-/// waits.
+/// waits. It also prepares a learner's next payload storage (prepare()),
+/// faulted in here rather than on the decision path.
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -39,8 +40,18 @@ public:
   CheckpointWriter(const CheckpointWriter&) = delete;
   CheckpointWriter& operator=(const CheckpointWriter&) = delete;
 
+  /// On the writer thread: storage of `bytes` bytes, every page touched.
+  using Prepared = std::function<void(std::string&& storage)>;
+
   /// Queues `job` for `owner`, replacing the owner's job not yet begun.
   void submit(const void* owner, Job job, Done done);
+  /// Queues the making of `owner`'s next payload storage, after any write:
+  /// its pages faulted in by this thread (a fresh payload of megabytes
+  /// faulted in by a session thread at a round's end delayed that round's
+  /// first decisions by milliseconds each), shortly before it is used (a
+  /// buffer kept resident between rounds is memory a proactive-reclaim
+  /// daemon scans as cold; docs/serve.md). At most one per owner waits.
+  void prepare(const void* owner, std::size_t bytes, Prepared done);
   /// Returns once `owner` has nothing queued or being written. Not with a
   /// lock held that `done` takes.
   void wait_idle(const void* owner);
@@ -56,6 +67,12 @@ private:
   std::condition_variable work_cv_, idle_cv_;
   std::deque<const void*> order_;
   std::map<const void*, Entry> queued_;
+  struct Preparation {
+    std::size_t bytes = 0;
+    Prepared done;
+  };
+  std::deque<const void*> prepare_order_;
+  std::map<const void*, Preparation> preparing_;
   const void* writing_ = nullptr;
   bool stop_ = false;
   std::thread thread_;

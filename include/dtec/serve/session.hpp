@@ -155,6 +155,11 @@ private:
   /// The writer wrote (or failed to write) the checkpoint of `durable_slot`.
   void checkpoint_done(std::string&& storage, std::int64_t durable_slot, bool written);
   std::string checkpoint_payload(Phase phase, std::int64_t durable_slot);
+  /// A learner, after a decision went out: has the writer prepare the next
+  /// checkpoint's storage once the round's end is kPrepareSlotsAhead reports away.
+  void prepare_payload_storage();
+  static constexpr std::int64_t kPrepareSlotsAhead = 8;
+  bool preparing_payload_ = false;  ///< a prepare() is queued (mu_)
   std::size_t payload_bytes_ = 0;  ///< the last checkpoint payload's size
   void load_payload(const std::string& payload, const std::string& name);
 
@@ -192,7 +197,7 @@ private:
   std::chrono::steady_clock::time_point checkpoint_taken_;  ///< the last handed to the writer
   std::int64_t durable_slot_ = 0;  ///< of the last checkpoint written whole
   CheckpointWriter& writer_;
-  std::string spare_payload_;  ///< a written payload's storage, for the next one
+  std::string spare_payload_;  ///< storage for the next payload (prepared, or a written one's)
   std::thread thread_;
 };
 
