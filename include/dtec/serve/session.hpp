@@ -137,6 +137,8 @@ private:
           CheckpointWriter& writer, std::function<void(double, bool)> on_decision,
           std::function<void()> on_checkpoint, const std::string* payload);
 
+  /// The options its policies are made with.
+  policy::PolicyOptions policy_options() const;
   void run();
   /// Blocks the session thread until deliver() hands it the report of
   /// `slot`; throws SessionStopped on stop.
