@@ -145,6 +145,11 @@ void AsyncLearning::train_forever() {
       }
       if (!update) continue;
       const agent::UpdateStats u = agent_.update();
+      // Checked here, after each update and before anything can take this
+      // state (a checkpoint, the round's statistics), rather than at the
+      // round's end on the acting thread, where scanning the networks and
+      // their moments (megabytes) delayed the round's first decision by 2 ms.
+      if (u.updated) agent_.check_finite();
       add_update_stats(sums_, u);
       if (u.updated) {
         // Same shapes: copies, allocates nothing. The release publishes the
@@ -180,8 +185,7 @@ std::unique_lock<std::mutex> AsyncLearning::hold_training() const {
 policy::RoundStats AsyncLearning::flush_and_take_stats() {
   rethrow_training_error();
   const auto hold = hold_training();
-  move_staged_locked();
-  agent_.check_finite();
+  move_staged_locked();  // the training thread checked every update's result finite
   const policy::RoundStats s = sums_;
   sums_ = policy::RoundStats{};
   return s;

@@ -3,7 +3,8 @@
 /// learning"): the acting thread explores with the actor the training
 /// thread last published and stages its transitions; the training thread
 /// moves them into the replay and runs the gradient updates they make due
-/// (gradient_steps per transition), publishing the actor after each. So a
+/// (gradient_steps per transition), checking the agent finite and publishing
+/// the actor after each. So a
 /// decision never waits for an update. It is what a served learner does
 /// (dtec serve --learning async); `dtec run` learns in step(), deterministic
 /// for a seed, which this is not (how many updates precede a decision
@@ -55,7 +56,7 @@ public:
   /// it, every store() wakes it (a caller that publishes nothing).
   void decision_published();
   /// Moves every staged transition into the replay now (waiting for an
-  /// update in progress), checks the agent is finite, and returns the sums
+  /// update in progress) and returns the sums
   /// of the updates' statistics since the last call (RoundStats with sums,
   /// not means).
   policy::RoundStats flush_and_take_stats();
