@@ -24,15 +24,9 @@ AsyncLearning::AsyncLearning(agent::DdpgAgent& agent, int gradient_steps, int st
       replay_capacity_(agent.replay().capacity()),
       stored_(agent.replay().size()),
       actors_{agent.actor(), agent.actor(), agent.actor()} {
-  const auto sd = static_cast<std::size_t>(state_dim), ad = static_cast<std::size_t>(action_dim);
-  for (auto* v : {&front_, &back_}) {
-    v->resize(std::max<std::size_t>(staging_reserve, 1));
-    for (Staged& s : *v) {
-      s.state.resize(sd);
-      s.action.resize(ad);
-      s.next_state.resize(sd);
-    }
-  }
+  const Staged empty(static_cast<std::size_t>(state_dim), static_cast<std::size_t>(action_dim));
+  front_.assign(std::max<std::size_t>(staging_reserve, 1), empty);
+  back_ = front_;
   thread_ = std::thread([this] { train_forever(); });
 }
 
@@ -74,11 +68,8 @@ void AsyncLearning::store(std::span<const float> state, std::span<const float> a
   {
     std::lock_guard lock(staging_mu_);
     if (front_count_ == front_.size()) {  // more staged at once than ever: grows once
-      Staged s;
-      s.state.resize(static_cast<std::size_t>(state_dim_));
-      s.action.resize(static_cast<std::size_t>(action_dim_));
-      s.next_state.resize(static_cast<std::size_t>(state_dim_));
-      front_.push_back(std::move(s));
+      front_.emplace_back(static_cast<std::size_t>(state_dim_),
+                          static_cast<std::size_t>(action_dim_));
     }
     Staged& s = front_[front_count_++];
     std::copy(state.begin(), state.end(), s.state.begin());
@@ -149,9 +140,9 @@ void AsyncLearning::train_forever() {
       // state (a checkpoint, the round's statistics), rather than at the
       // round's end on the acting thread, where scanning the networks and
       // their moments (megabytes) delayed the round's first decision by 2 ms.
-      if (u.updated) agent_.check_finite();
       add_update_stats(sums_, u);
       if (u.updated) {
+        agent_.check_finite();
         // Same shapes: copies, allocates nothing. The release publishes the
         // copy to the acting thread's acquire.
         nn::hard_update(actors_[back_actor_], agent_.actor());

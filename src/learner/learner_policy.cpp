@@ -50,11 +50,7 @@ void LearnerPolicy::decide(const policy::DecisionContext& context, model::Alloca
   const auto obs = context.observation();
   std::copy(obs.begin(), obs.end(), state_.begin());
   mapping_.begin_slot(context);
-  if (async_) {
-    async_->act(state_, action_);
-  } else {
-    agent_.act(state_, action_);
-  }
+  act(state_, action_);
   mapping_.map(context, action_, out);
 }
 
@@ -67,6 +63,22 @@ bool LearnerPolicy::learn_asynchronously() {
                                              mapping_.dim(), 2 * slots_per_round_);
   }
   return true;
+}
+
+void LearnerPolicy::act(std::span<const float> state, std::span<float> action) {
+  if (async_) {
+    async_->act(state, action);
+  } else {
+    agent_.act(state, action);
+  }
+}
+
+void LearnerPolicy::explore(std::span<const float> state, std::span<float> action) {
+  if (async_) {
+    async_->explore(state, action);
+  } else {
+    agent_.explore(state, action);
+  }
 }
 
 void LearnerPolicy::store(std::span<const float> state, std::span<const float> action,
@@ -85,17 +97,9 @@ policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
   // run loop prices it in the world (what the learner would score without
   // its noise). act() draws no randomness.
   mapping_.begin_slot(env);
-  if (async_) {
-    async_->act(state_, greedy_action_);
-  } else {
-    agent_.act(state_, greedy_action_);
-  }
+  act(state_, greedy_action_);
   mapping_.map(env, greedy_action_, greedy_allocation_);
-  if (async_) {
-    async_->explore(state_, action_);
-  } else {
-    agent_.explore(state_, action_);
-  }
+  explore(state_, action_);
   DecidedSlot& slot = next_slot();
   mapping_.map(env, action_, slot.executed);
   if (label_->prices_view()) {
@@ -221,7 +225,7 @@ policy::RoundStats LearnerPolicy::on_round_end() {
   if (pending_count_ > 0) store_pending(*env_);
   policy::RoundStats s = stats_;
   if (async_) {
-    s = async_->flush_and_take_stats();  // checks the agent is finite
+    s = async_->flush_and_take_stats();  // its training thread checks each update finite
   } else {
     agent_.check_finite();
   }

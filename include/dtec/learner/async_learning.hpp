@@ -76,6 +76,8 @@ public:
 
 private:
   struct Staged {
+    Staged(std::size_t state_dim, std::size_t action_dim)
+        : state(state_dim), action(action_dim), next_state(state_dim) {}
     std::vector<float> state, action, next_state;
     double reward = 0;
     bool terminated = false;

@@ -90,6 +90,10 @@ private:
   /// Labels and stores the round's pending transitions (labels that wait
   /// for the round's end), with the context after the round's feedback.
   void store_pending(const policy::DecisionContext& context);
+  /// μ(s) with the agent's actor, or the one its training thread published.
+  void act(std::span<const float> state, std::span<float> action);
+  /// The exploring action, likewise.
+  void explore(std::span<const float> state, std::span<float> action);
   /// Into the replay, or staged for the training thread.
   void store(std::span<const float> state, std::span<const float> action, double reward,
              std::span<const float> next_state, bool terminated);
