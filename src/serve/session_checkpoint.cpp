@@ -78,7 +78,7 @@ void Session::checkpoint_done(std::string&& storage, std::int64_t durable_slot, 
 
 std::string Session::checkpoint_payload(Phase phase, std::int64_t durable_slot) {
   // The last payload's size, reserved: no copy while the stream grows.
-  std::string buffer = std::move(spare_payload_);  // the last one written, if back
+  std::string buffer = std::move(spare_payload_);  // prepared, or the last one written
   buffer.reserve(payload_bytes_ + payload_bytes_ / 8);
   bin::SectionWriter out(std::move(buffer));
   out.add(kSessionSection, kSessionSectionVersion, [&](bin::ArchiveWriter& a) {

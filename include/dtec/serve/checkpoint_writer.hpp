@@ -18,6 +18,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
 
 namespace dtec::serve {
 
@@ -61,18 +62,39 @@ private:
     Job job;
     Done done;
   };
-  void write_forever();
-
-  std::mutex mu_;
-  std::condition_variable work_cv_, idle_cv_;
-  std::deque<const void*> order_;
-  std::map<const void*, Entry> queued_;
   struct Preparation {
     std::size_t bytes = 0;
     Prepared done;
   };
-  std::deque<const void*> prepare_order_;
-  std::map<const void*, Preparation> preparing_;
+  /// Work waiting, at most one item per owner (a newer one replaces it),
+  /// taken in the order the owners first queued.
+  template <class Item>
+  struct PerOwner {
+    std::deque<const void*> order;
+    std::map<const void*, Item> items;
+    void put(const void* owner, Item item) {
+      auto [it, added] = items.try_emplace(owner);
+      it->second = std::move(item);
+      if (added) order.push_back(owner);
+    }
+    /// The first owner's item, removed (order not empty).
+    std::pair<const void*, Item> take() {
+      const void* owner = order.front();
+      order.pop_front();
+      return {owner, std::move(items.extract(owner).mapped())};
+    }
+  };
+  void write_forever();
+  /// Runs `work` for `owner` with mu_ released (`lock` holds it), marked as
+  /// the owner's work in progress for wait_idle.
+  template <class Work>
+  void run_unlocked(std::unique_lock<std::mutex>& lock, const void* owner, Work&& work);
+  void write(Entry& e);
+
+  std::mutex mu_;
+  std::condition_variable work_cv_, idle_cv_;
+  PerOwner<Entry> writes_;
+  PerOwner<Preparation> preparations_;
   const void* writing_ = nullptr;
   bool stop_ = false;
   std::thread thread_;
