@@ -126,7 +126,6 @@ void Metrics::refused(RefusalReason reason) noexcept {
 
 void Metrics::auth_failure() noexcept { auth_failures_.fetch_add(1, kRelaxed); }
 void Metrics::invalid_message() noexcept { invalid_messages_.fetch_add(1, kRelaxed); }
-void Metrics::set_learner_lag(double rounds) noexcept { learner_lag_.store(rounds, kRelaxed); }
 
 void Metrics::checkpoint_written(Clock::time_point when) noexcept {
   checkpoint_ns_.store(ns_since_epoch(when), kRelaxed);
@@ -178,8 +177,8 @@ std::string Metrics::render() const {
 
   family(out, "dtec_learner_lag_rounds", "gauge",
          "The largest learner lag over the open sessions, in rounds.");
-  sample(out, "dtec_learner_lag_rounds", "", format_value(learner_lag_source_ ? learner_lag_source_()
-                                                            : learner_lag_.load(kRelaxed)));
+  sample(out, "dtec_learner_lag_rounds", "",
+         format_value(learner_lag_source_ ? learner_lag_source_() : 0.0));
 
   counter(out, "dtec_auth_failures_total", "Requests whose credentials failed authentication.",
           auth_failures_.load(kRelaxed));

@@ -43,7 +43,7 @@ TEST(Metrics, RendersTheExpositionFormatExactly) {
   m.refused(RefusalReason::resource_exhausted);
   m.refused(RefusalReason::resource_exhausted);
   m.refused(RefusalReason::permission_denied);
-  m.set_learner_lag(3.5);
+  m.set_learner_lag_source([] { return 3.5; });
   m.auth_failure();
   for (int i = 0; i < 4; ++i) m.invalid_message();
   m.checkpoint_written(clock.now + 60s);

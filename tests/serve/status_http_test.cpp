@@ -165,7 +165,7 @@ std::string scraped_body() {
   f.metrics.record_decision(3e-5, false);
   f.metrics.record_decision(0.004, true);
   f.metrics.refused(RefusalReason::invalid_argument);
-  f.metrics.set_learner_lag(2);
+  f.metrics.set_learner_lag_source([] { return 2.0; });
   StatusServer server(f.metrics, "127.0.0.1:0");
   const auto r = client(server.port()).Get("/metrics");
   if (!r) return "";

@@ -67,11 +67,9 @@ public:
   void refused(RefusalReason reason) noexcept;
   void auth_failure() noexcept;
   void invalid_message() noexcept;
-  /// The largest learner lag over open sessions, in rounds (the caller
-  /// takes the maximum; this stores it).
-  void set_learner_lag(double rounds) noexcept;
-  /// Or: render() asks `source` for it (the server's maximum over its
-  /// sessions, read when scraped). Set before render() may run.
+  /// The largest learner lag over open sessions, in rounds: render() asks
+  /// `source` for it (the server's maximum over its sessions, read when
+  /// scraped; 0 without one). Set before render() may run.
   void set_learner_lag_source(std::function<double()> source) {
     learner_lag_source_ = std::move(source);
   }
@@ -99,7 +97,6 @@ private:
   std::array<std::atomic<std::uint64_t>, kRefusalReasons> refused_{};
   std::atomic<std::uint64_t> auth_failures_{0};
   std::atomic<std::uint64_t> invalid_messages_{0};
-  std::atomic<double> learner_lag_{0.0};
   std::function<double()> learner_lag_source_;
   // Nanoseconds since the clock's epoch of the last checkpoint, or of the
   // construction while there has been none: an integer, so it is lock-free.
