@@ -17,32 +17,40 @@ namespace {
 
 /// metrics.csv's greedy_reward: the physical reward (eq. 13) that a
 /// policy's greedy allocation would have had in the slot it explored, under
-/// the same fading, biases and hfQoE history. The run loop keeps the slot's
-/// truth before the policy's step; the policy never sees it.
+/// the same fading, biases and hfQoE history, and with the render slowdown
+/// its own load would have caused (`[world] render_contention`), as the
+/// world executes it. The run loop keeps the slot's truth before the
+/// policy's step; the policy never sees it.
 class GreedyPricing {
 public:
   explicit GreedyPricing(const Config& config)
       : params_(config.system),
         evaluator_(params_),
         truth_(config.system.users),
+        loaded_(config.system.users),
         fairness_(config.system.users, config.system.hfqoe_horizon,
                   config.system.hfqoe_window_slots) {}
 
   /// Before the step: the slot's true conditions and the hfQoE history.
   void keep_truth(const env::DtecEnv& env) {
-    env.world().conditions(truth_);
+    world_ = &env.world();
+    world_->conditions(truth_);
     fairness_ = env.fairness();  // same sizes: copies into the existing storage
   }
   /// After it: the greedy allocation's reward, or nullopt if none was given.
   std::optional<double> reward(const model::Allocation* greedy) {
     if (!greedy) return std::nullopt;
-    return evaluator_.reward(truth_, *greedy, &fairness_);
+    if (!world_->has_render_contention()) return evaluator_.reward(truth_, *greedy, &fairness_);
+    loaded_ = truth_;  // same sizes: copies, allocates nothing
+    world_->apply_render_contention(*greedy, loaded_);
+    return evaluator_.reward(loaded_, *greedy, &fairness_);
   }
 
 private:
   model::SystemParams params_;
   oracle::SlotEvaluator evaluator_;
-  model::SlotConditions truth_;
+  const world::PhysicalWorld* world_ = nullptr;
+  model::SlotConditions truth_, loaded_;
   model::HorizonFairness fairness_;
 };
 
