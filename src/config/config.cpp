@@ -89,13 +89,35 @@ Config default_config() {
   c.agent.tuned.learner.action_space = ActionSpace::kGuided;
   c.agent.tuned.learner.reward_source = RewardSource::kTwinExpected;
   c.agent.tuned.learner.reward_baseline = RewardBaseline::kDtOpt;
+  // tuned, taught by the world: the physical reward minus dt-opt's plan at
+  // the slot's measured gains (a control variate for the fading), the
+  // feedback features (the channel's memory), and less exploration noise,
+  // which the physical reward pays for in missed deadlines.
+  AgentConfig& f = c.agent.feedback;
+  f = c.agent.tuned;
+  f.learner.reward_source = RewardSource::kPhysical;
+  f.learner.reward_baseline = RewardBaseline::kDtOptMeasured;
+  f.learner.state_features = StateFeatures::kFeedback;
+  f.ddpg.noise_std_start = 0.05;
+  f.ddpg.noise_std_end = 0.01;
   return c;
+}
+
+std::string agent_profile_names_text() {
+  std::string s;
+  for (std::size_t i = 0; i < kAgentProfileNames.size(); ++i) {
+    if (i > 0) s += i + 1 == kAgentProfileNames.size() ? " or " : ", ";
+    s += kAgentProfileNames[i];
+  }
+  return s;
 }
 
 const AgentConfig& AgentProfiles::profile(std::string_view name) const {
   if (name == "paper") return paper;
   if (name == "tuned") return tuned;
-  throw InputError("unknown agent profile '" + std::string(name) + "' (expected paper or tuned)");
+  if (name == "feedback") return feedback;
+  throw InputError("unknown agent profile '" + std::string(name) + "' (expected " +
+                   agent_profile_names_text() + ")");
 }
 
 Config parse_config(std::string_view text, std::string_view name) {
@@ -248,7 +270,8 @@ void validate(const Config& c) {
                                  std::pair{"synthetic_head_turn_rate_hz", c.gaze.synthetic_head_turn_rate_hz}}) {
     check(r[0] <= r[1], c, fmt::format("gaze.{}: expected lo <= hi", name));
   }
-  for (const auto& [name, profile] : {std::pair{"paper", &c.agent.paper}, std::pair{"tuned", &c.agent.tuned}}) {
+  for (const auto& [name, profile] : {std::pair{"paper", &c.agent.paper}, std::pair{"tuned", &c.agent.tuned},
+                                      std::pair{"feedback", &c.agent.feedback}}) {
     const auto& r = profile->learner.guided_miss_risk_range;
     check(r[0] <= r[1], c, fmt::format("agent.{}.guided_miss_risk_range: expected lo <= hi", name));
     // The table of legal learner settings (learner_combinations.hpp).

@@ -23,11 +23,12 @@ struct LearnerCombination {
   bool gamma_zero;            ///< only with gamma = 0
 };
 
-inline constexpr std::array<LearnerCombination, 2> kLearnerCombinations = {{
+inline constexpr std::array<LearnerCombination, 3> kLearnerCombinations = {{
     {RewardBaseline::kNone, "none", false},
     // A state-only baseline keeps the greedy action only when the critic
     // learns the one-slot reward; with γ > 0 it would reweight future slots.
     {RewardBaseline::kDtOpt, "dt_opt", true},
+    {RewardBaseline::kDtOptMeasured, "dt_opt_measured", true},
 }};
 
 /// What is wrong with agent.`name` = `profile`'s learner settings, or

@@ -14,7 +14,8 @@ inline const Choices kHorizonChoices{"run", "window", "round"};
 inline const Choices kNoiseChoices{"total", "psd"};
 inline const Choices kGazeSourceChoices{"synthetic", "dataset", "cache"};
 inline const Choices kRewardSourceChoices{"twin", "physical", "twin_expected", "twin_hindsight"};
-inline const Choices kRewardBaselineChoices{"none", "dt_opt"};
+inline const Choices kRewardBaselineChoices{"none", "dt_opt", "dt_opt_measured"};
+inline const Choices kStateFeaturesChoices{"twin", "feedback"};
 inline const Choices kActionSpaceChoices{"direct", "guided", "residual"};
 inline const Choices kNeighbourhoodChoices{"chebyshev", "manhattan"};
 inline const Choices kAttentionPredictionChoices{"perfect", "lag"};
@@ -265,8 +266,12 @@ void describe_agent_profile(V& v, S& c) {
           "twin (Algorithm 1) | physical | twin_expected | twin_hindsight: the reward the critic learns from",
           kRewardSourceChoices);
   v.field("reward_baseline", l.reward_baseline,
-          "none | dt_opt: subtract the twin's expected reward of dt-opt's plan (needs gamma = 0)",
+          "none | dt_opt | dt_opt_measured: subtract dt-opt's plan's expected reward on the twin "
+          "view, or its reward at the measured gains (needs gamma = 0)",
           kRewardBaselineChoices);
+  v.field("state_features", l.state_features,
+          "twin (eq. 12) | feedback (eq. 12 and the measured gains, rate bias and delivery age)",
+          kStateFeaturesChoices);
   v.field("action_space", l.action_space,
           "direct (the paper's 4K values) | guided (per-user miss risks) | residual (dt-opt + correction)",
           kActionSpaceChoices);
@@ -277,7 +282,7 @@ void describe_agent_profile(V& v, S& c) {
 template <class V, class S>
 void describe_agent(V& v, S& c) {
   v.field("default_profile", c.default_profile, "profile a run uses without --profile",
-          Choices{"paper", "tuned"});
+          Choices(kAgentProfileNames.begin(), kAgentProfileNames.end()));
 }
 
 template <class Fn>
@@ -291,6 +296,7 @@ void for_each_section(Fn&& fn) {
   fn("agent", [](auto& v, auto& c) { describe_agent(v, c.agent); });
   fn("agent.paper", [](auto& v, auto& c) { describe_agent_profile(v, c.agent.paper); });
   fn("agent.tuned", [](auto& v, auto& c) { describe_agent_profile(v, c.agent.tuned); });
+  fn("agent.feedback", [](auto& v, auto& c) { describe_agent_profile(v, c.agent.feedback); });
 }
 
 }  // namespace dtec::config_detail

@@ -320,7 +320,8 @@ RunSpec read_run_spec(const registry::Registry& table, const fs::path& dir) {
   if (table.find(spec.algorithm) == nullptr) {
     in.fail("algorithm", table.unknown(spec.algorithm));
   }
-  spec.profile = in.text("profile", {"paper", "tuned"}, "\"paper\" or \"tuned\"");
+  spec.profile = in.text("profile", {kAgentProfileNames.begin(), kAgentProfileNames.end()},
+                         agent_profile_names_text());
   spec.rounds = static_cast<int>(in.integer("rounds", 1, kMaxRounds));
   spec.seed = in.integer("seed", 0, std::numeric_limits<std::uint64_t>::max());
   spec.checkpoint_every = static_cast<int>(in.integer("checkpoint_every", 0, kMaxRounds));

@@ -28,27 +28,37 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
       learner_(agent.learner),
       planned_(config),
       mapping_(config, agent.learner, planned_),
+      features_(agent.learner.state_features, config.system.users),
       label_(make_reward_label(agent.learner, model::SystemParams(config.system), planned_)),
-      agent_(agent, replay_of(info), state_dim, mapping_.dim(), seed,
+      agent_(agent, replay_of(info), state_dim + features_.dim(), mapping_.dim(), seed,
              start.value_or(ActionMapping::actor_start(agent.learner.action_space))),
-      state_(static_cast<std::size_t>(state_dim)),
+      state_(static_cast<std::size_t>(state_dim + features_.dim())),
+      next_state_(state_.size()),
       action_(static_cast<std::size_t>(mapping_.dim())),
       greedy_action_(action_.size()),
       greedy_allocation_(config.system.users),
-      current_(config, state_dim, mapping_.dim()),
-      state_dim_(state_dim),
+      current_(config, state_dim + features_.dim(), mapping_.dim()),
+      state_dim_(state_dim + features_.dim()),
       slots_per_round_(static_cast<std::size_t>(config.system.slots_per_round)) {
   if (label_->waits_for_round_end()) {
     pending_.reserve(static_cast<std::size_t>(config.system.slots_per_round));
     for (int i = 0; i < config.system.slots_per_round; ++i) {
-      pending_.emplace_back(config, state_dim, mapping_.dim());
+      pending_.emplace_back(config, state_dim_, mapping_.dim());
     }
   }
 }
 
-void LearnerPolicy::decide(const policy::DecisionContext& context, model::Allocation& out) {
+void LearnerPolicy::observe(const policy::DecisionContext& context, std::span<float> out) {
   const auto obs = context.observation();
-  std::copy(obs.begin(), obs.end(), state_.begin());
+  if (obs.size() + static_cast<std::size_t>(features_.dim()) != out.size()) {
+    throw std::logic_error("LearnerPolicy: the environment's state is not the size it was built for");
+  }
+  std::copy(obs.begin(), obs.end(), out.begin());
+  features_.write(context, out.subspan(obs.size()));
+}
+
+void LearnerPolicy::decide(const policy::DecisionContext& context, model::Allocation& out) {
+  observe(context, state_);
   mapping_.begin_slot(context);
   act(state_, action_);
   mapping_.map(context, action_, out);
@@ -91,8 +101,7 @@ void LearnerPolicy::store(std::span<const float> state, std::span<const float> a
 }
 
 policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
-  const auto obs = env.observation();
-  std::copy(obs.begin(), obs.end(), state_.begin());
+  observe(env, state_);
   // The greedy action's allocation in this very slot, before exploring: the
   // run loop prices it in the world (what the learner would score without
   // its noise). act() draws no randomness.
@@ -110,16 +119,19 @@ policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
   const policy::StepResult r = env.execute(slot.executed);
   slot.twin_reward = r.reward;
   slot.physical_reward = r.info->physical_reward;
+  slot.measured_gain = env.last_feedback().channel_gain;  // same sizes: copies
+  slot.measured_rate_bias = env.last_feedback().rate_bias_fraction;
+  observe(env, next_state_);  // S(t+1), r.state with the features of this slot's feedback
   // Rounds end by truncation: never a terminal state, always bootstrap.
   if (label_->waits_for_round_end()) {
     std::copy(state_.begin(), state_.end(), slot.state.begin());
     std::copy(action_.begin(), action_.end(), slot.action.begin());
-    std::copy(r.state.begin(), r.state.end(), slot.next_state.begin());
+    std::copy(next_state_.begin(), next_state_.end(), slot.next_state.begin());
     slot.terminated = r.terminated;
     ++pending_count_;
     env_ = &env;
   } else {
-    store(state_, action_, label_->value(slot), r.state, r.terminated);
+    store(state_, action_, label_->value(slot), next_state_, r.terminated);
   }
   if (!async_) train();  // else the store made the updates due on the training thread
   return r;
@@ -198,6 +210,7 @@ void LearnerPolicy::save(std::ostream& out) const {
   const auto write = [&] {
     bin::write<std::uint8_t>(out, training_ ? 1 : 0);
     agent_.save(out);
+    features_.save(out);  // nothing without state features: the paper's format
   };
   // Learning asynchronously: the training thread held between two updates.
   // Updates still due are not part of the state (a restart does not run them).
@@ -219,6 +232,7 @@ void LearnerPolicy::load(std::istream& in) {
   }
   training_ = training != 0;
   agent_.load(in);
+  features_.load(in);
 }
 
 policy::RoundStats LearnerPolicy::on_round_end() {
@@ -263,7 +277,10 @@ std::unique_ptr<policy::Policy> LearnerPolicy::make(const policy::PolicyInfo& in
 std::size_t LearnerPolicy::bytes(const policy::PolicyInfo& info, const Config& config,
                                  const policy::PolicyOptions& options) {
   const AgentConfig agent = sized_agent(config, options);
-  return agent::DdpgAgent::bytes_for(agent, replay_of(info), options.state_dim,
+  return agent::DdpgAgent::bytes_for(agent, replay_of(info),
+                                     options.state_dim + FeedbackFeatures::dim_for(
+                                                             agent.learner.state_features,
+                                                             config.system.users),
                                      ActionMapping::dim_for(agent.learner.action_space,
                                                             config.system.users));
 }

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "dtec/oracle/expected_reward.hpp"
+#include "dtec/oracle/oracle.hpp"
 
 namespace dtec::learner {
 
@@ -12,6 +13,8 @@ DecidedSlot::DecidedSlot(const Config& config, int state_dim, int action_dim)
                config.system.hfqoe_window_slots),
       executed(config.system.users),
       baseline(config.system.users),
+      measured_gain(static_cast<std::size_t>(config.system.users)),
+      measured_rate_bias(static_cast<std::size_t>(config.system.users)),
       state(static_cast<std::size_t>(state_dim)),
       action(static_cast<std::size_t>(action_dim)),
       next_state(static_cast<std::size_t>(state_dim)) {}
@@ -62,15 +65,25 @@ public:
   }
 };
 
-/// The dt_opt baseline around any label: minus the twin's expected reward of
-/// dt-opt's planned allocation on the same view and history. It depends on
-/// the state, not the action, so with γ = 0 it moves no argmax; it leaves
-/// the critic only the part of the reward that the action decides.
+/// The dt_opt baselines around any label: minus dt-opt's planned allocation
+/// on the same view and history, priced one of two ways.
+/// - dt_opt: its twin's expected reward on the view. It depends on the state,
+///   not the action, so with γ = 0 it moves no argmax; it leaves the critic
+///   only the part of the reward that the action decides.
+/// - dt_opt_measured: eq. (13) on the view with the gains and rate biases
+///   that the slot's feedback measured. Those come from the fading and the
+///   drift, never from the action, and the CPU biases stay the view's (under
+///   render contention the measured one depends on the load the action
+///   caused): so the subtracted value depends on the state and the slot's
+///   draw only, its mean over the draw is a function of the state, and with
+///   γ = 0 no argmax moves. Against a physical reward it is a control
+///   variate: a deep fade lowers both terms alike.
 class DtOptBaseline final : public RewardLabel {
 public:
   DtOptBaseline(std::unique_ptr<RewardLabel> inner, const model::SystemParams& params,
-                PlannedRiskSolve& planned)
-      : inner_(std::move(inner)), planned_(planned), expected_(params) {}
+                PlannedRiskSolve& planned, bool measured)
+      : inner_(std::move(inner)), planned_(planned), measured_(measured), expected_(params),
+        evaluator_(params), measured_view_(params.users()) {}
   bool prices_view() const override { return true; }
   bool waits_for_round_end() const override { return inner_->waits_for_round_end(); }
   void decided(DecidedSlot& slot) override {
@@ -82,13 +95,20 @@ public:
   }
   double value(const DecidedSlot& slot) override {
     const double reward = inner_->value(slot);
-    return reward - expected_.evaluate(slot.view, slot.baseline, &slot.fairness);
+    if (!measured_) return reward - expected_.evaluate(slot.view, slot.baseline, &slot.fairness);
+    measured_view_ = slot.view;  // same sizes: these copies allocate nothing
+    measured_view_.channel_gain = slot.measured_gain;
+    measured_view_.rate_bias = slot.measured_rate_bias;
+    return reward - evaluator_.reward(measured_view_, slot.baseline, &slot.fairness);
   }
 
 private:
   std::unique_ptr<RewardLabel> inner_;
   PlannedRiskSolve& planned_;
+  bool measured_;
   oracle::ExpectedReward expected_;
+  oracle::SlotEvaluator evaluator_;
+  model::SlotConditions measured_view_;
 };
 
 }  // namespace
@@ -107,7 +127,10 @@ std::unique_ptr<RewardLabel> make_reward_label(const LearnerConfig& learner,
   switch (learner.reward_baseline) {
     case RewardBaseline::kNone: break;
     case RewardBaseline::kDtOpt:
-      label = std::make_unique<DtOptBaseline>(std::move(label), params, planned);
+      label = std::make_unique<DtOptBaseline>(std::move(label), params, planned, false);
+      break;
+    case RewardBaseline::kDtOptMeasured:
+      label = std::make_unique<DtOptBaseline>(std::move(label), params, planned, true);
       break;
   }
   return label;

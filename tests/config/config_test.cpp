@@ -117,7 +117,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "agent.tuned.reward_source: expected one of \"twin\", \"physical\", \"twin_expected\", "
                 "\"twin_hindsight\", got \"both\""},
         BadCase{"[agent.tuned]\nreward_baseline = \"mean\"\n",
-                "agent.tuned.reward_baseline: expected one of \"none\", \"dt_opt\", got \"mean\""},
+                "agent.tuned.reward_baseline: expected one of \"none\", \"dt_opt\", \"dt_opt_measured\", got \"mean\""},
         BadCase{"[agent.paper]\nreward_baseline = \"dt_opt\"\n",
                 "agent.paper.reward_baseline = \"dt_opt\" needs agent.paper.gamma = 0"},
         BadCase{"[agent.tuned]\naction_space = \"joint\"\n",
@@ -135,13 +135,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"", "bad.toml: empty configuration"},
         BadCase{"# nothing but a comment\n\n", "bad.toml: empty configuration"}));
 
-// Every action space with every reward source is legal; the dt_opt baseline
-// only with gamma = 0. The refusal names the profile's four keys.
+// Every action space with every reward source is legal; the dt_opt and
+// dt_opt_measured baselines only with gamma = 0. The refusal names the
+// profile's four keys.
 TEST(Config, LearnerCombinationsAreTheTablesRows) {
   int refused = 0;
   for (const char* space : {"direct", "guided", "residual"}) {
     for (const char* source : {"twin", "physical", "twin_expected", "twin_hindsight"}) {
-      for (const char* baseline : {"none", "dt_opt"}) {
+      for (const char* baseline : {"none", "dt_opt", "dt_opt_measured"}) {
         for (const char* gamma : {"0.0", "0.5"}) {
           const std::string text = std::string("[agent.paper]\naction_space = \"") + space +
                                    "\"\nreward_source = \"" + source +
@@ -165,7 +166,29 @@ TEST(Config, LearnerCombinationsAreTheTablesRows) {
       }
     }
   }
-  EXPECT_EQ(refused, 12);
+  EXPECT_EQ(refused, 24);
+}
+
+// Profile `feedback` is tuned taught by the world: the physical reward, the
+// measured baseline, the feedback state features and less noise; it can be
+// the default profile, and its keys are read like the others'.
+TEST(Config, FeedbackProfileIsTunedTaughtByTheWorld) {
+  const Config d = default_config();
+  const AgentConfig& f = d.agent.feedback;
+  EXPECT_EQ(f.learner.reward_source, RewardSource::kPhysical);
+  EXPECT_EQ(f.learner.reward_baseline, RewardBaseline::kDtOptMeasured);
+  EXPECT_EQ(f.learner.state_features, StateFeatures::kFeedback);
+  EXPECT_EQ(d.agent.tuned.learner.state_features, StateFeatures::kTwin);
+  EXPECT_LT(f.ddpg.noise_std_start, d.agent.tuned.ddpg.noise_std_start);
+  EXPECT_EQ(f.learner.action_space, d.agent.tuned.learner.action_space);
+  EXPECT_EQ(f.ddpg.gamma, 0.0);
+  const Config c = parse_config(
+      "[agent]\ndefault_profile = \"feedback\"\n[agent.feedback]\nstate_features = \"twin\"\n",
+      "feedback.toml");
+  EXPECT_EQ(c.agent.default_profile, "feedback");
+  EXPECT_EQ(&c.agent.profile("feedback"), &c.agent.feedback);
+  EXPECT_EQ(c.agent.feedback.learner.state_features, StateFeatures::kTwin);
+  EXPECT_EQ(c.agent.feedback.learner.reward_source, RewardSource::kPhysical);
 }
 
 TEST(Config, ProfileKeysReachTheirOwners) {

@@ -112,6 +112,20 @@ TEST(Simulation, GreedyRewardIsTheNoiseFreeActionsOnTheSameSlots) {
   EXPECT_EQ(differ, 3) << "the exploring learner's greedy and executed rewards coincide";
 }
 
+// Under render contention the greedy allocation is priced with the slowdown
+// its own load causes, as the world executes it: a noise-free learner's
+// greedy and executed rewards agree there too (priced without the slowdown,
+// the greedy reward came out above the executed one on every round).
+TEST(Simulation, GreedyRewardCarriesTheRenderSlowdownOfItsOwnLoad) {
+  Config c = default_config();
+  c.world.render_contention = RenderContention::kKnee;
+  c.world.render_contention_knee = 0.0;  // every load slows the server
+  c.world.render_contention_slope = 1.0;
+  for (const RoundMetrics& m : run_learner(c, 3, true).rounds) {
+    EXPECT_NEAR(m.greedy_reward, m.reward, 1e-9) << "round " << m.round;
+  }
+}
+
 // The three reward sources teach different critics: same seed, same
 // exploration draws, different learning signals, so the runs part once
 // updates begin; the expected one is finite (it sums over the fading).
@@ -220,6 +234,34 @@ TEST(Simulation, HindsightLabelsUseTheRoundsOwnFeedback) {
   for (std::size_t t = 0; t < 40; ++t) differ += std::abs(after[t] - before[t]) > 1e-3;
   EXPECT_GT(differ, 30) << "hindsight labels should move with the round's feedback";
   for (std::size_t t = 40; t < 60; ++t) EXPECT_NEAR(after[t], before[t], 1e-4) << "slot " << t;
+}
+
+// reward_baseline = dt_opt_measured: minus dt-opt's plan priced at the
+// slot's measured gains and rate biases. Against the physical reward it is a
+// control variate: with the actor at dt-opt's risk, the stored rewards
+// spread far less than the physical ones (a deep fade lowers both terms),
+// and what it subtracts is a reward's size.
+TEST(Simulation, MeasuredBaselineCancelsMostOfAPhysicalRewardsSpread) {
+  const Config c = default_config();
+  const std::vector<float> raw =
+      stored_rewards(c, RewardBaseline::kNone, 0.0, RewardSource::kPhysical);
+  const std::vector<float> relative =
+      stored_rewards(c, RewardBaseline::kDtOptMeasured, 0.0, RewardSource::kPhysical);
+  ASSERT_EQ(raw.size(), 60u);
+  ASSERT_EQ(relative.size(), raw.size());
+  auto spread = [](const std::vector<float>& v, std::size_t from) {
+    double mean = 0, square = 0;
+    for (std::size_t i = from; i < v.size(); ++i) mean += v[i] / double(v.size() - from);
+    for (std::size_t i = from; i < v.size(); ++i) square += (v[i] - mean) * (v[i] - mean);
+    return std::sqrt(square / double(v.size() - from));
+  };
+  for (std::size_t t = 0; t < raw.size(); ++t) {
+    const double baseline = raw[t] - relative[t];
+    EXPECT_GT(baseline, 20.0) << "slot " << t;
+    EXPECT_LT(baseline, 80.0) << "slot " << t;
+  }
+  // From round 2, once the twin has bias estimates (round 1 plans without).
+  EXPECT_LT(spread(relative, 20), 0.25 * spread(raw, 20));
 }
 
 TEST(Simulation, OutputsAreWrittenAndAFinishedRunIsNotOverwritten) {

@@ -9,6 +9,7 @@
 #include <array>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace dtec {
 
@@ -68,7 +69,20 @@ enum class RewardSource { kTwin, kPhysical, kTwinExpected, kTwinHindsight };
 ///   planned allocation on the same twin view: a function of the slot's
 ///   state only, so with γ = 0 it moves no argmax, and it removes from the
 ///   critic's targets the part of the reward that no action changes.
-enum class RewardBaseline { kNone, kDtOpt };
+/// - kDtOptMeasured: eq. (13) of that same planned allocation on the view
+///   with the slot's measured channel gains and rate biases (its feedback):
+///   a control variate for a physical reward. It depends on the state and
+///   on the slot's fading, never on the action, so with γ = 0 it moves no
+///   argmax either, and it cancels most of the fading's noise.
+enum class RewardBaseline { kNone, kDtOpt, kDtOptMeasured };
+
+/// What the learner's networks see (docs/learning.md, "State features").
+/// - kTwin: eq. (12), the twin's state (the paper).
+/// - kFeedback: eq. (12) and, per user, features of the physical feedback
+///   of the last slots: the measured channel gain (the last one and two
+///   moving averages of its log), the measured rate bias against the twin's
+///   estimate, and the slots since the user's last delivered FoV.
+enum class StateFeatures { kTwin, kFeedback };
 
 /// What the actor's output means (docs/learning.md, "Action spaces").
 /// - kDirect: the paper's 4K values, resolutions and share weights.
@@ -82,6 +96,7 @@ enum class ActionSpace { kDirect, kGuided, kResidual };
 struct LearnerConfig {
   RewardSource reward_source = RewardSource::kTwin;
   RewardBaseline reward_baseline = RewardBaseline::kNone;
+  StateFeatures state_features = StateFeatures::kTwin;
   ActionSpace action_space = ActionSpace::kDirect;
   /// kGuided: the actor's [−1, 1] maps log-linearly onto these miss risks.
   std::array<double, 2> guided_miss_risk_range = {1e-4, 0.09};
@@ -98,13 +113,27 @@ struct AgentConfig {
   LearnerConfig learner;
 };
 
+/// The agent profiles' names, as a run's --profile and the configuration
+/// spell them: the paper's Table II, the one that learns on the twin's
+/// reward, and the one that learns from the world's feedback.
+inline constexpr std::array<std::string_view, 3> kAgentProfileNames = {"paper", "tuned", "feedback"};
+/// "paper, tuned or feedback", for messages.
+std::string agent_profile_names_text();
+
 /// The agent section: the profiles and which one a run uses by default.
 struct AgentProfiles {
-  std::string default_profile = "tuned";  ///< paper | tuned (tuned: the one that learns)
+  std::string default_profile = "tuned";  ///< one of kAgentProfileNames
   AgentConfig paper;
   AgentConfig tuned;
+  /// tuned, learning from the physical outcome against dt-opt's at the
+  /// measured gains, with the feedback state features (docs/learning.md,
+  /// "Learning from the world's feedback").
+  AgentConfig feedback;
   /// The profile called `name`; InputError for another name.
   const AgentConfig& profile(std::string_view name) const;
+  AgentConfig& profile(std::string_view name) {
+    return const_cast<AgentConfig&>(std::as_const(*this).profile(name));
+  }
 };
 
 /// The word the configuration spells a choice with.

@@ -14,6 +14,7 @@
 #include "dtec/agent/ddpg.hpp"
 #include "dtec/learner/async_learning.hpp"
 #include "dtec/learner/action_mapping.hpp"
+#include "dtec/learner/feedback_features.hpp"
 #include "dtec/learner/planned_risk.hpp"
 #include "dtec/learner/reward_label.hpp"
 #include "dtec/model/slot_conditions.hpp"
@@ -29,6 +30,8 @@ class LearnerPolicy final : public policy::Policy {
 public:
   /// The actor's output size and how it begins come from the profile's
   /// action space (ActionMapping); `start` overrides the latter (tests).
+  /// `state_dim` is the environment's (eq. 12); the networks see it and the
+  /// profile's state features (FeedbackFeatures).
   LearnerPolicy(const policy::PolicyInfo& info, const Config& config, const AgentConfig& agent,
                 int state_dim, std::uint64_t seed,
                 std::optional<agent::ActorStart> start = std::nullopt);
@@ -94,6 +97,9 @@ private:
   void act(std::span<const float> state, std::span<float> action);
   /// The exploring action, likewise.
   void explore(std::span<const float> state, std::span<float> action);
+  /// The networks' state of `context`'s slot into `out`: its observation,
+  /// then the profile's state features.
+  void observe(const policy::DecisionContext& context, std::span<float> out);
   /// Into the replay, or staged for the training thread.
   void store(std::span<const float> state, std::span<const float> action, double reward,
              std::span<const float> next_state, bool terminated);
@@ -103,10 +109,11 @@ private:
   LearnerConfig learner_;
   PlannedRiskSolve planned_;      ///< dt-opt's plan: residual's base, the dt_opt baseline
   ActionMapping mapping_;
+  FeedbackFeatures features_;
   std::unique_ptr<RewardLabel> label_;
   agent::DdpgAgent agent_;
   bool training_ = true;
-  std::vector<float> state_, action_, greedy_action_;
+  std::vector<float> state_, next_state_, action_, greedy_action_;
   model::Allocation greedy_allocation_;
   policy::RoundStats stats_;
   DecidedSlot current_;               ///< the slot, for labels given at once
@@ -114,7 +121,7 @@ private:
   std::size_t pending_count_ = 0;
   /// The environment the pending slots ran in.
   const policy::DecisionContext* env_ = nullptr;
-  int state_dim_;
+  int state_dim_;  ///< the networks' (the environment's and the features')
   std::size_t slots_per_round_;
   /// Learning on its own thread (null: in step()). Last, so that its thread
   /// stops before the agent it trains is destroyed.

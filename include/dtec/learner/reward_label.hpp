@@ -11,6 +11,8 @@
 ///   estimates that the round's own feedback gave.
 /// - dt_opt baseline: minus the same expected reward of dt-opt's planned
 ///   allocation on that view (learner::PlannedRiskSolve).
+/// - dt_opt_measured baseline: minus eq. (13) of that planned allocation on
+///   the view with the slot's measured gains and rate biases.
 #include <memory>
 #include <vector>
 
@@ -32,6 +34,8 @@ struct DecidedSlot {
   model::Allocation baseline;       ///< dt_opt baseline: dt-opt's planned allocation on view
   double twin_reward = 0;           ///< eq. (13) of the executed slot in the twin
   double physical_reward = 0;       ///< and in the world
+  /// The slot's feedback: the measured h_k(t) and ρ_R,k (fractions).
+  std::vector<double> measured_gain, measured_rate_bias;
   /// The transition, held while its label waits for the round's end.
   std::vector<float> state, action, next_state;
   bool terminated = false;
