@@ -96,6 +96,10 @@ std::string scenario_setting(const std::string& scenario,
                    : fmt::format("scenario={}", scenario);
 }
 
+std::string scenario_learner_setting(const std::string& scenario, const std::string& profile) {
+  return fmt::format("scenario={};learner={}", scenario, profile);
+}
+
 std::string fairness_setting(const std::string& setting, FairnessMode mode) {
   return fmt::format("{};fairness={}", setting, to_string(mode));
 }
@@ -177,6 +181,18 @@ Plan build_plan(const registry::Registry& table, const Profile& profile) {
           sc.config, fmt::format("[twin]\nchannel_estimator = \"{}\"\n", to_string(e)), name, {});
       for (std::uint64_t s : profile.scenario_seeds) {
         add(policy::kDtOpt, scenario_setting(sc.name, e), profile.scenario_rounds, s, config);
+      }
+    }
+    // The learners again with each learner profile: the run's agent profile
+    // section holds that profile (the run's config.toml shows it).
+    for (const std::string& lp : profile.scenario_learner_profiles) {
+      Config config = sc.config;
+      config.agent.profile(profile.agent_profile) = config.agent.profile(lp);
+      for (const std::string& a : profile.scenario_algorithms) {
+        if (table.at(a).training == policy::Training::kNone) continue;
+        for (std::uint64_t s : profile.scenario_seeds) {
+          add(a, scenario_learner_setting(sc.name, lp), profile.scenario_rounds, s, config);
+        }
       }
     }
   }

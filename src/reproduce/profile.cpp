@@ -205,6 +205,33 @@ void parse_scenarios(const registry::Registry& table, Profile& p, Table& t,
                                     "are dt-opt's twin)");
     }
   }
+  if (t.has("learner_profiles")) {
+    const std::vector<std::string> names = t.strings("learner_profiles");
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const toml::node* at = t.item("learner_profiles", i);
+      const std::string& name = names[i];
+      if (std::find(kAgentProfileNames.begin(), kAgentProfileNames.end(), name) ==
+              kAgentProfileNames.end() ||
+          name == p.agent_profile) {
+        t.fail(at, "learner_profiles",
+               fmt::format("agent profiles other than agent_profile ({}), not '{}'",
+                           agent_profile_names_text(), name));
+      }
+      if (std::find(p.scenario_learner_profiles.begin(), p.scenario_learner_profiles.end(),
+                    name) != p.scenario_learner_profiles.end()) {
+        t.fail(at, "learner_profiles", fmt::format("distinct agent profiles ({} twice)", name));
+      }
+      p.scenario_learner_profiles.push_back(name);
+    }
+    const bool learner = std::any_of(p.scenario_algorithms.begin(), p.scenario_algorithms.end(),
+                                     [&](const std::string& a) {
+                                       return table.at(a).training != policy::Training::kNone;
+                                     });
+    if (!p.scenario_learner_profiles.empty() && !learner) {
+      t.fail(t.item("learner_profiles", 0), "learner_profiles",
+             "no learner profiles unless a learner is among the algorithms");
+    }
+  }
   const fs::path folder = fs::path(p.path).parent_path();
   std::set<std::string> names;
   const std::vector<std::string> entries = t.strings("configs");
@@ -395,7 +422,7 @@ Profile parse_profile(const registry::Registry& table, const std::string& name,
   try {
     (void)p.config.agent.profile(p.agent_profile);
   } catch (const InputError&) {
-    r.fail(node, "agent_profile", "paper or tuned");
+    r.fail(node, "agent_profile", agent_profile_names_text());
   }
   const std::vector<std::uint64_t> seeds = r.seeds("seeds");
   p.checkpoint_every = r.integer("checkpoint_every", 0, 1'000'000);

@@ -134,17 +134,22 @@ std::vector<ScenarioResult> aggregate_scenarios(const Plan& plan, const RunData&
     r.name = sc.name;
     r.path = sc.path;
     r.causal = causal_note(sc.config);
-    auto row_of = [&](const std::string& algorithm, std::optional<ChannelEstimator> e) {
+    auto row_of = [&](const std::string& algorithm, std::optional<ChannelEstimator> e,
+                      const std::string& learner_profile = {}) {
       ScenarioRow row;
       row.algorithm = algorithm;
       row.estimator = e;
-      row.setting = scenario_setting(sc.name, e);
+      row.learner_profile = learner_profile;
+      row.setting = learner_profile.empty() ? scenario_setting(sc.name, e)
+                                            : scenario_learner_setting(sc.name, learner_profile);
       const policy::PolicyInfo& info = table.at(algorithm);
       row.learner = info.training != policy::Training::kNone;
       row.deployable = info.deployable();
       row.name = display_name(table, algorithm);
       row.label = row.name;
-      if (e) {
+      if (!learner_profile.empty()) {
+        row.name = row.label = row.name + fmt::format(" (profile {})", learner_profile);
+      } else if (e) {
         row.name = row.label = row.name + fmt::format(" ({} twin)", to_string(*e));
       } else if (algorithm == policy::kDtOpt && variants) {
         row.name = row.label = row.name + " (paper twin)";
@@ -176,9 +181,16 @@ std::vector<ScenarioResult> aggregate_scenarios(const Plan& plan, const RunData&
     };
     for (const std::string& a : p.scenario_algorithms) r.rows.push_back(row_of(a, std::nullopt));
     for (ChannelEstimator e : p.scenario_estimators) r.rows.push_back(row_of(policy::kDtOpt, e));
+    for (const std::string& lp : p.scenario_learner_profiles) {
+      for (const std::string& a : p.scenario_algorithms) {
+        if (table.at(a).training != policy::Training::kNone) {
+          r.rows.push_back(row_of(a, std::nullopt, lp));
+        }
+      }
+    }
     const auto find = [&](const std::string& a) -> const ScenarioRow* {
       for (const ScenarioRow& row : r.rows) {
-        if (row.algorithm == a && !row.estimator) return &row;
+        if (row.algorithm == a && !row.estimator && row.learner_profile.empty()) return &row;
       }
       return nullptr;
     };
@@ -187,10 +199,8 @@ std::vector<ScenarioResult> aggregate_scenarios(const Plan& plan, const RunData&
     const MeanCi oracle_reward = oracle ? oracle->reward : MeanCi{};
     const MeanCi dt_opt_reward = dt_opt ? dt_opt->reward : MeanCi{};
     for (ScenarioRow& row : r.rows) {
-      if (oracle && !(row.algorithm == policy::kOracle && !row.estimator)) {
-        row.gap = paired_difference(oracle_reward, row.reward);
-      }
-      if (dt_opt && !(row.algorithm == policy::kDtOpt && !row.estimator)) {
+      if (oracle && &row != oracle) row.gap = paired_difference(oracle_reward, row.reward);
+      if (dt_opt && &row != dt_opt) {
         row.vs_dt_opt = paired_difference(row.reward, dt_opt_reward);
       }
       if (row.estimator && dt_opt) {

@@ -1,6 +1,7 @@
 // REPORT.md's sections of the scenarios profile: one per world, the twin's
 // headline in every world, the gap table.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 
@@ -116,6 +117,7 @@ std::string twin_summary(const std::vector<ScenarioResult>& results) {
 std::string scenario_sections_markdown(const std::vector<ScenarioResult>& results,
                                        const Plan& plan) {
   std::string md = twin_summary(results);
+  md += scenario_learning_markdown(results, plan);
   for (const ScenarioResult& r : results) md += world_section(r, plan);
   md += gap_table(results);
   return md;
@@ -149,10 +151,15 @@ std::string scenario_report_markdown(const std::vector<ScenarioResult>& results,
       "- The learners' executed reward is what they scored with their exploration noise; the "
       "greedy reward is what their noise-free action would have scored on the same slots.\n\n",
       p.scenarios.size(), p.scenario_algorithms.size(),
-      p.scenario_estimators.empty()
-          ? std::string()
-          : fmt::format(" (and dt-opt on {} other twin{})", p.scenario_estimators.size(),
-                        p.scenario_estimators.size() == 1 ? "" : "s"),
+      (p.scenario_estimators.empty()
+           ? std::string()
+           : fmt::format(" (and dt-opt on {} other twin{})", p.scenario_estimators.size(),
+                         p.scenario_estimators.size() == 1 ? "" : "s")) +
+          (p.scenario_learner_profiles.empty()
+               ? std::string()
+               : fmt::format(" (and the learners with agent profile{} {})",
+                             p.scenario_learner_profiles.size() == 1 ? "" : "s",
+                             fmt::join(p.scenario_learner_profiles, ", "))),
       seeds_list(p.scenario_seeds), p.scenario_rounds, p.config.system.slots_per_round,
       p.scenario_tail_rounds);
   md += scenario_sections_markdown(results, plan);

@@ -66,10 +66,12 @@ TEST(ScenariosProfile, PlansEveryControllerInEveryWorldOnce) {
   EXPECT_LE(p.scenario_rounds, 250);  // the traces hold 25000 slots
   ASSERT_EQ(p.scenario_estimators.size(), 1u);
   EXPECT_EQ(p.scenario_estimators[0], ChannelEstimator::kFitted);
+  ASSERT_EQ(p.scenario_learner_profiles, std::vector<std::string>{"feedback"});
   const Plan plan = build_plan(kTable, p);
   const std::size_t controllers = p.scenario_algorithms.size() + 1;  // + dt-opt (fitted twin)
   EXPECT_EQ(controllers, 10u);
-  EXPECT_EQ(plan.runs.size(), p.scenarios.size() * controllers * p.scenario_seeds.size());
+  // + the four learners with profile feedback.
+  EXPECT_EQ(plan.runs.size(), p.scenarios.size() * (controllers + 4) * p.scenario_seeds.size());
   std::set<std::string> ids;
   for (const RunItem& r : plan.runs) {
     EXPECT_TRUE(ids.insert(r.id).second) << r.id;
@@ -88,6 +90,15 @@ TEST(ScenariosProfile, PlansEveryControllerInEveryWorldOnce) {
   const RunItem& lag = plan.find("ddpg", "scenario=attention-lag", p.scenario_rounds, 1);
   EXPECT_EQ(lag.config.twin.attention_prediction, AttentionPrediction::kLag);
   EXPECT_EQ(lag.config.agent.tuned.learner.offline_rounds, p.scenario_rounds);
+  // A learner profile's run: its profile in the run's agent profile section.
+  const RunItem& taught = plan.find("ddpg", "scenario=shadowing;learner=feedback", p.scenario_rounds, 1);
+  EXPECT_EQ(taught.config.agent.tuned.learner.reward_source, RewardSource::kPhysical);
+  EXPECT_EQ(taught.config.agent.tuned.learner.state_features, StateFeatures::kFeedback);
+  EXPECT_EQ(taught.config.agent.tuned.learner.offline_rounds, p.scenario_rounds);
+  EXPECT_DOUBLE_EQ(taught.config.world.shadowing_std_db.at(0), 8.03);
+  EXPECT_EQ(plan.find("ddpg", "scenario=shadowing", p.scenario_rounds, 1)
+                .config.agent.tuned.learner.reward_source,
+            RewardSource::kTwinExpected);
   const RunItem& shadow = plan.find("oracle", "scenario=shadowing", p.scenario_rounds, 3);
   EXPECT_DOUBLE_EQ(shadow.config.world.shadowing_std_db.at(0), 8.03);
   EXPECT_EQ(plan.find("avg", "scenario=render-contention", p.scenario_rounds, 1)
@@ -175,6 +186,12 @@ TEST(ScenariosProfile, BadScenarioProfilesNameFileAndKey) {
       {"missing_world", "", "\"paper.toml\", \"no-such-world.toml\"", "no-such-world.toml"},
       {"unknown_key", "colour = 3\n", "\"paper.toml\"", "unknown key 'reproduce.scenarios.colour'"},
       {"twice", "", "\"paper.toml\", \"./paper.toml\"", "paper twice"},
+      {"unknown_learner_profile", "learner_profiles = [\"fast\"]\n", "\"paper.toml\"",
+       "learner_profiles: expected agent profiles other than agent_profile"},
+      {"own_learner_profile", "learner_profiles = [\"tuned\"]\n", "\"paper.toml\"",
+       "not 'tuned'"},
+      {"learner_profile_twice", "learner_profiles = [\"feedback\", \"feedback\"]\n",
+       "\"paper.toml\"", "feedback twice"},
   };
   for (const Case& c : cases) {
     const fs::path file = tiny_scenarios(dir.path(), c.extra, c.configs);
@@ -241,7 +258,7 @@ TEST(ScenariosProfile, AProfileWithFiguresMayAlsoHaveWorlds) {
 
 TEST(ScenariosProfile, ATinyReproductionWritesTheSectionsAndTheChannelData) {
   const test::TempDir dir("dtec-scenarios-e2e");
-  const fs::path profile = tiny_scenarios(dir.path());
+  const fs::path profile = tiny_scenarios(dir.path(), "learner_profiles = [\"feedback\"]\n");
   ReproduceOptions o;
   o.profile = profile.string();
   o.out = dir / "out";
@@ -252,7 +269,8 @@ TEST(ScenariosProfile, ATinyReproductionWritesTheSectionsAndTheChannelData) {
                         "dt-opt (paper twin) − dt-opt (fitted twin)**, paired by seed",
                         "(fitted twin)", "greedy reward", "desync (ms)",
                         "![channel of paper](scenarios/paper/channel.png)",
-                        "The causal controller here"}) {
+                        "The causal controller here", "## CDDPG with profile `feedback` against the twins",
+                        "| CDDPG (profile feedback) | yes |"}) {
     EXPECT_NE(md.find(s), std::string::npos) << s << "\n" << md;
   }
   EXPECT_EQ(md.find("## Fig. 4"), std::string::npos);  // no figures in this profile
@@ -266,8 +284,10 @@ TEST(ScenariosProfile, ATinyReproductionWritesTheSectionsAndTheChannelData) {
     EXPECT_GT(std::count(dist.begin(), dist.end(), '\n'), 50) << dist;
   }
   const std::string agg = read_file(o.out / "scenarios" / "aggregate.csv");
-  // 2 worlds x (2 algorithms + dt-opt on the fitted twin), and the header.
-  EXPECT_EQ(std::count(agg.begin(), agg.end(), '\n'), 7) << agg;
+  // 2 worlds x (2 algorithms + dt-opt on the fitted twin + CDDPG with profile
+  // feedback), and the header.
+  EXPECT_EQ(std::count(agg.begin(), agg.end(), '\n'), 9) << agg;
+  EXPECT_NE(agg.find("paper,cddpg,scenario=paper;learner=feedback,"), std::string::npos) << agg;
   EXPECT_NE(agg.find("attention-lag,dt-opt,scenario=attention-lag;estimator=fitted,"),
             std::string::npos)
       << agg;

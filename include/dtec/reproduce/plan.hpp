@@ -49,6 +49,8 @@ struct Plan {
   std::map<std::string, std::size_t> index;  ///< lookup key -> runs[i]
 };
 
+/// "scenario=NAME;learner=PROFILE": a learner of a scenario with another agent profile.
+std::string scenario_learner_setting(const std::string& scenario, const std::string& profile);
 /// The setting of a scenario's run: "scenario=NAME", or for dt-opt with
 /// another twin estimator "scenario=NAME;estimator=fitted".
 std::string scenario_setting(const std::string& scenario,

@@ -92,6 +92,10 @@ struct Profile {
   std::vector<std::string> scenario_algorithms;
   /// dt-opt again, once per estimator, with [twin] channel_estimator set to it.
   std::vector<ChannelEstimator> scenario_estimators;
+  /// The learners among the algorithms again with each of these agent
+  /// profiles (`learner_profiles`; their runs' agent_profile section is
+  /// that profile's).
+  std::vector<std::string> scenario_learner_profiles;
 
   /// Figs. 4-10: the curves, the sweeps or both.
   bool has_figures() const { return !curve_algorithms.empty() || !grids.empty(); }

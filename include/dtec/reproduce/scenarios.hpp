@@ -57,6 +57,7 @@ ChannelStats channel_statistics(const Config& config, std::uint64_t seed = 1,
 struct ScenarioRow {
   std::string algorithm;
   std::optional<ChannelEstimator> estimator;  ///< dt-opt on another twin estimator
+  std::string learner_profile;  ///< a learner with another agent profile (learner_profiles)
   std::string setting;
   std::string name;           ///< "DT-Opt (fitted twin)", "Causal", ... (the same in every world)
   std::string label;          ///< the name with the world's note: "Causal (not a bound)"
@@ -71,7 +72,9 @@ struct ScenarioResult {
   std::string name;
   std::string path;
   CausalNote causal;
-  std::vector<ScenarioRow> rows;  ///< the profile's algorithms, then dt-opt per estimator
+  /// The profile's algorithms, then dt-opt per estimator, then the learners
+  /// per learner profile.
+  std::vector<ScenarioRow> rows;
   /// dt-opt (paper twin) − dt-opt (ESTIMATOR twin), paired by seed.
   std::vector<std::pair<ChannelEstimator, MeanCi>> twin_headlines;
   ChannelStats channel;
@@ -98,6 +101,11 @@ void draw_channel_figure(const ScenarioResult& result, const std::filesystem::pa
 
 /// The per-world sections and the gap table (appended to a report with figures).
 std::string scenario_sections_markdown(const std::vector<ScenarioResult>& results,
+                                       const Plan& plan);
+/// The learner profiles' sections (learner_profiles; empty without any):
+/// each profile's learner against dt-opt's twins and the bound, and the
+/// paper's learning claims (scenarios_learning.cpp).
+std::string scenario_learning_markdown(const std::vector<ScenarioResult>& results,
                                        const Plan& plan);
 /// REPORT.md of a profile with scenarios only.
 std::string scenario_report_markdown(const std::vector<ScenarioResult>& results,
