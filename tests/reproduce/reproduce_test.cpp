@@ -40,14 +40,15 @@ TEST(Stats, StudentQuantilesAndInterval) {
 }
 
 TEST(Profile, ShippedProfilesLoad) {
-  for (const char* name : {"smoke", "quick", "long", "full"}) {
+  for (const char* name : {"smoke", "quick", "long", "paper-length", "full"}) {
     const fs::path path = fs::path(DTEC_SOURCE_DIR) / "configs/reproduce" / (std::string(name) + ".toml");
     const Profile p = load_profile(kTable, path.string());
     EXPECT_FALSE(p.curve_algorithms.empty()) << name;
-    // `long` is Figs. 4-5 only; every other profile sweeps every parameter
-    // of the paper (users_scaled, Fig. 8s, is the `users` profile's).
-    EXPECT_EQ(p.grids.size(),
-              std::string(name) == "long" ? 0u : static_cast<std::size_t>(kSweepParameters - 1))
+    // `long` and `paper-length` are Figs. 4-5 only; every other profile
+    // sweeps every parameter of the paper (users_scaled, Fig. 8s, is the
+    // `users` profile's).
+    const bool curves_only = std::string(name) == "long" || std::string(name) == "paper-length";
+    EXPECT_EQ(p.grids.size(), curves_only ? 0u : static_cast<std::size_t>(kSweepParameters - 1))
         << name;
     for (const SweepGrid& g : p.grids) EXPECT_NE(g.parameter, SweepParameter::kUsersScaled) << name;
     EXPECT_TRUE(p.sweep_fairness.empty()) << name;
@@ -61,6 +62,15 @@ TEST(Profile, ShippedProfilesLoad) {
       load_profile(kTable, (fs::path(DTEC_SOURCE_DIR) / "configs/reproduce/full.toml").string());
   EXPECT_EQ(full.curve_rounds, 5000);
   EXPECT_GE(full.curve_seeds.size(), 5u);
+  // The paper's length: 5000 rounds, seeds 1-5, every algorithm, resumable,
+  // offline DDPG on the first 1000 rounds as in the paper.
+  const Profile length = load_profile(
+      kTable, (fs::path(DTEC_SOURCE_DIR) / "configs/reproduce/paper-length.toml").string());
+  EXPECT_EQ(length.curve_rounds, 5000);
+  EXPECT_EQ(length.curve_seeds.size(), 5u);
+  EXPECT_EQ(length.curve_algorithms.size(), 9u);
+  EXPECT_GT(length.checkpoint_every, 0);
+  EXPECT_EQ(length.config.agent.tuned.learner.offline_rounds, 1000);
 }
 
 TEST(Profile, OverridesApplyToTheBaseConfiguration) {
