@@ -270,12 +270,12 @@ void validate(const Config& c) {
                                  std::pair{"synthetic_head_turn_rate_hz", c.gaze.synthetic_head_turn_rate_hz}}) {
     check(r[0] <= r[1], c, fmt::format("gaze.{}: expected lo <= hi", name));
   }
-  for (const auto& [name, profile] : {std::pair{"paper", &c.agent.paper}, std::pair{"tuned", &c.agent.tuned},
-                                      std::pair{"feedback", &c.agent.feedback}}) {
-    const auto& r = profile->learner.guided_miss_risk_range;
+  for (const std::string_view name : kAgentProfileNames) {
+    const AgentConfig& profile = c.agent.profile(name);
+    const auto& r = profile.learner.guided_miss_risk_range;
     check(r[0] <= r[1], c, fmt::format("agent.{}.guided_miss_risk_range: expected lo <= hi", name));
     // The table of legal learner settings (learner_combinations.hpp).
-    if (const auto why = detail::illegal_combination(*profile, name)) check(false, c, *why);
+    if (const auto why = detail::illegal_combination(profile, name)) check(false, c, *why);
   }
   // Per-user lists: one value for every user, or at least one per user.
   for (const auto& [name, list] : {std::pair{"rician_k_factor_db", &c.world.rician_k_factor_db},

@@ -40,11 +40,10 @@ void FeedbackFeatures::absorb(const policy::DecisionContext& context) {
     const auto i = static_cast<std::size_t>(k);
     const double g = log_gain(f.channel_gain[i]);
     last_[i] = g;
-    fast_[i] = seen_ ? fast_[i] + kFastWeight * (g - fast_[i]) : g;
-    slow_[i] = seen_ ? slow_[i] + kSlowWeight * (g - slow_[i]) : g;
+    fast_[i] = seen() ? fast_[i] + kFastWeight * (g - fast_[i]) : g;
+    slow_[i] = seen() ? slow_[i] + kSlowWeight * (g - slow_[i]) : g;
     rate_bias_[i] = f.rate_bias_fraction[i];
   }
-  seen_ = true;
 }
 
 void FeedbackFeatures::write(const policy::DecisionContext& context, std::span<float> out) {
@@ -55,15 +54,14 @@ void FeedbackFeatures::write(const policy::DecisionContext& context, std::span<f
   const int slot = context.slot();
   if (slot == 0 || slot < next_slot_) {
     // A new run (or an environment of its own, as offline training's):
-    // nothing measured yet.
-    seen_ = false;
+    // nothing measured before it, as for a learner built at this slot.
     std::fill(last_.begin(), last_.end(), 0.0);
     std::fill(fast_.begin(), fast_.end(), 0.0);
     std::fill(slow_.begin(), slow_.end(), 0.0);
     std::fill(rate_bias_.begin(), rate_bias_.end(), 0.0);
-  } else if (slot > next_slot_) {
-    absorb(context);
+    next_slot_ = 0;
   }
+  if (slot > next_slot_) absorb(context);
   next_slot_ = slot;
   float* x = out.data();
   for (int k = 0; k < users_; ++k) {
@@ -71,7 +69,7 @@ void FeedbackFeatures::write(const policy::DecisionContext& context, std::span<f
     *x++ = static_cast<float>(last_[i]);
     *x++ = static_cast<float>(fast_[i]);
     *x++ = static_cast<float>(slow_[i]);
-    *x++ = static_cast<float>(seen_ ? rate_bias_[i] - context.twin().rate_bias_estimate(k) : 0.0);
+    *x++ = static_cast<float>(seen() ? rate_bias_[i] - context.twin().rate_bias_estimate(k) : 0.0);
     *x++ = static_cast<float>(
         std::min(static_cast<double>(context.deliveries().age_slots(k)) / kAgeScale, 1.0));
   }
@@ -80,15 +78,13 @@ void FeedbackFeatures::write(const policy::DecisionContext& context, std::span<f
 void FeedbackFeatures::save(std::ostream& out) const {
   if (dim_ == 0) return;
   bin::write<std::int32_t>(out, next_slot_);
-  bin::write<std::uint8_t>(out, seen_ ? 1 : 0);
   for (const auto* v : {&last_, &fast_, &slow_, &rate_bias_}) bin::write_vector(out, *v);
 }
 
 void FeedbackFeatures::load(std::istream& in) {
   if (dim_ == 0) return;
   const auto slot = bin::read<std::int32_t>(in, "feedback features");
-  const auto seen = bin::read<std::uint8_t>(in, "feedback features");
-  if (slot < 0 || seen > 1) throw std::runtime_error("feedback features: slot or flag out of range");
+  if (slot < 0) throw std::runtime_error("feedback features: a negative slot");
   std::vector<double>* vs[] = {&last_, &fast_, &slow_, &rate_bias_};
   for (auto* v : vs) {
     std::vector<double> r = bin::read_vector<double>(in, "feedback features", users_);
@@ -98,7 +94,6 @@ void FeedbackFeatures::load(std::istream& in) {
     *v = std::move(r);
   }
   next_slot_ = slot;
-  seen_ = seen != 0;
 }
 
 }  // namespace dtec::learner

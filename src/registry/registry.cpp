@@ -24,7 +24,7 @@ void check_row(const Registry& table, const PolicyInfo& row) {
   if (row.display_name.empty()) bad("no display name");
   if (!row.make == !row.make_with_truth) bad("not exactly one factory (make or make_with_truth)");
   if (!row.round_cost) bad("no round cost");
-  if (row.training != policy::Training::kNone && !row.replay) bad("a learner without a replay");
+  if (row.learns() && !row.replay) bad("a learner without a replay");
 }
 
 }  // namespace

@@ -189,7 +189,7 @@ Plan build_plan(const registry::Registry& table, const Profile& profile) {
       Config config = sc.config;
       config.agent.profile(profile.agent_profile) = config.agent.profile(lp);
       for (const std::string& a : profile.scenario_algorithms) {
-        if (table.at(a).training == policy::Training::kNone) continue;
+        if (!table.at(a).learns()) continue;
         for (std::uint64_t s : profile.scenario_seeds) {
           add(a, scenario_learner_setting(sc.name, lp), profile.scenario_rounds, s, config);
         }

@@ -225,7 +225,7 @@ void parse_scenarios(const registry::Registry& table, Profile& p, Table& t,
     }
     const bool learner = std::any_of(p.scenario_algorithms.begin(), p.scenario_algorithms.end(),
                                      [&](const std::string& a) {
-                                       return table.at(a).training != policy::Training::kNone;
+                                       return table.at(a).learns();
                                      });
     if (!p.scenario_learner_profiles.empty() && !learner) {
       t.fail(t.item("learner_profiles", 0), "learner_profiles",

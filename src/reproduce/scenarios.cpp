@@ -117,6 +117,16 @@ ChannelStats channel_statistics(const Config& config, std::uint64_t seed, int sl
   return s;
 }
 
+const ScenarioRow* find_row(const ScenarioResult& result, std::string_view algorithm,
+                            std::string_view learner_profile) {
+  for (const ScenarioRow& row : result.rows) {
+    if (row.algorithm == algorithm && !row.estimator && row.learner_profile == learner_profile) {
+      return &row;
+    }
+  }
+  return nullptr;
+}
+
 std::string_view difference_word(const MeanCi& d) {
   if (std::isnan(d.ci95)) return "inconclusive";
   if (d.lo() > 0) return "above";
@@ -143,7 +153,7 @@ std::vector<ScenarioResult> aggregate_scenarios(const Plan& plan, const RunData&
       row.setting = learner_profile.empty() ? scenario_setting(sc.name, e)
                                             : scenario_learner_setting(sc.name, learner_profile);
       const policy::PolicyInfo& info = table.at(algorithm);
-      row.learner = info.training != policy::Training::kNone;
+      row.learner = info.learns();
       row.deployable = info.deployable();
       row.name = display_name(table, algorithm);
       row.label = row.name;
@@ -183,19 +193,13 @@ std::vector<ScenarioResult> aggregate_scenarios(const Plan& plan, const RunData&
     for (ChannelEstimator e : p.scenario_estimators) r.rows.push_back(row_of(policy::kDtOpt, e));
     for (const std::string& lp : p.scenario_learner_profiles) {
       for (const std::string& a : p.scenario_algorithms) {
-        if (table.at(a).training != policy::Training::kNone) {
+        if (table.at(a).learns()) {
           r.rows.push_back(row_of(a, std::nullopt, lp));
         }
       }
     }
-    const auto find = [&](const std::string& a) -> const ScenarioRow* {
-      for (const ScenarioRow& row : r.rows) {
-        if (row.algorithm == a && !row.estimator && row.learner_profile.empty()) return &row;
-      }
-      return nullptr;
-    };
-    const ScenarioRow* oracle = find(policy::kOracle);
-    const ScenarioRow* dt_opt = find(policy::kDtOpt);
+    const ScenarioRow* oracle = find_row(r, policy::kOracle);
+    const ScenarioRow* dt_opt = find_row(r, policy::kDtOpt);
     const MeanCi oracle_reward = oracle ? oracle->reward : MeanCi{};
     const MeanCi dt_opt_reward = dt_opt ? dt_opt->reward : MeanCi{};
     for (ScenarioRow& row : r.rows) {

@@ -15,16 +15,6 @@
 namespace dtec::reproduce {
 namespace {
 
-const ScenarioRow* find_row(const ScenarioResult& r, std::string_view algorithm,
-                            std::string_view learner_profile = {}) {
-  for (const ScenarioRow& row : r.rows) {
-    if (row.algorithm == algorithm && !row.estimator && row.learner_profile == learner_profile) {
-      return &row;
-    }
-  }
-  return nullptr;
-}
-
 bool every_seed_above(const MeanCi& a, const MeanCi& b) {
   if (a.samples.size() != b.samples.size() || a.samples.empty()) return false;
   for (std::size_t i = 0; i < a.samples.size(); ++i) {

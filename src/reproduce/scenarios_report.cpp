@@ -86,10 +86,7 @@ std::string gap_table(const std::vector<ScenarioResult>& results) {
     md += fmt::format("| {} |", rows[i].name);
     for (const ScenarioResult& r : results) {
       const ScenarioRow& row = r.rows[i];
-      const ScenarioRow* o = nullptr;
-      for (const ScenarioRow& x : r.rows) {
-        if (x.algorithm == policy::kOracle && !x.estimator) o = &x;
-      }
+      const ScenarioRow* o = find_row(r, policy::kOracle);
       md += row.gap && o ? fmt::format(" {} ({:.1f}%) |", pm(*row.gap),
                                        100.0 * row.gap->mean / o->reward.mean)
                          : " — |";

@@ -42,11 +42,12 @@ public:
 
 private:
   void absorb(const policy::DecisionContext& context);
+  /// Whether any feedback has been absorbed: only a state after slot 0 has any.
+  bool seen() const { return next_slot_ > 0; }
 
   int users_;
   int dim_;
   int next_slot_ = 0;  ///< the slot whose state was last written
-  bool seen_ = false;  ///< whether any feedback has been absorbed
   std::vector<double> last_, fast_, slow_, rate_bias_;
 };
 

@@ -82,6 +82,8 @@ struct PolicyInfo {
 
   /// Whether the policy is built without the world's truth.
   bool deployable() const { return make_with_truth == nullptr; }
+  /// Whether it is a learner (continual or offline).
+  bool learns() const { return training != Training::kNone; }
 };
 
 /// The factory of a policy built from the configuration alone (P(const Config&)).

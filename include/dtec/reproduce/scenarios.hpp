@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dtec/config/config.hpp"
@@ -79,6 +80,11 @@ struct ScenarioResult {
   std::vector<std::pair<ChannelEstimator, MeanCi>> twin_headlines;
   ChannelStats channel;
 };
+
+/// The row of `algorithm` on the paper's twin with the profile's
+/// agent_profile (or with `learner_profile`), or null.
+const ScenarioRow* find_row(const ScenarioResult& result, std::string_view algorithm,
+                            std::string_view learner_profile = {});
 
 /// "above", "below" or "inconclusive": the sign of a paired difference where
 /// its 95% CI excludes 0, else inconclusive (also with one seed).
