@@ -4,6 +4,8 @@
 #include <span>
 #include <vector>
 
+#include "dtec/util/student_t.hpp"
+
 namespace dtec::reproduce {
 
 struct MeanCi {
@@ -18,8 +20,8 @@ struct MeanCi {
   double hi() const { return mean + ci95; }
 };
 
-/// Two-sided 95% quantile of Student's t with `df` degrees of freedom.
-double student_t975(int df);
+/// Two-sided 95% quantile of Student's t (util/student_t.hpp).
+using dtec::student_t975;
 
 /// mean ± t_{0.975, n-1} · s / √n of the samples.
 MeanCi mean_ci95(std::span<const double> samples);
