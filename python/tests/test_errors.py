@@ -134,7 +134,7 @@ def test_messages_name_the_python_arguments_not_the_cli_flags(config, tmp_path):
         (lambda: dtec.policy("nope", dtec.Env(config, rounds=1)),
          "name: unknown algorithm 'nope'"),
         (lambda: dtec.run(config, policy="avg2k", rounds=1, out=out, profile="fast"),
-         "profile: unknown agent profile 'fast' (expected paper, tuned or feedback)"),
+         "profile: unknown agent profile 'fast' (expected paper, tuned, feedback or gated)"),
         (lambda: dtec.policy("avg2k", dtec.Env(config, rounds=1), profile="fast"),
          "profile: unknown agent profile 'fast'"),
         # The run's memory pre-flight names rounds too.

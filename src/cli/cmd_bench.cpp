@@ -162,7 +162,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--repetitions", args->repetitions,
                   "timed updates per entry; each entry is their median (default 100)")
       ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--profile", args->profile, "agent profile: paper | tuned | feedback (default paper)")
+  cmd->add_option("--profile", args->profile, "agent profile: paper | tuned | feedback | gated (default paper)")
       ->check(CLI::IsMember(std::vector<std::string>(kAgentProfileNames.begin(), kAgentProfileNames.end())));
   cmd->add_flag("--json", args->json, "print the table as JSON (machine-readable)");
   cmd->add_option("--kernels", args->kernels,

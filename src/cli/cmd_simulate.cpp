@@ -165,7 +165,7 @@ void add_common(CLI::App* cmd, const std::shared_ptr<RunArgs>& a) {
       ->check(non_empty());
   cmd->add_flag("--force", a->force, "overwrite the results of a run in --out");
   cmd->add_option("--profile", a->profile,
-                  "agent hyper-parameters: paper | tuned | feedback (default: agent.default_profile)")
+                  "agent hyper-parameters: paper | tuned | feedback | gated (default: agent.default_profile)")
       ->check(CLI::IsMember(std::vector<std::string>(kAgentProfileNames.begin(), kAgentProfileNames.end())));
   cmd->add_option("--checkpoint-every", a->checkpoint_every,
                   "write a checkpoint every N rounds (0: none)")

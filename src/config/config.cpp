@@ -100,6 +100,10 @@ Config default_config() {
   f.learner.state_features = StateFeatures::kFeedback;
   f.ddpg.noise_std_start = 0.05;
   f.ddpg.noise_std_end = 0.01;
+  // feedback, deployed behind the gate: dt-opt's plan until its own measures better.
+  AgentConfig& g = c.agent.gated;
+  g = f;
+  g.learner.deployment = Deployment::kGated;
   return c;
 }
 
@@ -116,6 +120,7 @@ const AgentConfig& AgentProfiles::profile(std::string_view name) const {
   if (name == "paper") return paper;
   if (name == "tuned") return tuned;
   if (name == "feedback") return feedback;
+  if (name == "gated") return gated;
   throw InputError("unknown agent profile '" + std::string(name) + "' (expected " +
                    agent_profile_names_text() + ")");
 }
@@ -276,6 +281,14 @@ void validate(const Config& c) {
     check(r[0] <= r[1], c, fmt::format("agent.{}.guided_miss_risk_range: expected lo <= hi", name));
     // The table of legal learner settings (learner_combinations.hpp).
     if (const auto why = detail::illegal_combination(profile, name)) check(false, c, *why);
+    // The gate prices dt-opt's plan, and the learner's unexecuted action, at
+    // the measured gains: the measured baseline's view.
+    check(profile.learner.deployment != Deployment::kGated ||
+              profile.learner.reward_baseline == RewardBaseline::kDtOptMeasured,
+          c,
+          fmt::format("agent.{0}.deployment = \"gated\" needs agent.{0}.reward_baseline = "
+                      "\"dt_opt_measured\"",
+                      name));
   }
   // Per-user lists: one value for every user, or at least one per user.
   for (const auto& [name, list] : {std::pair{"rician_k_factor_db", &c.world.rician_k_factor_db},

@@ -17,6 +17,7 @@ inline const Choices kRewardSourceChoices{"twin", "physical", "twin_expected", "
 inline const Choices kRewardBaselineChoices{"none", "dt_opt", "dt_opt_measured"};
 inline const Choices kStateFeaturesChoices{"twin", "feedback"};
 inline const Choices kActionSpaceChoices{"direct", "guided", "residual"};
+inline const Choices kDeploymentChoices{"learner", "gated"};
 inline const Choices kNeighbourhoodChoices{"chebyshev", "manhattan"};
 inline const Choices kAttentionPredictionChoices{"perfect", "lag"};
 inline const Choices kBiasEstimatorChoices{"previous_round", "none", "ewma"};
@@ -277,6 +278,14 @@ void describe_agent_profile(V& v, S& c) {
           kActionSpaceChoices);
   v.field("guided_miss_risk_range", l.guided_miss_risk_range,
           "guided: miss risks the actor's [-1, 1] spans (log scale)", Range{0, 1, true, true});
+  v.field("deployment", l.deployment,
+          "learner (always its own action) | gated (dt-opt's plan until its own measures better; "
+          "needs reward_baseline = dt_opt_measured)",
+          kDeploymentChoices);
+  v.field("gate_probe_share", l.gate_probe_share,
+          "gated: share of slots executing the plan the gate did not pick", Range{0, 0.5, true, true});
+  v.field("gate_window_rounds", l.gate_window_rounds,
+          "gated: rounds of paired outcomes the gate tests", Range{2, 100000});
 }
 
 template <class V, class S>
@@ -297,6 +306,7 @@ void for_each_section(Fn&& fn) {
   fn("agent.paper", [](auto& v, auto& c) { describe_agent_profile(v, c.agent.paper); });
   fn("agent.tuned", [](auto& v, auto& c) { describe_agent_profile(v, c.agent.tuned); });
   fn("agent.feedback", [](auto& v, auto& c) { describe_agent_profile(v, c.agent.feedback); });
+  fn("agent.gated", [](auto& v, auto& c) { describe_agent_profile(v, c.agent.gated); });
 }
 
 }  // namespace dtec::config_detail

@@ -40,6 +40,10 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
       current_(config, state_dim + features_.dim(), mapping_.dim()),
       state_dim_(state_dim + features_.dim()),
       slots_per_round_(static_cast<std::size_t>(config.system.slots_per_round)) {
+  // Offline DDPG trains on twin data and then executes frozen: no gate.
+  if (learner_.deployment == Deployment::kGated && !offline_) {
+    gate_.emplace(learner_, model::SystemParams(config.system), seed);
+  }
   if (label_->waits_for_round_end()) {
     pending_.reserve(static_cast<std::size_t>(config.system.slots_per_round));
     for (int i = 0; i < config.system.slots_per_round; ++i) {
@@ -116,11 +120,17 @@ policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
     slot.fairness = env.twin_fairness();  // same sizes: copies, allocates nothing
   }
   label_->decided(slot);
+  slot.proposal_executed = !gate_ || gate_->learner_executes();
+  if (!slot.proposal_executed) {  // dt-opt's plan executes; the label prices the learner's
+    slot.proposed = slot.executed;  // same sizes: copies, allocates nothing
+    slot.executed = slot.baseline;
+  }
   const policy::StepResult r = env.execute(slot.executed);
   slot.twin_reward = r.reward;
   slot.physical_reward = r.info->physical_reward;
   slot.measured_gain = env.last_feedback().channel_gain;  // same sizes: copies
   slot.measured_rate_bias = env.last_feedback().rate_bias_fraction;
+  if (gate_) gate_->record(slot);
   observe(env, next_state_);  // S(t+1), r.state with the features of this slot's feedback
   // Rounds end by truncation: never a terminal state, always bootstrap.
   if (label_->waits_for_round_end()) {
@@ -211,6 +221,7 @@ void LearnerPolicy::save(std::ostream& out) const {
     bin::write<std::uint8_t>(out, training_ ? 1 : 0);
     agent_.save(out);
     features_.save(out);  // nothing without state features: the paper's format
+    if (gate_) gate_->save(out);
   };
   // Learning asynchronously: the training thread held between two updates.
   // Updates still due are not part of the state (a restart does not run them).
@@ -233,10 +244,12 @@ void LearnerPolicy::load(std::istream& in) {
   training_ = training != 0;
   agent_.load(in);
   features_.load(in);
+  if (gate_) gate_->load(in);
 }
 
 policy::RoundStats LearnerPolicy::on_round_end() {
   if (pending_count_ > 0) store_pending(*env_);
+  if (gate_) gate_->end_round();
   policy::RoundStats s = stats_;
   if (async_) {
     s = async_->flush_and_take_stats();  // its training thread checks each update finite

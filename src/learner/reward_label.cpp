@@ -13,11 +13,20 @@ DecidedSlot::DecidedSlot(const Config& config, int state_dim, int action_dim)
                config.system.hfqoe_window_slots),
       executed(config.system.users),
       baseline(config.system.users),
+      proposed(config.system.users),
       measured_gain(static_cast<std::size_t>(config.system.users)),
       measured_rate_bias(static_cast<std::size_t>(config.system.users)),
       state(static_cast<std::size_t>(state_dim)),
       action(static_cast<std::size_t>(action_dim)),
       next_state(static_cast<std::size_t>(state_dim)) {}
+
+double measured_reward(oracle::SlotEvaluator& evaluator, model::SlotConditions& scratch,
+                       const DecidedSlot& slot, const model::Allocation& a) {
+  scratch = slot.view;  // same sizes: these copies allocate nothing
+  scratch.channel_gain = slot.measured_gain;
+  scratch.rate_bias = slot.measured_rate_bias;
+  return evaluator.reward(scratch, a, &slot.fairness);
+}
 
 void RewardLabel::decided(DecidedSlot&) {}
 void RewardLabel::round_ended(const policy::DecisionContext&, DecidedSlot&) {}
@@ -77,7 +86,10 @@ public:
 ///   caused): so the subtracted value depends on the state and the slot's
 ///   draw only, its mean over the draw is a function of the state, and with
 ///   γ = 0 no argmax moves. Against a physical reward it is a control
-///   variate: a deep fade lowers both terms alike.
+///   variate: a deep fade lowers both terms alike. A slot whose executed
+///   plan was dt-opt's (the deployment gate's) labels the learner's own
+///   action in its place, priced the same way: the difference is then how
+///   much better it would have done on the slot's measured channel.
 class DtOptBaseline final : public RewardLabel {
 public:
   DtOptBaseline(std::unique_ptr<RewardLabel> inner, const model::SystemParams& params,
@@ -94,12 +106,13 @@ public:
     inner_->round_ended(context, slot);
   }
   double value(const DecidedSlot& slot) override {
-    const double reward = inner_->value(slot);
-    if (!measured_) return reward - expected_.evaluate(slot.view, slot.baseline, &slot.fairness);
-    measured_view_ = slot.view;  // same sizes: these copies allocate nothing
-    measured_view_.channel_gain = slot.measured_gain;
-    measured_view_.rate_bias = slot.measured_rate_bias;
-    return reward - evaluator_.reward(measured_view_, slot.baseline, &slot.fairness);
+    if (!measured_) {
+      return inner_->value(slot) - expected_.evaluate(slot.view, slot.baseline, &slot.fairness);
+    }
+    const double reward = slot.proposal_executed
+                              ? inner_->value(slot)
+                              : measured_reward(evaluator_, measured_view_, slot, slot.proposed);
+    return reward - measured_reward(evaluator_, measured_view_, slot, slot.baseline);
   }
 
 private:

@@ -158,7 +158,7 @@ TEST_F(BadInputs, RunJsonOfResume) {
       {"unknown algorithm", edited([](auto& j) { j["algorithm"] = "fper"; }),
        {f + ": /algorithm: unknown algorithm 'fper'"}},
       {"unknown profile", edited([](auto& j) { j["profile"] = "fast"; }),
-       {f + ": /profile: expected paper, tuned or feedback, got \"fast\""}},
+       {f + ": /profile: expected paper, tuned, feedback or gated, got \"fast\""}},
       {"another dtec version", edited([](auto& j) { j["dtec_version"] = "0.0.9"; }),
        {f + ": /dtec_version: expected \"0.1.0\"", "got \"0.0.9\""}},
   };

@@ -130,6 +130,26 @@ protected:
     return running;
   }
 
+  /// Starts `first` (a run into `killed`), kills it at random moments of
+  /// its rounds three times, then resumes it until it finishes; the kills
+  /// that landed while it ran.
+  static int run_with_kills(const std::string& first, const fs::path& killed, std::uint64_t seed) {
+    Pace pace;
+    Rng rng(seed);
+    int kills = 0;
+    for (int attempt = 0; attempt < 50 && !fs::exists(killed / "summary.json"); ++attempt) {
+      const std::string command = fs::exists(killed / "run.json")
+                                      ? test::dtec_binary() + " -q run --resume " + killed.string()
+                                      : first;
+      if (kills < 3) {
+        kills += kill_in_round(command, killed, rng.uniform01(), pace) ? 1 : 0;
+      } else {
+        run_and_kill(command, std::chrono::minutes(2));
+      }
+    }
+    return kills;
+  }
+
   fs::path dir_;
 };
 
@@ -246,23 +266,26 @@ TEST_F(Resume, KilledRunsInTheWorldsWhereTheTwinIsWrongResumeToTheUninterruptedR
     ASSERT_EQ(test::run_command(run_args(algorithm, whole, 0)).exit_code, 0);
     const std::string expected = test::slurp(whole / "metrics.csv");
     const fs::path killed = dir_ / (algorithm + "-killed");
-    Pace pace;
-    Rng rng(3);
-    int kills = 0;
-    for (int attempt = 0; attempt < 50 && !fs::exists(killed / "summary.json"); ++attempt) {
-      const std::string command = fs::exists(killed / "run.json")
-                                      ? test::dtec_binary() + " -q run --resume " + killed.string()
-                                      : run_args(algorithm, killed, 1);
-      if (kills < 3) {
-        kills += kill_in_round(command, killed, rng.uniform01(), pace) ? 1 : 0;
-      } else {
-        run_and_kill(command, std::chrono::minutes(2));
-      }
-    }
-    EXPECT_GE(kills, 1);
+    EXPECT_GE(run_with_kills(run_args(algorithm, killed, 1), killed, 3), 1);
     EXPECT_EQ(test::slurp(killed / "metrics.csv"), expected);
     EXPECT_EQ(test::slurp(killed / "users.csv"), test::slurp(whole / "users.csv"));
   }
+}
+
+// A learner behind the deployment gate (its window, its draws, whether it
+// is open) and with the feedback features resumes to the same run.
+TEST_F(Resume, KilledRunsBehindTheDeploymentGateResumeToTheUninterruptedResult) {
+  // small.toml ends in [agent.paper]: these keys are that profile's.
+  std::ofstream(dir_ / "small.toml", std::ios::app)
+      << "gamma = 0.0\nreward_source = \"physical\"\nreward_baseline = \"dt_opt_measured\"\n"
+         "state_features = \"feedback\"\naction_space = \"guided\"\ndeployment = \"gated\"\n"
+         "gate_window_rounds = 4\ngate_probe_share = 0.3\n"
+         "[world]\nshadowing_std_db = [8.0]\nshadowing_decorrelation_m = 2.0\n";
+  const fs::path whole = dir_ / "gated-whole";
+  ASSERT_EQ(test::run_command(run_args("fper-cddpg", whole, 0)).exit_code, 0);
+  const fs::path killed = dir_ / "gated-killed";
+  EXPECT_GE(run_with_kills(run_args("fper-cddpg", killed, 1), killed, 5), 1);
+  EXPECT_EQ(test::slurp(killed / "metrics.csv"), test::slurp(whole / "metrics.csv"));
 }
 
 TEST_F(Resume, ResumeWithoutCheckpointStartsFromTheBeginning) {

@@ -191,6 +191,42 @@ TEST(Config, FeedbackProfileIsTunedTaughtByTheWorld) {
   EXPECT_EQ(c.agent.feedback.learner.reward_source, RewardSource::kPhysical);
 }
 
+// Profile `gated` is feedback behind the deployment gate; the gate needs the
+// measured baseline, and a profile that asks for it with another is refused
+// naming both keys.
+TEST(Config, GatedProfileIsFeedbackBehindTheGate) {
+  const Config d = default_config();
+  const AgentConfig& g = d.agent.gated;
+  EXPECT_EQ(g.learner.deployment, Deployment::kGated);
+  EXPECT_EQ(d.agent.feedback.learner.deployment, Deployment::kLearner);
+  EXPECT_EQ(d.agent.tuned.learner.deployment, Deployment::kLearner);
+  EXPECT_EQ(d.agent.paper.learner.deployment, Deployment::kLearner);
+  EXPECT_EQ(g.learner.reward_baseline, d.agent.feedback.learner.reward_baseline);
+  EXPECT_EQ(g.ddpg.noise_std_start, d.agent.feedback.ddpg.noise_std_start);
+  EXPECT_EQ(g.learner.gate_probe_share, 0.1);
+  EXPECT_EQ(g.learner.gate_window_rounds, 20);
+  const Config c = parse_config(
+      "[agent]\ndefault_profile = \"gated\"\n[agent.gated]\ngate_probe_share = 0.2\n"
+      "gate_window_rounds = 8\n",
+      "gated.toml");
+  EXPECT_EQ(&c.agent.profile("gated"), &c.agent.gated);
+  EXPECT_EQ(c.agent.gated.learner.gate_probe_share, 0.2);
+  EXPECT_EQ(c.agent.gated.learner.gate_window_rounds, 8);
+  try {
+    parse_config("[agent.tuned]\ndeployment = \"gated\"\n", "t.toml");
+    FAIL() << "a gate over the dt_opt baseline was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("agent.tuned.deployment"), std::string::npos) << m;
+    EXPECT_NE(m.find("agent.tuned.reward_baseline = \"dt_opt_measured\""), std::string::npos) << m;
+  }
+  for (const char* bad : {"gate_probe_share = 0.0", "gate_probe_share = 0.5", "gate_window_rounds = 1",
+                          "deployment = \"sometimes\""}) {
+    EXPECT_THROW(parse_config(std::string("[agent.gated]\n") + bad + "\n", "b.toml"), InputError)
+        << bad;
+  }
+}
+
 TEST(Config, ProfileKeysReachTheirOwners) {
   const Config c = parse_config(
       "[agent.tuned]\nalpha = 0.5\nbeta = 0.25\nepsilon = 0.01\nfreshness_epsilon = 0.02\n"

@@ -69,7 +69,7 @@ TEST(Episode, ComplaintsNameTheCallersArguments) {
             }).substr(0, 30),
             "name: unknown algorithm 'fper'");
   EXPECT_EQ(check({"avg", "fast", 1, 1}, kPythonArguments),
-            "profile: unknown agent profile 'fast' (expected paper, tuned or feedback)");
+            "profile: unknown agent profile 'fast' (expected paper, tuned, feedback or gated)");
   // The configuration-free checks come first, in the CLI's order.
   EXPECT_EQ(message_of([&] { check_episode_arguments(kTable, {"fper", "", 0, 1}, kCliArguments); }),
             "--rounds is required: a positive number of rounds");

@@ -121,7 +121,7 @@ TEST(Profile, BadProfilesAreRejectedWithFileLineAndKey) {
       {"negative_seed", "[reproduce]\n" + base + "description = \"d\"\nagent_profile = \"tuned\"\nseeds = [-1]\n"
        "checkpoint_every = 0\ntiming_repetitions = 0\n" + curves + sweeps, "reproduce.seeds"},
       {"bad_agent_profile", "[reproduce]\n" + base + "description = \"d\"\nagent_profile = \"fast\"\nseeds = [1]\n"
-       "checkpoint_every = 0\ntiming_repetitions = 0\n" + curves + sweeps, "agent_profile: expected paper, tuned or feedback"},
+       "checkpoint_every = 0\ntiming_repetitions = 0\n" + curves + sweeps, "agent_profile: expected paper, tuned, feedback or gated"},
       {"fractional_users", head + curves + sweeps + "users = [2.5]\n", "whole numbers of users"},
       {"nan_grid", head + curves + sweeps + "mu = [nan]\n", "reproduce.sweeps.mu"},
       {"empty_grid", head + curves + sweeps + "mu = []\n", "reproduce.sweeps.mu"},

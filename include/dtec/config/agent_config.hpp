@@ -92,6 +92,16 @@ enum class StateFeatures { kTwin, kFeedback };
 ///   allocation written as 4K values.
 enum class ActionSpace { kDirect, kGuided, kResidual };
 
+/// What a learner executes each slot (docs/learning.md, "Deployment gate").
+/// - kLearner: its own action, always (the paper).
+/// - kGated: its own action or dt-opt's plan, whichever the gate's paired
+///   test of their measured outcomes over the last rounds holds better: dt-opt's
+///   plan until the learner's is better with 95% confidence, and again once
+///   its mean advantage falls to 0. A share of the slots always executes the
+///   other one, so both stay measured; the slots that execute dt-opt's plan
+///   teach the critic the learner's own action, priced at the measured gains.
+enum class Deployment { kLearner, kGated };
+
 /// How a learner drives its agent through a run.
 struct LearnerConfig {
   RewardSource reward_source = RewardSource::kTwin;
@@ -104,6 +114,11 @@ struct LearnerConfig {
   /// was train_freq before).
   int gradient_steps = 1;
   int offline_rounds = 1000;            ///< offline DDPG: rounds of twin data it trains on
+  Deployment deployment = Deployment::kLearner;
+  /// kGated: the share of slots that executes the plan the gate did not pick.
+  double gate_probe_share = 0.1;
+  /// kGated: the rounds whose paired differences the gate tests.
+  int gate_window_rounds = 20;
 };
 
 /// One agent profile: its three parts.
@@ -116,8 +131,9 @@ struct AgentConfig {
 /// The agent profiles' names, as a run's --profile and the configuration
 /// spell them: the paper's Table II, the one that learns on the twin's
 /// reward, and the one that learns from the world's feedback.
-inline constexpr std::array<std::string_view, 3> kAgentProfileNames = {"paper", "tuned", "feedback"};
-/// "paper, tuned or feedback", for messages.
+inline constexpr std::array<std::string_view, 4> kAgentProfileNames = {"paper", "tuned", "feedback",
+                                                                       "gated"};
+/// "paper, tuned, feedback or gated", for messages.
 std::string agent_profile_names_text();
 
 /// The agent section: the profiles and which one a run uses by default.
@@ -129,6 +145,9 @@ struct AgentProfiles {
   /// measured gains, with the feedback state features (docs/learning.md,
   /// "Learning from the world's feedback").
   AgentConfig feedback;
+  /// feedback behind the deployment gate: it executes dt-opt's plan until
+  /// its own is measured to be better (docs/learning.md, "Deployment gate").
+  AgentConfig gated;
   /// The profile called `name`; InputError for another name.
   const AgentConfig& profile(std::string_view name) const;
   AgentConfig& profile(std::string_view name) {

@@ -14,6 +14,7 @@
 #include "dtec/agent/ddpg.hpp"
 #include "dtec/learner/async_learning.hpp"
 #include "dtec/learner/action_mapping.hpp"
+#include "dtec/learner/deployment_gate.hpp"
 #include "dtec/learner/feedback_features.hpp"
 #include "dtec/learner/planned_risk.hpp"
 #include "dtec/learner/reward_label.hpp"
@@ -111,6 +112,8 @@ private:
   ActionMapping mapping_;
   FeedbackFeatures features_;
   std::unique_ptr<RewardLabel> label_;
+  /// deployment = "gated", online learners: which plan each slot executes.
+  std::optional<DeploymentGate> gate_;
   agent::DdpgAgent agent_;
   bool training_ = true;
   std::vector<float> state_, next_state_, action_, greedy_action_;

@@ -12,7 +12,10 @@
 /// - dt_opt baseline: minus the same expected reward of dt-opt's planned
 ///   allocation on that view (learner::PlannedRiskSolve).
 /// - dt_opt_measured baseline: minus eq. (13) of that planned allocation on
-///   the view with the slot's measured gains and rate biases.
+///   the view with the slot's measured gains and rate biases. Behind the
+///   deployment gate (DeploymentGate), a slot that executed dt-opt's plan
+///   labels the learner's own unexecuted action by its eq. (13) on that
+///   same measured view: the counterfactual label.
 #include <memory>
 #include <vector>
 
@@ -22,6 +25,7 @@
 #include "dtec/model/fairness.hpp"
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
+#include "dtec/oracle/oracle.hpp"
 #include "dtec/policy/decision_context.hpp"
 
 namespace dtec::learner {
@@ -32,6 +36,10 @@ struct DecidedSlot {
   model::HorizonFairness fairness;  ///< the twin's hfQoE history before the slot
   model::Allocation executed;       ///< what was executed
   model::Allocation baseline;       ///< dt_opt baseline: dt-opt's planned allocation on view
+  /// The learner's own (exploring) allocation; `executed` too unless the
+  /// deployment gate executed `baseline` instead (proposal_executed false).
+  model::Allocation proposed;
+  bool proposal_executed = true;
   double twin_reward = 0;           ///< eq. (13) of the executed slot in the twin
   double physical_reward = 0;       ///< and in the world
   /// The slot's feedback: the measured h_k(t) and ρ_R,k (fractions).
@@ -58,6 +66,13 @@ public:
   /// The reward the critic learns for the slot. Allocates nothing.
   virtual double value(const DecidedSlot& slot) = 0;
 };
+
+/// Eq. (13) of `a` on `slot`'s view with the slot's measured gains and rate
+/// biases (its CPU biases stay the view's: under render contention the
+/// measured one depends on the executed load), with the slot's hfQoE
+/// history. `scratch` is sized for the users; allocates nothing.
+double measured_reward(oracle::SlotEvaluator& evaluator, model::SlotConditions& scratch,
+                       const DecidedSlot& slot, const model::Allocation& a);
 
 /// The label of `learner` (source, then the baseline around it). `planned`
 /// must outlive it.

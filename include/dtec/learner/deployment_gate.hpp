@@ -1,0 +1,78 @@
+#pragma once
+/// The deployment gate (agent.PROFILE.deployment = "gated", docs/learning.md
+/// "Deployment gate"): each slot, a learner executes either its own action
+/// or dt-opt's planned allocation, and the gate picks which from a paired
+/// test of the two plans' measured outcomes.
+///
+/// Why: where the twin is right, dt-opt's plan is as good as any (a learner
+/// can at best match it, and its exploration costs); where the twin is
+/// wrong, a learner taught by the world can beat it. The gate executes
+/// dt-opt's plan until the learner's measures better, so a learner costs
+/// little where it has nothing to add and pays where it has.
+///
+/// The statistic: each slot's outcome relative to dt-opt's plan priced at
+/// the slot's measured gains, y = r_world(executed) − r13(plan, measured),
+/// the dt_opt_measured label (a control variate: a deep fade lowers both
+/// terms alike). Per round, d = mean y of the slots that executed the
+/// learner's action − mean y of those that executed the plan; the second
+/// term cancels what the measured pricing gets wrong about the plan (the
+/// lagging attention, the CPU's contention). A share gate_probe_share of
+/// the slots always executes the plan the gate did not pick, drawn from the
+/// gate's own stream, so both terms stay measured every round.
+///
+/// The decision, at each round's end, over the last gate_window_rounds
+/// values of d (from half of them on): closed, it opens when the 95%
+/// confidence interval of their mean lies above 0; open, it closes when
+/// their mean falls to 0 or below. Round means, not slots, are the samples:
+/// slots within a round share their shadowing and blockage, rounds much less.
+#include <cstdint>
+#include <iosfwd>
+#include <vector>
+
+#include "dtec/config/agent_config.hpp"
+#include "dtec/learner/reward_label.hpp"
+#include "dtec/model/slot_conditions.hpp"
+#include "dtec/model/system.hpp"
+#include "dtec/oracle/oracle.hpp"
+#include "dtec/util/rng.hpp"
+
+namespace dtec::learner {
+
+class DeploymentGate {
+public:
+  DeploymentGate(const LearnerConfig& learner, const model::SystemParams& params,
+                 std::uint64_t seed);
+
+  /// This slot: whether the learner's own action executes (else dt-opt's plan).
+  bool learner_executes();
+  /// The executed slot's outcome, for the test (its measured gains and
+  /// physical reward filled in). Allocates nothing.
+  void record(const DecidedSlot& slot);
+  /// The round's end: its d into the window, then the decision.
+  void end_round();
+
+  bool open() const { return open_; }
+  /// The window's mean of d and the half-width of its 95% CI (0 and NaN
+  /// with fewer than two values).
+  double mean_advantage() const { return mean_; }
+  double advantage_ci95() const { return ci95_; }
+
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
+
+private:
+  double probe_share_;
+  std::size_t window_;
+  oracle::SlotEvaluator evaluator_;
+  model::SlotConditions scratch_;
+  Rng rng_;
+  bool open_ = false;
+  /// This round's sums of y and slot counts: [0] the learner's, [1] the plan's.
+  double sum_[2] = {0, 0};
+  long long count_[2] = {0, 0};
+  std::vector<double> window_d_;  ///< ring of the last window_ rounds' d
+  std::size_t next_ = 0, filled_ = 0;
+  double mean_ = 0, ci95_ = 0;
+};
+
+}  // namespace dtec::learner
