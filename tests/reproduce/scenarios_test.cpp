@@ -51,8 +51,12 @@ TEST(ScenarioConfigs, EachIsACompleteConfigurationThatSaysWhatWorldItIs) {
     const std::string text = read_file(e.path());
     EXPECT_TRUE(text.starts_with("# World `" + e.path().stem().string() + "`")) << e.path();
     EXPECT_NE(text.find("docs/model.md, \"The worlds\""), std::string::npos) << e.path();
-    if (e.path().stem() == "paper") {
-      EXPECT_EQ(to_toml(c), to_toml(default_config()));
+    // Every world's default learner is the gated one (docs/learning.md).
+    EXPECT_EQ(c.agent.default_profile, "gated") << e.path();
+    if (e.path().stem() == "paper") {  // the paper's world, with the suite's default learner
+      Config paper = default_config();
+      paper.agent.default_profile = "gated";
+      EXPECT_EQ(to_toml(c), to_toml(paper));
     }
   }
   EXPECT_GE(worlds, 6);
