@@ -29,7 +29,8 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
       planned_(config),
       mapping_(config, agent.learner, planned_),
       features_(agent.learner.state_features, config.system.users),
-      label_(make_reward_label(agent.learner, model::SystemParams(config.system), planned_)),
+      label_(make_reward_label(agent.learner, model::SystemParams(config.system), config.twin,
+                                planned_)),
       agent_(agent, replay_of(info), state_dim + features_.dim(), mapping_.dim(), seed,
              start.value_or(ActionMapping::actor_start(agent.learner.action_space))),
       state_(static_cast<std::size_t>(state_dim + features_.dim())),
@@ -114,6 +115,7 @@ policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
   mapping_.map(env, greedy_action_, greedy_allocation_);
   explore(state_, action_);
   DecidedSlot& slot = next_slot();
+  slot.slot = env.slot();
   mapping_.map(env, action_, slot.executed);
   if (label_->prices_view()) {
     read_view(env, slot.view);
@@ -130,7 +132,8 @@ policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
   slot.physical_reward = r.info->physical_reward;
   slot.measured_gain = env.last_feedback().channel_gain;  // same sizes: copies
   slot.measured_rate_bias = env.last_feedback().rate_bias_fraction;
-  if (gate_) gate_->record(slot);
+  // A label that waits prices the slot in hindsight: the gate measures it then.
+  if (gate_ && !label_->waits_for_round_end()) gate_->record(slot);
   observe(env, next_state_);  // S(t+1), r.state with the features of this slot's feedback
   // Rounds end by truncation: never a terminal state, always bootstrap.
   if (label_->waits_for_round_end()) {
@@ -172,6 +175,7 @@ void LearnerPolicy::store_pending(const policy::DecisionContext& context) {
   for (std::size_t i = 0; i < pending_count_; ++i) {
     DecidedSlot& p = pending_[i];
     label_->round_ended(context, p);
+    if (gate_) gate_->record(p);
     store(p.state, p.action, label_->value(p), p.next_state, p.terminated);
   }
   pending_count_ = 0;

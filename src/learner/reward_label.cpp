@@ -1,5 +1,6 @@
 #include "dtec/learner/reward_label.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "dtec/oracle/expected_reward.hpp"
@@ -92,18 +93,41 @@ public:
 ///   much better it would have done on the slot's measured channel.
 class DtOptBaseline final : public RewardLabel {
 public:
+  /// `report_lag_slots` > 0: the counterfactual label's hindsight tiles
+  /// (the header's dt_opt_measured), from reports that many slots later.
   DtOptBaseline(std::unique_ptr<RewardLabel> inner, const model::SystemParams& params,
-                PlannedRiskSolve& planned, bool measured)
-      : inner_(std::move(inner)), planned_(planned), measured_(measured), expected_(params),
-        evaluator_(params), measured_view_(params.users()) {}
+                PlannedRiskSolve& planned, bool measured, int report_lag_slots)
+      : inner_(std::move(inner)), planned_(planned), measured_(measured),
+        report_lag_slots_(report_lag_slots), slots_per_round_(params.config.slots_per_round),
+        expected_(params), evaluator_(params), measured_view_(params.users()) {
+    if (report_lag_slots_ > 0) {
+      reported_tiles_.resize(static_cast<std::size_t>(slots_per_round_) *
+                             static_cast<std::size_t>(params.users()));
+    }
+  }
   bool prices_view() const override { return true; }
-  bool waits_for_round_end() const override { return inner_->waits_for_round_end(); }
+  bool waits_for_round_end() const override {
+    return report_lag_slots_ > 0 || inner_->waits_for_round_end();
+  }
   void decided(DecidedSlot& slot) override {
     inner_->decided(slot);
     slot.baseline = planned_.at(slot.view);  // same sizes: copies, allocates nothing
+    if (report_lag_slots_ > 0) {  // the tiles of this slot's report: slot t − L's own
+      const int users = slot.view.users();
+      std::copy(slot.view.tiles.begin(), slot.view.tiles.end(),
+                reported_tiles_.begin() + (slot.slot % slots_per_round_) * users);
+    }
   }
   void round_ended(const policy::DecisionContext& context, DecidedSlot& slot) override {
     inner_->round_ended(context, slot);
+    // Slot t's own tiles came with the report of slot t + L, if that slot is
+    // of this round (by the round's end the twin holds the next round's).
+    const int report = slot.slot + report_lag_slots_;
+    if (report_lag_slots_ > 0 && report / slots_per_round_ == slot.slot / slots_per_round_) {
+      const int users = slot.view.users();
+      const auto first = reported_tiles_.begin() + (report % slots_per_round_) * users;
+      std::copy(first, first + users, slot.view.tiles.begin());
+    }
   }
   double value(const DecidedSlot& slot) override {
     if (!measured_) {
@@ -119,6 +143,9 @@ private:
   std::unique_ptr<RewardLabel> inner_;
   PlannedRiskSolve& planned_;
   bool measured_;
+  int report_lag_slots_;
+  int slots_per_round_;
+  std::vector<gaze::TileCounts> reported_tiles_;  ///< the round's, [slot in round · K + user]
   oracle::ExpectedReward expected_;
   oracle::SlotEvaluator evaluator_;
   model::SlotConditions measured_view_;
@@ -128,7 +155,7 @@ private:
 
 std::unique_ptr<RewardLabel> make_reward_label(const LearnerConfig& learner,
                                                const model::SystemParams& params,
-                                               PlannedRiskSolve& planned) {
+                                               const TwinConfig& twin, PlannedRiskSolve& planned) {
   std::unique_ptr<RewardLabel> label;
   switch (learner.reward_source) {
     case RewardSource::kTwin: label = std::make_unique<TwinLabel>(); break;
@@ -140,11 +167,17 @@ std::unique_ptr<RewardLabel> make_reward_label(const LearnerConfig& learner,
   switch (learner.reward_baseline) {
     case RewardBaseline::kNone: break;
     case RewardBaseline::kDtOpt:
-      label = std::make_unique<DtOptBaseline>(std::move(label), params, planned, false);
+      label = std::make_unique<DtOptBaseline>(std::move(label), params, planned, false, 0);
       break;
-    case RewardBaseline::kDtOptMeasured:
-      label = std::make_unique<DtOptBaseline>(std::move(label), params, planned, true);
+    case RewardBaseline::kDtOptMeasured: {
+      // Only the gate's counterfactual labels need the hindsight tiles: an
+      // executed slot's physical reward already met the true ones.
+      const bool lagged = twin.attention_prediction == AttentionPrediction::kLag;
+      const int lag =
+          learner.deployment == Deployment::kGated && lagged ? twin.attention_lag_slots : 0;
+      label = std::make_unique<DtOptBaseline>(std::move(label), params, planned, true, lag);
       break;
+    }
   }
   return label;
 }

@@ -127,7 +127,8 @@ TEST(DeploymentGate, ASlotThatExecutedDtOptsPlanLabelsTheLearnersActionInHindsig
   planned.new_slot();
   s.slot.baseline = planned.at(s.slot.view);
   s.env.map_action(std::vector<float>(4 * kUsers, 0.5f), s.slot.proposed);
-  const auto label = make_reward_label(s.learner, model::SystemParams(s.config.system), planned);
+  const auto label = make_reward_label(s.learner, model::SystemParams(s.config.system),
+                                       s.config.twin, planned);
   oracle::SlotEvaluator evaluator{model::SystemParams(s.config.system)};
   model::SlotConditions scratch(kUsers);
   const double hindsight = measured_reward(evaluator, scratch, s.slot, s.slot.proposed) -
@@ -142,6 +143,48 @@ TEST(DeploymentGate, ASlotThatExecutedDtOptsPlanLabelsTheLearnersActionInHindsig
   s.slot.physical_reward = 40.0;
   EXPECT_DOUBLE_EQ(label->value(s.slot),
                    40.0 - measured_reward(evaluator, scratch, s.slot, s.slot.baseline));
+}
+
+// Where the twin's attention lags the world's, the gate's labels wait for the
+// round's end and price the slot on its own tiles, from the report of the
+// slot the lag later; the last slots of a round, whose reports come with the
+// next, keep the tiles they were decided on. Without the gate nothing waits.
+TEST(DeploymentGate, ALaggedTwinsCounterfactualLabelIsPricedOnTheSlotsReportedTiles) {
+  Config config = default_config();
+  config.twin.attention_prediction = AttentionPrediction::kLag;
+  config.twin.attention_lag_slots = 2;
+  env::DtecEnv env(config, test::table3_trace(kUsers, 100));
+  env.reset(3);
+  PlannedRiskSolve planned(config);
+  const model::SystemParams params(config.system);
+  const auto label = make_reward_label(config.agent.gated.learner, params, config.twin, planned);
+  ASSERT_TRUE(label->waits_for_round_end());
+  EXPECT_FALSE(
+      make_reward_label(config.agent.feedback.learner, params, config.twin, planned)
+          ->waits_for_round_end())
+      << "feedback's labels are the executed slots': they need no hindsight";
+
+  // A round of decisions, each on the tiles its report carried: slot i's
+  // report is {i + 1, 2, 3}, so slot t's own tiles are {t + 3, 2, 3}.
+  std::vector<DecidedSlot> round;
+  round.reserve(static_cast<std::size_t>(config.system.slots_per_round));
+  for (int i = 0; i < config.system.slots_per_round; ++i) {
+    DecidedSlot& slot = round.emplace_back(config, 8, kUsers);
+    env.twin().conditions(env.slot(), slot.view);
+    slot.slot = 100 + i;  // the second round
+    slot.view.tiles.assign(kUsers, {static_cast<std::uint16_t>(i + 1), 2, 3});
+    planned.new_slot();
+    label->decided(slot);
+  }
+  for (DecidedSlot& slot : round) label->round_ended(env, slot);
+  for (int i = 0; i < config.system.slots_per_round; ++i) {
+    const auto own = static_cast<std::uint16_t>(i + 2 < 100 ? i + 3 : i + 1);
+    for (const auto& t : round[static_cast<std::size_t>(i)].view.tiles) {
+      ASSERT_EQ(t, (gaze::TileCounts{own, 2, 3}))
+          << "slot " << i
+          << (i + 2 < 100 ? ": its report's tiles" : ": its report is the next round's");
+    }
+  }
 }
 
 }  // namespace

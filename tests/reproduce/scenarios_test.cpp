@@ -70,12 +70,12 @@ TEST(ScenariosProfile, PlansEveryControllerInEveryWorldOnce) {
   EXPECT_LE(p.scenario_rounds, 250);  // the traces hold 25000 slots
   ASSERT_EQ(p.scenario_estimators.size(), 1u);
   EXPECT_EQ(p.scenario_estimators[0], ChannelEstimator::kFitted);
-  ASSERT_EQ(p.scenario_learner_profiles, std::vector<std::string>{"feedback"});
+  ASSERT_EQ(p.scenario_learner_profiles, (std::vector<std::string>{"feedback", "gated"}));
   const Plan plan = build_plan(kTable, p);
   const std::size_t controllers = p.scenario_algorithms.size() + 1;  // + dt-opt (fitted twin)
   EXPECT_EQ(controllers, 10u);
-  // + the four learners with profile feedback.
-  EXPECT_EQ(plan.runs.size(), p.scenarios.size() * (controllers + 4) * p.scenario_seeds.size());
+  // + the four learners with profile feedback, and with profile gated.
+  EXPECT_EQ(plan.runs.size(), p.scenarios.size() * (controllers + 8) * p.scenario_seeds.size());
   std::set<std::string> ids;
   for (const RunItem& r : plan.runs) {
     EXPECT_TRUE(ids.insert(r.id).second) << r.id;
@@ -100,6 +100,13 @@ TEST(ScenariosProfile, PlansEveryControllerInEveryWorldOnce) {
   EXPECT_EQ(taught.config.agent.tuned.learner.state_features, StateFeatures::kFeedback);
   EXPECT_EQ(taught.config.agent.tuned.learner.offline_rounds, p.scenario_rounds);
   EXPECT_DOUBLE_EQ(taught.config.world.shadowing_std_db.at(0), 8.03);
+  const RunItem& gated = plan.find("fper-cddpg", "scenario=attention-lag;learner=gated",
+                                   p.scenario_rounds, 2);
+  EXPECT_EQ(gated.config.agent.tuned.learner.deployment, Deployment::kGated);
+  EXPECT_EQ(plan.find("ddpg", "scenario=indoor-3gpp;learner=gated", p.scenario_rounds, 1)
+                .config.agent.tuned.learner.offline_rounds,
+            p.scenario_rounds)
+      << "the trace worlds hold 250 rounds";
   EXPECT_EQ(plan.find("ddpg", "scenario=shadowing", p.scenario_rounds, 1)
                 .config.agent.tuned.learner.reward_source,
             RewardSource::kTwinExpected);

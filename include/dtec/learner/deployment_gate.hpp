@@ -46,7 +46,8 @@ public:
   /// This slot: whether the learner's own action executes (else dt-opt's plan).
   bool learner_executes();
   /// The executed slot's outcome, for the test (its measured gains and
-  /// physical reward filled in). Allocates nothing.
+  /// physical reward filled in; where the learner's label waits for the
+  /// round's end, then, on the view its label prices). Allocates nothing.
   void record(const DecidedSlot& slot);
   /// The round's end: its d into the window, then the decision.
   void end_round();

@@ -15,7 +15,12 @@
 ///   the view with the slot's measured gains and rate biases. Behind the
 ///   deployment gate (DeploymentGate), a slot that executed dt-opt's plan
 ///   labels the learner's own unexecuted action by its eq. (13) on that
-///   same measured view: the counterfactual label.
+///   same measured view: the counterfactual label. Where the twin's
+///   attention lags the world's by L slots, that label waits for the
+///   round's end and prices both allocations with the tiles that the users'
+///   reports of slot t + L carried, slot t's own (the last L slots of a
+///   round keep the tiles they were decided on: their reports come with the
+///   next round).
 #include <memory>
 #include <vector>
 
@@ -40,6 +45,7 @@ struct DecidedSlot {
   /// deployment gate executed `baseline` instead (proposal_executed false).
   model::Allocation proposed;
   bool proposal_executed = true;
+  int slot = 0;                     ///< the slot's index in the run (DecisionContext::slot)
   double twin_reward = 0;           ///< eq. (13) of the executed slot in the twin
   double physical_reward = 0;       ///< and in the world
   /// The slot's feedback: the measured h_k(t) and ρ_R,k (fractions).
@@ -74,10 +80,10 @@ public:
 double measured_reward(oracle::SlotEvaluator& evaluator, model::SlotConditions& scratch,
                        const DecidedSlot& slot, const model::Allocation& a);
 
-/// The label of `learner` (source, then the baseline around it). `planned`
-/// must outlive it.
+/// The label of `learner` (source, then the baseline around it), for a
+/// twin configured by `twin`. `planned` must outlive it.
 std::unique_ptr<RewardLabel> make_reward_label(const LearnerConfig& learner,
                                                const model::SystemParams& params,
-                                               PlannedRiskSolve& planned);
+                                               const TwinConfig& twin, PlannedRiskSolve& planned);
 
 }  // namespace dtec::learner
