@@ -39,6 +39,25 @@ TEST(Stats, StudentQuantilesAndInterval) {
   EXPECT_TRUE(std::isnan(mean_ci95(one).ci95));
 }
 
+TEST(Profile, RealisticSweepsIsFigure6InTheMostRealisticWorld) {
+  const Profile p = load_profile(
+      kTable, (fs::path(DTEC_SOURCE_DIR) / "configs/reproduce/realistic-sweeps.toml").string());
+  EXPECT_TRUE(p.curve_algorithms.empty());
+  EXPECT_TRUE(p.scenarios.empty());
+  ASSERT_EQ(p.grids.size(), 3u);
+  EXPECT_EQ(p.grids[0].parameter, SweepParameter::kAlpha);
+  EXPECT_EQ(p.grids[1].parameter, SweepParameter::kBeta);
+  EXPECT_EQ(p.grids[2].parameter, SweepParameter::kMu);
+  EXPECT_EQ(p.agent_profile, "gated");
+  EXPECT_LE(p.sweep_rounds, 250);  // the trace holds 25000 slots
+  EXPECT_EQ(p.sweep_seeds.size(), 5u);
+  // The world: indoor-realistic's trace, render contention and lagging twin.
+  EXPECT_EQ(p.config.world.channel, ChannelModel::kTrace);
+  EXPECT_NE(p.config.world.render_contention, RenderContention::kNone);
+  EXPECT_EQ(p.config.twin.attention_prediction, AttentionPrediction::kLag);
+  EXPECT_EQ(p.config.agent.gated.learner.deployment, Deployment::kGated);
+}
+
 TEST(Profile, ShippedProfilesLoad) {
   for (const char* name : {"smoke", "quick", "long", "paper-length", "full"}) {
     const fs::path path = fs::path(DTEC_SOURCE_DIR) / "configs/reproduce" / (std::string(name) + ".toml");
