@@ -303,15 +303,26 @@ set_target_properties(dtec-channel-ns3 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PRO
 add_dependencies(dtec dtec-channel-ns3)
 
 # The channel traces of configs/scenarios/indoor-3gpp.toml, seeds 1-5: the
-# paper's 4 users, InH-OfficeOpen at 3.5 GHz, 25000 slots (250 rounds of 100).
+# paper's 4 users, InH-OfficeOpen at 3.5 GHz, 25000 slots (250 rounds of 100),
+# and the same channels at 100000 slots (1000 rounds) for the 1000-round
+# protocol of profile scenarios-long. A trace's gains are normalised over the
+# whole trace, so the long ones are not the short ones extended: both exist,
+# and the committed 240-round results keep their traces.
 set(dtec_indoor_config ${PROJECT_SOURCE_DIR}/configs/scenarios/indoor-3gpp.toml)
 set(dtec_indoor_traces)
 set(dtec_indoor_commands)
 foreach(seed 1 2 3 4 5)
-  set(trace ${PROJECT_BINARY_DIR}/traces/indoor-3gpp-seed${seed}.dtct)
-  list(APPEND dtec_indoor_traces ${trace})
-  list(APPEND dtec_indoor_commands COMMAND $<TARGET_FILE:dtec-channel-ns3> --scenario InH-OfficeOpen
-       --config ${dtec_indoor_config} --slots 25000 --seed ${seed} --out ${trace})
+  foreach(length "" "-long")
+    if(length STREQUAL "")
+      set(slots 25000)
+    else()
+      set(slots 100000)
+    endif()
+    set(trace ${PROJECT_BINARY_DIR}/traces/indoor-3gpp${length}-seed${seed}.dtct)
+    list(APPEND dtec_indoor_traces ${trace})
+    list(APPEND dtec_indoor_commands COMMAND $<TARGET_FILE:dtec-channel-ns3> --scenario InH-OfficeOpen
+         --config ${dtec_indoor_config} --slots ${slots} --seed ${seed} --out ${trace})
+  endforeach()
 endforeach()
 add_custom_command(OUTPUT ${dtec_indoor_traces}
   ${dtec_indoor_commands}

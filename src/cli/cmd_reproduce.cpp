@@ -50,8 +50,9 @@ void add_reproduce_commands(CLI::App& app) {
                   "smoke (< 1 min), quick (< 15 min on 2 cores), long (1000 rounds x 5 seeds, "
                   "about half an hour on 2 cores), paper-length (Figs. 4-5 at 5000 rounds x 5 "
                   "seeds, about 80 min on 2 cores), full (the paper's scale), scenarios, users, "
-                  "realistic-sweeps (Fig. 6 in world indoor-realistic), or the path of a profile "
-                  "file (configs/reproduce/*.toml)")
+                  "scenarios-long (the default learner against the twins in every world, 1000 rounds "
+                  "x 5 seeds), realistic-sweeps (Fig. 6 in world indoor-realistic), or the path of "
+                  "a profile file (configs/reproduce/*.toml)")
       ->required();
   rep->add_option("--out", ra->out, "output directory (default out/reproduce-PROFILE)");
   rep->add_option("--jobs", ra->jobs, "runs in parallel (default: the machine's cores)")

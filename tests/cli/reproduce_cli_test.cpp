@@ -290,7 +290,8 @@ TEST_F(Reproduce, BadInputsExitTwoNamingTheProblem) {
       {"unknown_profile", "reproduce --profile huge --out " + (dir_ / "x").string(), "huge: no such profile"},
       // Every profile of configs/reproduce/, read from the folder.
       {"unknown_profile_lists_all", "reproduce --profile huge --out " + (dir_ / "x").string(),
-       "give one of full, long, paper-length, quick, realistic-sweeps, scenarios, smoke, users or the "
+       "give one of full, long, paper-length, quick, realistic-sweeps, scenarios, scenarios-long, smoke, "
+       "users or the "
        "path"},
       {"scenario_world_missing", "reproduce --profile " + missing_world + " --out " + (dir_ / "x").string(),
        "reproduce.scenarios.configs: expected scenario configuration files (relative to the profile); "

@@ -130,6 +130,33 @@ TEST(ScenariosProfile, PlansEveryControllerInEveryWorldOnce) {
   }
 }
 
+TEST(ScenariosProfile, TheLongOneIsTheDefaultLearnerAgainstTheTwinsAt1000RoundsOn5Seeds) {
+  const fs::path path = kSource / "configs/reproduce/scenarios-long.toml";
+  const Profile p = parse_profile(kTable, "scenarios-long", path.string(), read_file(path),
+                                  (kSource / "configs/paper.toml").string(),
+                                  read_file(kSource / "configs/paper.toml"), {}, {});
+  ASSERT_EQ(p.scenarios.size(), 7u);  // the same worlds as profile scenarios
+  EXPECT_EQ(p.scenarios.size(), shipped_scenarios().scenarios.size());
+  EXPECT_EQ(p.scenario_rounds, 1000);
+  EXPECT_EQ(p.scenario_tail_rounds, 100);
+  EXPECT_EQ(p.scenario_seeds, (std::vector<std::uint64_t>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(p.agent_profile, "gated");  // the worlds' default learner
+  EXPECT_TRUE(p.scenario_learner_profiles.empty());
+  const Plan plan = build_plan(kTable, p);
+  // oracle, causal, dt-opt on both twins and the default learner.
+  EXPECT_EQ(plan.runs.size(), 7u * 5u * 5u);
+  const RunItem& learner = plan.find("fper-cddpg", "scenario=indoor-3gpp", 1000, 5);
+  EXPECT_EQ(learner.config.world.channel, ChannelModel::kTrace);
+  // The 1000-round traces: the 25000-slot ones hold 250 rounds.
+  EXPECT_EQ(learner.config.world.channel_trace, "build/traces/indoor-3gpp-long-seed{seed}.dtct");
+  EXPECT_EQ(learner.config.agent.gated.learner.deployment, Deployment::kGated);
+  EXPECT_EQ(plan.find("dt-opt", "scenario=indoor-realistic;estimator=fitted", 1000, 1)
+                .config.world.channel_trace,
+            "build/traces/indoor-3gpp-long-seed{seed}.dtct");
+  EXPECT_EQ(plan.find("oracle", "scenario=attention-lag", 1000, 3).config.twin.attention_prediction,
+            AttentionPrediction::kLag);
+}
+
 TEST(ScenariosProfile, TheCausalNoteFollowsTheWorld) {
   Config c = default_config();
   EXPECT_TRUE(causal_note(c).bound);
