@@ -286,6 +286,10 @@ void describe_agent_profile(V& v, S& c) {
           "gated: share of slots executing the plan the gate did not pick", Range{0, 0.5, true, true});
   v.field("gate_window_rounds", l.gate_window_rounds,
           "gated: rounds of paired outcomes the gate tests", Range{2, 100000});
+  v.field("gate_hfqoe_margin", l.gate_hfqoe_margin,
+          "gated: dt-opt's own decision executes while the measured hfQoE is under "
+          "system.hfqoe_th plus this",
+          Range{0, 1});
 }
 
 template <class V, class S>

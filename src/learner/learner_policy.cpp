@@ -44,6 +44,8 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
   // Offline DDPG trains on twin data and then executes frozen: no gate.
   if (learner_.deployment == Deployment::kGated && !offline_) {
     gate_.emplace(learner_, model::SystemParams(config.system), seed);
+    guard_.emplace(config);
+    guard_below_ = config.system.hfqoe_th + learner_.gate_hfqoe_margin;
   }
   if (label_->waits_for_round_end()) {
     pending_.reserve(static_cast<std::size_t>(config.system.slots_per_round));
@@ -122,10 +124,16 @@ policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
     slot.fairness = env.twin_fairness();  // same sizes: copies, allocates nothing
   }
   label_->decided(slot);
-  slot.proposal_executed = !gate_ || gate_->learner_executes();
-  if (!slot.proposal_executed) {  // dt-opt's plan executes; the label prices the learner's
+  slot.proposal_executed = !gate_ || gate_->learner_executes();  // a draw every slot
+  // The gate's test pairs slots of one history, so a penalty on the whole
+  // run's hfQoE cancels out of it; near the threshold dt-opt decides, with
+  // the 2K fallback that protects the constraint (its plan alone does not).
+  slot.guarded = guard_ && env.fairness().value() < guard_below_;
+  if (!slot.proposal_executed || slot.guarded) {  // the label prices the learner's
     slot.proposed = slot.executed;  // same sizes: copies, allocates nothing
     slot.executed = slot.baseline;
+    if (slot.guarded) guard_->decide(env, slot.executed);
+    slot.proposal_executed = false;
   }
   const policy::StepResult r = env.execute(slot.executed);
   slot.twin_reward = r.reward;

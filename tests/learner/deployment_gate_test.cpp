@@ -119,6 +119,35 @@ TEST(DeploymentGate, ACheckpointCarriesItsStateAndItsDraws) {
   EXPECT_ANY_THROW(b.load(truncated));
 }
 
+// A slot its hfQoE guard gave to dt-opt is not one of its randomised
+// comparisons: recording it changes nothing, however it scored.
+TEST(DeploymentGate, ItDoesNotRecordTheSlotsItsHfqoeGuardDecided) {
+  Slots s;
+  const model::SystemParams params(s.config.system);
+  DeploymentGate plain(s.learner, params, 4);
+  DeploymentGate guarded(s.learner, params, 4);
+  for (int r = 0; r < 20; ++r) {
+    for (int i = 0; i < 100; ++i) {
+      s.slot.proposal_executed = plain.learner_executes();
+      ASSERT_EQ(guarded.learner_executes(), s.slot.proposal_executed) << "the same draws";
+      s.slot.guarded = false;
+      s.slot.physical_reward = 50.0 + (s.slot.proposal_executed ? 1.0 : 0.0) + s.noise.normal();
+      plain.record(s.slot);
+      guarded.record(s.slot);
+      s.slot.guarded = true;
+      s.slot.proposal_executed = false;
+      s.slot.physical_reward = -1e6;
+      guarded.record(s.slot);
+    }
+    plain.end_round();
+    guarded.end_round();
+    ASSERT_EQ(guarded.open(), plain.open()) << "round " << r;
+    ASSERT_EQ(guarded.mean_advantage(), plain.mean_advantage()) << "round " << r;
+  }
+  EXPECT_TRUE(plain.open());
+  s.slot.guarded = false;
+}
+
 // A slot that executed dt-opt's plan labels the learner's own action by its
 // eq. (13) on the measured view, whatever the executed plan scored.
 TEST(DeploymentGate, ASlotThatExecutedDtOptsPlanLabelsTheLearnersActionInHindsight) {

@@ -119,6 +119,10 @@ struct LearnerConfig {
   double gate_probe_share = 0.1;
   /// kGated: the rounds whose paired differences the gate tests.
   int gate_window_rounds = 20;
+  /// kGated: while the measured hfQoE history is under system.hfqoe_th plus
+  /// this, dt-opt's own decision executes (the gate's paired test cannot
+  /// see the constraint: its penalty falls on both plans' slots alike).
+  double gate_hfqoe_margin = 0.01;
 };
 
 /// One agent profile: its three parts.

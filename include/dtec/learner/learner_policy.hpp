@@ -17,6 +17,7 @@
 #include "dtec/learner/deployment_gate.hpp"
 #include "dtec/learner/feedback_features.hpp"
 #include "dtec/learner/planned_risk.hpp"
+#include "dtec/oracle/risk_planner.hpp"
 #include "dtec/learner/reward_label.hpp"
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
@@ -114,6 +115,11 @@ private:
   std::unique_ptr<RewardLabel> label_;
   /// deployment = "gated", online learners: which plan each slot executes.
   std::optional<DeploymentGate> gate_;
+  /// The gate's hfQoE guard (docs/learning.md, "Deployment gate"): dt-opt
+  /// itself, with its 2K fallback, which is what keeps the constraint; it
+  /// decides the slots whose measured hfQoE history is under guard_below_.
+  std::optional<oracle::ExpectedRewardPolicy> guard_;
+  double guard_below_ = 0;
   agent::DdpgAgent agent_;
   bool training_ = true;
   std::vector<float> state_, next_state_, action_, greedy_action_;

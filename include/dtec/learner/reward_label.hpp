@@ -42,9 +42,13 @@ struct DecidedSlot {
   model::Allocation executed;       ///< what was executed
   model::Allocation baseline;       ///< dt_opt baseline: dt-opt's planned allocation on view
   /// The learner's own (exploring) allocation; `executed` too unless the
-  /// deployment gate executed `baseline` instead (proposal_executed false).
+  /// deployment gate executed `baseline` instead, or its hfQoE guard
+  /// dt-opt's own decision (proposal_executed false).
   model::Allocation proposed;
   bool proposal_executed = true;
+  /// The gate's hfQoE guard executed dt-opt's decision: not one of the
+  /// gate's randomised comparisons, so the gate does not record it.
+  bool guarded = false;
   int slot = 0;                     ///< the slot's index in the run (DecisionContext::slot)
   double twin_reward = 0;           ///< eq. (13) of the executed slot in the twin
   double physical_reward = 0;       ///< and in the world
