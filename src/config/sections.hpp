@@ -287,8 +287,8 @@ void describe_agent_profile(V& v, S& c) {
   v.field("gate_window_rounds", l.gate_window_rounds,
           "gated: rounds of paired outcomes the gate tests", Range{2, 100000});
   v.field("gate_hfqoe_margin", l.gate_hfqoe_margin,
-          "gated: dt-opt's own decision executes while the measured hfQoE is under "
-          "system.hfqoe_th plus this",
+          "gated: if above 0, dt-opt's own decision executes while the measured hfQoE is "
+          "under system.hfqoe_th plus this (0: no guard)",
           Range{0, 1});
 }
 

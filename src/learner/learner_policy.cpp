@@ -44,8 +44,10 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
   // Offline DDPG trains on twin data and then executes frozen: no gate.
   if (learner_.deployment == Deployment::kGated && !offline_) {
     gate_.emplace(learner_, model::SystemParams(config.system), seed);
-    guard_.emplace(config);
-    guard_below_ = config.system.hfqoe_th + learner_.gate_hfqoe_margin;
+    if (learner_.gate_hfqoe_margin > 0) {
+      guard_.emplace(config);
+      guard_below_ = config.system.hfqoe_th + learner_.gate_hfqoe_margin;
+    }
   }
   if (label_->waits_for_round_end()) {
     pending_.reserve(static_cast<std::size_t>(config.system.slots_per_round));

@@ -1,8 +1,9 @@
-// The deployment gate's hfQoE guard: while the measured hfQoE history is
-// under the threshold plus gate_hfqoe_margin, a gated learner executes
-// dt-opt's own decision (with its 2K fallback), so a world it runs in
-// evolves exactly as under dt-opt; with the guard out of reach it executes
-// the gate's choice (dt-opt's plan, or its own action on the probes).
+// The deployment gate's hfQoE guard: with a gate_hfqoe_margin above 0 and
+// the measured hfQoE history under the threshold plus it, a gated learner
+// executes dt-opt's own decision (with its 2K fallback), so a world it runs
+// in evolves exactly as under dt-opt; without the guard (margin 0, the
+// default), or with a history above it, it executes the gate's choice
+// (dt-opt's plan, or its own action on the probes).
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -57,13 +58,16 @@ std::vector<double> gated_rewards(const Config& c) {
 }
 
 TEST(DeploymentGate, ItsHfqoeGuardExecutesDtOptsOwnDecisionNearTheThreshold) {
-  // A margin that puts every history under the guard: every slot is dt-opt's.
-  const Config guarded = gated_config(0.97, 1.0);
+  // A guard above every history (hfQoE is in [0, 1]): every slot is dt-opt's.
+  const Config guarded = gated_config(0.97, 0.1);
   EXPECT_EQ(gated_rewards(guarded), dt_opt_rewards(guarded));
-  // A threshold no history is under: the gate's own choice executes, which
-  // is not dt-opt's decision on every slot (the probes are the learner's).
-  const Config unguarded = gated_config(0.0, 0.0);
-  EXPECT_NE(gated_rewards(unguarded), dt_opt_rewards(unguarded));
+  // No guard (the default), and one under every history: the gate's own
+  // choice executes, which is not dt-opt's decision on every slot (the
+  // probes are the learner's).
+  EXPECT_EQ(default_config().agent.gated.learner.gate_hfqoe_margin, 0.0);
+  for (const Config& unguarded : {gated_config(0.97, 0.0), gated_config(0.0, 1e-9)}) {
+    EXPECT_NE(gated_rewards(unguarded), dt_opt_rewards(unguarded));
+  }
 }
 
 }  // namespace

@@ -119,10 +119,11 @@ struct LearnerConfig {
   double gate_probe_share = 0.1;
   /// kGated: the rounds whose paired differences the gate tests.
   int gate_window_rounds = 20;
-  /// kGated: while the measured hfQoE history is under system.hfqoe_th plus
-  /// this, dt-opt's own decision executes (the gate's paired test cannot
-  /// see the constraint: its penalty falls on both plans' slots alike).
-  double gate_hfqoe_margin = 0.01;
+  /// kGated, if above 0: while the measured hfQoE history is under
+  /// system.hfqoe_th plus this, dt-opt's own decision executes (the gate's
+  /// paired test cannot see the constraint: its penalty falls on both plans'
+  /// slots alike). 0: no guard (docs/learning.md: why it is off).
+  double gate_hfqoe_margin = 0;
 };
 
 /// One agent profile: its three parts.

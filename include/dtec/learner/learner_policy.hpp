@@ -117,7 +117,8 @@ private:
   std::optional<DeploymentGate> gate_;
   /// The gate's hfQoE guard (docs/learning.md, "Deployment gate"): dt-opt
   /// itself, with its 2K fallback, which is what keeps the constraint; it
-  /// decides the slots whose measured hfQoE history is under guard_below_.
+  /// decides the slots whose measured hfQoE history is under guard_below_
+  /// (only with a gate_hfqoe_margin above 0).
   std::optional<oracle::ExpectedRewardPolicy> guard_;
   double guard_below_ = 0;
   agent::DdpgAgent agent_;
