@@ -133,8 +133,11 @@ policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
   slot.guarded = guard_ && env.fairness().value() < guard_below_;
   if (!slot.proposal_executed || slot.guarded) {  // the label prices the learner's
     slot.proposed = slot.executed;  // same sizes: copies, allocates nothing
-    slot.executed = slot.baseline;
-    if (slot.guarded) guard_->decide(env, slot.executed);
+    if (slot.guarded) {
+      guard_->decide(env, slot.executed);
+    } else {
+      slot.executed = slot.baseline;
+    }
     slot.proposal_executed = false;
   }
   const policy::StepResult r = env.execute(slot.executed);

@@ -145,7 +145,6 @@ TEST(DeploymentGate, ItDoesNotRecordTheSlotsItsHfqoeGuardDecided) {
     ASSERT_EQ(guarded.mean_advantage(), plain.mean_advantage()) << "round " << r;
   }
   EXPECT_TRUE(plain.open());
-  s.slot.guarded = false;
 }
 
 // A slot that executed dt-opt's plan labels the learner's own action by its

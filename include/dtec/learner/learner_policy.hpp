@@ -17,10 +17,10 @@
 #include "dtec/learner/deployment_gate.hpp"
 #include "dtec/learner/feedback_features.hpp"
 #include "dtec/learner/planned_risk.hpp"
-#include "dtec/oracle/risk_planner.hpp"
 #include "dtec/learner/reward_label.hpp"
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
+#include "dtec/oracle/risk_planner.hpp"
 #include "dtec/policy/policy.hpp"
 #include "dtec/policy/policy_info.hpp"
 
