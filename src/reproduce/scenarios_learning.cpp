@@ -40,13 +40,15 @@ std::string_view chain_verdict(const std::vector<MeanCi>& steps) {
   return all_above ? "agrees" : "inconclusive";
 }
 
-/// The learner of `lp` (FPER-CDDPG, else the first learner) in every world.
+/// The learner of `lp` (FPER-CDDPG, else the first learner) in every world;
+/// `lp` is "" for the profile's own rows, which `profile` then names.
 std::string against_twins(const std::vector<ScenarioResult>& results, const Plan& plan,
-                          const std::string& lp) {
+                          const std::string& lp, const std::string& profile) {
   const Profile& p = plan.profile;
   std::string algorithm;
   for (const std::string& a : p.scenario_algorithms) {
-    if (!find_row(results.front(), a, lp)) continue;
+    const ScenarioRow* row = find_row(results.front(), a, lp);
+    if (!row || !row->learner) continue;
     if (algorithm.empty() || a == policy::kFperCddpg) algorithm = a;
   }
   if (algorithm.empty()) return "";
@@ -55,9 +57,10 @@ std::string against_twins(const std::vector<ScenarioResult>& results, const Plan
       "## {} with profile `{}` against the twins\n\nIn every world: its executed reward, "
       "its paired difference to dt-opt on the paper's twin{} (\"every seed\": above it on each "
       "seed), and the part of dt-opt's gap to the tightest bound it closes (the causal bound "
-      "where it is one, else the oracle where it is one).\n\n| world | reward | − dt-opt (paper "
+      "where it is one, else the oracle where it is one; the gap also as a share of the "
+      "bound's reward).\n\n| world | reward | − dt-opt (paper "
       "twin) | every seed |",
-      name, lp, p.scenario_estimators.empty() ? "" : " and on each other twin");
+      name, profile, p.scenario_estimators.empty() ? "" : " and on each other twin");
   std::string rule = "|---|---|---|---|";
   for (ChannelEstimator e : p.scenario_estimators) {
     md += fmt::format(" − dt-opt ({} twin) |", to_string(e));
@@ -83,8 +86,9 @@ std::string against_twins(const std::vector<ScenarioResult>& results, const Plan
     if (bound) {
       const MeanCi gap = paired_difference(bound->reward, dt_opt->reward);
       const MeanCi won = paired_difference(learner->reward, dt_opt->reward);
-      md += fmt::format(" {} ({}) | {} |\n", pm(gap, 3),
+      md += fmt::format(" {} ({}, {:.1f}%) | {} |\n", pm(gap, 3),
                         bound->algorithm == policy::kCausal ? "causal" : "oracle",
+                        100.0 * gap.mean / bound->reward.mean,
                         difference_word(gap) == "above"
                             ? fmt::format("{:.0f}%", 100.0 * won.mean / gap.mean)
                             : "— (no gap: the CI includes 0)");
@@ -96,13 +100,14 @@ std::string against_twins(const std::vector<ScenarioResult>& results, const Plan
 }
 
 /// CDDPG < PER-CDDPG < FPER-CDDPG and continual > offline, with profile `lp`.
-std::string learning_claims(const std::vector<ScenarioResult>& results, const std::string& lp) {
+std::string learning_claims(const std::vector<ScenarioResult>& results, const std::string& lp,
+                            const std::string& profile) {
   std::string md = fmt::format(
       "## The paper's learning claims with profile `{}`\n\nPaired by seed in every world; "
       "\"agrees\" only where every step's 95% CI is above 0, \"differs\" where one is below.\n\n"
       "| world | PER − CDDPG | FPER − PER | CDDPG < PER < FPER | CDDPG − offline | PER − offline | "
       "FPER − offline | continual > offline |\n|---|---|---|---|---|---|---|---|\n",
-      lp);
+      profile);
   bool any = false;
   for (const ScenarioResult& r : results) {
     const ScenarioRow* c = find_row(r, policy::kCddpg, lp);
@@ -132,9 +137,15 @@ std::string scenario_learning_markdown(const std::vector<ScenarioResult>& result
                                        const Plan& plan) {
   if (results.empty()) return "";
   std::string md;
+  // Without other learner profiles the profile's own learner is the one
+  // judged (profile scenarios-long: the worlds' default learner).
+  if (plan.profile.scenario_learner_profiles.empty()) {
+    const std::string& own = plan.profile.agent_profile;
+    return against_twins(results, plan, "", own) + learning_claims(results, "", own);
+  }
   for (const std::string& lp : plan.profile.scenario_learner_profiles) {
-    md += against_twins(results, plan, lp);
-    md += learning_claims(results, lp);
+    md += against_twins(results, plan, lp, lp);
+    md += learning_claims(results, lp, lp);
   }
   return md;
 }

@@ -342,5 +342,32 @@ TEST(ScenariosProfile, ATinyReproductionWritesTheSectionsAndTheChannelData) {
   EXPECT_EQ(read_file(dir / "merged" / "scenarios" / "aggregate.csv"), agg);
 }
 
+TEST(ScenariosProfile, WithoutLearnerProfilesItsOwnLearnerIsJudgedAgainstTheTwinsAndTheBound) {
+  const test::TempDir dir("dtec-scenarios-own");
+  const fs::path profile = tiny_scenarios(dir.path());
+  std::string text = read_file(profile);
+  const std::string algorithms = "algorithms = [\"dt-opt\", \"cddpg\"]";
+  text.replace(text.find(algorithms), algorithms.size(),
+               "algorithms = [\"causal\", \"dt-opt\", \"cddpg\"]");
+  write_file_atomic(profile, text);
+  ReproduceOptions o;
+  o.profile = profile.string();
+  o.out = dir / "out";
+  o.jobs = 2;
+  const std::string md = read_file(reproduce(kTable, o));
+  const std::size_t at = md.find("## CDDPG with profile `tuned` against the twins");
+  ASSERT_NE(at, std::string::npos) << md;
+  const std::string section = md.substr(at, md.find("\n## ", at + 1) - at);
+  // Both worlds; in the paper's, causal is the bound, and its gap is also
+  // given as a share of the bound's reward.
+  EXPECT_NE(section.find("| attention-lag |"), std::string::npos) << section;
+  const std::size_t row = section.find("| paper |");
+  ASSERT_NE(row, std::string::npos) << section;
+  const std::string paper = section.substr(row, section.find('\n', row) - row);
+  EXPECT_NE(paper.find("(causal, "), std::string::npos) << paper;
+  EXPECT_NE(paper.find("%) |"), std::string::npos) << paper;
+  EXPECT_EQ(md.find("learner=feedback"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace dtec::reproduce
