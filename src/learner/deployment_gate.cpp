@@ -59,13 +59,9 @@ void DeploymentGate::end_round() {
     ci95_ = std::numeric_limits<double>::quiet_NaN();
     return;
   }
-  double sum = 0;
-  for (std::size_t i = 0; i < filled_; ++i) sum += window_d_[i];
-  mean_ = sum / static_cast<double>(filled_);
-  double ss = 0;
-  for (std::size_t i = 0; i < filled_; ++i) ss += (window_d_[i] - mean_) * (window_d_[i] - mean_);
-  const int n = static_cast<int>(filled_);
-  ci95_ = student_t975(n - 1) * std::sqrt(ss / (n - 1) / n);
+  const MeanHalfWidth m = mean_ci95_of(std::span<const double>(window_d_.data(), filled_));
+  mean_ = m.mean;
+  ci95_ = m.ci95;
   if (filled_ * 2 < window_) return;  // too few rounds yet to decide on
   if (!open_) {
     open_ = mean_ - ci95_ > 0;

@@ -17,16 +17,9 @@ MeanCi mean_ci95(std::span<const double> x) {
     return r;
   }
   r.samples.assign(x.begin(), x.end());
-  double sum = 0;
-  for (double v : x) sum += v;
-  r.mean = sum / r.n;
-  if (r.n < 2) {
-    r.ci95 = std::numeric_limits<double>::quiet_NaN();
-    return r;
-  }
-  double ss = 0;
-  for (double v : x) ss += (v - r.mean) * (v - r.mean);
-  r.ci95 = student_t975(r.n - 1) * std::sqrt(ss / (r.n - 1) / r.n);
+  const MeanHalfWidth m = mean_ci95_of(x);
+  r.mean = m.mean;
+  r.ci95 = m.ci95;
   return r;
 }
 

@@ -1,7 +1,9 @@
 #include "dtec/util/student_t.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <stdexcept>
 
 namespace dtec {
@@ -16,6 +18,19 @@ double student_t975(int df) {
   // Cornish-Fisher expansion around the normal quantile: within 0.002 above 30.
   const double z = 1.959964;
   return z + (z * z * z + z) / (4.0 * df);
+}
+
+MeanHalfWidth mean_ci95_of(std::span<const double> x) {
+  constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+  if (x.empty()) return {kNan, kNan};
+  const auto n = static_cast<int>(x.size());
+  double sum = 0;
+  for (double v : x) sum += v;
+  const double mean = sum / n;
+  if (n < 2) return {mean, kNan};
+  double ss = 0;
+  for (double v : x) ss += (v - mean) * (v - mean);
+  return {mean, student_t975(n - 1) * std::sqrt(ss / (n - 1) / n)};
 }
 
 }  // namespace dtec

@@ -37,6 +37,13 @@ TEST(Stats, StudentQuantilesAndInterval) {
   EXPECT_NEAR(m.ci95, 4.3027 * 1.0 / std::sqrt(3.0), 1e-4);  // s = 1
   const std::vector<double> one = {5.0};
   EXPECT_TRUE(std::isnan(mean_ci95(one).ci95));
+  // The allocation-free kernel the deployment gate shares gives the same bits.
+  const MeanHalfWidth k = mean_ci95_of(x);
+  EXPECT_EQ(k.mean, m.mean);
+  EXPECT_EQ(k.ci95, m.ci95);
+  EXPECT_EQ(mean_ci95_of(one).mean, 5.0);
+  EXPECT_TRUE(std::isnan(mean_ci95_of(one).ci95));
+  EXPECT_TRUE(std::isnan(mean_ci95_of({}).mean));
 }
 
 TEST(Profile, RealisticSweepsIsFigure6InTheMostRealisticWorld) {
