@@ -380,7 +380,7 @@ class Session:
         except ServeError as e:
             if e.code.name != "NOT_FOUND" or not self._log or self._log[0].slot != 0:
                 raise
-        log, mine = list(self._log), self.next_slot
+        log, mine = collections.deque(self._log), self.next_slot  # hello() clears _log
         w = self.hello()
         self._send_again(self._stream, w.session_id, [r for r in log if r.slot < mine])
         self._log, self.next_slot = log, mine

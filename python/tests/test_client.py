@@ -218,6 +218,42 @@ def test_the_lost_reports_are_sent_again_after_a_restart(dtec_binary, tmp_path):
         srv.kill()
 
 
+def test_a_session_the_server_lost_is_opened_again_and_continues(dtec_binary, tmp_path):
+    # The restarted server has none of the session's state (its checkpoints
+    # removed: lost before the first was durable), so it answers NOT_FOUND;
+    # this client holds every report from slot 0, opens a new session, sends
+    # them again, and continues until a checkpoint is named durable (which
+    # releases the log's head).
+    sets = ["system.slots_per_round=4"]
+    srv = Server(dtec_binary, tmp_path, sets=sets)
+    try:
+        with connect(srv.address, overrides=sets) as s:
+            s.hello()
+            first = s.session_id
+            for slot in range(2):
+                check_decision(s, s.decide(report(s, slot)), slot)
+            srv.kill()
+            lost = list((tmp_path / "state").rglob(f"*{first}*"))
+            assert lost  # its checkpoint, or the temporary one being written
+            for f in lost:
+                f.unlink()
+            srv = Server(dtec_binary, tmp_path, listen=srv.address, sets=sets)
+            w = s.resume()
+            assert s.session_id != first and w.next_slot == 0 and s.next_slot == 2
+            slot, until = 2, time.monotonic() + START_S
+            while True:
+                d = s.decide(report(s, slot))
+                check_decision(s, d, slot)
+                slot += 1
+                if d.durable_slot >= 4 or time.monotonic() > until:
+                    break
+                time.sleep(0.01)  # the writer's fsyncs take their time
+            assert d.durable_slot >= 4, srv.log()
+        assert srv.stop() == 0
+    finally:
+        srv.kill()
+
+
 def test_a_learner_sends_its_greedy_allocation_and_round_statistics(dtec_binary, tmp_path):
     sets = ["system.slots_per_round=2"]
     # A deadline the round's training fits in even on a slow machine: no fallback.
