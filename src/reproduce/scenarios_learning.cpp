@@ -136,13 +136,13 @@ std::string learning_claims(const std::vector<ScenarioResult>& results, const st
 std::string scenario_learning_markdown(const std::vector<ScenarioResult>& results,
                                        const Plan& plan) {
   if (results.empty()) return "";
-  std::string md;
   // Without other learner profiles the profile's own learner is the one
   // judged (profile scenarios-long: the worlds' default learner).
   if (plan.profile.scenario_learner_profiles.empty()) {
     const std::string& own = plan.profile.agent_profile;
     return against_twins(results, plan, "", own) + learning_claims(results, "", own);
   }
+  std::string md;
   for (const std::string& lp : plan.profile.scenario_learner_profiles) {
     md += against_twins(results, plan, lp, lp);
     md += learning_claims(results, lp, lp);

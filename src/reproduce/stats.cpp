@@ -1,8 +1,5 @@
 #include "dtec/reproduce/stats.hpp"
 
-#include <array>
-#include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -12,12 +9,8 @@ namespace dtec::reproduce {
 MeanCi mean_ci95(std::span<const double> x) {
   MeanCi r;
   r.n = static_cast<int>(x.size());
-  if (x.empty()) {
-    r.mean = r.ci95 = std::numeric_limits<double>::quiet_NaN();
-    return r;
-  }
   r.samples.assign(x.begin(), x.end());
-  const MeanHalfWidth m = mean_ci95_of(x);
+  const MeanHalfWidth m = mean_ci95_of(x);  // NaN and NaN without values
   r.mean = m.mean;
   r.ci95 = m.ci95;
   return r;
