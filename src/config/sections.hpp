@@ -18,6 +18,7 @@ inline const Choices kRewardBaselineChoices{"none", "dt_opt", "dt_opt_measured"}
 inline const Choices kStateFeaturesChoices{"twin", "feedback"};
 inline const Choices kActionSpaceChoices{"direct", "guided", "residual"};
 inline const Choices kDeploymentChoices{"learner", "gated"};
+inline const Choices kChannelBeliefChoices{"twin", "last", "ewma", "fitted", "scored"};
 inline const Choices kNeighbourhoodChoices{"chebyshev", "manhattan"};
 inline const Choices kAttentionPredictionChoices{"perfect", "lag"};
 inline const Choices kBiasEstimatorChoices{"previous_round", "none", "ewma"};
@@ -26,7 +27,7 @@ inline const Choices kChannelModelChoices{"rayleigh", "rician", "trace"};
 inline const Choices kFadingCorrelationChoices{"none", "jakes"};
 inline const Choices kBlockageChoices{"none", "markov"};
 inline const Choices kRenderContentionChoices{"none", "knee"};
-inline const Choices kChannelEstimatorChoices{"mean", "last", "ewma", "fitted"};
+inline const Choices kChannelEstimatorChoices{"mean", "last", "ewma", "fitted", "scored"};
 inline const Choices kResourceScalingChoices{"fixed", "per_user"};
 inline const Choices kFairnessModeChoices{"none", "guarantee"};
 
@@ -189,12 +190,13 @@ void describe_twin(V& v, S& c) {
           Range{0, 1, true, false});
   v.field("channel_gain_estimate", c.channel_gain_estimate, "twin's h_k (E[h] = 1)", kPositive);
   v.field("channel_estimator", c.channel_estimator,
-          "twin's channel: mean (the paper's Exp(1)) | last | ewma | fitted (measured gains)",
+          "twin's channel: mean (the paper's Exp(1)) | last | ewma | fitted (measured gains) | "
+          "scored (fitted or Exp(1) by log score)",
           kChannelEstimatorChoices);
   v.field("channel_ewma_weight", c.channel_ewma_weight,
           "ewma: weight of each slot's measured log-gain", Range{0, 1, false, true});
   v.field("channel_window_slots", c.channel_window_slots,
-          "last | ewma | fitted: residuals kept per user (slots)", Range{10, 1e6});
+          "last | ewma | fitted | scored: residuals kept per user (slots)", Range{10, 1e6});
 }
 
 template <class V, class S>
@@ -290,6 +292,10 @@ void describe_agent_profile(V& v, S& c) {
           "gated: if above 0, dt-opt's own decision executes while the measured hfQoE is "
           "under system.hfqoe_th plus this (0: no guard)",
           Range{0, 1});
+  v.field("channel_belief", l.channel_belief,
+          "twin (the DTEC twin's) | last | ewma | fitted | scored: the learner's own estimate "
+          "of the channel, from the measured gains",
+          kChannelBeliefChoices);
 }
 
 template <class V, class S>

@@ -26,8 +26,9 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
     : name_(info.name),
       offline_(info.training == policy::Training::kOffline),
       learner_(agent.learner),
+      belief_(config, agent.learner.channel_belief),
       planned_(config),
-      mapping_(config, agent.learner, planned_),
+      mapping_(config, agent.learner, planned_, &belief_),
       features_(agent.learner.state_features, config.system.users),
       label_(make_reward_label(agent.learner, model::SystemParams(config.system), config.twin,
                                 planned_)),
@@ -64,6 +65,7 @@ void LearnerPolicy::observe(const policy::DecisionContext& context, std::span<fl
   }
   std::copy(obs.begin(), obs.end(), out.begin());
   features_.write(context, out.subspan(obs.size()));
+  belief_.observe(context);
 }
 
 void LearnerPolicy::decide(const policy::DecisionContext& context, model::Allocation& out) {
@@ -176,7 +178,7 @@ void LearnerPolicy::read_view(const policy::DecisionContext& context,
   if (const model::SlotConditions* v = mapping_.twin_view()) {
     out = *v;  // same sizes: copies, allocates nothing
   } else {
-    context.twin().conditions(context.slot(), out);
+    belief_.conditions(context, out);
   }
 }
 
@@ -239,6 +241,7 @@ void LearnerPolicy::save(std::ostream& out) const {
     agent_.save(out);
     features_.save(out);  // nothing without state features: the paper's format
     if (gate_) gate_->save(out);
+    belief_.save(out);  // nothing with the twin's belief
   };
   // Learning asynchronously: the training thread held between two updates.
   // Updates still due are not part of the state (a restart does not run them).
@@ -262,6 +265,7 @@ void LearnerPolicy::load(std::istream& in) {
   agent_.load(in);
   features_.load(in);
   if (gate_) gate_->load(in);
+  belief_.load(in);
 }
 
 policy::RoundStats LearnerPolicy::on_round_end() {

@@ -182,8 +182,9 @@ void parse_scenarios(const registry::Registry& table, Profile& p, Table& t,
     }
   }
   if (t.has("estimators")) {
-    constexpr std::array<ChannelEstimator, 4> kAll = {ChannelEstimator::kMean, ChannelEstimator::kLast,
-                                                      ChannelEstimator::kEwma, ChannelEstimator::kFitted};
+    constexpr std::array<ChannelEstimator, 5> kAll = {ChannelEstimator::kMean, ChannelEstimator::kLast,
+                                                      ChannelEstimator::kEwma, ChannelEstimator::kFitted,
+                                                      ChannelEstimator::kScored};
     const std::vector<std::string> names = t.strings("estimators");
     for (std::size_t i = 0; i < names.size(); ++i) {
       const std::string& name = names[i];
@@ -191,7 +192,7 @@ void parse_scenarios(const registry::Registry& table, Profile& p, Table& t,
       const auto it = std::find_if(kAll.begin(), kAll.end(),
                                    [&](ChannelEstimator e) { return to_string(e) == name; });
       if (it == kAll.end()) {
-        t.fail(at, "estimators", fmt::format("channel estimators (mean | last | ewma | fitted), "
+        t.fail(at, "estimators", fmt::format("channel estimators (mean | last | ewma | fitted | scored), "
                                              "not '{}'", name));
       }
       if (std::find(p.scenario_estimators.begin(), p.scenario_estimators.end(), *it) !=

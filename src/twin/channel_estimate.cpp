@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +11,14 @@ namespace dtec::twin {
 namespace {
 
 constexpr double kMinGain = 1e-300;  // a measured 0 would be ln 0 = −∞
+/// scored: the evidence that moves a user's belief to fitted's, ln 20.
+const double kScoredEvidence = std::log(20.0);
+/// scored: kernels beyond this many bandwidths are not summed.
+constexpr double kKernelReach = 8.0;
+
+/// Log of the paper's Exp(1) density of the log-gain x = ln h: the density
+/// of h, e^{−h}, times dh/dx = h.
+double rayleigh_log_density(double x) { return x - std::exp(x); }
 
 /// The least-squares AR(1) of a window of log-gains (in arrival order from
 /// `first`, wrapping): mean μ and lag-one coefficient a, clamped to keep the
@@ -57,6 +66,7 @@ void ChannelEstimate::reset() {
     u.count = u.next = u.history_count = u.history_next = 0;
     u.center = 0;
     u.mean_exp_residual = 1;
+    u.log_score_difference = 0;
     u.measured = false;
   }
 }
@@ -66,7 +76,16 @@ void ChannelEstimate::record(const std::vector<double>& measured_gain) {
     User& u = users_[k];
     const double x = std::log(std::max(measured_gain[k], kMinGain));
     // The residual of the prediction made before this gain was measured.
-    if (u.measured) add_residual(u, x - u.center);
+    if (u.measured) {
+      const double r = x - u.center;
+      if (kind_ == ChannelEstimator::kScored && u.count >= kMinResiduals) {
+        // Both beliefs scored at this gain before it joins the residuals.
+        const double forget = 1.0 - 1.0 / window_;
+        u.log_score_difference = forget * u.log_score_difference + fitted_log_density(u, r) -
+                                 rayleigh_log_density(x);
+      }
+      add_residual(u, r);
+    }
     u.history[static_cast<std::size_t>(u.history_next)] = x;
     u.history_next = (u.history_next + 1) % window_;
     u.history_count = std::min(u.history_count + 1, window_);
@@ -81,7 +100,8 @@ void ChannelEstimate::predict_next(User& u, double x) const {
     case ChannelEstimator::kEwma:
       u.center = u.measured ? u.center + ewma_weight_ * (x - u.center) : x;
       return;
-    case ChannelEstimator::kFitted: {
+    case ChannelEstimator::kFitted:
+    case ChannelEstimator::kScored: {
       if (u.history_count < 3) {
         u.center = x;
         return;
@@ -147,15 +167,57 @@ double ChannelEstimate::residual_at(const User& u, double p) const {
   return s[i] + frac * (s[i + 1] - s[i]);
 }
 
+bool ChannelEstimate::believes_own(const User& u) const {
+  if (u.count < kMinResiduals) return false;
+  return kind_ != ChannelEstimator::kScored || u.log_score_difference > kScoredEvidence;
+}
+
+double ChannelEstimate::fitted_log_density(const User& u, double r) const {
+  // Silverman's bandwidth, 0.9 min(sd, IQR/1.34) n^(−1/5): the empirical
+  // distribution smoothed, since its own piecewise-linear density would be
+  // scored by its spacings' noise rather than by its fit.
+  const int n = u.count;
+  const double* s = u.sorted.data();
+  double sum = 0, sum2 = 0;
+  for (int i = 0; i < n; ++i) {
+    sum += s[i];
+    sum2 += s[i] * s[i];
+  }
+  const double mean = sum / n;
+  const double sd = std::sqrt(std::max(sum2 / n - mean * mean, 0.0));
+  const double iqr = s[(3 * n) / 4] - s[n / 4];
+  double h = 0.9 * std::min(sd, iqr / 1.34) * std::pow(n, -0.2);
+  if (!(h > 1e-6)) h = std::max(0.9 * sd * std::pow(n, -0.2), 1e-6);
+  // log Σ φ((r − s_i)/h) / (n h) over the residuals within reach, written
+  // relative to the nearest one's term so that a far gain's log is finite
+  // (it is then that term's alone).
+  const double* lo = std::lower_bound(s, s + n, r - kKernelReach * h);
+  const double* hi = std::upper_bound(s, s + n, r + kKernelReach * h);
+  const double* above = std::lower_bound(s, s + n, r);
+  double nearest_z = std::numeric_limits<double>::infinity();
+  if (above < s + n) nearest_z = (*above - r) / h;
+  if (above > s) nearest_z = std::min(nearest_z, (r - *(above - 1)) / h);
+  double terms = 1;  // the nearest one's, when none is within reach
+  if (lo < hi) {
+    terms = 0;
+    for (const double* p = lo; p < hi; ++p) {
+      const double z = (r - *p) / h;
+      terms += std::exp(-0.5 * (z * z - nearest_z * nearest_z));
+    }
+  }
+  return -0.5 * nearest_z * nearest_z + std::log(terms) -
+         0.5 * std::log(2 * std::numbers::pi) - std::log(n * h);
+}
+
 double ChannelEstimate::mean(int user) const {
   const User& u = users_.at(static_cast<std::size_t>(user));
-  if (u.count < kMinResiduals) return model::rayleigh_fading().mean(user);
+  if (!believes_own(u)) return model::rayleigh_fading().mean(user);
   return std::exp(u.center) * u.mean_exp_residual;
 }
 
 double ChannelEstimate::survival(int user, double gain) const {
   const User& u = users_.at(static_cast<std::size_t>(user));
-  if (u.count < kMinResiduals) return model::rayleigh_fading().survival(user, gain);
+  if (!believes_own(u)) return model::rayleigh_fading().survival(user, gain);
   if (!(gain > 0)) return 1.0;
   if (std::isinf(gain)) return 0.0;
   return 1.0 - cdf_of_residual(u, std::log(gain) - u.center);
@@ -167,7 +229,7 @@ double ChannelEstimate::quantile(int user, double miss_risk) const {
                                 std::to_string(miss_risk) + " is outside [0, 1)");
   }
   const User& u = users_.at(static_cast<std::size_t>(user));
-  if (u.count < kMinResiduals) return model::rayleigh_fading().quantile(user, miss_risk);
+  if (!believes_own(u)) return model::rayleigh_fading().quantile(user, miss_risk);
   return std::exp(u.center + residual_at(u, miss_risk));
 }
 
@@ -188,13 +250,18 @@ void ChannelEstimate::visit_state(A& a, Self& self) {
     a.field("channel estimate", u.center);
     a.field("channel estimate", u.mean_exp_residual);
     a.field("channel estimate", measured);
+    // scored's evidence; the other estimators' format is as before it.
+    if (self.kind_ == ChannelEstimator::kScored) {
+      a.field("channel estimate score", u.log_score_difference);
+    }
     if constexpr (A::kReading) {
       if (count < 0 || count > w || next < 0 || next >= w || hcount < 0 || hcount > w ||
           hnext < 0 || hnext >= w || measured > 1) {
         a.fail("the channel estimate's counters are out of range");
       }
       if (!bin::all_finite(u.ring) || !bin::all_finite(u.sorted) || !bin::all_finite(u.history) ||
-          !std::isfinite(u.center) || !(u.mean_exp_residual > 0)) {
+          !std::isfinite(u.center) || !(u.mean_exp_residual > 0) ||
+          !std::isfinite(u.log_score_difference)) {
         a.fail("the channel estimate holds a non-finite value");
       }
       if (!std::is_sorted(u.sorted.begin(), u.sorted.begin() + count)) {

@@ -273,13 +273,14 @@ TEST_F(Resume, KilledRunsInTheWorldsWhereTheTwinIsWrongResumeToTheUninterruptedR
 }
 
 // A learner behind the deployment gate (its window, its draws, whether it
-// is open) and with the feedback features resumes to the same run.
+// is open), with the feedback features and its own scored channel belief
+// resumes to the same run.
 TEST_F(Resume, KilledRunsBehindTheDeploymentGateResumeToTheUninterruptedResult) {
   // small.toml ends in [agent.paper]: these keys are that profile's.
   std::ofstream(dir_ / "small.toml", std::ios::app)
       << "gamma = 0.0\nreward_source = \"physical\"\nreward_baseline = \"dt_opt_measured\"\n"
          "state_features = \"feedback\"\naction_space = \"guided\"\ndeployment = \"gated\"\n"
-         "gate_window_rounds = 4\ngate_probe_share = 0.3\n"
+         "gate_window_rounds = 4\ngate_probe_share = 0.3\nchannel_belief = \"scored\"\n"
          "[world]\nshadowing_std_db = [8.0]\nshadowing_decorrelation_m = 2.0\n";
   const fs::path whole = dir_ / "gated-whole";
   ASSERT_EQ(test::run_command(run_args("fper-cddpg", whole, 0)).exit_code, 0);

@@ -220,8 +220,20 @@ TEST(Config, GatedProfileIsFeedbackBehindTheGate) {
     EXPECT_NE(m.find("agent.tuned.deployment"), std::string::npos) << m;
     EXPECT_NE(m.find("agent.tuned.reward_baseline = \"dt_opt_measured\""), std::string::npos) << m;
   }
+  EXPECT_EQ(g.learner.channel_belief, ChannelBelief::kTwin);
+  EXPECT_EQ(parse_config("[agent.gated]\nchannel_belief = \"scored\"\n", "s.toml")
+                .agent.gated.learner.channel_belief,
+            ChannelBelief::kScored);
+  try {
+    // The paper's profile reads no view: a belief of its own would change nothing.
+    parse_config("[agent.paper]\nchannel_belief = \"fitted\"\n", "p.toml");
+    FAIL() << "a belief that nothing reads was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("agent.paper.channel_belief = \"fitted\""), std::string::npos) << m;
+  }
   for (const char* bad : {"gate_probe_share = 0.0", "gate_probe_share = 0.5", "gate_window_rounds = 1",
-                          "deployment = \"sometimes\""}) {
+                          "deployment = \"sometimes\"", "channel_belief = \"mean\""}) {
     EXPECT_THROW(parse_config(std::string("[agent.gated]\n") + bad + "\n", "b.toml"), InputError)
         << bad;
   }

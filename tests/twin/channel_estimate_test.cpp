@@ -116,28 +116,83 @@ TEST(ChannelEstimate, FittedPredictsAShadowedGainBetterThanThePaperTwinKnows) {
   EXPECT_LT(below, 0.5);
 }
 
-TEST(ChannelEstimate, ItsStateRoundTrips) {
-  ChannelEstimate a(3, estimator(ChannelEstimator::kFitted, 100));
-  Rng rng(8);
-  std::vector<double> g(3);
-  for (int t = 0; t < 257; ++t) {
+TEST(ChannelEstimate, ScoredKeepsThePapersRayleighWhereTheChannelIsRayleigh) {
+  // i.i.d. Exp(1) gains: Exp(1) is the truth, so it keeps the higher log
+  // score and the belief stays exactly the paper's.
+  ChannelEstimate e(4, estimator(ChannelEstimator::kScored));
+  Rng rng(11);
+  std::vector<double> g(4);
+  int own = 0, scored = 0;
+  for (int t = 0; t < 20000; ++t) {
     for (double& x : g) x = rng.exponential();
-    a.record(g);
-  }
-  std::stringstream bytes;
-  bin::ArchiveWriter w(bytes, "test");
-  a.save_state(w);
-  ChannelEstimate b(3, estimator(ChannelEstimator::kFitted, 100));
-  bin::ArchiveReader r(bytes, "test");
-  b.load_state(r);
-  for (int t = 0; t < 50; ++t) {
-    for (int k = 0; k < 3; ++k) {
-      ASSERT_EQ(a.quantile(k, 0.01), b.quantile(k, 0.01));
-      ASSERT_EQ(a.mean(k), b.mean(k));
+    e.record(g);
+    for (int k = 0; k < 4; ++k) {
+      if (e.residuals(k) < ChannelEstimate::kMinResiduals) continue;
+      ++scored;
+      if (e.believes_own(k)) ++own;
+      if (!e.believes_own(k)) {
+        ASSERT_EQ(e.quantile(k, 0.05), model::rayleigh_fading().quantile(k, 0.05));
+      }
     }
-    for (double& x : g) x = rng.exponential();
-    a.record(g);
-    b.record(g);
+  }
+  EXPECT_GT(scored, 70000);
+  EXPECT_LT(own, scored / 100) << "fitted's belief held in " << own << " of " << scored;
+  EXPECT_LT(e.log_score_difference(0), 0.0);
+}
+
+TEST(ChannelEstimate, ScoredBelievesTheFittedEstimateWhereTheChannelHasMemory) {
+  // Slow shadowing (8 dB) under Rayleigh fading: fitted predicts the
+  // shadow, Exp(1) cannot, and the score hands the belief to fitted.
+  ChannelEstimate scored(1, estimator(ChannelEstimator::kScored));
+  ChannelEstimate fitted(1, estimator(ChannelEstimator::kFitted));
+  Rng rng(5);
+  double s = 0;
+  std::vector<double> g(1);
+  int own = 0, after = 0, first_own = -1;
+  for (int t = 0; t < 5000; ++t) {
+    s = 0.99 * s + 8.0 * std::sqrt(1 - 0.99 * 0.99) * rng.normal();
+    g[0] = std::pow(10.0, s / 10) * rng.exponential();
+    scored.record(g);
+    fitted.record(g);
+    if (scored.believes_own(0) && first_own < 0) first_own = t;
+    if (t >= 500) {
+      ++after;
+      if (scored.believes_own(0)) {
+        ++own;
+        ASSERT_EQ(scored.quantile(0, 0.01), fitted.quantile(0, 0.01)) << "slot " << t;
+      }
+    }
+  }
+  EXPECT_GE(first_own, ChannelEstimate::kMinResiduals);
+  EXPECT_LT(first_own, 300);
+  EXPECT_GT(own, after * 95 / 100) << "fitted's belief held in " << own << " of " << after;
+}
+
+TEST(ChannelEstimate, ItsStateRoundTrips) {
+  for (const ChannelEstimator kind : {ChannelEstimator::kFitted, ChannelEstimator::kScored}) {
+    ChannelEstimate a(3, estimator(kind, 100));
+    Rng rng(8);
+    std::vector<double> g(3);
+    for (int t = 0; t < 257; ++t) {
+      for (double& x : g) x = rng.exponential();
+      a.record(g);
+    }
+    std::stringstream bytes;
+    bin::ArchiveWriter w(bytes, "test");
+    a.save_state(w);
+    ChannelEstimate b(3, estimator(kind, 100));
+    bin::ArchiveReader r(bytes, "test");
+    b.load_state(r);
+    for (int t = 0; t < 50; ++t) {
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_EQ(a.quantile(k, 0.01), b.quantile(k, 0.01));
+        ASSERT_EQ(a.mean(k), b.mean(k));
+        ASSERT_EQ(a.log_score_difference(k), b.log_score_difference(k));
+      }
+      for (double& x : g) x = rng.exponential();
+      a.record(g);
+      b.record(g);
+    }
   }
 }
 

@@ -102,6 +102,15 @@ enum class ActionSpace { kDirect, kGuided, kResidual };
 ///   teach the critic the learner's own action, priced at the measured gains.
 enum class Deployment { kLearner, kGated };
 
+/// Which channel belief the learner's view of a slot holds (its plan, its
+/// guided or residual mapping, the labels' and the gate's dt-opt plan:
+/// docs/learning.md, "The learner's own channel belief").
+/// - kTwin: the DTEC twin's ([twin] channel_estimator; the paper's Exp(1)).
+/// - kLast, kEwma, kFitted, kScored: the learner's own estimate of that
+///   kind (twin::ChannelEstimate), from the measured gains of the slots it
+///   decided, with [twin]'s channel_ewma_weight and channel_window_slots.
+enum class ChannelBelief { kTwin, kLast, kEwma, kFitted, kScored };
+
 /// How a learner drives its agent through a run.
 struct LearnerConfig {
   RewardSource reward_source = RewardSource::kTwin;
@@ -124,6 +133,7 @@ struct LearnerConfig {
   /// paired test cannot see the constraint: its penalty falls on both plans'
   /// slots alike). 0: no guard (docs/learning.md: why it is off).
   double gate_hfqoe_margin = 0;
+  ChannelBelief channel_belief = ChannelBelief::kTwin;
 };
 
 /// One agent profile: its three parts.

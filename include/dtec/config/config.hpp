@@ -40,7 +40,7 @@ enum class BlockageModel { kNone, kMarkov };
 /// none).
 enum class RenderContention { kNone, kKnee };
 /// How the DTEC's twin estimates each user's channel power gain h_k.
-enum class ChannelEstimator { kMean, kLast, kEwma, kFitted };
+enum class ChannelEstimator { kMean, kLast, kEwma, kFitted, kScored };
 /// Where users stand (docs/model.md, "Scenario"): listed = one position of
 /// user_positions_m per user; extend_uniform = the listed ones, then users
 /// beyond them drawn by placed_user_positions_m.
@@ -189,7 +189,9 @@ struct TwinConfig {
   double bias_ewma_weight = 0.5;
   double channel_gain_estimate = 1.0;    ///< twin's h_k: E[h] = 1 for Rayleigh power gain
   /// mean (the paper's twin: Exp(1) around channel_gain_estimate) | last |
-  /// ewma | fitted (per user, from the measured gains: docs/model.md).
+  /// ewma | fitted (per user, from the measured gains) | scored (per user,
+  /// fitted or Exp(1), whichever predicts the measured gains better:
+  /// docs/model.md).
   ChannelEstimator channel_estimator = ChannelEstimator::kMean;
   double channel_ewma_weight = 0.2;      ///< ewma: weight of each slot's measured log-gain
   int channel_window_slots = 1000;       ///< last/ewma/fitted: residuals kept per user

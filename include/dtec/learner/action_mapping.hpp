@@ -22,6 +22,7 @@
 #include "dtec/agent/ddpg.hpp"
 #include "dtec/config/agent_config.hpp"
 #include "dtec/config/config.hpp"
+#include "dtec/learner/belief_view.hpp"
 #include "dtec/learner/planned_risk.hpp"
 #include "dtec/policy/decision_context.hpp"
 #include "dtec/model/slot_conditions.hpp"
@@ -33,8 +34,10 @@ namespace dtec::learner {
 class ActionMapping {
 public:
   /// `planned` is the learner's dt-opt plan at the planned risk (residual's
-  /// base); it must outlive the mapping.
-  ActionMapping(const Config& config, const LearnerConfig& learner, PlannedRiskSolve& planned);
+  /// base); `belief`, the view the guided and residual spaces solve on
+  /// (nullptr: the twin's). Both must outlive the mapping.
+  ActionMapping(const Config& config, const LearnerConfig& learner, PlannedRiskSolve& planned,
+                const BeliefView* belief = nullptr);
 
   /// The actor's output size for `users` users.
   static int dim_for(ActionSpace space, int users);
@@ -65,6 +68,9 @@ public:
     return space_ == ActionSpace::kDirect ? nullptr : &twin_view_;
   }
 private:
+  /// The slot's view into twin_view_: the belief's, else the twin's.
+  void read_view(const policy::DecisionContext& env);
+
   ActionSpace space_;
   int dim_;
   double log_risk_lo_, log_risk_hi_;
@@ -72,6 +78,7 @@ private:
   oracle::FairAdmission fair_;           ///< the fairness guarantee's admission (guided, residual)
   const oracle::Admission* admission_ = nullptr;  ///< of the slot begin_slot() read
   PlannedRiskSolve& planned_;            ///< residual: the base it corrects
+  const BeliefView* belief_;             ///< null: the twin's view
   model::SlotConditions twin_view_;
   std::vector<float> base_action_, total_;
   std::vector<double> risks_;

@@ -14,6 +14,7 @@
 #include "dtec/agent/ddpg.hpp"
 #include "dtec/learner/async_learning.hpp"
 #include "dtec/learner/action_mapping.hpp"
+#include "dtec/learner/belief_view.hpp"
 #include "dtec/learner/deployment_gate.hpp"
 #include "dtec/learner/feedback_features.hpp"
 #include "dtec/learner/planned_risk.hpp"
@@ -109,6 +110,8 @@ private:
   std::string name_;
   bool offline_;
   LearnerConfig learner_;
+  /// The channel belief of the learner's view (docs/learning.md).
+  BeliefView belief_;
   PlannedRiskSolve planned_;      ///< dt-opt's plan: residual's base, the dt_opt baseline
   ActionMapping mapping_;
   FeedbackFeatures features_;

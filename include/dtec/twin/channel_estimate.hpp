@@ -17,6 +17,18 @@
 /// empirical distribution (Hazen plotting positions, linear between them,
 /// tails ∝ h and ∝ 1/h beyond the extreme residuals). Until a user has
 /// kMinResiduals residuals, the belief is the paper's Exp(1).
+///
+/// scored keeps fitted's prediction and residuals, and believes, per user,
+/// whichever of fitted's belief and the paper's Exp(1) has predicted that
+/// user's measured gains better: each gain is scored, before it is
+/// recorded, by the log of both beliefs' densities at it (the prequential
+/// log score, a proper scoring rule: the true distribution has the highest
+/// expected score), and the differences are summed with a forgetting
+/// factor 1 − 1/W. Fitted's belief is believed once that sum is above
+/// ln 20 (its likelihood 20 times Exp(1)'s over about the last W slots).
+/// Where the channel is the paper's i.i.d. Rayleigh, Exp(1) is the truth
+/// and keeps the higher score; where it has memory, fitted's narrower
+/// prediction wins within tens of slots.
 #include <cstdint>
 #include <vector>
 
@@ -49,6 +61,13 @@ public:
   double predicted_log_gain(int user) const { return users_[static_cast<std::size_t>(user)].center; }
   /// Residuals held for `user`.
   int residuals(int user) const { return users_[static_cast<std::size_t>(user)].count; }
+  /// Whether `user`'s belief is the estimator's own (not yet Exp(1)'s).
+  bool believes_own(int user) const { return believes_own(users_.at(static_cast<std::size_t>(user))); }
+  /// scored: the forgetting sum of log(fitted's density) − log(Exp(1)'s)
+  /// at `user`'s measured gains (0 for the other estimators).
+  double log_score_difference(int user) const {
+    return users_.at(static_cast<std::size_t>(user)).log_score_difference;
+  }
 
   void save_state(bin::ArchiveWriter& archive) const;
   void load_state(bin::ArchiveReader& archive);
@@ -62,8 +81,13 @@ private:
     int history_count = 0, history_next = 0;
     double center = 0;           ///< c_k for the coming slot
     double mean_exp_residual = 1;  ///< mean of exp(r) over the residuals
+    double log_score_difference = 0;  ///< scored: see log_score_difference()
     bool measured = false;       ///< a gain has been recorded
   };
+  bool believes_own(const User& u) const;
+  /// scored: log of the fitted belief's density at residual r, in the
+  /// log-gain (a Gaussian kernel density of the residuals).
+  double fitted_log_density(const User& u, double r) const;
   void predict_next(User& u, double x) const;
   void add_residual(User& u, double r);
   double cdf_of_residual(const User& u, double r) const;
