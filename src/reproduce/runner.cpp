@@ -38,6 +38,24 @@ experiment::RunSpec spec_of(const RunItem& run, const Plan& plan) {
 
 enum class Stored { kNone, kSame, kDifferent };
 
+/// Whether the configuration stored with a run is the one the plan gives
+/// it: the same text, or the same once this binary reads it back. A key
+/// added since the run is read at its default, which by the configuration's
+/// rule keeps what runs did before the key existed; and a controller that
+/// does not learn (policy::Training::kNone) reads no agent profile, so its
+/// run is the same whatever [agent] holds. Changing a learner's key thus
+/// reruns the learners' runs and not the rest.
+bool same_config(const RunItem& run, const fs::path& file, const Plan& plan) {
+  const std::string stored = read_file(file);
+  const std::string want = to_toml(run.config);
+  if (stored == want) return true;
+  Config have = parse_config(stored, file.string());
+  if (plan.policies.at(run.algorithm).training == policy::Training::kNone) {
+    have.agent = run.config.agent;
+  }
+  return to_toml(have) == want;
+}
+
 /// What runs_dir/ID holds compared with the plan's run.
 Stored stored_run(const RunItem& run, const fs::path& dir, const Plan& plan) {
   std::error_code ec;
@@ -50,8 +68,7 @@ Stored stored_run(const RunItem& run, const fs::path& dir, const Plan& plan) {
         have.checkpoint_every != want.checkpoint_every) {
       return Stored::kDifferent;
     }
-    if (!fs::exists(dir / "config.toml", ec) ||
-        read_file(dir / "config.toml") != to_toml(run.config)) {
+    if (!fs::exists(dir / "config.toml", ec) || !same_config(run, dir / "config.toml", plan)) {
       return Stored::kDifferent;
     }
   } catch (const InputError&) {

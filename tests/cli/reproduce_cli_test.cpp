@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -231,6 +232,63 @@ TEST_F(Reproduce, AKilledReproductionResumesToTheSameResults) {
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_NE(again.output.find("0 runs started, 0 resumed, 26 already finished"), std::string::npos)
       << again.output;
+}
+
+/// `file` with every line that `edit` maps to something else replaced
+/// (an empty result drops the line).
+void edit_lines(const fs::path& file, const std::function<std::string(const std::string&)>& edit) {
+  std::istringstream in(test::slurp(file));
+  std::string out, line;
+  while (std::getline(in, line)) {
+    const std::string e = edit(line);
+    if (!e.empty()) out += e + "\n";
+  }
+  std::ofstream(file, std::ios::trunc) << out;
+}
+
+/// The first run directory whose name starts with `prefix`.
+fs::path run_named(const fs::path& runs, const std::string& prefix) {
+  std::vector<fs::path> all;
+  for (const auto& e : fs::directory_iterator(runs)) {
+    if (e.path().filename().string().starts_with(prefix)) all.push_back(e.path());
+  }
+  std::sort(all.begin(), all.end());
+  if (all.empty()) throw std::runtime_error("no run named " + prefix + "*");
+  return all.front();
+}
+
+// A stored run is reused where this binary reads its configuration as the
+// plan's: a key the file lacks takes its default (a run made before the key
+// existed), and [agent] does not reach a controller that does not learn.
+// A learner's run whose own profile changed is another run.
+TEST_F(Reproduce, AStoredRunIsReusedWhereOnlyWhatCannotReachItDiffers) {
+  (void)reference();
+  const fs::path runs = dir_ / "ref" / "runs";
+  const fs::path dt_opt = run_named(runs, "dt-opt_"), learner = run_named(runs, "fper-cddpg_");
+  // dt-opt with another agent profile; the learner's file without a key.
+  edit_lines(dt_opt / "config.toml", [](const std::string& l) {
+    return l.starts_with("hidden_units = ") ? std::string("hidden_units = 8") : l;
+  });
+  int dropped = 0;
+  edit_lines(learner / "config.toml", [&](const std::string& l) {
+    if (!l.starts_with("channel_belief = ")) return l;
+    ++dropped;
+    return std::string();
+  });
+  ASSERT_GT(dropped, 0);
+  const auto same = test::run_command(test::dtec_binary() + " reproduce --profile " + kTiny +
+                                      " --jobs 1 --out " + (dir_ / "ref").string());
+  ASSERT_EQ(same.exit_code, 0) << same.output;
+  EXPECT_NE(same.output.find("0 runs started, 0 resumed, 26 already finished"), std::string::npos)
+      << same.output;
+  // The learner's own profile changed: not the run the plan asks for.
+  edit_lines(learner / "config.toml", [](const std::string& l) {
+    return l.starts_with("hidden_units = 16") ? std::string("hidden_units = 8") : l;
+  });
+  const auto other = reproduce("--jobs 1 --out " + (dir_ / "ref").string());
+  EXPECT_EQ(other.exit_code, 2) << other.output;
+  EXPECT_NE(other.output.find(learner.string() + ": holds a different run"), std::string::npos)
+      << other.output;
 }
 
 TEST_F(Reproduce, BadInputsExitTwoNamingTheProblem) {
