@@ -203,7 +203,7 @@ TEST(Config, GatedProfileIsFeedbackBehindTheGate) {
   EXPECT_EQ(d.agent.paper.learner.deployment, Deployment::kLearner);
   EXPECT_EQ(g.learner.reward_baseline, d.agent.feedback.learner.reward_baseline);
   EXPECT_EQ(g.ddpg.noise_std_start, d.agent.feedback.ddpg.noise_std_start);
-  EXPECT_EQ(g.learner.gate_probe_share, 0.1);
+  EXPECT_EQ(g.learner.gate_probe_share, 0.05);
   EXPECT_EQ(g.learner.gate_window_rounds, 20);
   const Config c = parse_config(
       "[agent]\ndefault_profile = \"gated\"\n[agent.gated]\ngate_probe_share = 0.2\n"
@@ -220,10 +220,11 @@ TEST(Config, GatedProfileIsFeedbackBehindTheGate) {
     EXPECT_NE(m.find("agent.tuned.deployment"), std::string::npos) << m;
     EXPECT_NE(m.find("agent.tuned.reward_baseline = \"dt_opt_measured\""), std::string::npos) << m;
   }
-  EXPECT_EQ(g.learner.channel_belief, ChannelBelief::kTwin);
-  EXPECT_EQ(parse_config("[agent.gated]\nchannel_belief = \"scored\"\n", "s.toml")
+  EXPECT_EQ(g.learner.channel_belief, ChannelBelief::kScored);
+  EXPECT_EQ(d.agent.feedback.learner.channel_belief, ChannelBelief::kTwin);
+  EXPECT_EQ(parse_config("[agent.gated]\nchannel_belief = \"fitted\"\n", "s.toml")
                 .agent.gated.learner.channel_belief,
-            ChannelBelief::kScored);
+            ChannelBelief::kFitted);
   try {
     // The paper's profile reads no view: a belief of its own would change nothing.
     parse_config("[agent.paper]\nchannel_belief = \"fitted\"\n", "p.toml");
