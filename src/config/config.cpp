@@ -101,12 +101,11 @@ Config default_config() {
   f.ddpg.noise_std_start = 0.05;
   f.ddpg.noise_std_end = 0.01;
   // feedback, deployed behind the gate: dt-opt's plan until its own measures
-  // better; half of feedback's probes, and planned on its own scored channel
-  // belief (docs/learning.md, "The learner's own channel belief").
+  // better, planned on its own scored channel belief (docs/learning.md,
+  // "The learner's own channel belief").
   AgentConfig& g = c.agent.gated;
   g = f;
   g.learner.deployment = Deployment::kGated;
-  g.learner.gate_probe_share = 0.05;
   g.learner.channel_belief = ChannelBelief::kScored;
   return c;
 }

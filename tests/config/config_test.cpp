@@ -203,7 +203,7 @@ TEST(Config, GatedProfileIsFeedbackBehindTheGate) {
   EXPECT_EQ(d.agent.paper.learner.deployment, Deployment::kLearner);
   EXPECT_EQ(g.learner.reward_baseline, d.agent.feedback.learner.reward_baseline);
   EXPECT_EQ(g.ddpg.noise_std_start, d.agent.feedback.ddpg.noise_std_start);
-  EXPECT_EQ(g.learner.gate_probe_share, 0.05);
+  EXPECT_EQ(g.learner.gate_probe_share, 0.1);
   EXPECT_EQ(g.learner.gate_window_rounds, 20);
   const Config c = parse_config(
       "[agent]\ndefault_profile = \"gated\"\n[agent.gated]\ngate_probe_share = 0.2\n"

@@ -30,7 +30,7 @@ Config gated_config(double hfqoe_th, double margin) {
   a.ddpg.batch_size = 8;
   a.ddpg.learning_starts = 10;
   a.learner.gate_hfqoe_margin = margin;
-  // Probes enough that the 60 slots are sure to hold some (at the default
+  // Probes enough that the 60 slots are sure to hold some (at a share of
   // 0.05, seed 1's 60 slots all executed dt-opt's plan).
   a.learner.gate_probe_share = 0.3;
   return c;
