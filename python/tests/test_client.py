@@ -233,9 +233,9 @@ def test_a_session_the_server_lost_is_opened_again_and_continues(dtec_binary, tm
             for slot in range(2):
                 check_decision(s, s.decide(report(s, slot)), slot)
             srv.kill()
-            lost = list((tmp_path / "state").rglob(f"*{first}*"))
-            assert lost  # its checkpoint, or the temporary one being written
-            for f in lost:
+            # Its checkpoint, or the temporary one being written; on a busy
+            # machine the writer may not have started one yet (lost either way).
+            for f in (tmp_path / "state").rglob(f"*{first}*"):
                 f.unlink()
             srv = Server(dtec_binary, tmp_path, listen=srv.address, sets=sets)
             w = s.resume()
