@@ -10,6 +10,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 
 #include "dtec/experiment/run.hpp"
@@ -38,22 +39,27 @@ experiment::RunSpec spec_of(const RunItem& run, const Plan& plan) {
 
 enum class Stored { kNone, kSame, kDifferent };
 
+/// `text` (a to_toml output) up to its agent sections, which to_toml
+/// writes last ([agent], then each profile's).
+std::string_view before_agent_sections(std::string_view text) {
+  const std::size_t at = text.find("\n[agent]\n");
+  return at == std::string_view::npos ? text : text.substr(0, at + 1);
+}
+
 /// Whether the configuration stored with a run is the one the plan gives
-/// it: the same text, or the same once this binary reads it back. A key
-/// added since the run is read at its default, which by the configuration's
-/// rule keeps what runs did before the key existed; and a controller that
-/// does not learn (policy::Training::kNone) reads no agent profile, so its
-/// run is the same whatever [agent] holds. Changing a learner's key thus
-/// reruns the learners' runs and not the rest.
+/// it: the same text, or, for a controller that does not learn
+/// (policy::Training::kNone), the same text outside the agent sections,
+/// which no such controller reads. Changing a learner's profile thus reruns
+/// the learners' runs and not dt-opt's, the heuristics', the oracle's or
+/// causal's. A stored file is never read back at today's defaults: a key
+/// added since, or a default changed since, would be taken for what the run
+/// used.
 bool same_config(const RunItem& run, const fs::path& file, const Plan& plan) {
   const std::string stored = read_file(file);
   const std::string want = to_toml(run.config);
   if (stored == want) return true;
-  Config have = parse_config(stored, file.string());
-  if (plan.policies.at(run.algorithm).training == policy::Training::kNone) {
-    have.agent = run.config.agent;
-  }
-  return to_toml(have) == want;
+  return plan.policies.at(run.algorithm).training == policy::Training::kNone &&
+         before_agent_sections(stored) == before_agent_sections(want);
 }
 
 /// What runs_dir/ID holds compared with the plan's run.

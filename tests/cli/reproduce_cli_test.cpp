@@ -15,6 +15,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -234,14 +235,14 @@ TEST_F(Reproduce, AKilledReproductionResumesToTheSameResults) {
       << again.output;
 }
 
-/// `file` with every line that `edit` maps to something else replaced
-/// (an empty result drops the line).
-void edit_lines(const fs::path& file, const std::function<std::string(const std::string&)>& edit) {
+/// `file` with each line replaced by what `edit` maps it to (nullopt
+/// drops it).
+void edit_lines(const fs::path& file,
+                const std::function<std::optional<std::string>(const std::string&)>& edit) {
   std::istringstream in(test::slurp(file));
   std::string out, line;
   while (std::getline(in, line)) {
-    const std::string e = edit(line);
-    if (!e.empty()) out += e + "\n";
+    if (const std::optional<std::string> e = edit(line)) out += *e + "\n";
   }
   std::ofstream(file, std::ios::trunc) << out;
 }
@@ -257,23 +258,19 @@ fs::path run_named(const fs::path& runs, const std::string& prefix) {
   return all.front();
 }
 
-// A stored run is reused where this binary reads its configuration as the
-// plan's: a key the file lacks takes its default (a run made before the key
-// existed), and [agent] does not reach a controller that does not learn.
-// A learner's run whose own profile changed is another run.
+// A stored run of a controller that does not learn is reused whatever its
+// agent sections hold (none reaches it); a learner's run whose agent
+// sections differ, by a value or by a key its file lacks, is another run.
 TEST_F(Reproduce, AStoredRunIsReusedWhereOnlyWhatCannotReachItDiffers) {
   (void)reference();
   const fs::path runs = dir_ / "ref" / "runs";
   const fs::path dt_opt = run_named(runs, "dt-opt_"), learner = run_named(runs, "fper-cddpg_");
-  // dt-opt with another agent profile; the learner's file without a key.
-  edit_lines(dt_opt / "config.toml", [](const std::string& l) {
-    return l.starts_with("hidden_units = ") ? std::string("hidden_units = 8") : l;
-  });
   int dropped = 0;
-  edit_lines(learner / "config.toml", [&](const std::string& l) {
+  edit_lines(dt_opt / "config.toml", [&](const std::string& l) -> std::optional<std::string> {
+    if (l.starts_with("hidden_units = ")) return "hidden_units = 8";
     if (!l.starts_with("channel_belief = ")) return l;
     ++dropped;
-    return std::string();
+    return std::nullopt;
   });
   ASSERT_GT(dropped, 0);
   const auto same = test::run_command(test::dtec_binary() + " reproduce --profile " + kTiny +
@@ -281,8 +278,20 @@ TEST_F(Reproduce, AStoredRunIsReusedWhereOnlyWhatCannotReachItDiffers) {
   ASSERT_EQ(same.exit_code, 0) << same.output;
   EXPECT_NE(same.output.find("0 runs started, 0 resumed, 26 already finished"), std::string::npos)
       << same.output;
-  // The learner's own profile changed: not the run the plan asks for.
-  edit_lines(learner / "config.toml", [](const std::string& l) {
+  // A learner's file without a key: the key's value today need not be the
+  // one the run used, so it is not the run the plan asks for.
+  const std::string kept = test::slurp(learner / "config.toml");
+  edit_lines(learner / "config.toml", [](const std::string& l) -> std::optional<std::string> {
+    if (l.starts_with("channel_belief = ")) return std::nullopt;
+    return l;
+  });
+  const auto lacking = reproduce("--jobs 1 --out " + (dir_ / "ref").string());
+  EXPECT_EQ(lacking.exit_code, 2) << lacking.output;
+  EXPECT_NE(lacking.output.find(learner.string() + ": holds a different run"), std::string::npos)
+      << lacking.output;
+  // Its own profile's value changed: likewise.
+  std::ofstream(learner / "config.toml", std::ios::trunc) << kept;
+  edit_lines(learner / "config.toml", [](const std::string& l) -> std::optional<std::string> {
     return l.starts_with("hidden_units = 16") ? std::string("hidden_units = 8") : l;
   });
   const auto other = reproduce("--jobs 1 --out " + (dir_ / "ref").string());
