@@ -100,13 +100,10 @@ Config default_config() {
   f.learner.state_features = StateFeatures::kFeedback;
   f.ddpg.noise_std_start = 0.05;
   f.ddpg.noise_std_end = 0.01;
-  // feedback, deployed behind the gate: dt-opt's plan until its own measures
-  // better, planned on its own scored channel belief (docs/learning.md,
-  // "The learner's own channel belief").
+  // feedback, deployed behind the gate: dt-opt's plan until its own measures better.
   AgentConfig& g = c.agent.gated;
   g = f;
   g.learner.deployment = Deployment::kGated;
-  g.learner.channel_belief = ChannelBelief::kScored;
   return c;
 }
 

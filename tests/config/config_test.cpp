@@ -220,8 +220,7 @@ TEST(Config, GatedProfileIsFeedbackBehindTheGate) {
     EXPECT_NE(m.find("agent.tuned.deployment"), std::string::npos) << m;
     EXPECT_NE(m.find("agent.tuned.reward_baseline = \"dt_opt_measured\""), std::string::npos) << m;
   }
-  EXPECT_EQ(g.learner.channel_belief, ChannelBelief::kScored);
-  EXPECT_EQ(d.agent.feedback.learner.channel_belief, ChannelBelief::kTwin);
+  EXPECT_EQ(g.learner.channel_belief, ChannelBelief::kTwin);
   EXPECT_EQ(parse_config("[agent.gated]\nchannel_belief = \"fitted\"\n", "s.toml")
                 .agent.gated.learner.channel_belief,
             ChannelBelief::kFitted);
