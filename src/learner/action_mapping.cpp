@@ -11,7 +11,7 @@
 namespace dtec::learner {
 
 ActionMapping::ActionMapping(const Config& config, const LearnerConfig& learner,
-                             PlannedRiskSolve& planned, const BeliefView* belief)
+                             PlannedRiskSolve& planned, const BeliefView& belief)
     : space_(learner.action_space),
       dim_(dim_for(learner.action_space, config.system.users)),
       log_risk_lo_(std::log(learner.guided_miss_risk_range[0])),
@@ -49,25 +49,17 @@ double ActionMapping::miss_risk(float a) const {
   return std::exp(log_risk_lo_ + unit * (log_risk_hi_ - log_risk_lo_));
 }
 
-void ActionMapping::read_view(const policy::DecisionContext& env) {
-  if (belief_) {
-    belief_->conditions(env, twin_view_);
-  } else {
-    env.twin().conditions(env.slot(), twin_view_);
-  }
-}
-
 void ActionMapping::begin_slot(const policy::DecisionContext& env) {
   slot_ = env.slot();
   admission_ = fair_.for_slot(env.deliveries(), env.slot());
   planned_.new_slot(admission_);
   switch (space_) {
     case ActionSpace::kDirect: break;
-    case ActionSpace::kGuided: read_view(env); break;
+    case ActionSpace::kGuided: belief_.conditions(env, twin_view_); break;
     case ActionSpace::kResidual:
       // dt-opt's solve at its planned risk: its 2K fallback has a UHD level
       // below r_{k,3}, outside what 4K values can express.
-      read_view(env);
+      belief_.conditions(env, twin_view_);
       env.action_of(planned_.at(twin_view_), base_action_);
       break;
   }

@@ -28,7 +28,7 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
       learner_(agent.learner),
       belief_(config, agent.learner.channel_belief),
       planned_(config),
-      mapping_(config, agent.learner, planned_, &belief_),
+      mapping_(config, agent.learner, planned_, belief_),
       features_(agent.learner.state_features, config.system.users),
       label_(make_reward_label(agent.learner, model::SystemParams(config.system), config.twin,
                                 planned_)),

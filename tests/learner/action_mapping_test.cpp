@@ -28,6 +28,7 @@ struct Slot {
   Config config = tight_config();
   env::DtecEnv env{config, test::table3_trace(4, 50)};
   PlannedRiskSolve planned{config};
+  BeliefView belief{config, ChannelBelief::kTwin};
   Slot() {
     env.reset(7);
     std::vector<float> a(16, 0.0f);
@@ -70,7 +71,7 @@ TEST(ActionSpace, SizesAndAgentSettings) {
 
 TEST(ActionSpace, DirectIsTheEnvironmentsMapping) {
   Slot s;
-  ActionMapping m(s.config, learner_for(ActionSpace::kDirect), s.planned);
+  ActionMapping m(s.config, learner_for(ActionSpace::kDirect), s.planned, s.belief);
   std::vector<float> a(16);
   for (int i = 0; i < 16; ++i) a[static_cast<std::size_t>(i)] = -1.0f + 0.12f * static_cast<float>(i);
   model::Allocation ours(4), env_s(4);
@@ -86,7 +87,7 @@ TEST(ActionSpace, DirectIsTheEnvironmentsMapping) {
 // twin's view it was planned on.
 TEST(ActionSpace, GuidedPlansEachUserAtItsMissRisk) {
   Slot s;
-  ActionMapping m(s.config, learner_for(ActionSpace::kGuided), s.planned);
+  ActionMapping m(s.config, learner_for(ActionSpace::kGuided), s.planned, s.belief);
   EXPECT_NEAR(m.miss_risk(-1.0f), 1e-4, 1e-12);
   EXPECT_NEAR(m.miss_risk(1.0f), 0.09, 1e-12);
   EXPECT_NEAR(m.miss_risk(0.0f), 3e-3, 1e-9);
@@ -126,7 +127,7 @@ TEST(ActionSpace, GuidedPlansEachUserAtItsMissRisk) {
 // mapping refuses a slot it has not read.
 TEST(ActionSpace, ResidualStartsFromDtOpt) {
   Slot s;
-  ActionMapping m(s.config, learner_for(ActionSpace::kResidual), s.planned);
+  ActionMapping m(s.config, learner_for(ActionSpace::kResidual), s.planned, s.belief);
   model::Allocation out(4), dt_opt(4);
   const std::vector<float> zero(16, 0.0f);
   EXPECT_THROW(m.map(s.env, zero, out), std::logic_error);
@@ -167,7 +168,7 @@ TEST(ActionSpace, SharesTheViewAndPlanItRead) {
   model::Allocation dt_opt(4);
   reference.solve_at(view, std::vector<double>(4, s.config.baseline.dt_opt_miss_risk), dt_opt);
   for (const ActionSpace space : {ActionSpace::kDirect, ActionSpace::kGuided, ActionSpace::kResidual}) {
-    ActionMapping m(s.config, learner_for(space), s.planned);
+    ActionMapping m(s.config, learner_for(space), s.planned, s.belief);
     m.begin_slot(s.env);
     const model::SlotConditions* v = m.twin_view();
     ASSERT_EQ(v != nullptr, space != ActionSpace::kDirect) << to_string(space);

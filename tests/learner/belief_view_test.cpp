@@ -8,20 +8,15 @@
 #include <sstream>
 #include <vector>
 
-#include "../support/trace_fixture.hpp"
-#include "dtec/env/dtec_env.hpp"
+#include "../support/stepped_env.hpp"
 
 namespace dtec::learner {
 namespace {
 
 constexpr int kUsers = 4;
 
-struct World {
-  Config config = default_config();
-  env::DtecEnv env{config, test::table3_trace(kUsers, 400)};
-  std::vector<float> action = std::vector<float>(4 * kUsers, 0.0f);
-  World() { env.reset(3); }
-  void step() { env.step(action); }
+struct World : test::SteppedEnv {
+  World() : SteppedEnv(kUsers, 400) {}
 };
 
 model::SlotConditions view_of(const BeliefView& b, const policy::DecisionContext& context) {

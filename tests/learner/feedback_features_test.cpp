@@ -10,8 +10,7 @@
 #include <sstream>
 #include <vector>
 
-#include "../support/trace_fixture.hpp"
-#include "dtec/env/dtec_env.hpp"
+#include "../support/stepped_env.hpp"
 
 namespace dtec::learner {
 namespace {
@@ -20,12 +19,8 @@ constexpr int kUsers = 4;
 
 double log_gain(double h) { return std::clamp(std::log10(h), -4.0, 2.0) / 2.0; }
 
-struct World {
-  Config config = default_config();
-  env::DtecEnv env{config, test::table3_trace(kUsers, 50)};
-  std::vector<float> action = std::vector<float>(4 * kUsers, 0.0f);
-  World() { env.reset(3); }
-  void step() { env.step(action); }
+struct World : test::SteppedEnv {
+  World() : SteppedEnv(kUsers, 50) {}
 };
 
 std::vector<float> written(FeedbackFeatures& f, const policy::DecisionContext& context) {

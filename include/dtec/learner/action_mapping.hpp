@@ -34,10 +34,10 @@ namespace dtec::learner {
 class ActionMapping {
 public:
   /// `planned` is the learner's dt-opt plan at the planned risk (residual's
-  /// base); `belief`, the view the guided and residual spaces solve on
-  /// (nullptr: the twin's). Both must outlive the mapping.
+  /// base); `belief`, the view the guided and residual spaces solve on.
+  /// Both must outlive the mapping.
   ActionMapping(const Config& config, const LearnerConfig& learner, PlannedRiskSolve& planned,
-                const BeliefView* belief = nullptr);
+                const BeliefView& belief);
 
   /// The actor's output size for `users` users.
   static int dim_for(ActionSpace space, int users);
@@ -68,9 +68,6 @@ public:
     return space_ == ActionSpace::kDirect ? nullptr : &twin_view_;
   }
 private:
-  /// The slot's view into twin_view_: the belief's, else the twin's.
-  void read_view(const policy::DecisionContext& env);
-
   ActionSpace space_;
   int dim_;
   double log_risk_lo_, log_risk_hi_;
@@ -78,7 +75,7 @@ private:
   oracle::FairAdmission fair_;           ///< the fairness guarantee's admission (guided, residual)
   const oracle::Admission* admission_ = nullptr;  ///< of the slot begin_slot() read
   PlannedRiskSolve& planned_;            ///< residual: the base it corrects
-  const BeliefView* belief_;             ///< null: the twin's view
+  const BeliefView& belief_;             ///< the view it solves on
   model::SlotConditions twin_view_;
   std::vector<float> base_action_, total_;
   std::vector<double> risks_;
