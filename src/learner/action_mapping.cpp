@@ -20,7 +20,7 @@ ActionMapping::ActionMapping(const Config& config, const LearnerConfig& learner,
       fair_(config),
       planned_(planned),
       belief_(belief),
-      twin_view_(config.system.users),
+      view_(config.system.users),
       base_action_(static_cast<std::size_t>(env::DtecEnv::action_dim_for(config.system.users))),
       total_(base_action_.size()),
       risks_(static_cast<std::size_t>(config.system.users)) {
@@ -55,12 +55,12 @@ void ActionMapping::begin_slot(const policy::DecisionContext& env) {
   planned_.new_slot(admission_);
   switch (space_) {
     case ActionSpace::kDirect: break;
-    case ActionSpace::kGuided: belief_.conditions(env, twin_view_); break;
+    case ActionSpace::kGuided: belief_.conditions(env, view_); break;
     case ActionSpace::kResidual:
       // dt-opt's solve at its planned risk: its 2K fallback has a UHD level
       // below r_{k,3}, outside what 4K values can express.
-      belief_.conditions(env, twin_view_);
-      env.action_of(planned_.at(twin_view_), base_action_);
+      belief_.conditions(env, view_);
+      env.action_of(planned_.at(view_), base_action_);
       break;
   }
 }
@@ -85,7 +85,7 @@ void ActionMapping::map(const policy::DecisionContext& env, std::span<const floa
         }
         risks_[k] = miss_risk(action[k]);
       }
-      planner_.solve_at(twin_view_, risks_, out, admission_);
+      planner_.solve_at(view_, risks_, out, admission_);
       return;
     case ActionSpace::kResidual:
       for (std::size_t i = 0; i < total_.size(); ++i) {

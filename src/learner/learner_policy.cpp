@@ -28,10 +28,11 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
       learner_(agent.learner),
       belief_(config, agent.learner.channel_belief),
       planned_(config),
+      twin_planned_(belief_.own() ? std::optional<PlannedRiskSolve>(config) : std::nullopt),
       mapping_(config, agent.learner, planned_, belief_),
       features_(agent.learner.state_features, config.system.users),
       label_(make_reward_label(agent.learner, model::SystemParams(config.system), config.twin,
-                                planned_)),
+                                twin_planned_ ? *twin_planned_ : planned_)),
       agent_(agent, replay_of(info), state_dim + features_.dim(), mapping_.dim(), seed,
              start.value_or(ActionMapping::actor_start(agent.learner.action_space))),
       state_(static_cast<std::size_t>(state_dim + features_.dim())),
@@ -117,6 +118,7 @@ policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
   // run loop prices it in the world (what the learner would score without
   // its noise). act() draws no randomness.
   mapping_.begin_slot(env);
+  if (twin_planned_) twin_planned_->new_slot(mapping_.admission());
   act(state_, greedy_action_);
   mapping_.map(env, greedy_action_, greedy_allocation_);
   explore(state_, action_);
@@ -125,6 +127,8 @@ policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
   mapping_.map(env, action_, slot.executed);
   if (label_->prices_view()) {
     read_view(env, slot.view);
+    if (belief_.own()) env.twin().conditions(env.slot(), slot.twin_view);
+    slot.own_belief = belief_.own();
     slot.fairness = env.twin_fairness();  // same sizes: copies, allocates nothing
   }
   label_->decided(slot);
@@ -175,7 +179,7 @@ DecidedSlot& LearnerPolicy::next_slot() {
 
 void LearnerPolicy::read_view(const policy::DecisionContext& context,
                               model::SlotConditions& out) const {
-  if (const model::SlotConditions* v = mapping_.twin_view()) {
+  if (const model::SlotConditions* v = mapping_.planning_view()) {
     out = *v;  // same sizes: copies, allocates nothing
   } else {
     belief_.conditions(context, out);

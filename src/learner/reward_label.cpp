@@ -10,6 +10,7 @@ namespace dtec::learner {
 
 DecidedSlot::DecidedSlot(const Config& config, int state_dim, int action_dim)
     : view(config.system.users),
+      twin_view(config.system.users),
       fairness(config.system.users, config.system.hfqoe_horizon,
                config.system.hfqoe_window_slots),
       executed(config.system.users),
@@ -111,7 +112,7 @@ public:
   }
   void decided(DecidedSlot& slot) override {
     inner_->decided(slot);
-    slot.baseline = planned_.at(slot.view);  // same sizes: copies, allocates nothing
+    slot.baseline = planned_.at(slot.dt_opt_view());  // same sizes: copies, allocates nothing
     if (report_lag_slots_ > 0) {  // the tiles of this slot's report: slot t − L's own
       const int users = slot.view.users();
       std::copy(slot.view.tiles.begin(), slot.view.tiles.end(),

@@ -55,15 +55,21 @@ void CheckpointWriter::run_unlocked(std::unique_lock<std::mutex>& lock, const vo
 }
 
 void CheckpointWriter::write(Entry& e) {
-  // Logged as its write begins, so that a file read back is always one
-  // logged: the last, or the one before when a kill fell inside the write.
+  // Logged as its write begins and once it is whole, so that the log says
+  // which file a restart reads: the last written, or the one whose write a
+  // kill fell into after its rename (docs/serve.md).
+  const std::uint64_t hash = e.job.logged ? bin::fnv1a64(e.job.payload) : 0;
   if (e.job.logged) {
     spdlog::info("event=checkpoint session={} next_slot={} state_hash={:016x}", e.job.session_id,
-                 e.job.durable_slot, bin::fnv1a64(e.job.payload));
+                 e.job.durable_slot, hash);
   }
   bool written = true;
   try {
     experiment::write_checkpoint(e.job.path, e.job.payload);
+    if (e.job.logged) {
+      spdlog::info("event=checkpoint_written session={} next_slot={} state_hash={:016x}",
+                   e.job.session_id, e.job.durable_slot, hash);
+    }
   } catch (const std::exception& ex) {
     // The session serves on from its older checkpoint (dtec_checkpoint_age_seconds grows).
     spdlog::error("event=checkpoint_failed session={} error=\"{}\"", e.job.session_id, ex.what());

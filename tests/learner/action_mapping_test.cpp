@@ -170,7 +170,7 @@ TEST(ActionSpace, SharesTheViewAndPlanItRead) {
   for (const ActionSpace space : {ActionSpace::kDirect, ActionSpace::kGuided, ActionSpace::kResidual}) {
     ActionMapping m(s.config, learner_for(space), s.planned, s.belief);
     m.begin_slot(s.env);
-    const model::SlotConditions* v = m.twin_view();
+    const model::SlotConditions* v = m.planning_view();
     ASSERT_EQ(v != nullptr, space != ActionSpace::kDirect) << to_string(space);
     if (v) {
       EXPECT_EQ(v->tiles, view.tiles);

@@ -342,11 +342,14 @@ TEST_F(ServedRun, LearnerResumesItsLastRoundAfterSigkills) {
   EXPECT_EQ(wait_exit(server, 30s), 0);
   ASSERT_EQ(test::run_command(in_process("fper-cddpg", "local", 6, rate)).exit_code, 0);
   expect_same_outputs("served", "local");
-  // The learned state each restart read is the last checkpoint logged before
-  // the kill, or the one before it when the kill fell inside the write
-  // (logged, then written): at most one checkpoint interval, a round, of
-  // learning is lost.
-  std::vector<std::string> written;
+  // The learned state each restart read is the last checkpoint written whole
+  // before the kill, or the one whose write the kill fell into after its
+  // rename (logged as begun, not yet as written): at most one checkpoint
+  // interval, a round, of learning is lost. A restarted server, given the
+  // same reports again, writes the same states again, but may skip one the
+  // killed server began: a round's checkpoint still queued when the next
+  // round's is submitted is replaced by it.
+  std::string durable, in_flight;
   int reads = 0;
   std::istringstream lines(log());
   for (std::string line; std::getline(lines, line);) {
@@ -355,14 +358,18 @@ TEST_F(ServedRun, LearnerResumesItsLastRoundAfterSigkills) {
     const std::string hash = line.substr(at + 11, 16);
     if (line.find("event=checkpoint_read") != std::string::npos) {
       ++reads;
-      ASSERT_FALSE(written.empty()) << line;
-      const bool last = written.back() == hash;
-      const bool one_before = written.size() > 1 && written[written.size() - 2] == hash;
-      EXPECT_TRUE(last || one_before) << "read " << hash << ", last written " << written.back();
+      ASSERT_FALSE(durable.empty()) << line;
+      EXPECT_TRUE(hash == durable || hash == in_flight)
+          << "read " << hash << ", last written " << durable << ", begun " << in_flight << "\n"
+          << log();
+      durable = hash;
+      in_flight.clear();
+    } else if (line.find("event=checkpoint_written") != std::string::npos) {
+      EXPECT_EQ(hash, in_flight) << line;  // the one begun
+      durable = hash;
+      in_flight.clear();
     } else if (line.find("event=checkpoint ") != std::string::npos) {
-      // A restarted server, given the same reports again, writes the same
-      // state again: one checkpoint, whichever process wrote it.
-      if (written.empty() || written.back() != hash) written.push_back(hash);
+      in_flight = hash;
     }
   }
   EXPECT_EQ(reads, 4) << log();

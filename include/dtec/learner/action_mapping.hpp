@@ -61,12 +61,14 @@ public:
   /// guided: the miss risk that actor value `a` stands for.
   double miss_risk(float a) const;
 
-  /// The twin's view of the slot begin_slot() read (guided, residual), or
-  /// nullptr (direct reads none). Lets the learner price the slot without
-  /// building the view a second time.
-  const model::SlotConditions* twin_view() const {
-    return space_ == ActionSpace::kDirect ? nullptr : &twin_view_;
+  /// The learner's view of the slot begin_slot() read (guided, residual),
+  /// or nullptr (direct reads none). Lets the learner price the slot
+  /// without building the view a second time.
+  const model::SlotConditions* planning_view() const {
+    return space_ == ActionSpace::kDirect ? nullptr : &view_;
   }
+  /// The fairness guarantee's admission of the slot begin_slot() read.
+  const oracle::Admission* admission() const { return admission_; }
 private:
   ActionSpace space_;
   int dim_;
@@ -76,7 +78,7 @@ private:
   const oracle::Admission* admission_ = nullptr;  ///< of the slot begin_slot() read
   PlannedRiskSolve& planned_;            ///< residual: the base it corrects
   const BeliefView& belief_;             ///< the view it solves on
-  model::SlotConditions twin_view_;
+  model::SlotConditions view_;           ///< the learner's view (BeliefView) of the slot
   std::vector<float> base_action_, total_;
   std::vector<double> risks_;
   int slot_ = -1;                        ///< the slot begin_slot() read

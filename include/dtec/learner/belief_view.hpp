@@ -5,10 +5,12 @@
 /// it is the twin's view itself; with an estimator's name the learner keeps
 /// its own twin::ChannelEstimate, fed by the measured gains of the slots it
 /// decided, and the view's fading and point gains are that estimate's. The
-/// learner's plan, its guided and residual mappings, its labels and its
-/// gate's dt-opt plan all read this view, so a learner can plan on what
-/// the measured channel taught it while the DTEC's twin (and dt-opt on it)
-/// stays the paper's.
+/// learner's plan, its guided and residual mappings and its labels read
+/// this view; the dt_opt baseline, which the gate executes when closed and
+/// tests the learner against, stays dt-opt's plan on the DTEC's twin
+/// (DecidedSlot::dt_opt_view), so a belief that plans worse than the twin
+/// is caught by the gate, while the DTEC's twin (and dt-opt on it) stays
+/// as [twin] says.
 #include <iosfwd>
 #include <optional>
 

@@ -112,7 +112,10 @@ private:
   LearnerConfig learner_;
   /// The channel belief of the learner's view (docs/learning.md).
   BeliefView belief_;
-  PlannedRiskSolve planned_;      ///< dt-opt's plan: residual's base, the dt_opt baseline
+  PlannedRiskSolve planned_;      ///< dt-opt's plan on the learner's view: residual's base
+  /// dt-opt's plan on the DTEC twin's view, the dt_opt baseline's, where
+  /// the learner's belief is its own (else planned_ is that plan).
+  std::optional<PlannedRiskSolve> twin_planned_;
   ActionMapping mapping_;
   FeedbackFeatures features_;
   std::unique_ptr<RewardLabel> label_;
