@@ -43,8 +43,17 @@ void BeliefView::observe(const policy::DecisionContext& context) {
 
 void BeliefView::conditions(const policy::DecisionContext& context,
                             model::SlotConditions& out) const {
+  if (trusted_) {
+    own_conditions(context, out);
+  } else {
+    context.twin().conditions(context.slot(), out);
+  }
+}
+
+void BeliefView::own_conditions(const policy::DecisionContext& context,
+                                model::SlotConditions& out) const {
+  if (!estimate_) throw std::logic_error("BeliefView: the twin's belief has no own view");
   context.twin().conditions(context.slot(), out);
-  if (!estimate_) return;
   out.fading = &*estimate_;
   for (int k = 0; k < out.users(); ++k) {
     out.channel_gain[static_cast<std::size_t>(k)] = estimate_->point_gain(k);

@@ -28,11 +28,10 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
       learner_(agent.learner),
       belief_(config, agent.learner.channel_belief),
       planned_(config),
-      twin_planned_(belief_.own() ? std::optional<PlannedRiskSolve>(config) : std::nullopt),
       mapping_(config, agent.learner, planned_, belief_),
       features_(agent.learner.state_features, config.system.users),
       label_(make_reward_label(agent.learner, model::SystemParams(config.system), config.twin,
-                                twin_planned_ ? *twin_planned_ : planned_)),
+                                planned_)),
       agent_(agent, replay_of(info), state_dim + features_.dim(), mapping_.dim(), seed,
              start.value_or(ActionMapping::actor_start(agent.learner.action_space))),
       state_(static_cast<std::size_t>(state_dim + features_.dim())),
@@ -44,6 +43,7 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
       state_dim_(state_dim + features_.dim()),
       slots_per_round_(static_cast<std::size_t>(config.system.slots_per_round)) {
   // Offline DDPG trains on twin data and then executes frozen: no gate.
+  if (belief_.own()) selector_.emplace(config, learner_);
   if (learner_.deployment == Deployment::kGated && !offline_) {
     gate_.emplace(learner_, model::SystemParams(config.system), seed);
     if (learner_.gate_hfqoe_margin > 0) {
@@ -117,20 +117,22 @@ policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
   // The greedy action's allocation in this very slot, before exploring: the
   // run loop prices it in the world (what the learner would score without
   // its noise). act() draws no randomness.
+  if (selector_ && env.slot() == 0) {  // a new run: the twin's belief until the own one measures better
+    selector_->reset();
+    belief_.trust(false);
+  }
   mapping_.begin_slot(env);
-  if (twin_planned_) twin_planned_->new_slot(mapping_.admission());
   act(state_, greedy_action_);
   mapping_.map(env, greedy_action_, greedy_allocation_);
   explore(state_, action_);
   DecidedSlot& slot = next_slot();
   slot.slot = env.slot();
   mapping_.map(env, action_, slot.executed);
-  if (label_->prices_view()) {
+  if (label_->prices_view() || selector_) {
     read_view(env, slot.view);
-    if (belief_.own()) env.twin().conditions(env.slot(), slot.twin_view);
-    slot.own_belief = belief_.own();
     slot.fairness = env.twin_fairness();  // same sizes: copies, allocates nothing
   }
+  if (selector_) selector_->plan(env, belief_, mapping_.admission(), slot);
   label_->decided(slot);
   slot.proposal_executed = !gate_ || gate_->learner_executes();  // a draw every slot
   // The gate's test pairs slots of one history, so a penalty on the whole
@@ -152,7 +154,10 @@ policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
   slot.measured_gain = env.last_feedback().channel_gain;  // same sizes: copies
   slot.measured_rate_bias = env.last_feedback().rate_bias_fraction;
   // A label that waits prices the slot in hindsight: the gate measures it then.
-  if (gate_ && !label_->waits_for_round_end()) gate_->record(slot);
+  if (!label_->waits_for_round_end()) {
+    if (gate_) gate_->record(slot);
+    if (selector_) selector_->record(slot);
+  }
   observe(env, next_state_);  // S(t+1), r.state with the features of this slot's feedback
   // Rounds end by truncation: never a terminal state, always bootstrap.
   if (label_->waits_for_round_end()) {
@@ -195,6 +200,7 @@ void LearnerPolicy::store_pending(const policy::DecisionContext& context) {
     DecidedSlot& p = pending_[i];
     label_->round_ended(context, p);
     if (gate_) gate_->record(p);
+    if (selector_) selector_->record(p);
     store(p.state, p.action, label_->value(p), p.next_state, p.terminated);
   }
   pending_count_ = 0;
@@ -246,6 +252,7 @@ void LearnerPolicy::save(std::ostream& out) const {
     features_.save(out);  // nothing without state features: the paper's format
     if (gate_) gate_->save(out);
     belief_.save(out);  // nothing with the twin's belief
+    if (selector_) selector_->save(out);
   };
   // Learning asynchronously: the training thread held between two updates.
   // Updates still due are not part of the state (a restart does not run them).
@@ -270,11 +277,19 @@ void LearnerPolicy::load(std::istream& in) {
   features_.load(in);
   if (gate_) gate_->load(in);
   belief_.load(in);
+  if (selector_) {
+    selector_->load(in);
+    belief_.trust(selector_->trusts_own());
+  }
 }
 
 policy::RoundStats LearnerPolicy::on_round_end() {
   if (pending_count_ > 0) store_pending(*env_);
   if (gate_) gate_->end_round();
+  if (selector_) {
+    selector_->end_round();
+    belief_.trust(selector_->trusts_own());
+  }
   policy::RoundStats s = stats_;
   if (async_) {
     s = async_->flush_and_take_stats();  // its training thread checks each update finite

@@ -10,7 +10,8 @@ namespace dtec::learner {
 
 DecidedSlot::DecidedSlot(const Config& config, int state_dim, int action_dim)
     : view(config.system.users),
-      twin_view(config.system.users),
+      twin_plan(config.system.users),
+      own_plan(config.system.users),
       fairness(config.system.users, config.system.hfqoe_horizon,
                config.system.hfqoe_window_slots),
       executed(config.system.users),
@@ -112,7 +113,12 @@ public:
   }
   void decided(DecidedSlot& slot) override {
     inner_->decided(slot);
-    slot.baseline = planned_.at(slot.dt_opt_view());  // same sizes: copies, allocates nothing
+    // Same sizes: copies, allocates nothing.
+    if (slot.own_belief) {
+      slot.baseline = slot.own_trusted ? slot.own_plan : slot.twin_plan;
+    } else {
+      slot.baseline = planned_.at(slot.view);
+    }
     if (report_lag_slots_ > 0) {  // the tiles of this slot's report: slot t − L's own
       const int users = slot.view.users();
       std::copy(slot.view.tiles.begin(), slot.view.tiles.end(),

@@ -42,7 +42,9 @@ Stream::Stream(v1::EdgeController::Stub& stub, const std::string& token) {
   StartCall();
 }
 
-Stream::~Stream() {
+Stream::~Stream() { end(); }
+
+void Stream::end() {
   std::unique_lock lock(mu_);
   if (!done_) {
     context_.TryCancel();
@@ -252,6 +254,17 @@ void Connection::retire() {
     retired_.pop_front();
   }
   if (stream_) retired_.emplace_back(now, std::move(stream_));
+}
+
+Connection::~Connection() {
+  // retire()'s rule at the end too: freed at once, a stream that has just
+  // ended is freed under gRPC's own thread, which may still be finishing
+  // it (a run that gave up after a server's restart failed in free() here,
+  // inside the call's arena).
+  retire();
+  if (retired_.empty()) return;  // every one ended over 10 s ago
+  for (auto& r : retired_) r.second->end();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
 }
 
 void Connection::open() {

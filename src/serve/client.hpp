@@ -30,6 +30,8 @@ public:
   Stream(v1::EdgeController::Stub& stub, const std::string& token);
   /// Cancels the call if it is still open and waits for its end.
   ~Stream() override;
+  /// The same, without freeing the call (Connection::retire says why).
+  void end();
   /// Sends `out`, then waits for one message into `in`. False when the
   /// stream ended (status() says why) or no answer came within `timeout_s`
   /// (the call is then cancelled).
@@ -55,6 +57,10 @@ private:
 class Connection {
 public:
   Connection(const Config& config, const HeadsetsOptions& options);
+  /// Ends every stream, and frees them only a while after their ends.
+  ~Connection();
+  Connection(const Connection&) = delete;
+  Connection& operator=(const Connection&) = delete;
   /// Opens the session (before the first report: the Welcome says whether
   /// the controller explores).
   void open();

@@ -29,6 +29,8 @@ TEST(BeliefView, TheTwinsBeliefIsTheTwinsView) {
   World run;
   BeliefView b(run.config, ChannelBelief::kTwin);
   EXPECT_FALSE(b.own());
+  b.trust(true);
+  EXPECT_FALSE(b.trusted()) << "no belief of its own to trust";
   for (int t = 0; t < 3; ++t) {
     b.observe(run.env);
     model::SlotConditions twin(kUsers);
@@ -51,6 +53,7 @@ TEST(BeliefView, AnOwnBeliefLearnsEachMeasuredGainOnce) {
   last.channel_estimator = ChannelEstimator::kLast;
   twin::ChannelEstimate expected(kUsers, last);
   EXPECT_TRUE(b.own());
+  EXPECT_FALSE(b.trusted()) << "the twin's view until its plan selector trusts it";
   for (int t = 0; t < twin::ChannelEstimate::kMinResiduals + 5; ++t) {
     b.observe(run.env);
     b.observe(run.env);  // a second look at the same slot records nothing
@@ -59,9 +62,11 @@ TEST(BeliefView, AnOwnBeliefLearnsEachMeasuredGainOnce) {
   }
   b.observe(run.env);
   expected.record(run.env.last_feedback().channel_gain);
-  const model::SlotConditions v = view_of(b, run.env);
   model::SlotConditions twin(kUsers);
   run.env.twin().conditions(run.env.slot(), twin);
+  EXPECT_EQ(view_of(b, run.env).fading, twin.fading) << "untrusted: the twin's";
+  b.trust(true);
+  const model::SlotConditions v = view_of(b, run.env);
   EXPECT_NE(v.fading, twin.fading);
   EXPECT_EQ(v.tiles, twin.tiles) << "only the channel is the learner's own";
   EXPECT_EQ(v.rate_bias, twin.rate_bias);
@@ -84,6 +89,8 @@ TEST(BeliefView, ANewRunStartsItAfreshAndACheckpointCarriesIt) {
   b.save(saved);
   BeliefView restored(run.config, ChannelBelief::kScored);
   restored.load(saved);
+  b.trust(true);
+  restored.trust(true);
   for (int t = 0; t < 30; ++t) {
     restored.observe(run.env);
     b.observe(run.env);

@@ -12,7 +12,6 @@
 #include "../support/trace_fixture.hpp"
 #include "dtec/env/dtec_env.hpp"
 #include "dtec/learner/planned_risk.hpp"
-#include "dtec/twin/channel_estimate.hpp"
 
 namespace dtec::learner {
 namespace {
@@ -174,43 +173,30 @@ TEST(DeploymentGate, ASlotThatExecutedDtOptsPlanLabelsTheLearnersActionInHindsig
                    40.0 - measured_reward(evaluator, scratch, s.slot, s.slot.baseline));
 }
 
-// A learner that plans on its own channel belief is still tested against, and
-// behind a closed gate executes, dt-opt's plan on the DTEC's twin: a belief
-// that plans worse than the twin cannot take the gate's baseline with it.
-TEST(DeploymentGate, ItsPlanIsDtOptsOnTheTwinWhateverTheLearnerBelieves) {
+// A learner with a channel belief of its own is tested against, and behind a
+// closed gate executes, dt-opt's plan on the belief its plan selector
+// trusts: the twin's until the own belief's plan measures better.
+TEST(DeploymentGate, ItsPlanIsDtOptsOnTheBeliefThePlanSelectorTrusts) {
   Slots s;
-  TwinConfig last = s.config.twin;
-  last.channel_estimator = ChannelEstimator::kLast;
-  twin::ChannelEstimate deep_fades(kUsers, last);
-  for (int t = 0; t < twin::ChannelEstimate::kMinResiduals + 5; ++t) {
-    deep_fades.record(std::vector<double>(kUsers, t % 2 == 0 ? 0.02 : 1.5));
-  }
-  s.slot.twin_view = s.slot.view;
-  s.slot.view.fading = &deep_fades;
-  for (int k = 0; k < kUsers; ++k) s.slot.view.channel_gain[k] = deep_fades.point_gain(k);
-  auto plan_on = [&](const model::SlotConditions& view) {
-    PlannedRiskSolve fresh(s.config);
-    fresh.new_slot();
-    return fresh.at(view);
-  };
-  const model::Allocation on_twin = plan_on(s.slot.twin_view), on_belief = plan_on(s.slot.view);
-  ASSERT_TRUE(on_twin.bandwidth_hz != on_belief.bandwidth_hz ||
-              on_twin.resolution != on_belief.resolution)
-      << "the two views plan apart";
   PlannedRiskSolve planned(s.config);
+  planned.new_slot();
+  const model::Allocation on_view = planned.at(s.slot.view);
+  s.env.map_action(std::vector<float>(4 * kUsers, 0.5f), s.slot.twin_plan);
+  s.env.map_action(std::vector<float>(4 * kUsers, -0.5f), s.slot.own_plan);
   const auto label = make_reward_label(s.learner, model::SystemParams(s.config.system),
                                        s.config.twin, planned);
   s.slot.own_belief = true;
-  planned.new_slot();
   label->decided(s.slot);
-  EXPECT_EQ(s.slot.baseline.bandwidth_hz, on_twin.bandwidth_hz);
-  EXPECT_EQ(s.slot.baseline.resolution, on_twin.resolution);
-  EXPECT_EQ(s.slot.baseline.cpu_hz, on_twin.cpu_hz);
-  s.slot.own_belief = false;  // the twin's belief: the view is the twin's
-  planned.new_slot();
+  EXPECT_EQ(s.slot.baseline.bandwidth_hz, s.slot.twin_plan.bandwidth_hz);
+  EXPECT_EQ(s.slot.baseline.resolution, s.slot.twin_plan.resolution);
+  s.slot.own_trusted = true;
   label->decided(s.slot);
-  EXPECT_EQ(s.slot.baseline.bandwidth_hz, on_belief.bandwidth_hz);
-  EXPECT_EQ(s.slot.baseline.resolution, on_belief.resolution);
+  EXPECT_EQ(s.slot.baseline.bandwidth_hz, s.slot.own_plan.bandwidth_hz);
+  EXPECT_EQ(s.slot.baseline.resolution, s.slot.own_plan.resolution);
+  s.slot.own_belief = false;  // the twin's belief: dt-opt's plan on the view
+  label->decided(s.slot);
+  EXPECT_EQ(s.slot.baseline.bandwidth_hz, on_view.bandwidth_hz);
+  EXPECT_EQ(s.slot.baseline.resolution, on_view.resolution);
 }
 
 // Where the twin's attention lags the world's, the gate's labels wait for the

@@ -89,12 +89,13 @@ protected:
                             quoted((dir_.path() / "state").string()) + " --tokens " +
                             quoted((dir_.path() / "tokens").string()) + " --seed 3 " + extra;
     const pid_t pid = spawn(cmd, dir_.path() / "serve.log");
-    wait_listening(port);
+    wait_listening(port, pid);
     return pid;
   }
 
-  /// Until a TCP connect to the port succeeds (at most 20 s).
-  static void wait_listening(int port) {
+  /// Until a TCP connect to the port succeeds (at most 20 s), or fails at
+  /// once, with the server's log, if the server exited instead.
+  void wait_listening(int port, pid_t pid) const {
     const auto until = std::chrono::steady_clock::now() + 20s;
     while (std::chrono::steady_clock::now() < until) {
       const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
@@ -105,9 +106,21 @@ protected:
       const bool up = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
       ::close(fd);
       if (up) return;
+      int status = 0;
+      if (::waitpid(pid, &status, WNOHANG) == pid) {
+        FAIL() << "the server exited (status " << status << ") before listening on port " << port
+               << ":\n"
+               << log_tail();
+      }
       std::this_thread::sleep_for(10ms);
     }
-    FAIL() << "no server on port " << port;
+    FAIL() << "no server on port " << port << " after 20 s:\n" << log_tail();
+  }
+
+  /// The server log's last lines, for a failure's message.
+  std::string log_tail() const {
+    const std::string all = log();
+    return all.size() > 3000 ? all.substr(all.size() - 3000) : all;
   }
 
   std::string headsets(int port, const std::string& out, int rounds,

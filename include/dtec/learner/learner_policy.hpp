@@ -17,6 +17,7 @@
 #include "dtec/learner/belief_view.hpp"
 #include "dtec/learner/deployment_gate.hpp"
 #include "dtec/learner/feedback_features.hpp"
+#include "dtec/learner/plan_selector.hpp"
 #include "dtec/learner/planned_risk.hpp"
 #include "dtec/learner/reward_label.hpp"
 #include "dtec/model/slot_conditions.hpp"
@@ -113,9 +114,8 @@ private:
   /// The channel belief of the learner's view (docs/learning.md).
   BeliefView belief_;
   PlannedRiskSolve planned_;      ///< dt-opt's plan on the learner's view: residual's base
-  /// dt-opt's plan on the DTEC twin's view, the dt_opt baseline's, where
-  /// the learner's belief is its own (else planned_ is that plan).
-  std::optional<PlannedRiskSolve> twin_planned_;
+  /// With a channel belief of its own: whether the learner plans on it.
+  std::optional<PlanSelector> selector_;
   ActionMapping mapping_;
   FeedbackFeatures features_;
   std::unique_ptr<RewardLabel> label_;

@@ -38,17 +38,15 @@ namespace dtec::learner {
 /// One decided slot, as far as its label needs it; preallocated, reused.
 struct DecidedSlot {
   model::SlotConditions view;       ///< the learner's view the slot was decided on
-  /// The DTEC twin's own view of the slot, where the learner's channel
-  /// belief is its own (own_belief); else `view` is the twin's.
-  model::SlotConditions twin_view;
-  bool own_belief = false;
-  /// The view dt-opt plans on: the baseline is dt-opt's plan on the DTEC's
-  /// twin, whatever the learner believes, so that the gate tests the
-  /// learner against dt-opt itself.
-  const model::SlotConditions& dt_opt_view() const { return own_belief ? twin_view : view; }
+  /// A learner with a channel belief of its own (PlanSelector): dt-opt's
+  /// plans on the twin's view and on that belief, and whether the selector
+  /// trusted the belief for this slot. The dt_opt baseline is the trusted
+  /// one's plan; without a belief of its own, dt-opt's plan on `view`.
+  model::Allocation twin_plan, own_plan;
+  bool own_belief = false, own_trusted = false;
   model::HorizonFairness fairness;  ///< the twin's hfQoE history before the slot
   model::Allocation executed;       ///< what was executed
-  model::Allocation baseline;       ///< dt_opt baseline: dt-opt's planned allocation on dt_opt_view()
+  model::Allocation baseline;       ///< dt_opt baseline: dt-opt's planned allocation (above)
   /// The learner's own (exploring) allocation; `executed` too unless the
   /// deployment gate executed `baseline` instead, or its hfQoE guard
   /// dt-opt's own decision (proposal_executed false).
