@@ -289,18 +289,15 @@ void validate(const Config& c) {
           fmt::format("agent.{0}.deployment = \"gated\" needs agent.{0}.reward_baseline = "
                       "\"dt_opt_measured\"",
                       name));
-    // A belief of the learner's own changes only a view that something reads.
+    // A belief of the learner's own is planned on once its plan measured
+    // better, on slots that execute dt-opt's plan: behind the gate.
     const LearnerConfig& l = profile.learner;
-    check(l.channel_belief == ChannelBelief::kTwin || l.action_space != ActionSpace::kDirect ||
-              l.reward_baseline != RewardBaseline::kNone ||
-              l.reward_source == RewardSource::kTwinExpected ||
-              l.reward_source == RewardSource::kTwinHindsight,
-          c,
-          fmt::format("agent.{0}.channel_belief = \"{1}\" changes nothing with action_space = "
-                      "\"direct\", reward_baseline = \"none\" and reward_source = \"{2}\": "
-                      "use \"twin\"",
-                      name, config_detail::kChannelBeliefChoices.at(static_cast<int>(l.channel_belief)),
-                      to_string(l.reward_source)));
+    check(l.channel_belief == ChannelBelief::kTwin || l.deployment == Deployment::kGated, c,
+          fmt::format("agent.{0}.channel_belief = \"{1}\" needs agent.{0}.deployment = "
+                      "\"gated\": the learner plans on a belief of its own only once dt-opt's "
+                      "plan on it has measured better than on the twin, on the slots that "
+                      "execute dt-opt's plan behind the gate (docs/learning.md)",
+                      name, config_detail::kChannelBeliefChoices.at(static_cast<int>(l.channel_belief))));
   }
   // Per-user lists: one value for every user, or at least one per user.
   for (const auto& [name, list] : {std::pair{"rician_k_factor_db", &c.world.rician_k_factor_db},

@@ -35,7 +35,7 @@ bool DeploymentGate::learner_executes() {
 }
 
 void DeploymentGate::record(const DecidedSlot& slot) {
-  if (slot.guarded) return;  // not the gate's draw
+  if (slot.guarded || slot.plan_probe) return;  // not the gate's draw
   const double y =
       slot.physical_reward - measured_reward(evaluator_, scratch_, slot, slot.baseline);
   const int arm = slot.proposal_executed ? 0 : 1;

@@ -43,7 +43,7 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
       state_dim_(state_dim + features_.dim()),
       slots_per_round_(static_cast<std::size_t>(config.system.slots_per_round)) {
   // Offline DDPG trains on twin data and then executes frozen: no gate.
-  if (belief_.own()) selector_.emplace(config, learner_);
+  if (belief_.own()) selector_.emplace(config, learner_, seed);
   if (learner_.deployment == Deployment::kGated && !offline_) {
     gate_.emplace(learner_, model::SystemParams(config.system), seed);
     if (learner_.gate_hfqoe_margin > 0) {
@@ -135,14 +135,19 @@ policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
   if (selector_) selector_->plan(env, belief_, mapping_.admission(), slot);
   label_->decided(slot);
   slot.proposal_executed = !gate_ || gate_->learner_executes();  // a draw every slot
+  const bool plan_probe = selector_ && selector_->probes();      // and another
   // The gate's test pairs slots of one history, so a penalty on the whole
   // run's hfQoE cancels out of it; near the threshold dt-opt decides, with
   // the 2K fallback that protects the constraint (its plan alone does not).
   slot.guarded = guard_ && env.fairness().value() < guard_below_;
+  slot.plan_probe = false;
   if (!slot.proposal_executed || slot.guarded) {  // the label prices the learner's
     slot.proposed = slot.executed;  // same sizes: copies, allocates nothing
+    slot.plan_probe = !slot.guarded && plan_probe;
     if (slot.guarded) {
       guard_->decide(env, slot.executed);
+    } else if (slot.plan_probe) {  // the plan the selector does not trust
+      slot.executed = slot.own_trusted ? slot.twin_plan : slot.own_plan;
     } else {
       slot.executed = slot.baseline;
     }

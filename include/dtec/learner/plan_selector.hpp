@@ -6,22 +6,26 @@
 ///
 /// Why: a belief that predicts the measured gains better can still plan
 /// worse (the log score that picks it weighs the bulk of the distribution,
-/// a plan is decided by its deep-fade tail). The selector asks the question
-/// that matters, directly: on the slot's measured gains and rate biases
-/// (eq. 13, as the dt_opt_measured label prices), which of the two plans
-/// would have scored more? Both are priced on every slot, executed or not,
-/// so it costs no exploration; the two share everything but the channel
-/// belief, so what the hindsight pricing gets wrong about a plan (the
-/// lagging attention, the CPU's contention) is nearly the same for both.
+/// a plan is decided by its deep-fade tail), and pricing the two plans in
+/// hindsight on the measured gains does not settle it either: under Rician
+/// fading with blockage that pricing preferred the fitted belief's plan,
+/// which executed scored less (docs/learning.md). So the selector executes
+/// both: of the slots that execute dt-opt's plan behind the gate, a share
+/// gate_probe_share executes the plan it does not trust (plan_probe), drawn
+/// from its own stream, and it compares their outcomes as the gate does,
+/// y = r_world(executed) − r13(twin's plan, measured), a control variate
+/// that a deep fade lowers alike.
 ///
-/// The decision is the deployment gate's rule on d = this round's mean of
-/// r13(own plan) − r13(twin plan): over the last gate_window_rounds rounds
-/// (from half of them on), trusted once the 95% confidence interval of
-/// their mean lies above 0, untrusted again once the mean falls to 0 or
-/// below. Trusted, the learner's view (BeliefView) is its own belief and
-/// the dt_opt baseline (the plan a closed gate executes and tests the
-/// learner against) is dt-opt's plan on it; untrusted, both are the twin's.
+/// The decision is the gate's rule on d = this round's mean y of the slots
+/// that executed the own belief's plan − that of the twin's plan's: over
+/// the last gate_window_rounds rounds (from half of them on), trusted once
+/// the 95% confidence interval of their mean lies above 0, untrusted again
+/// once the mean falls to 0 or below. Trusted, the learner's view
+/// (BeliefView) is its own belief and the dt_opt baseline (the plan a
+/// closed gate executes and tests the learner against) is dt-opt's plan on
+/// it; untrusted, both are the twin's.
 #include <cstddef>
+#include <cstdint>
 #include <iosfwd>
 #include <vector>
 
@@ -32,12 +36,13 @@
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/oracle/oracle.hpp"
 #include "dtec/policy/decision_context.hpp"
+#include "dtec/util/rng.hpp"
 
 namespace dtec::learner {
 
 class PlanSelector {
 public:
-  PlanSelector(const Config& config, const LearnerConfig& learner);
+  PlanSelector(const Config& config, const LearnerConfig& learner, std::uint64_t seed);
 
   /// A new run (slot 0): untrusted, its window empty.
   void reset();
@@ -46,8 +51,12 @@ public:
   /// slot.own_belief and slot.own_trusted set. Allocates nothing.
   void plan(const policy::DecisionContext& context, const BeliefView& belief,
             const oracle::Admission* admission, DecidedSlot& slot);
-  /// The slot's hindsight difference, once its measured gains are filled in
-  /// (where the label waits for the round's end, on the view it prices).
+  /// This slot: whether a slot that executes dt-opt's plan executes the
+  /// untrusted one instead (a draw every slot, executed or not).
+  bool probes();
+  /// The executed slot's outcome, if it executed one of the two plans (its
+  /// measured gains and physical reward filled in; where the label waits for
+  /// the round's end, on the view it prices). Allocates nothing.
   void record(const DecidedSlot& slot);
   /// The round's end: its d into the window, then the decision.
   void end_round();
@@ -66,9 +75,12 @@ private:
   oracle::SlotEvaluator evaluator_;
   model::SlotConditions scratch_;
   std::size_t window_;
+  double probe_share_;
+  Rng rng_;
   bool trusted_ = false;
-  double sum_ = 0;
-  long long count_ = 0;
+  /// This round's sums of y and slot counts: [0] the own plan's, [1] the twin's.
+  double sum_[2] = {0, 0};
+  long long count_[2] = {0, 0};
   std::vector<double> window_d_;  ///< ring of the last window_ rounds' d
   std::size_t next_ = 0, filled_ = 0;
   double mean_ = 0, ci95_ = 0;

@@ -55,6 +55,9 @@ struct DecidedSlot {
   /// The gate's hfQoE guard executed dt-opt's decision: not one of the
   /// gate's randomised comparisons, so the gate does not record it.
   bool guarded = false;
+  /// The plan selector's probe executed the plan it does not trust (the
+  /// twin's or the own belief's): not one of the gate's comparisons either.
+  bool plan_probe = false;
   int slot = 0;                     ///< the slot's index in the run (DecisionContext::slot)
   double twin_reward = 0;           ///< eq. (13) of the executed slot in the twin
   double physical_reward = 0;       ///< and in the world
