@@ -1,12 +1,10 @@
 #include "dtec/learner/deployment_gate.hpp"
 
-#include <array>
-#include <cmath>
-#include <limits>
+#include <algorithm>
 #include <stdexcept>
+#include <vector>
 
 #include "dtec/util/binary_io.hpp"
-#include "dtec/util/student_t.hpp"
 
 namespace dtec::learner {
 namespace {
@@ -19,13 +17,12 @@ constexpr std::uint64_t kGateStream = 0x6761746555ULL;  // "gateU"
 DeploymentGate::DeploymentGate(const LearnerConfig& learner, const model::SystemParams& params,
                                std::uint64_t seed)
     : probe_share_(learner.gate_probe_share),
-      window_(static_cast<std::size_t>(learner.gate_window_rounds)),
       evaluator_(params),
       scratch_(params.users()),
       rng_(seed, kGateStream),
-      window_d_(window_, 0.0) {
-  if (!(probe_share_ > 0 && probe_share_ < 0.5) || window_ < 2) {
-    throw std::logic_error("DeploymentGate: a probe share outside (0, 0.5) or a window under 2");
+      rounds_(static_cast<std::size_t>(std::max(learner.gate_window_rounds, 0))) {
+  if (!(probe_share_ > 0 && probe_share_ < 0.5)) {
+    throw std::logic_error("DeploymentGate: a probe share outside (0, 0.5)");
   }
 }
 
@@ -38,76 +35,25 @@ void DeploymentGate::record(const DecidedSlot& slot) {
   if (slot.guarded || slot.plan_probe) return;  // not the gate's draw
   const double y =
       slot.physical_reward - measured_reward(evaluator_, scratch_, slot, slot.baseline);
-  const int arm = slot.proposal_executed ? 0 : 1;
-  sum_[arm] += y;
-  ++count_[arm];
+  rounds_.add(slot.proposal_executed ? 0 : 1, y);
 }
 
-void DeploymentGate::end_round() {
-  // A round with either plan unmeasured (rare: a probe share of 0.1 misses
-  // a round of 100 slots with probability 3e-5) adds no value.
-  if (count_[0] > 0 && count_[1] > 0) {
-    window_d_[next_] = sum_[0] / static_cast<double>(count_[0]) -
-                       sum_[1] / static_cast<double>(count_[1]);
-    next_ = (next_ + 1) % window_;
-    if (filled_ < window_) ++filled_;
-  }
-  sum_[0] = sum_[1] = 0;
-  count_[0] = count_[1] = 0;
-  if (filled_ < 2) {
-    mean_ = 0;
-    ci95_ = std::numeric_limits<double>::quiet_NaN();
-    return;
-  }
-  const MeanHalfWidth m = mean_ci95_of(std::span<const double>(window_d_.data(), filled_));
-  mean_ = m.mean;
-  ci95_ = m.ci95;
-  if (filled_ * 2 < window_) return;  // too few rounds yet to decide on
-  if (!open_) {
-    open_ = mean_ - ci95_ > 0;
-  } else {
-    open_ = mean_ > 0;
-  }
-}
+void DeploymentGate::end_round() { open_ = rounds_.end_round(open_); }
 
 void DeploymentGate::save(std::ostream& out) const {
   bin::write<std::uint8_t>(out, open_ ? 1 : 0);
   const Rng::State& s = rng_.state();
   bin::write_vector(out, std::vector<std::uint64_t>(s.begin(), s.end()));
-  bin::write_vector(out, std::vector<double>{sum_[0], sum_[1], mean_, ci95_});
-  bin::write_vector(out, std::vector<long long>{count_[0], count_[1],
-                                                static_cast<long long>(next_),
-                                                static_cast<long long>(filled_)});
-  bin::write_vector(out, window_d_);
+  rounds_.save(out);
 }
 
 void DeploymentGate::load(std::istream& in) {
   const auto open = bin::read<std::uint8_t>(in, "deployment gate");
   if (open > 1) throw std::runtime_error("deployment gate: a flag that is neither 0 nor 1");
   const auto state = bin::read_vector<std::uint64_t>(in, "deployment gate", 4);
-  const auto sums = bin::read_vector<double>(in, "deployment gate", 4);
-  const auto counts = bin::read_vector<long long>(in, "deployment gate", 4);
-  std::vector<double> d = bin::read_vector<double>(in, "deployment gate",
-                                                   static_cast<long long>(window_));
-  for (const double x : d) {
-    if (!std::isfinite(x)) throw std::runtime_error("deployment gate: a non-finite value");
-  }
-  if (!std::isfinite(sums[0]) || !std::isfinite(sums[1]) || counts[0] < 0 || counts[1] < 0 ||
-      counts[2] < 0 || counts[2] >= static_cast<long long>(window_) || counts[3] < 0 ||
-      counts[3] > static_cast<long long>(window_)) {
-    throw std::runtime_error("deployment gate: counts or sums out of range");
-  }
+  rounds_.load(in, "deployment gate");
   open_ = open == 1;
   rng_.set_state({state[0], state[1], state[2], state[3]});
-  sum_[0] = sums[0];
-  sum_[1] = sums[1];
-  mean_ = sums[2];
-  ci95_ = sums[3];
-  count_[0] = counts[0];
-  count_[1] = counts[1];
-  next_ = static_cast<std::size_t>(counts[2]);
-  filled_ = static_cast<std::size_t>(counts[3]);
-  window_d_ = std::move(d);
 }
 
 }  // namespace dtec::learner

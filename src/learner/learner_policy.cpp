@@ -42,8 +42,8 @@ LearnerPolicy::LearnerPolicy(const policy::PolicyInfo& info, const Config& confi
       current_(config, state_dim + features_.dim(), mapping_.dim()),
       state_dim_(state_dim + features_.dim()),
       slots_per_round_(static_cast<std::size_t>(config.system.slots_per_round)) {
-  // Offline DDPG trains on twin data and then executes frozen: no gate.
   if (belief_.own()) selector_.emplace(config, learner_, seed);
+  // Offline DDPG trains on twin data and then executes frozen: no gate.
   if (learner_.deployment == Deployment::kGated && !offline_) {
     gate_.emplace(learner_, model::SystemParams(config.system), seed);
     if (learner_.gate_hfqoe_margin > 0) {
@@ -114,13 +114,13 @@ void LearnerPolicy::store(std::span<const float> state, std::span<const float> a
 
 policy::StepResult LearnerPolicy::learn_step(policy::Environment& env) {
   observe(env, state_);
-  // The greedy action's allocation in this very slot, before exploring: the
-  // run loop prices it in the world (what the learner would score without
-  // its noise). act() draws no randomness.
-  if (selector_ && env.slot() == 0) {  // a new run: the twin's belief until the own one measures better
+  if (selector_ && env.slot() == 0) {  // a new run: the twin's belief first
     selector_->reset();
     belief_.trust(false);
   }
+  // The greedy action's allocation in this very slot, before exploring: the
+  // run loop prices it in the world (what the learner would score without
+  // its noise). act() draws no randomness.
   mapping_.begin_slot(env);
   act(state_, greedy_action_);
   mapping_.map(env, greedy_action_, greedy_allocation_);

@@ -21,15 +21,15 @@
 /// gate's own stream, so both terms stay measured every round.
 ///
 /// The decision, at each round's end, over the last gate_window_rounds
-/// values of d (from half of them on): closed, it opens when the 95%
-/// confidence interval of their mean lies above 0; open, it closes when
-/// their mean falls to 0 or below. Round means, not slots, are the samples:
-/// slots within a round share their shadowing and blockage, rounds much less.
+/// values of d (PairedRounds, from half of them on): closed, it opens when
+/// the 95% confidence interval of their mean lies above 0; open, it closes
+/// when their mean falls to 0 or below.
 #include <cstdint>
 #include <iosfwd>
 #include <vector>
 
 #include "dtec/config/agent_config.hpp"
+#include "dtec/learner/paired_rounds.hpp"
 #include "dtec/learner/reward_label.hpp"
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
@@ -55,25 +55,19 @@ public:
   bool open() const { return open_; }
   /// The window's mean of d and the half-width of its 95% CI (0 and NaN
   /// with fewer than two values).
-  double mean_advantage() const { return mean_; }
-  double advantage_ci95() const { return ci95_; }
+  double mean_advantage() const { return rounds_.mean(); }
+  double advantage_ci95() const { return rounds_.ci95(); }
 
   void save(std::ostream& out) const;
   void load(std::istream& in);
 
 private:
   double probe_share_;
-  std::size_t window_;
   oracle::SlotEvaluator evaluator_;
   model::SlotConditions scratch_;
   Rng rng_;
   bool open_ = false;
-  /// This round's sums of y and slot counts: [0] the learner's, [1] the plan's.
-  double sum_[2] = {0, 0};
-  long long count_[2] = {0, 0};
-  std::vector<double> window_d_;  ///< ring of the last window_ rounds' d
-  std::size_t next_ = 0, filled_ = 0;
-  double mean_ = 0, ci95_ = 0;
+  PairedRounds rounds_;  ///< arm 0 the learner's action, 1 dt-opt's plan
 };
 
 }  // namespace dtec::learner

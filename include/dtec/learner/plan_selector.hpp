@@ -16,21 +16,21 @@
 /// y = r_world(executed) − r13(twin's plan, measured), a control variate
 /// that a deep fade lowers alike.
 ///
-/// The decision is the gate's rule on d = this round's mean y of the slots
-/// that executed the own belief's plan − that of the twin's plan's: over
+/// The decision is the gate's rule (PairedRounds) on d = this round's mean
+/// y of the slots that executed the own belief's plan − that of the twin's
+/// plan's: over
 /// the last gate_window_rounds rounds (from half of them on), trusted once
 /// the 95% confidence interval of their mean lies above 0, untrusted again
 /// once the mean falls to 0 or below. Trusted, the learner's view
 /// (BeliefView) is its own belief and the dt_opt baseline (the plan a
 /// closed gate executes and tests the learner against) is dt-opt's plan on
 /// it; untrusted, both are the twin's.
-#include <cstddef>
 #include <cstdint>
 #include <iosfwd>
-#include <vector>
 
 #include "dtec/config/config.hpp"
 #include "dtec/learner/belief_view.hpp"
+#include "dtec/learner/paired_rounds.hpp"
 #include "dtec/learner/planned_risk.hpp"
 #include "dtec/learner/reward_label.hpp"
 #include "dtec/model/slot_conditions.hpp"
@@ -63,8 +63,8 @@ public:
 
   bool trusts_own() const { return trusted_; }
   /// The window's mean of d and the half-width of its 95% CI.
-  double mean_advantage() const { return mean_; }
-  double advantage_ci95() const { return ci95_; }
+  double mean_advantage() const { return rounds_.mean(); }
+  double advantage_ci95() const { return rounds_.ci95(); }
 
   void save(std::ostream& out) const;
   void load(std::istream& in);
@@ -74,16 +74,10 @@ private:
   model::SlotConditions view_;
   oracle::SlotEvaluator evaluator_;
   model::SlotConditions scratch_;
-  std::size_t window_;
   double probe_share_;
   Rng rng_;
   bool trusted_ = false;
-  /// This round's sums of y and slot counts: [0] the own plan's, [1] the twin's.
-  double sum_[2] = {0, 0};
-  long long count_[2] = {0, 0};
-  std::vector<double> window_d_;  ///< ring of the last window_ rounds' d
-  std::size_t next_ = 0, filled_ = 0;
-  double mean_ = 0, ci95_ = 0;
+  PairedRounds rounds_;  ///< arm 0 the own belief's plan, 1 the twin's
 };
 
 }  // namespace dtec::learner
