@@ -26,7 +26,6 @@
 /// when their mean falls to 0 or below.
 #include <cstdint>
 #include <iosfwd>
-#include <vector>
 
 #include "dtec/config/agent_config.hpp"
 #include "dtec/learner/paired_rounds.hpp"
@@ -34,7 +33,6 @@
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/model/system.hpp"
 #include "dtec/oracle/oracle.hpp"
-#include "dtec/util/rng.hpp"
 
 namespace dtec::learner {
 
@@ -52,22 +50,19 @@ public:
   /// The round's end: its d into the window, then the decision.
   void end_round();
 
-  bool open() const { return open_; }
+  bool open() const { return test_.taken(); }
   /// The window's mean of d and the half-width of its 95% CI (0 and NaN
   /// with fewer than two values).
-  double mean_advantage() const { return rounds_.mean(); }
-  double advantage_ci95() const { return rounds_.ci95(); }
+  double mean_advantage() const { return test_.mean(); }
+  double advantage_ci95() const { return test_.ci95(); }
 
   void save(std::ostream& out) const;
   void load(std::istream& in);
 
 private:
-  double probe_share_;
   oracle::SlotEvaluator evaluator_;
   model::SlotConditions scratch_;
-  Rng rng_;
-  bool open_ = false;
-  PairedRounds rounds_;  ///< arm 0 the learner's action, 1 dt-opt's plan
+  PairedRounds test_;  ///< taken: open; arm 0 the learner's action, 1 dt-opt's plan
 };
 
 }  // namespace dtec::learner

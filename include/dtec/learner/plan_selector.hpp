@@ -1,8 +1,8 @@
 #pragma once
 /// Which channel belief a learner with one of its own plans on
 /// (docs/learning.md, "The learner's own channel belief"): the DTEC twin's,
-/// until dt-opt's plan on the learner's own belief measures better than
-/// dt-opt's plan on the twin, both priced in hindsight on every slot.
+/// until dt-opt's plan on the learner's own belief, executed on a share of
+/// the slots, measures better than dt-opt's plan on the twin.
 ///
 /// Why: a belief that predicts the measured gains better can still plan
 /// worse (the log score that picks it weighs the bulk of the distribution,
@@ -18,10 +18,9 @@
 ///
 /// The decision is the gate's rule (PairedRounds) on d = this round's mean
 /// y of the slots that executed the own belief's plan − that of the twin's
-/// plan's: over
-/// the last gate_window_rounds rounds (from half of them on), trusted once
-/// the 95% confidence interval of their mean lies above 0, untrusted again
-/// once the mean falls to 0 or below. Trusted, the learner's view
+/// plan's: over the last gate_window_rounds rounds (from half of them on),
+/// trusted once the 95% confidence interval of their mean lies above 0,
+/// untrusted again once the mean falls to 0 or below. Trusted, the learner's view
 /// (BeliefView) is its own belief and the dt_opt baseline (the plan a
 /// closed gate executes and tests the learner against) is dt-opt's plan on
 /// it; untrusted, both are the twin's.
@@ -36,7 +35,6 @@
 #include "dtec/model/slot_conditions.hpp"
 #include "dtec/oracle/oracle.hpp"
 #include "dtec/policy/decision_context.hpp"
-#include "dtec/util/rng.hpp"
 
 namespace dtec::learner {
 
@@ -53,7 +51,7 @@ public:
             const oracle::Admission* admission, DecidedSlot& slot);
   /// This slot: whether a slot that executes dt-opt's plan executes the
   /// untrusted one instead (a draw every slot, executed or not).
-  bool probes();
+  bool probes() { return test_.probe(); }
   /// The executed slot's outcome, if it executed one of the two plans (its
   /// measured gains and physical reward filled in; where the label waits for
   /// the round's end, on the view it prices). Allocates nothing.
@@ -61,10 +59,10 @@ public:
   /// The round's end: its d into the window, then the decision.
   void end_round();
 
-  bool trusts_own() const { return trusted_; }
+  bool trusts_own() const { return test_.taken(); }
   /// The window's mean of d and the half-width of its 95% CI.
-  double mean_advantage() const { return rounds_.mean(); }
-  double advantage_ci95() const { return rounds_.ci95(); }
+  double mean_advantage() const { return test_.mean(); }
+  double advantage_ci95() const { return test_.ci95(); }
 
   void save(std::ostream& out) const;
   void load(std::istream& in);
@@ -74,10 +72,7 @@ private:
   model::SlotConditions view_;
   oracle::SlotEvaluator evaluator_;
   model::SlotConditions scratch_;
-  double probe_share_;
-  Rng rng_;
-  bool trusted_ = false;
-  PairedRounds rounds_;  ///< arm 0 the own belief's plan, 1 the twin's
+  PairedRounds test_;  ///< taken: trusted; arm 0 the own belief's plan, 1 the twin's
 };
 
 }  // namespace dtec::learner
